@@ -1,0 +1,48 @@
+//! # mesh-core
+//!
+//! The bottom of the meshseg workspace: an indexed triangle mesh ([`TriMesh`]) with typed ids
+//! ([`VertexId`], [`FaceId`], [`EdgeId`]), its derived connectivity ([`Topology`]), mesh file
+//! reading and writing ([`io`]), and the Princeton Segmentation Benchmark's `.seg` label files
+//! ([`seg`]).
+//!
+//! ```
+//! use mesh_core::{TriMesh, Topology};
+//!
+//! // A tetrahedron.
+//! let mesh = TriMesh::from_arrays(
+//!     &[[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
+//!     &[[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]],
+//! )?;
+//! let topo = Topology::new(&mesh)?;
+//! assert_eq!(topo.num_edges(), 6);
+//! assert!(topo.is_closed());
+//! assert_eq!(topo.euler_characteristic(), 2);
+//! # Ok::<(), mesh_core::MeshError>(())
+//! ```
+//!
+//! ## Choices
+//! - **Vector type: [`glam::DVec3`].** Positions are `f64` (the benchmark's coordinates and the
+//!   geodesic and cross-section computations want the precision). glam is small, fast, has a
+//!   plain `Copy` `f64` vector with the operations geometry code needs (`dot`, `cross`,
+//!   `normalize_or_zero`, `try_normalize`), and compiles quickly. nalgebra stays an internal
+//!   dependency of the crates that need dense linear algebra (the MDS eigendecomposition); it
+//!   does not appear in public signatures of this crate.
+//! - **`u32` ids** halve adjacency memory against `usize` and are what the file formats use.
+//! - **Topology in flat arrays** (CSR for vertex neighbourhoods), built once in `O(F log d)` by
+//!   bucketing half-edges by their smaller vertex.
+//! - **tempfile** gives same-folder temporary files for atomic writes.
+
+pub mod error;
+pub mod ids;
+pub mod io;
+pub mod mesh;
+pub mod seg;
+pub mod topology;
+
+pub use error::MeshError;
+pub use glam::DVec3;
+pub use ids::{EdgeId, FaceId, VertexId};
+pub use io::{read_mesh, write_mesh};
+pub use mesh::{Aabb, TriMesh};
+pub use seg::{read_seg, write_seg};
+pub use topology::{Topology, TopologyOptions};

@@ -1,0 +1,285 @@
+//! The indexed triangle mesh.
+
+use glam::DVec3;
+
+use crate::error::MeshError;
+use crate::ids::{FaceId, VertexId};
+
+/// An axis-aligned bounding box.
+#[derive(Copy, Clone, Debug, PartialEq)]
+pub struct Aabb {
+    /// Smallest corner.
+    pub min: DVec3,
+    /// Largest corner.
+    pub max: DVec3,
+}
+
+impl Aabb {
+    /// The box's diagonal length (0 for an empty mesh).
+    pub fn diagonal(&self) -> f64 {
+        (self.max - self.min).length()
+    }
+
+    /// The box's centre.
+    pub fn center(&self) -> DVec3 {
+        (self.min + self.max) * 0.5
+    }
+}
+
+/// An indexed triangle mesh: `f64` positions and `u32` corner indices, in file order.
+///
+/// The indexed face set is the source of truth; adjacency is derived from it once by
+/// [`crate::Topology::new`]. A `TriMesh` always has finite coordinates and in-range indices
+/// (checked by [`TriMesh::new`]); it may have degenerate, duplicate or non-manifold faces, which
+/// [`crate::validate`] reports.
+#[derive(Clone, Debug, PartialEq, Default)]
+pub struct TriMesh {
+    positions: Vec<DVec3>,
+    faces: Vec<[u32; 3]>,
+}
+
+impl TriMesh {
+    /// Builds a mesh, checking that every coordinate is finite and every index is in range.
+    ///
+    /// # Errors
+    /// [`MeshError::NonFinite`] for the first vertex with a NaN or infinite coordinate,
+    /// [`MeshError::IndexOutOfRange`] for the first face corner that names no vertex.
+    pub fn new(positions: Vec<DVec3>, faces: Vec<[u32; 3]>) -> Result<Self, MeshError> {
+        if positions.len() >= u32::MAX as usize || faces.len() >= u32::MAX as usize {
+            return Err(MeshError::TooLarge {
+                vertices: positions.len(),
+                faces: faces.len(),
+            });
+        }
+        if let Some(v) = positions.iter().position(|p| !p.is_finite()) {
+            return Err(MeshError::NonFinite {
+                vertex: VertexId::new(v),
+            });
+        }
+        let n = positions.len() as u32;
+        for (f, tri) in faces.iter().enumerate() {
+            if let Some(&i) = tri.iter().find(|&&i| i >= n) {
+                return Err(MeshError::IndexOutOfRange {
+                    face: FaceId::new(f),
+                    index: i as u64,
+                    num_vertices: positions.len(),
+                });
+            }
+        }
+        Ok(Self { positions, faces })
+    }
+
+    /// Builds a mesh from plain arrays (convenience for tests and examples).
+    ///
+    /// # Errors
+    /// As [`TriMesh::new`].
+    pub fn from_arrays(positions: &[[f64; 3]], faces: &[[u32; 3]]) -> Result<Self, MeshError> {
+        Self::new(
+            positions.iter().map(|&p| DVec3::from_array(p)).collect(),
+            faces.to_vec(),
+        )
+    }
+
+    /// Vertex positions, indexed by [`VertexId`].
+    #[inline]
+    pub fn positions(&self) -> &[DVec3] {
+        &self.positions
+    }
+
+    /// Faces as three vertex indices each, counter-clockwise seen from outside, in file order.
+    #[inline]
+    pub fn faces(&self) -> &[[u32; 3]] {
+        &self.faces
+    }
+
+    /// Number of vertices.
+    #[inline]
+    pub fn num_vertices(&self) -> usize {
+        self.positions.len()
+    }
+
+    /// Number of faces.
+    #[inline]
+    pub fn num_faces(&self) -> usize {
+        self.faces.len()
+    }
+
+    /// Position of vertex `v`.
+    #[inline]
+    pub fn position(&self, v: VertexId) -> DVec3 {
+        self.positions[v.to_usize()]
+    }
+
+    /// The three vertex ids of face `f`.
+    #[inline]
+    pub fn face(&self, f: FaceId) -> [VertexId; 3] {
+        let [a, b, c] = self.faces[f.to_usize()];
+        [VertexId(a), VertexId(b), VertexId(c)]
+    }
+
+    /// The three corner positions of face `f`.
+    #[inline]
+    pub fn triangle(&self, f: FaceId) -> [DVec3; 3] {
+        let [a, b, c] = self.faces[f.to_usize()];
+        [
+            self.positions[a as usize],
+            self.positions[b as usize],
+            self.positions[c as usize],
+        ]
+    }
+
+    /// Mutable access to positions (e.g. to add noise or transform); indices cannot change.
+    ///
+    /// The caller must keep coordinates finite.
+    pub fn positions_mut(&mut self) -> &mut [DVec3] {
+        &mut self.positions
+    }
+
+    /// Splits the mesh into its position and face arrays.
+    pub fn into_parts(self) -> (Vec<DVec3>, Vec<[u32; 3]>) {
+        (self.positions, self.faces)
+    }
+
+    /// Twice the area vector (cross product of two edges) of face `f`.
+    #[inline]
+    fn cross(&self, f: FaceId) -> DVec3 {
+        let [a, b, c] = self.triangle(f);
+        (b - a).cross(c - a)
+    }
+
+    /// Area of face `f` (half the cross product norm).
+    #[inline]
+    pub fn face_area(&self, f: FaceId) -> f64 {
+        0.5 * self.cross(f).length()
+    }
+
+    /// Areas of all faces, in face order.
+    pub fn face_areas(&self) -> Vec<f64> {
+        (0..self.num_faces())
+            .map(|f| self.face_area(FaceId::new(f)))
+            .collect()
+    }
+
+    /// Total surface area.
+    pub fn total_area(&self) -> f64 {
+        (0..self.num_faces())
+            .map(|f| self.face_area(FaceId::new(f)))
+            .sum()
+    }
+
+    /// Unit normal of face `f` (right-hand rule over its corners), or zero for a degenerate face.
+    #[inline]
+    pub fn face_normal(&self, f: FaceId) -> DVec3 {
+        self.cross(f).normalize_or_zero()
+    }
+
+    /// Unit normals of all faces (zero for degenerate faces).
+    pub fn face_normals(&self) -> Vec<DVec3> {
+        (0..self.num_faces())
+            .map(|f| self.face_normal(FaceId::new(f)))
+            .collect()
+    }
+
+    /// Area-weighted vertex normals (zero for isolated vertices).
+    pub fn vertex_normals(&self) -> Vec<DVec3> {
+        let mut n = vec![DVec3::ZERO; self.num_vertices()];
+        for (f, tri) in self.faces.iter().enumerate() {
+            // The cross product's length is twice the area: it weights by area already.
+            let c = self.cross(FaceId::new(f));
+            for &v in tri {
+                n[v as usize] += c;
+            }
+        }
+        n.iter_mut().for_each(|v| *v = v.normalize_or_zero());
+        n
+    }
+
+    /// Centroid of face `f`.
+    #[inline]
+    pub fn face_centroid(&self, f: FaceId) -> DVec3 {
+        let [a, b, c] = self.triangle(f);
+        (a + b + c) / 3.0
+    }
+
+    /// Centroids of all faces.
+    pub fn face_centroids(&self) -> Vec<DVec3> {
+        (0..self.num_faces())
+            .map(|f| self.face_centroid(FaceId::new(f)))
+            .collect()
+    }
+
+    /// Bounding box of the vertices (a zero box at the origin for an empty mesh).
+    pub fn bounding_box(&self) -> Aabb {
+        let mut it = self.positions.iter();
+        let Some(&first) = it.next() else {
+            return Aabb {
+                min: DVec3::ZERO,
+                max: DVec3::ZERO,
+            };
+        };
+        let (min, max) = it.fold((first, first), |(lo, hi), &p| (lo.min(p), hi.max(p)));
+        Aabb { min, max }
+    }
+
+    /// Mean edge length over face corners (each interior edge counted twice); 0 if no faces.
+    ///
+    /// Used as the scale for relative epsilons.
+    pub fn mean_edge_length(&self) -> f64 {
+        if self.faces.is_empty() {
+            return 0.0;
+        }
+        let mut s = 0.0;
+        for tri in &self.faces {
+            for i in 0..3 {
+                let a = self.positions[tri[i] as usize];
+                let b = self.positions[tri[(i + 1) % 3] as usize];
+                s += (b - a).length();
+            }
+        }
+        s / (3 * self.faces.len()) as f64
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn tetra() -> TriMesh {
+        TriMesh::from_arrays(
+            &[
+                [0.0, 0.0, 0.0],
+                [1.0, 0.0, 0.0],
+                [0.0, 1.0, 0.0],
+                [0.0, 0.0, 1.0],
+            ],
+            &[[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]],
+        )
+        .unwrap()
+    }
+
+    #[test]
+    fn areas_normals_bbox() {
+        let m = tetra();
+        assert!((m.face_area(FaceId(0)) - 0.5).abs() < 1e-12);
+        let total = 1.5 + 3f64.sqrt() / 2.0;
+        assert!((m.total_area() - total).abs() < 1e-12);
+        assert_eq!(m.face_normal(FaceId(0)), DVec3::new(0.0, 0.0, -1.0));
+        let bb = m.bounding_box();
+        assert_eq!(bb.min, DVec3::ZERO);
+        assert_eq!(bb.max, DVec3::ONE);
+        // Outward normals at the origin corner point away from the tetrahedron.
+        let n = m.vertex_normals()[0];
+        assert!(n.x < 0.0 && n.y < 0.0 && n.z < 0.0);
+        assert!((m.face_centroid(FaceId(3)) - DVec3::splat(1.0 / 3.0)).length() < 1e-12);
+    }
+
+    #[test]
+    fn rejects_bad_input() {
+        let e = TriMesh::from_arrays(&[[0.0, f64::NAN, 0.0]], &[]).unwrap_err();
+        assert!(matches!(e, MeshError::NonFinite { vertex } if vertex == VertexId(0)));
+        let e = TriMesh::from_arrays(&[[0.0; 3]; 3], &[[0, 1, 2], [0, 1, 3]]).unwrap_err();
+        assert!(
+            matches!(e, MeshError::IndexOutOfRange { face, index: 3, .. } if face == FaceId(1))
+        );
+    }
+}
