@@ -36,6 +36,7 @@ pub mod error;
 pub mod ids;
 pub mod io;
 pub mod mesh;
+pub mod palette;
 pub mod seg;
 pub mod topology;
 
