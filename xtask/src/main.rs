@@ -3,6 +3,8 @@
 use anyhow::Result;
 use clap::{Parser, Subcommand};
 
+mod features;
+
 /// meshseg developer tasks.
 #[derive(Parser)]
 #[command(name = "cargo xtask")]
@@ -12,9 +14,13 @@ struct Cli {
 }
 
 #[derive(Subcommand)]
-enum Command {}
+enum Command {
+    /// Feature points of every benchmark mesh, files to view them, and a per-category table.
+    Features(features::Args),
+}
 
-#[allow(unreachable_code)] // Until the first task lands.
 fn main() -> Result<()> {
-    match Cli::parse().command {}
+    match Cli::parse().command {
+        Command::Features(a) => features::run(a),
+    }
 }

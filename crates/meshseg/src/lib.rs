@@ -5,6 +5,7 @@
 //!
 //! - [`mesh`] ([`mesh_core`]): the mesh type, topology, file formats and `.seg` labels.
 //! - [`geodesic`]: distances along the surface.
+//! - [`features`] ([`mds_features`]): prominent feature points (section 3.1).
 //!
 //! ```
 //! use meshseg::mesh::{TriMesh, Topology};
@@ -19,4 +20,5 @@
 //! ```
 
 pub use geodesic;
+pub use mds_features as features;
 pub use mesh_core as mesh;

@@ -6,6 +6,7 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
 
+mod features;
 mod info;
 
 /// Segment triangle meshes into their salient parts (marching-plane method) and score
@@ -21,6 +22,8 @@ struct Cli {
 enum Command {
     /// Print counts, area, bounding box, components, boundary loops and manifoldness.
     Info(info::Args),
+    /// Print the prominent feature points (tips of salient parts; paper section 3.1).
+    Features(features::Args),
 }
 
 fn main() -> ExitCode {
@@ -34,6 +37,7 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Info(a) => info::run(a),
+        Command::Features(a) => features::run(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -1,0 +1,57 @@
+//! The feature stage on a median-size benchmark mesh (PSB model 390, a four-legged animal,
+//! 18,474 faces; the benchmark's median is 18,020), on one thread: the whole stage and its
+//! split into geodesic fields, MDS, hull and filtering.
+//!
+//! `cargo bench -p mds-features --bench features`. Needs the benchmark data in `$PSB_DIR` or
+//! `../shared/psb`; prints that it skipped otherwise.
+
+use std::path::PathBuf;
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use mds_features::{FeatureOptions, coarse_points, embed, feature_points, filter, landmark_fields};
+use mesh_core::{Topology, read_mesh};
+
+fn psb_dir() -> Option<PathBuf> {
+    let dir = std::env::var_os("PSB_DIR")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../../shared/psb"));
+    dir.join("off/390.off").exists().then_some(dir)
+}
+
+fn bench(c: &mut Criterion) {
+    let Some(dir) = psb_dir() else {
+        eprintln!("skipped: no benchmark data (set PSB_DIR or provide ../shared/psb)");
+        return;
+    };
+    let mesh = read_mesh(dir.join("off/390.off")).expect("mesh");
+    let topo = Topology::new(&mesh).expect("topology");
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(1)
+        .build()
+        .expect("pool");
+    for (name, o) in [
+        ("default", FeatureOptions::DEFAULT),
+        ("paper", FeatureOptions::PAPER),
+    ] {
+        let fields = landmark_fields(&mesh, &topo, &o);
+        let emb = embed(&fields, o.mds_dimension);
+        let coarse = coarse_points(&fields, &emb);
+        let mut g = c.benchmark_group(format!("features-390/{name}"));
+        g.sample_size(10);
+        g.bench_function("whole", |b| {
+            b.iter(|| pool.install(|| feature_points(&mesh, &topo, &o).expect("features")))
+        });
+        g.bench_function("fields", |b| {
+            b.iter(|| pool.install(|| landmark_fields(&mesh, &topo, &o)))
+        });
+        g.bench_function("mds", |b| b.iter(|| embed(&fields, o.mds_dimension)));
+        g.bench_function("hull", |b| b.iter(|| coarse_points(&fields, &emb)));
+        g.bench_function("filter", |b| {
+            b.iter(|| pool.install(|| filter(&mesh, &topo, &fields, &coarse, &o)))
+        });
+        g.finish();
+    }
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);

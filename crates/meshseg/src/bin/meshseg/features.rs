@@ -1,0 +1,91 @@
+//! `meshseg features`.
+
+use std::io::Write;
+use std::path::PathBuf;
+
+use anyhow::{Context, Result, bail};
+use meshseg::features::{FeatureOptions, feature_points};
+use meshseg::mesh::io::write_atomic;
+use meshseg::mesh::{Topology, read_mesh};
+use serde_json::json;
+
+/// Arguments of `meshseg features`.
+#[derive(clap::Args)]
+pub struct Args {
+    /// The mesh file.
+    mesh: PathBuf,
+    /// Print `{"features": [{"vertex", "position", "score"}, ...]}` instead of text.
+    #[arg(long)]
+    json: bool,
+    /// Also write the feature points as a PLY point file (red points), to view beside the mesh.
+    #[arg(long, value_name = "POINTS.ply")]
+    ply: Option<PathBuf>,
+    /// Options preset: `default` (with the measured filter improvements) or `paper`.
+    #[arg(long, default_value = "default")]
+    preset: String,
+    /// Number of farthest-point landmarks (landmark MDS and the distance-sum approximation).
+    #[arg(long)]
+    landmarks: Option<usize>,
+    /// The filter radius as a multiple of sqrt(0.005 * area) (the paper: 4).
+    #[arg(long)]
+    radius_factor: Option<f64>,
+}
+
+pub fn run(args: Args) -> Result<()> {
+    let mut options = match args.preset.as_str() {
+        "default" => FeatureOptions::DEFAULT,
+        "paper" => FeatureOptions::PAPER,
+        p => bail!("unknown preset {p:?} (expected default or paper)"),
+    };
+    if let Some(l) = args.landmarks {
+        options = options.with_landmarks(l);
+    }
+    if let Some(r) = args.radius_factor {
+        options = options.with_radius_factor(r);
+    }
+    let mesh = read_mesh(&args.mesh)?;
+    let topo = Topology::new(&mesh).with_context(|| args.mesh.display().to_string())?;
+    let features = feature_points(&mesh, &topo, &options)?;
+    let points = &features.points;
+    if let Some(ply) = &args.ply {
+        write_atomic(ply, |w: &mut dyn Write| {
+            writeln!(w, "ply\nformat ascii 1.0")?;
+            writeln!(w, "comment feature points of {}", args.mesh.display())?;
+            writeln!(w, "element vertex {}", points.len())?;
+            writeln!(w, "property double x\nproperty double y\nproperty double z")?;
+            writeln!(w, "property uchar red\nproperty uchar green\nproperty uchar blue")?;
+            writeln!(w, "property int vertex_index\nproperty double score")?;
+            writeln!(w, "end_header")?;
+            for p in points {
+                let q = p.position;
+                writeln!(w, "{} {} {} 230 30 30 {} {}", q.x, q.y, q.z, p.vertex.0, p.score)?;
+            }
+            Ok(())
+        })?;
+    }
+    if args.json {
+        let v = json!({
+            "features": points.iter().map(|p| json!({
+                "vertex": p.vertex.0,
+                "position": p.position.to_array(),
+                "score": p.score,
+            })).collect::<Vec<_>>(),
+        });
+        println!("{}", serde_json::to_string_pretty(&v)?);
+    } else {
+        println!(
+            "{}: {} feature points ({} coarse points on the MDS hull)",
+            args.mesh.display(),
+            points.len(),
+            features.coarse.len()
+        );
+        for p in points {
+            let q = p.position;
+            println!(
+                "  vertex {:>7}  position [{:.6}, {:.6}, {:.6}]  score {:.6}  protrusion {:.3}",
+                p.vertex.0, q.x, q.y, q.z, p.score, p.protrusion
+            );
+        }
+    }
+    Ok(())
+}
