@@ -38,6 +38,21 @@ pub enum MeshError {
         message: String,
     },
 
+    /// A glTF document is invalid or uses something this reader does not support; the message
+    /// names the JSON path (`meshes[2].primitives[0]`, `accessors[5]`, ...).
+    #[error("glTF: {message}")]
+    Gltf {
+        /// What was wrong, and where.
+        message: String,
+    },
+
+    /// The OBJ loader (tobj) rejected the file for a reason the line scan did not catch.
+    #[error("OBJ: {message}")]
+    Obj {
+        /// tobj's message.
+        message: String,
+    },
+
     /// The file's format could not be chosen from its extension.
     #[error("unknown mesh format {extension:?}: expected one of off, obj, ply, stl, gltf, glb")]
     UnknownFormat {

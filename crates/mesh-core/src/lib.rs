@@ -2,7 +2,7 @@
 //!
 //! The bottom of the meshseg workspace: an indexed triangle mesh ([`TriMesh`]) with typed ids
 //! ([`VertexId`], [`FaceId`], [`EdgeId`]), its derived connectivity ([`Topology`]), mesh file
-//! reading and writing ([`io`]), and the Princeton Segmentation Benchmark's `.seg` label files
+//! reading and writing in OFF, OBJ, PLY, STL, glTF and GLB ([`io`]), and the Princeton Segmentation Benchmark's `.seg` label files
 //! ([`seg`]).
 //!
 //! ```
@@ -31,6 +31,22 @@
 //! - **Topology in flat arrays** (CSR for vertex neighbourhoods), built once in `O(F log d)` by
 //!   bucketing half-edges by their smaller vertex.
 //! - **tempfile** gives same-folder temporary files for atomic writes.
+//!
+//! ## Dependencies and why
+//! - `glam`: the public vector type (above).
+//! - `thiserror`: the [`MeshError`] enum; `tracing`: debug logs (welds, skipped primitives).
+//! - `tempfile`: atomic writes ([`io::write_atomic`]).
+//! - `tobj`: the OBJ loader the project asked for (objects, groups, relative indices, polygon
+//!   fans), with its `use_f64` feature so coordinates are not rounded to `f32`. A short line scan
+//!   of ours runs first because tobj's errors carry no line number (see [`io`]).
+//! - `gltf` (without its `import` feature, which would pull image decoders): parses and
+//!   validates glTF JSON and GLB containers and gives the scene graph; accessors are read here
+//!   after bounds checks. `base64` decodes `data:` buffer URIs (and encodes them for `.gltf`
+//!   output); `serde_json` writes the glTF document (a typed builder such as `gltf-json` would
+//!   add nothing but field boilerplate for the handful of objects written).
+//! - Hand-written: OFF (byte-based, the hot path for the benchmark), PLY (the crates are
+//!   unmaintained or need a newer compiler, and none reports byte offsets or lines) and STL
+//!   (tiny, and `stl_io` reports no positions either).
 
 pub mod error;
 pub mod ids;
@@ -43,7 +59,10 @@ pub mod topology;
 pub use error::MeshError;
 pub use glam::DVec3;
 pub use ids::{EdgeId, FaceId, VertexId};
-pub use io::{read_mesh, write_mesh};
+pub use io::{
+    Format, ReadOptions, ReadReport, Weld, WeldReport, read_mesh, read_mesh_as, read_mesh_with,
+    write_atomic, write_mesh, write_mesh_with_labels,
+};
 pub use mesh::{Aabb, TriMesh};
 pub use seg::{read_seg, write_seg};
 pub use topology::{Topology, TopologyOptions};

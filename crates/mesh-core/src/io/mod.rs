@@ -1,29 +1,83 @@
 //! Reading and writing mesh files.
 //!
-//! [`read_mesh`] picks the format from the file extension ([`Format::from_path`]); use
-//! [`read_mesh_as`] to override it. Every reader keeps the file's face order, because
-//! segmentation files refer to faces by index. Writers never leave a half-written file behind:
-//! they write to a temporary file in the same folder and rename it ([`write_atomic`]).
+//! [`read_mesh`] picks the format from the file extension ([`Format::from_path`]);
+//! [`read_mesh_as`] and [`read_mesh_with`] (with [`ReadOptions`]) override it and report what
+//! the reader did ([`ReadReport`]). Every reader keeps the file's face order, because
+//! segmentation files refer to faces by index; polygons are fan-triangulated in place (`n`
+//! corners `i0 .. i(n-1)` become the triangles `(i0, ik, ik+1)`, in order).
+//!
+//! | format | read | write | notes |
+//! | --- | --- | --- | --- |
+//! | OFF | ASCII | ASCII, per-face colours with labels | hand-written byte parser |
+//! | OBJ | via `tobj` | `v`/`f`, a `g segment_N` group per label run | objects merged in file order |
+//! | PLY | ASCII, binary LE/BE | binary LE, `double` coordinates, per-face `uchar` RGB | hand-written |
+//! | STL | ASCII, binary | binary (`f32`, no labels) | hand-written |
+//! | glTF/GLB | via `gltf` | one node + mesh + material per label | default scene, node transforms applied |
+//!
+//! **Welding.** STL stores every triangle with its own three corners, OBJ files written
+//! per-face-vertex (and glTF files split at normal/UV seams) do the same, so their triangles
+//! come in unconnected. By default ([`Weld::Auto`]) exactly coincident positions of those
+//! formats are merged (bitwise after mapping `-0.0` to `0.0`): face order is kept, vertices are
+//! numbered by their first occurrence, and [`ReadReport::weld`] says how many were merged. OFF
+//! and PLY are indexed formats whose vertex numbering is kept as it is unless
+//! [`Weld::Always`] is asked for.
+//!
+//! **Errors** are [`MeshError`]s wrapped in [`MeshError::InFile`] naming the file, with the
+//! 1-based line (text formats), the byte offset (binary formats), the face index or the glTF
+//! JSON path inside. No reader panics on any input (checked by property tests and fuzzing).
+//!
+//! Writers never leave a half-written file behind: they write to a temporary file in the same
+//! folder and rename it ([`write_atomic`]).
 
+mod gltf_io;
+mod obj;
 mod off;
+mod ply;
+mod stl;
+mod weld;
 
 use std::io::Write;
 use std::path::Path;
 
-pub use off::{parse_off, write_off};
+pub use gltf_io::{parse_gltf, write_glb, write_gltf};
+pub use obj::{parse_obj, write_obj};
+pub use off::{parse_off, write_off, write_off_with_labels};
+pub use ply::{parse_ply, write_ply};
+pub use stl::{parse_stl, write_stl};
+pub use weld::{WeldReport, weld_exact};
 
 use crate::error::MeshError;
 use crate::mesh::TriMesh;
 
 /// A mesh file format.
-#[derive(Copy, Clone, Debug, PartialEq, Eq)]
+#[derive(Copy, Clone, Debug, PartialEq, Eq, Hash)]
 #[non_exhaustive]
 pub enum Format {
     /// Object File Format (`.off`), ASCII.
     Off,
+    /// Wavefront OBJ (`.obj`).
+    Obj,
+    /// Stanford polygon format (`.ply`), ASCII or binary.
+    Ply,
+    /// Stereolithography (`.stl`), ASCII or binary.
+    Stl,
+    /// glTF 2.0 JSON (`.gltf`), with embedded (data URI) or external buffers.
+    Gltf,
+    /// glTF 2.0 binary container (`.glb`).
+    Glb,
 }
 
 impl Format {
+    /// Every format, in a fixed order.
+    pub const ALL: [Format; 6] = [
+        Format::Off,
+        Format::Obj,
+        Format::Ply,
+        Format::Stl,
+        Format::Gltf,
+        Format::Glb,
+    ];
+
     /// Chooses a format from a path's extension (case-insensitive).
     ///
     /// # Errors
@@ -41,9 +95,112 @@ impl Format {
     pub fn from_extension(ext: &str) -> Option<Self> {
         match ext.to_ascii_lowercase().as_str() {
             "off" => Some(Format::Off),
+            "obj" => Some(Format::Obj),
+            "ply" => Some(Format::Ply),
+            "stl" => Some(Format::Stl),
+            "gltf" => Some(Format::Gltf),
+            "glb" => Some(Format::Glb),
             _ => None,
         }
     }
+
+    /// The usual file extension (lower case, no dot).
+    pub fn extension(self) -> &'static str {
+        match self {
+            Format::Off => "off",
+            Format::Obj => "obj",
+            Format::Ply => "ply",
+            Format::Stl => "stl",
+            Format::Gltf => "gltf",
+            Format::Glb => "glb",
+        }
+    }
+
+    /// Whether [`Weld::Auto`] welds this format (the formats that store unconnected corners).
+    pub fn welds_by_default(self) -> bool {
+        matches!(self, Format::Obj | Format::Stl | Format::Gltf | Format::Glb)
+    }
+}
+
+impl std::fmt::Display for Format {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            Format::Off => "OFF",
+            Format::Obj => "OBJ",
+            Format::Ply => "PLY",
+            Format::Stl => "STL",
+            Format::Gltf => "glTF",
+            Format::Glb => "GLB",
+        })
+    }
+}
+
+/// When to merge exactly coincident vertex positions after reading.
+#[derive(Copy, Clone, Debug, PartialEq, Eq, Default)]
+#[non_exhaustive]
+pub enum Weld {
+    /// Weld the formats that store unconnected corners (OBJ, STL, glTF, GLB), keep the vertex
+    /// numbering of the indexed formats (OFF, PLY). The default.
+    #[default]
+    Auto,
+    /// Weld every format.
+    Always,
+    /// Never weld: vertices are exactly as the reader produced them.
+    Never,
+}
+
+/// Options for [`read_mesh_with`] and [`parse_mesh`].
+#[derive(Copy, Clone, Debug, PartialEq, Eq)]
+#[non_exhaustive]
+pub struct ReadOptions {
+    /// The format to read. Default value: `None` (chosen by the file extension).
+    pub format: Option<Format>,
+    /// Whether to weld coincident positions. Default value: [`Weld::Auto`].
+    pub weld: Weld,
+}
+
+impl ReadOptions {
+    /// The default options.
+    pub const DEFAULT: Self = Self {
+        format: None,
+        weld: Weld::Auto,
+    };
+
+    /// Sets [`Self::format`].
+    pub const fn with_format(mut self, format: Option<Format>) -> Self {
+        self.format = format;
+        self
+    }
+
+    /// Sets [`Self::weld`].
+    pub const fn with_weld(mut self, weld: Weld) -> Self {
+        self.weld = weld;
+        self
+    }
+}
+
+impl Default for ReadOptions {
+    fn default() -> Self {
+        Self::DEFAULT
+    }
+}
+
+/// What a reader did besides producing the mesh.
+#[derive(Clone, Debug, PartialEq, Eq)]
+#[non_exhaustive]
+pub struct ReadReport {
+    /// The format that was read.
+    pub format: Format,
+    /// Number of faces (polygons) in the file, before fan triangulation.
+    pub polygons: usize,
+    /// The weld step's result, when it ran.
+    pub weld: Option<WeldReport>,
+}
+
+/// A reader's raw result: the mesh and its polygon count before triangulation.
+pub(crate) struct Parsed {
+    pub mesh: TriMesh,
+    pub polygons: usize,
 }
 
 /// Reads a whole file, mapping the error to [`MeshError::Io`].
@@ -54,28 +211,92 @@ pub(crate) fn read_bytes(path: &Path) -> Result<Vec<u8>, MeshError> {
     })
 }
 
-/// Reads a mesh, choosing the format by extension.
+/// Reads a mesh, choosing the format by extension (with the default [`ReadOptions`]).
 ///
 /// # Errors
 /// I/O errors, [`MeshError::UnknownFormat`], and any parse or validity error, wrapped in
 /// [`MeshError::InFile`] with the file's path.
 pub fn read_mesh(path: impl AsRef<Path>) -> Result<TriMesh, MeshError> {
-    let path = path.as_ref();
-    let format = Format::from_path(path).map_err(|e| e.in_file(path))?;
-    read_mesh_as(path, format)
+    read_mesh_with(path, &ReadOptions::DEFAULT).map(|(m, _)| m)
 }
 
-/// Reads a mesh in the given format.
+/// Reads a mesh in the given format (welding as [`Weld::Auto`]).
 ///
 /// # Errors
 /// As [`read_mesh`].
 pub fn read_mesh_as(path: impl AsRef<Path>, format: Format) -> Result<TriMesh, MeshError> {
+    read_mesh_with(path, &ReadOptions::DEFAULT.with_format(Some(format))).map(|(m, _)| m)
+}
+
+/// Reads a mesh with options, returning what the reader did.
+///
+/// # Errors
+/// As [`read_mesh`].
+pub fn read_mesh_with(
+    path: impl AsRef<Path>,
+    options: &ReadOptions,
+) -> Result<(TriMesh, ReadReport), MeshError> {
     let path = path.as_ref();
+    let format = match options.format {
+        Some(f) => f,
+        None => Format::from_path(path).map_err(|e| e.in_file(path))?,
+    };
     let bytes = read_bytes(path)?;
-    match format {
-        Format::Off => parse_off(&bytes),
-    }
-    .map_err(|e| e.in_file(path))
+    let base = match path.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d,
+        _ => Path::new("."),
+    };
+    parse_impl(&bytes, format, options.weld, Some(base)).map_err(|e| e.in_file(path))
+}
+
+/// Parses a mesh from memory in the given format. glTF files with external buffers cannot be
+/// read this way (there is no folder to find them in); use [`read_mesh_with`].
+///
+/// # Errors
+/// Any parse or validity error (without a file name).
+pub fn parse_mesh(
+    bytes: &[u8],
+    format: Format,
+    options: &ReadOptions,
+) -> Result<(TriMesh, ReadReport), MeshError> {
+    parse_impl(bytes, format, options.weld, None)
+}
+
+fn parse_impl(
+    bytes: &[u8],
+    format: Format,
+    weld: Weld,
+    base: Option<&Path>,
+) -> Result<(TriMesh, ReadReport), MeshError> {
+    let parsed = match format {
+        Format::Off => off::parse_off_counted(bytes)?,
+        Format::Obj => obj::parse_obj_counted(bytes)?,
+        Format::Ply => ply::parse_ply_counted(bytes)?,
+        Format::Stl => stl::parse_stl_counted(bytes)?,
+        Format::Gltf | Format::Glb => gltf_io::parse_gltf_counted(bytes, base)?,
+    };
+    let do_weld = match weld {
+        Weld::Auto => format.welds_by_default(),
+        Weld::Always => true,
+        Weld::Never => false,
+    };
+    let (mesh, weld) = if do_weld {
+        let (m, r) = weld_exact(&parsed.mesh);
+        if r.merged > 0 {
+            tracing::debug!(merged = r.merged, "welded coincident vertices");
+        }
+        (m, Some(r))
+    } else {
+        (parsed.mesh, None)
+    };
+    Ok((
+        mesh,
+        ReadReport {
+            format,
+            polygons: parsed.polygons,
+            weld,
+        },
+    ))
 }
 
 /// Writes a mesh, choosing the format by extension.
@@ -83,10 +304,61 @@ pub fn read_mesh_as(path: impl AsRef<Path>, format: Format) -> Result<TriMesh, M
 /// # Errors
 /// [`MeshError::UnknownFormat`] or an I/O error; no partial file is left behind.
 pub fn write_mesh(path: impl AsRef<Path>, mesh: &TriMesh) -> Result<(), MeshError> {
+    write_mesh_with_labels(path, mesh, None)
+}
+
+/// Writes a mesh, choosing the format by extension, coloured by per-face segment labels when
+/// given (colours from [`crate::palette`]).
+///
+/// - OFF: each face line carries its label's sRGB colour (`3 a b c r g b`).
+/// - OBJ: consecutive faces with the same label form a group `g segment_<label>` (face order is
+///   kept; OBJ has no standard per-face colour).
+/// - PLY: per-face `red green blue` properties.
+/// - STL: binary, labels are dropped (STL has no colours).
+/// - glTF/GLB: one node, mesh and material per label (faces grouped by label, ascending; face
+///   order is kept within a label). Without labels: one node and mesh in face order.
+///
+/// # Errors
+/// [`MeshError::LabelCount`] when `labels` does not have one entry per face,
+/// [`MeshError::UnknownFormat`] for an unknown extension, or an I/O error
+/// naming the file. No partial file is left behind.
+pub fn write_mesh_with_labels(
+    path: impl AsRef<Path>,
+    mesh: &TriMesh,
+    labels: Option<&[u32]>,
+) -> Result<(), MeshError> {
     let path = path.as_ref();
     let format = Format::from_path(path).map_err(|e| e.in_file(path))?;
+    write_mesh_as(path, mesh, labels, format)
+}
+
+/// Writes a mesh in the given format; see [`write_mesh_with_labels`].
+///
+/// # Errors
+/// As [`write_mesh_with_labels`].
+pub fn write_mesh_as(
+    path: impl AsRef<Path>,
+    mesh: &TriMesh,
+    labels: Option<&[u32]>,
+    format: Format,
+) -> Result<(), MeshError> {
+    let path = path.as_ref();
+    if let Some(l) = labels
+        && l.len() != mesh.num_faces()
+    {
+        return Err(MeshError::LabelCount {
+            expected: mesh.num_faces(),
+            found: l.len(),
+        }
+        .in_file(path));
+    }
     match format {
-        Format::Off => write_atomic(path, |w| write_off(w, mesh)),
+        Format::Off => write_atomic(path, |w| write_off_with_labels(w, mesh, labels)),
+        Format::Obj => write_atomic(path, |w| write_obj(w, mesh, labels)),
+        Format::Ply => write_atomic(path, |w| write_ply(w, mesh, labels)),
+        Format::Glb => write_atomic(path, |w| write_glb(w, mesh, labels)),
+        Format::Gltf => write_atomic(path, |w| write_gltf(w, mesh, labels)),
+        Format::Stl => write_atomic(path, |w| write_stl(w, mesh)),
     }
 }
 
@@ -120,4 +392,28 @@ where
     }
     tmp.persist(path).map_err(|e| io_err(e.error))?;
     Ok(())
+}
+
+/// Shared helper: a [`MeshError::Parse`].
+pub(crate) fn parse_err(line: usize, message: impl Into<String>) -> MeshError {
+    MeshError::Parse {
+        line,
+        message: message.into(),
+    }
+}
+
+/// Shared helper: a [`MeshError::Binary`].
+pub(crate) fn bin_err(offset: usize, message: impl Into<String>) -> MeshError {
+    MeshError::Binary {
+        offset: offset as u64,
+        message: message.into(),
+    }
+}
+
+/// Fan-triangulates polygon `corners` onto `faces`.
+#[inline]
+pub(crate) fn fan(corners: &[u32], faces: &mut Vec<[u32; 3]>) {
+    for k in 1..corners.len().saturating_sub(1) {
+        faces.push([corners[0], corners[k], corners[k + 1]]);
+    }
 }

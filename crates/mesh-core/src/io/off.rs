@@ -10,7 +10,9 @@ use std::io::{self, Write};
 use glam::DVec3;
 
 use crate::error::MeshError;
+use crate::io::Parsed;
 use crate::mesh::TriMesh;
+use crate::palette::label_color;
 
 /// Line-oriented tokenizer that skips comments and blank lines and counts lines.
 struct Lines<'a> {
@@ -76,6 +78,10 @@ fn num<T: std::str::FromStr>(tok: Option<&[u8]>, line: usize, what: &str) -> Res
 /// [`MeshError::Parse`] for malformed or truncated content, non-finite coordinates, faces with
 /// fewer than 3 corners and out-of-range indices.
 pub fn parse_off(bytes: &[u8]) -> Result<TriMesh, MeshError> {
+    parse_off_counted(bytes).map(|p| p.mesh)
+}
+
+pub(crate) fn parse_off_counted(bytes: &[u8]) -> Result<Parsed, MeshError> {
     let mut lines = Lines {
         rest: bytes,
         line: 0,
@@ -171,7 +177,10 @@ pub fn parse_off(bytes: &[u8]) -> Result<TriMesh, MeshError> {
             faces.push([corners[0], corners[k], corners[k + 1]]);
         }
     }
-    TriMesh::new(positions, faces)
+    Ok(Parsed {
+        mesh: TriMesh::new(positions, faces)?,
+        polygons: nf,
+    })
 }
 
 /// Writes a mesh as ASCII OFF with shortest round-trip coordinates.
@@ -186,6 +195,31 @@ pub fn write_off(w: &mut dyn Write, mesh: &TriMesh) -> io::Result<()> {
     }
     for f in mesh.faces() {
         writeln!(w, "3 {} {} {}", f[0], f[1], f[2])?;
+    }
+    Ok(())
+}
+
+/// Writes a mesh as ASCII OFF, with each face's label colour (sRGB, `0..=255`) after its
+/// indices when `labels` is given (the reader ignores those columns).
+///
+/// # Errors
+/// I/O errors from `w`. `labels` must have one entry per face (checked by the caller).
+pub fn write_off_with_labels(
+    w: &mut dyn Write,
+    mesh: &TriMesh,
+    labels: Option<&[u32]>,
+) -> io::Result<()> {
+    let Some(labels) = labels else {
+        return write_off(w, mesh);
+    };
+    writeln!(w, "OFF")?;
+    writeln!(w, "{} {} 0", mesh.num_vertices(), mesh.num_faces())?;
+    for p in mesh.positions() {
+        writeln!(w, "{} {} {}", p.x, p.y, p.z)?;
+    }
+    for (f, &l) in mesh.faces().iter().zip(labels) {
+        let [r, g, b] = label_color(l);
+        writeln!(w, "3 {} {} {} {r} {g} {b}", f[0], f[1], f[2])?;
     }
     Ok(())
 }
