@@ -5,6 +5,7 @@
 //!
 //! - [`mesh`] ([`mesh_core`]): the mesh type, topology, file formats and `.seg` labels.
 //! - [`geodesic`]: distances along the surface.
+//! - [`render`] ([`mesh_render`]): PNG previews of segmented meshes.
 //!
 //! ```
 //! use meshseg::mesh::{TriMesh, Topology};
@@ -20,3 +21,4 @@
 
 pub use geodesic;
 pub use mesh_core as mesh;
+pub use mesh_render as render;

@@ -1,0 +1,231 @@
+//! `meshseg render` and `meshseg plot` end to end, on a box written in the test.
+
+use std::path::Path;
+use std::process::Command;
+
+use meshseg::render::RgbImage;
+
+fn meshseg() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_meshseg"))
+}
+
+/// A 2 x 1 x 4 box as OFF (12 faces); faces 0..6 get label 0, the rest label 1.
+fn write_box(dir: &Path) -> (std::path::PathBuf, std::path::PathBuf) {
+    let mut off = String::from("OFF\n8 12 0\n");
+    for i in 0..8 {
+        let x = if i & 1 != 0 { 2.0 } else { 0.0 };
+        let y = if i & 2 != 0 { 1.0 } else { 0.0 };
+        let z = if i & 4 != 0 { 4.0 } else { 0.0 };
+        off.push_str(&format!("{x} {y} {z}\n"));
+    }
+    for f in [
+        [0, 2, 1],
+        [1, 2, 3],
+        [4, 5, 6],
+        [5, 7, 6],
+        [0, 1, 4],
+        [1, 5, 4],
+        [2, 6, 3],
+        [3, 6, 7],
+        [0, 4, 2],
+        [2, 4, 6],
+        [1, 3, 5],
+        [3, 7, 5],
+    ] {
+        off.push_str(&format!("3 {} {} {}\n", f[0], f[1], f[2]));
+    }
+    let mesh = dir.join("box.off");
+    std::fs::write(&mesh, off).unwrap();
+    let seg = dir.join("box.seg");
+    std::fs::write(&seg, "0\n0\n0\n0\n0\n0\n1\n1\n1\n1\n1\n1\n").unwrap();
+    (mesh, seg)
+}
+
+/// An explain file in the planned shape of `meshseg segment --explain`: a feature on the top
+/// front face (y = 0, which faces the front view once the box stands on its long z axis), a
+/// marching path down the box with a contour ring at z = 2, and a skipped path.
+const EXPLAIN: &str = r#"{
+  "mesh": "box.off", "preset": "paper", "area": 28.0,
+  "features": [{"vertex": 7, "position": [1.0, 0.0, 3.5], "score": 1.0}],
+  "paths": [
+    {"feature": 0, "vertex": 7,
+     "points": [[1,0.5,4],[1,0.5,3.5],[1,0.5,3],[1,0.5,2.5],[1,0.5,2],[1,0.5,1.5]],
+     "areas": [0.2, 0.4, 0.5, 0.55, 2.0, 2.0],
+     "ratios": [null, 0.3, 0.5, 0.8, 1.6, null],
+     "threshold": 1.0, "boundary": 4, "skipped": null,
+     "contour": [[0,0,2],[2,0,2],[2,1,2],[0,1,2]], "label": 1},
+    {"feature": 0, "vertex": 7, "points": [], "areas": [5.0], "ratios": [null],
+     "threshold": 1.0, "boundary": null, "skipped": "first cross section too large",
+     "contour": [], "label": null}
+  ],
+  "labels_count": 2
+}"#;
+
+#[test]
+fn render_writes_a_png_and_names_bad_files() {
+    let dir = tempfile::tempdir().unwrap();
+    let (mesh, seg) = write_box(dir.path());
+    let out = dir.path().join("box.png");
+    let st = meshseg()
+        .arg("render")
+        .arg(&mesh)
+        .arg("--seg")
+        .arg(&seg)
+        .args(["--size", "120x80", "-o"])
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert!(
+        st.status.success(),
+        "{}",
+        String::from_utf8_lossy(&st.stderr)
+    );
+    let img = RgbImage::from_png(&std::fs::read(&out).unwrap()).unwrap();
+    assert_eq!((img.width(), img.height()), (120, 80));
+    let blue = meshseg::mesh::palette::label_color(1);
+    let has_blue = (0..80).any(|y| {
+        (0..120).any(|x| {
+            let c = img.get(x, y).unwrap();
+            u16::from(c[2]) > u16::from(c[0]) + 60 && blue[2] > blue[0]
+        })
+    });
+    assert!(has_blue, "label 1 is drawn in the palette's blue");
+
+    // Wrong label count: the error names the .seg file and nothing is written.
+    let bad = dir.path().join("bad.seg");
+    std::fs::write(&bad, "0\n1\n").unwrap();
+    let out2 = dir.path().join("bad.png");
+    let st = meshseg()
+        .arg("render")
+        .arg(&mesh)
+        .arg("--seg")
+        .arg(&bad)
+        .arg("-o")
+        .arg(&out2)
+        .output()
+        .unwrap();
+    assert!(!st.status.success());
+    let err = String::from_utf8_lossy(&st.stderr);
+    assert!(
+        err.contains("bad.seg") && err.contains("2 labels") && err.contains("12 faces"),
+        "{err}"
+    );
+    assert!(!out2.exists());
+
+    // Bad size.
+    let st = meshseg()
+        .arg("render")
+        .arg(&mesh)
+        .args(["--size", "0x5"])
+        .output()
+        .unwrap();
+    assert!(!st.status.success());
+    assert!(String::from_utf8_lossy(&st.stderr).contains("bad size"));
+}
+
+#[test]
+fn render_draws_explain_overlays() {
+    let dir = tempfile::tempdir().unwrap();
+    let (mesh, _) = write_box(dir.path());
+    let explain = dir.path().join("box.json");
+    std::fs::write(&explain, EXPLAIN).unwrap();
+    let plain = dir.path().join("plain.png");
+    let over = dir.path().join("over.png");
+    for (out, with) in [(&plain, false), (&over, true)] {
+        let mut cmd = meshseg();
+        cmd.arg("render")
+            .arg(&mesh)
+            .args(["--size", "200x100", "--views", "1", "-o"])
+            .arg(out);
+        if with {
+            cmd.arg("--explain").arg(&explain);
+        }
+        let st = cmd.output().unwrap();
+        assert!(
+            st.status.success(),
+            "{}",
+            String::from_utf8_lossy(&st.stderr)
+        );
+    }
+    let a = RgbImage::from_png(&std::fs::read(&plain).unwrap()).unwrap();
+    let b = RgbImage::from_png(&std::fs::read(&over).unwrap()).unwrap();
+    let count = |img: &RgbImage, f: &dyn Fn([u8; 3]) -> bool| {
+        (0..img.height())
+            .flat_map(|y| (0..img.width()).map(move |x| (x, y)))
+            .filter(|&(x, y)| f(img.get(x, y).unwrap()))
+            .count()
+    };
+    let red = |c: [u8; 3]| c == [220, 30, 30];
+    let black = |c: [u8; 3]| c == [20, 20, 20];
+    assert_eq!(count(&a, &red), 0);
+    assert!(count(&b, &red) > 5, "the feature point is drawn");
+    assert!(count(&b, &black) > 20, "the contour is drawn");
+
+    // A broken explain file: the error names it.
+    let broken = dir.path().join("broken.json");
+    std::fs::write(&broken, "{\"paths\": [").unwrap();
+    let st = meshseg()
+        .arg("render")
+        .arg(&mesh)
+        .arg("--explain")
+        .arg(&broken)
+        .output()
+        .unwrap();
+    assert!(!st.status.success());
+    assert!(String::from_utf8_lossy(&st.stderr).contains("broken.json"));
+}
+
+#[test]
+fn plot_marks_threshold_and_boundary() {
+    let dir = tempfile::tempdir().unwrap();
+    let explain = dir.path().join("e.json");
+    std::fs::write(&explain, EXPLAIN).unwrap();
+    let svg = dir.path().join("e.svg");
+    let st = meshseg()
+        .arg("plot")
+        .arg(&explain)
+        .arg("-o")
+        .arg(&svg)
+        .output()
+        .unwrap();
+    assert!(
+        st.status.success(),
+        "{}",
+        String::from_utf8_lossy(&st.stderr)
+    );
+    let text = std::fs::read_to_string(&svg).unwrap();
+    assert!(text.starts_with("<svg"));
+    assert!(text.contains("boundary k = 4"));
+    assert!(text.contains("T_c = 1"));
+    assert!(text.contains("skipped, first cross section too large"));
+    // Two panels per path, and the area series of path 0 has 6 dots plus 5 ratio dots of
+    // which 4 are defined.
+    assert_eq!(text.matches("cross-section area a_k").count(), 3); // title + 2 panels
+    let dots = text.matches("<circle").count();
+    assert_eq!(dots, 6 + 4 + 1);
+
+    let png = dir.path().join("e.png");
+    let st = meshseg()
+        .arg("plot")
+        .arg(&explain)
+        .arg("-o")
+        .arg(&png)
+        .output()
+        .unwrap();
+    assert!(st.status.success());
+    let img = RgbImage::from_png(&std::fs::read(&png).unwrap()).unwrap();
+    assert_eq!(img.width(), 960);
+    let green = meshseg::mesh::palette::label_color(3);
+    let has_green =
+        (0..img.height()).any(|y| (0..img.width()).any(|x| img.get(x, y) == Some(green)));
+    assert!(has_green, "the boundary line is drawn");
+
+    let st = meshseg()
+        .arg("plot")
+        .arg(&explain)
+        .arg("-o")
+        .arg(dir.path().join("e.txt"))
+        .output()
+        .unwrap();
+    assert!(!st.status.success());
+}
