@@ -1,0 +1,115 @@
+//! # plane-march
+//!
+//! The marching-plane stages of Hong & Kim's segmentation, sections 3.2–3.5 of
+//! `marching-plane-segmentation.md`: choosing the marching path, building the marching planes,
+//! tracing cross-sections, detecting the boundary of a salient part and cutting it off. The
+//! feature points and the geodesic paths are inputs (from `mds-features` and `geodesic`); the
+//! `meshseg` facade composes everything, and `ring-parts` repeats the cut for ring-like parts
+//! (§3.6).
+//!
+//! ```
+//! use mesh_core::{DVec3, FaceId, Topology, TriMesh};
+//! use plane_march::{Plane, SectionTracer};
+//!
+//! // A unit square pyramid: the plane z = 0.5 meets it in a square of side 1.
+//! let mesh = TriMesh::from_arrays(
+//!     &[[-1.0, -1.0, 0.0], [1.0, -1.0, 0.0], [1.0, 1.0, 0.0], [-1.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
+//!     &[[0, 1, 4], [1, 2, 4], [2, 3, 4], [3, 0, 4], [0, 2, 1], [0, 3, 2]],
+//! )?;
+//! let topo = Topology::new(&mesh)?;
+//! let plane = Plane::new(DVec3::new(0.0, 0.0, 0.5), DVec3::Z).unwrap();
+//! let section = SectionTracer::new(&mesh, &topo).trace(&plane, FaceId(0)).unwrap();
+//! assert!(section.closed);
+//! assert!((section.area - 1.0).abs() < 1e-12);
+//! # Ok::<(), mesh_core::MeshError>(())
+//! ```
+//!
+//! ## Stages and the paper's equations
+//! - [`path`]: eq. (1) straightness `D` ([`straightness`]), path sampling every
+//!   `0.25 * sqrt(0.005 * area)` ([`resample`]), eq. (2) plane normals ([`marching_normals`],
+//!   read as the normalised difference between the means of the next and previous `t = 3`
+//!   points, one-sided at the ends).
+//! - [`section`]: §3.4, the contour through the face holding `p_k`, traced edge to edge
+//!   ([`SectionTracer`]), and its Shoelace area after projection onto the plane
+//!   ([`polygon_area`]). No vertex is ever on the plane (symbolic perturbation: distance `>= 0`
+//!   is the positive side), so planes through vertices, along edges and tangent planes need no
+//!   special cases; only the loop through the start face is traced; a contour reaching a mesh
+//!   boundary is traced both ways and closed by its chord.
+//! - [`boundary`]: §3.5, eq. (3) with numerator and denominator swapped (the printed ratio
+//!   exceeds 1 almost everywhere): `R_k = (a_{k+1} - a_k) / mean(a_{k-t..=k})`, boundary at
+//!   the first `k` with `R_k > T_c = 1`.
+//! - [`march`]: the whole march along one path ([`Marcher`]), with the §4 rule that skips a
+//!   feature point whose first section exceeds 0.03 of the mesh area.
+//! - [`cut`]: the part on the feature's side of the boundary contours ([`cut_part`]); faces
+//!   crossed by a contour go to the side holding most of their area.
+//!
+//! ## Dependencies
+//! Only `mesh-core` (mesh, ids, topology), `tracing` and `thiserror`: the stages are plain
+//! geometry on the indexed face set, and geodesics come in as polylines so that this crate does
+//! not depend on how they were computed.
+
+pub mod boundary;
+pub mod cut;
+pub mod march;
+pub mod path;
+pub mod section;
+
+#[cfg(test)]
+mod test_meshes;
+
+pub use boundary::{BoundaryOptions, detect_boundary, ratios};
+pub use cut::{Cut, Part, cut_part, flood};
+pub use march::{March, MarchOptions, Marcher, Sample, Skip, locate};
+pub use path::{marching_normals, polyline_length, resample, straightness};
+pub use section::{CrossSection, Plane, SectionTracer, polygon_area};
+
+/// Errors of the marching stages.
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum MarchError {
+    /// The mesh has no faces (or zero area): there is nothing to march on.
+    #[error("the mesh has no faces with positive area")]
+    EmptyMesh,
+    /// A vertex id names no vertex of the mesh.
+    #[error("vertex {vertex} is out of range (the mesh has {num_vertices} vertices)")]
+    VertexOutOfRange {
+        /// The bad vertex.
+        vertex: mesh_core::VertexId,
+        /// The mesh's vertex count.
+        num_vertices: usize,
+    },
+}
+
+/// Chooses the straightest of candidate marching paths by eq. (1): the index of the smallest
+/// [`straightness`] (ties to the lower index), after resampling each with `step` so that `D`
+/// averages over evenly spaced points. `None` when there are no candidates with two or more
+/// points.
+pub fn select_path<P: AsRef<[mesh_core::DVec3]>>(candidates: &[P], step: f64) -> Option<usize> {
+    candidates
+        .iter()
+        .enumerate()
+        .filter(|(_, c)| c.as_ref().len() >= 2)
+        .map(|(i, c)| (i, straightness(&resample(c.as_ref(), step))))
+        .min_by(|a, b| a.1.total_cmp(&b.1).then(a.0.cmp(&b.0)))
+        .map(|(i, _)| i)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use mesh_core::DVec3;
+
+    #[test]
+    fn select_the_straightest() {
+        let straight = vec![DVec3::ZERO, DVec3::new(4.0, 0.0, 0.0)];
+        let bent = vec![
+            DVec3::ZERO,
+            DVec3::new(2.0, 2.0, 0.0),
+            DVec3::new(4.0, 0.0, 0.0),
+        ];
+        assert_eq!(select_path(&[bent.clone(), straight.clone()], 0.1), Some(1));
+        assert_eq!(select_path(&[straight, bent], 0.1), Some(0));
+        assert_eq!(select_path::<Vec<DVec3>>(&[], 0.1), None);
+        assert_eq!(select_path(&[vec![DVec3::ONE]], 0.1), None);
+    }
+}

@@ -1,0 +1,186 @@
+//! Marching paths (paper §3.2) and marching-plane normals (§3.3).
+
+use mesh_core::DVec3;
+
+/// Straightness `D` of a path (eq. 1): the mean distance of the path's points from the straight
+/// line through its two end points. Smaller is straighter.
+///
+/// `l` is the first point and `s` the direction from the first to the last point. When the two
+/// ends coincide (a closed path) the line is undefined and `D` is the mean distance from the
+/// first point. Fewer than two points give 0.
+///
+/// Eq. (1) averages over the path's points, so it depends on how the path is sampled; call it
+/// on evenly [`resample`]d paths so that candidates are compared fairly.
+pub fn straightness(points: &[DVec3]) -> f64 {
+    let (Some(&l), Some(&last)) = (points.first(), points.last()) else {
+        return 0.0;
+    };
+    if points.len() < 2 {
+        return 0.0;
+    }
+    let s = last - l;
+    let len = s.length();
+    let sum: f64 = if len > 0.0 {
+        points
+            .iter()
+            .map(|&m| (m - l).cross(s).length() / len)
+            .sum()
+    } else {
+        points.iter().map(|&m| (m - l).length()).sum()
+    };
+    sum / points.len() as f64
+}
+
+/// Length of a polyline.
+pub fn polyline_length(points: &[DVec3]) -> f64 {
+    points.windows(2).map(|w| (w[1] - w[0]).length()).sum()
+}
+
+/// Points every `step` of arc length along a polyline, starting with its first point (the
+/// paper's path sampling, §4: `step = 0.25 * sqrt(0.005 * area)`).
+///
+/// The last sample is the last point at a multiple of `step`; the polyline's end point is not
+/// added unless it falls there. A non-positive or non-finite `step`, or an empty polyline,
+/// gives the polyline's first point only (or nothing).
+pub fn resample(points: &[DVec3], step: f64) -> Vec<DVec3> {
+    let Some(&first) = points.first() else {
+        return Vec::new();
+    };
+    let mut out = vec![first];
+    if !(step > 0.0 && step.is_finite()) {
+        return out;
+    }
+    // Distance still to travel from the current point before the next sample.
+    let mut need = step;
+    for w in points.windows(2) {
+        let (a, b) = (w[0], w[1]);
+        let seg = (b - a).length();
+        let mut at = 0.0;
+        while seg - at >= need {
+            at += need;
+            out.push(a + (b - a) * (at / seg));
+            need = step;
+        }
+        need -= seg - at;
+    }
+    out
+}
+
+/// Marching-plane normals `n_k` (eq. 2) for evenly sampled path points.
+///
+/// The printed eq. (2) is garbled; it is read as the normalised difference between the mean
+/// of the next `t` points and the mean of the previous `t` points:
+///
+/// ```text
+/// n_k = normalize(mean(p_{k+1} ..= p_{k+t}) - mean(p_{k-t} ..= p_{k-1}))
+/// ```
+///
+/// one-sided at the ends: near the start the previous mean runs over the points that exist
+/// (`p_0` itself at `k = 0`), near the end the next mean likewise (`p_{N-1}` at the last
+/// point). Where this difference vanishes (a path folding back on itself), the normal of the
+/// nearest sample with a defined one is used, and `+x` for a path with a single point.
+pub fn marching_normals(points: &[DVec3], t: usize) -> Vec<DVec3> {
+    let n = points.len();
+    let t = t.max(1);
+    let mean = |r: std::ops::Range<usize>| {
+        let len = r.len() as f64;
+        points[r].iter().copied().sum::<DVec3>() / len
+    };
+    let mut out: Vec<Option<DVec3>> = (0..n)
+        .map(|k| {
+            let prev = if k == 0 {
+                points[0]
+            } else {
+                mean(k.saturating_sub(t)..k)
+            };
+            let next = if k + 1 >= n {
+                points[n - 1]
+            } else {
+                mean(k + 1..(k + 1 + t).min(n))
+            };
+            (next - prev).try_normalize()
+        })
+        .collect();
+    // Fill gaps from the nearest defined normal (earlier ones first).
+    for k in 1..n {
+        if out[k].is_none() {
+            out[k] = out[k - 1];
+        }
+    }
+    for k in (0..n.saturating_sub(1)).rev() {
+        if out[k].is_none() {
+            out[k] = out[k + 1];
+        }
+    }
+    out.into_iter().map(|v| v.unwrap_or(DVec3::X)).collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn straight_and_bent() {
+        let line: Vec<DVec3> = (0..5).map(|i| DVec3::new(i as f64, 0.0, 0.0)).collect();
+        assert_eq!(straightness(&line), 0.0);
+        // An L: (0,0) (1,0) (2,0) (2,1) (2,2): the chord is the diagonal.
+        let l = [
+            DVec3::new(0.0, 0.0, 0.0),
+            DVec3::new(1.0, 0.0, 0.0),
+            DVec3::new(2.0, 0.0, 0.0),
+            DVec3::new(2.0, 1.0, 0.0),
+            DVec3::new(2.0, 2.0, 0.0),
+        ];
+        let h = 2f64.sqrt();
+        let expected = (0.0 + 0.5 * h + h + 0.5 * h + 0.0) / 5.0;
+        assert!((straightness(&l) - expected).abs() < 1e-12);
+        assert!(straightness(&l) > straightness(&line));
+    }
+
+    #[test]
+    fn resample_steps() {
+        let p = [
+            DVec3::ZERO,
+            DVec3::new(1.0, 0.0, 0.0),
+            DVec3::new(1.0, 1.5, 0.0),
+        ];
+        let r = resample(&p, 0.5);
+        assert_eq!(r.len(), 6);
+        for w in r.windows(2) {
+            // Consecutive samples are `step` apart along the path (chords are shorter only
+            // across the corner).
+            assert!((w[1] - w[0]).length() <= 0.5 + 1e-12);
+        }
+        assert!((r[5] - DVec3::new(1.0, 1.5, 0.0)).length() < 1e-12);
+        assert!((r[3] - DVec3::new(1.0, 0.5, 0.0)).length() < 1e-12);
+        assert_eq!(resample(&p, 0.0), vec![DVec3::ZERO]);
+        assert!(resample(&[], 1.0).is_empty());
+    }
+
+    #[test]
+    fn normals_follow_the_path() {
+        // A quarter circle: the normal at each interior point is close to the tangent.
+        let pts: Vec<DVec3> = (0..=40)
+            .map(|i| {
+                let a = std::f64::consts::FRAC_PI_2 * i as f64 / 40.0;
+                DVec3::new(a.cos(), a.sin(), 0.0)
+            })
+            .collect();
+        let n = marching_normals(&pts, 3);
+        assert_eq!(n.len(), pts.len());
+        for (k, nk) in n.iter().enumerate() {
+            let a = std::f64::consts::FRAC_PI_2 * k as f64 / 40.0;
+            let tangent = DVec3::new(-a.sin(), a.cos(), 0.0);
+            assert!((nk.length() - 1.0).abs() < 1e-12);
+            assert!(nk.dot(tangent) > 0.99, "k {k}: {nk:?}");
+        }
+        // Ends are one-sided: along a line the first normal points forward.
+        let line: Vec<DVec3> = (0..4).map(|i| DVec3::new(0.0, 0.0, i as f64)).collect();
+        let n = marching_normals(&line, 3);
+        assert!(n.iter().all(|v| (*v - DVec3::Z).length() < 1e-12));
+        assert_eq!(marching_normals(&[DVec3::ONE], 3), vec![DVec3::X]);
+        // A repeated point does not give a NaN.
+        let n = marching_normals(&[DVec3::ONE, DVec3::ONE], 3);
+        assert!(n.iter().all(|v| v.is_finite()));
+    }
+}
