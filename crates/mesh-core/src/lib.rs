@@ -3,7 +3,8 @@
 //! The bottom of the meshseg workspace: an indexed triangle mesh ([`TriMesh`]) with typed ids
 //! ([`VertexId`], [`FaceId`], [`EdgeId`]), its derived connectivity ([`Topology`]), mesh file
 //! reading and writing in OFF, OBJ, PLY, STL, glTF and GLB ([`io`]), and the Princeton Segmentation Benchmark's `.seg` label files
-//! ([`seg`]).
+//! ([`seg`]), and validation ([`validate()`]: degenerate and duplicate faces, non-manifold
+//! edges, orientation, boundaries, components).
 //!
 //! ```
 //! use mesh_core::{TriMesh, Topology};
@@ -55,6 +56,7 @@ pub mod mesh;
 pub mod palette;
 pub mod seg;
 pub mod topology;
+pub mod validate;
 
 pub use error::MeshError;
 pub use glam::DVec3;
@@ -66,3 +68,4 @@ pub use io::{
 pub use mesh::{Aabb, TriMesh};
 pub use seg::{read_seg, write_seg};
 pub use topology::{Topology, TopologyOptions};
+pub use validate::{Issue, Severity, ValidationOptions, ValidationReport, validate, validate_with};

@@ -6,6 +6,7 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
 
+mod convert;
 mod info;
 mod plot;
 mod render;
@@ -23,6 +24,8 @@ struct Cli {
 enum Command {
     /// Print counts, area, bounding box, components, boundary loops and manifoldness.
     Info(info::Args),
+    /// Convert a mesh between formats, optionally coloured by a segmentation (--seg).
+    Convert(convert::Args),
     /// Draw a PNG preview of a mesh coloured by segment, from several views.
     Render(render::Args),
     /// Plot cross-section areas and R_k along the marching paths of an explain file.
@@ -40,6 +43,7 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Info(a) => info::run(a),
+        Command::Convert(a) => convert::run(a),
         Command::Render(a) => render::run(a),
         Command::Plot(a) => plot::run(a),
     };
