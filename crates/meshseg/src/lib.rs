@@ -1,10 +1,14 @@
 //! # meshseg
 //!
 //! The facade of the meshseg workspace: it re-exports the stage crates so that a library user
-//! needs one dependency.
+//! needs one dependency, and composes them into the marching-plane segmentation
+//! ([`segment()`], module [`segment`]).
 //!
 //! - [`mesh`] ([`mesh_core`]): the mesh type, topology, file formats and `.seg` labels.
 //! - [`geodesic`]: distances along the surface.
+//! - [`plane_march`]: marching paths, planes, cross-sections, boundaries, cuts (§3.2–3.5).
+//! - [`ring_parts`]: ring-like parts (§3.6).
+//! - [`explain`]: the JSON report of why each cut is where it is.
 //!
 //! ```
 //! use meshseg::mesh::{TriMesh, Topology};
@@ -20,3 +24,12 @@
 
 pub use geodesic;
 pub use mesh_core as mesh;
+pub use plane_march;
+pub use ring_parts;
+
+pub mod explain;
+mod features;
+mod paths;
+pub mod segment;
+
+pub use segment::{Params, SegmentError, Segmentation, segment, segment_with_features};

@@ -7,6 +7,7 @@ use std::process::ExitCode;
 use clap::{Parser, Subcommand};
 
 mod info;
+mod segment;
 
 /// Segment triangle meshes into their salient parts (marching-plane method) and score
 /// segmentations against the Princeton Segmentation Benchmark.
@@ -21,6 +22,8 @@ struct Cli {
 enum Command {
     /// Print counts, area, bounding box, components, boundary loops and manifoldness.
     Info(info::Args),
+    /// Segment a mesh into its body (label 0) and salient parts (marching-plane method).
+    Segment(segment::Args),
 }
 
 fn main() -> ExitCode {
@@ -34,6 +37,7 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Info(a) => info::run(a),
+        Command::Segment(a) => segment::run(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -1,0 +1,137 @@
+//! `meshseg segment`.
+
+use std::path::PathBuf;
+use std::time::Instant;
+
+use anyhow::{Context, Result, bail};
+use meshseg::explain::Explain;
+use meshseg::mesh::{read_mesh, write_seg};
+use meshseg::{Params, segment};
+
+/// A parameter preset.
+#[derive(Copy, Clone, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum Preset {
+    /// The paper's parameters and readings, as faithfully as the text allows.
+    Paper,
+    /// The recommended parameters (the paper's plus measured improvements).
+    Default,
+}
+
+impl Preset {
+    /// The parameters of the preset.
+    pub fn params(self) -> Params {
+        match self {
+            Preset::Paper => Params::PAPER,
+            Preset::Default => Params::DEFAULT,
+        }
+    }
+
+    /// The preset's name as on the command line.
+    pub fn name(self) -> &'static str {
+        match self {
+            Preset::Paper => "paper",
+            Preset::Default => "default",
+        }
+    }
+}
+
+/// Arguments of `meshseg segment`.
+#[derive(clap::Args)]
+pub struct Args {
+    /// The mesh file (off, or any format `meshseg info` reads).
+    mesh: PathBuf,
+    /// Write the face labels here (`.seg`: one label per line, in face order; 0 is the body).
+    #[arg(short = 'o', long = "output", value_name = "OUT.seg")]
+    output: Option<PathBuf>,
+    /// Parameter preset.
+    #[arg(long, value_enum, default_value = "default")]
+    preset: Preset,
+    /// Write a JSON report of the feature points, marching paths, section areas, R_k and
+    /// chosen boundaries (see `meshseg::explain` for the fields).
+    #[arg(long, value_name = "FILE.json")]
+    explain: Option<PathBuf>,
+    /// Print a JSON summary on stdout instead of text.
+    #[arg(long)]
+    json: bool,
+}
+
+pub fn run(args: Args) -> Result<()> {
+    let t0 = Instant::now();
+    for out in [&args.output, &args.explain].into_iter().flatten() {
+        if out == &args.mesh {
+            bail!("output {} would overwrite the input mesh", out.display());
+        }
+    }
+    let mesh = read_mesh(&args.mesh)?;
+    eprintln!(
+        "[{:6.2}s] read {} ({} vertices, {} faces)",
+        t0.elapsed().as_secs_f64(),
+        args.mesh.display(),
+        mesh.num_vertices(),
+        mesh.num_faces()
+    );
+    let params = args.preset.params();
+    let seg =
+        segment(&mesh, &params).with_context(|| format!("segmenting {}", args.mesh.display()))?;
+    eprintln!(
+        "[{:6.2}s] segmented: {} feature points, {} labels",
+        t0.elapsed().as_secs_f64(),
+        seg.features.len(),
+        seg.num_labels
+    );
+    if let Some(out) = &args.output {
+        write_seg(out, &seg.labels)?;
+        eprintln!(
+            "[{:6.2}s] wrote {}",
+            t0.elapsed().as_secs_f64(),
+            out.display()
+        );
+    }
+    let step = params.ring.march.step_factor * (0.005 * seg.area).sqrt();
+    let threshold = params.ring.march.boundary.threshold;
+    if let Some(path) = &args.explain {
+        let ex = Explain::new(
+            &seg,
+            &args.mesh.display().to_string(),
+            args.preset.name(),
+            threshold,
+            step,
+        );
+        let text = serde_json::to_string_pretty(&ex)?;
+        meshseg::mesh::io::write_atomic(path, |w| w.write_all(text.as_bytes()))?;
+        eprintln!(
+            "[{:6.2}s] wrote {}",
+            t0.elapsed().as_secs_f64(),
+            path.display()
+        );
+    }
+    let mut sizes = vec![0usize; seg.num_labels as usize];
+    for &l in &seg.labels {
+        sizes[l as usize] += 1;
+    }
+    if args.json {
+        let v = serde_json::json!({
+            "mesh": args.mesh.display().to_string(),
+            "preset": args.preset.name(),
+            "faces": mesh.num_faces(),
+            "features": seg.features.len(),
+            "labels_count": seg.num_labels,
+            "faces_per_label": sizes,
+            "seconds": t0.elapsed().as_secs_f64(),
+        });
+        println!("{}", serde_json::to_string_pretty(&v)?);
+    } else {
+        println!("mesh:      {}", args.mesh.display());
+        println!("preset:    {}", args.preset.name());
+        println!("features:  {}", seg.features.len());
+        println!(
+            "labels:    {} (body + {} parts)",
+            seg.num_labels,
+            seg.num_labels - 1
+        );
+        for (l, n) in sizes.iter().enumerate() {
+            println!("  label {l:3}: {n} faces");
+        }
+    }
+    Ok(())
+}

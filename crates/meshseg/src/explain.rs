@@ -1,0 +1,200 @@
+//! The `--explain` report: why each cut is where it is.
+//!
+//! [`Explain::new`] turns a [`Segmentation`] into plain serde structs; `meshseg segment
+//! --explain FILE.json` writes them as JSON. Field names are a stable interface (plotting and
+//! rendering tools read them); new fields may be added, existing ones keep their meaning.
+//!
+//! ```json
+//! {
+//!   "mesh": "fixtures/mug.off", "preset": "default", "area": 12.3, "faces": 4000,
+//!   "step": 0.043, "threshold": 1.0,
+//!   "features": [{"vertex": 17, "position": [x, y, z], "score": 0.8}],
+//!   "paths": [{
+//!     "feature": 0, "vertex": 17, "round": 0, "target": 2,
+//!     "points": [[x, y, z], ...], "normals": [[x, y, z], ...],
+//!     "areas": [0.01, ...], "ratios": [null, 0.2, ..., null],
+//!     "threshold": 1.0, "boundary": 8, "skipped": null,
+//!     "contour": [[x, y, z], ...], "contour_closed": true,
+//!     "outcome": "separated", "label": 1
+//!   }],
+//!   "labels_count": 4
+//! }
+//! ```
+//!
+//! - `features`: the prominent feature points, in the order used (`feature` fields index it).
+//! - `paths`: one entry per march. A feature point has one march, or several for a ring-like
+//!   part (`round` 0, 1, ...: after each cut the boundary faces are removed and the plane
+//!   marches again along the next path, §3.6), or none when its component has no other
+//!   feature point (then it is listed in `unmarched`).
+//!   - `points`: the sampled path points `p_k` (every `step` from the feature point);
+//!     `normals`: the plane normals `n_k`; `areas`: the cross-section areas `a_k` (`null` where
+//!     no section could be traced); `ratios`: `R_k` (`null` where undefined).
+//!   - `boundary`: the index `k` of the cut (the first `R_k > threshold`), or `null`;
+//!     `skipped`: why there is no boundary (`"first-area-too-large"`, `"no-boundary"`,
+//!     `"path-too-short"`), or `null`; `contour`: the boundary cross-section's points (empty
+//!     without a boundary).
+//!   - `outcome`: how the feature point's extraction ended (`"separated"`, `"not-separated"`,
+//!     `"empty-part"`, or a `skipped` reason), then `dropped`: why its part is not in the
+//!     labels (`"part-too-large"`, `"merged"`, ...) or `null`; `label`: its part's label in
+//!     the output, or `null`. These three are the same on every round of a feature point.
+//!   - `candidates`: `[feature index, D]` for every path considered, eq. (1).
+//! - `labels_count`: the number of labels in the output (body included).
+
+use serde::{Deserialize, Serialize};
+
+use crate::segment::Segmentation;
+
+/// The whole report.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Explain {
+    /// The mesh file (as given by the user).
+    pub mesh: String,
+    /// The parameter preset (`"paper"`, `"default"`).
+    pub preset: String,
+    /// The mesh's total area.
+    pub area: f64,
+    /// The mesh's face count.
+    pub faces: usize,
+    /// The path sampling step.
+    pub step: f64,
+    /// `T_c`.
+    pub threshold: f64,
+    /// The feature points.
+    pub features: Vec<ExplainFeature>,
+    /// Every march.
+    pub paths: Vec<ExplainPath>,
+    /// Feature points that were not marched from, with the reason.
+    pub unmarched: Vec<ExplainUnmarched>,
+    /// Number of labels in the output, the body included.
+    pub labels_count: u32,
+}
+
+/// A feature point.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ExplainFeature {
+    /// Vertex id.
+    pub vertex: u32,
+    /// Position.
+    pub position: [f64; 3],
+    /// Score from the feature stage.
+    pub score: f64,
+}
+
+/// One march.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ExplainPath {
+    /// Index into [`Explain::features`].
+    pub feature: usize,
+    /// The feature point's vertex.
+    pub vertex: u32,
+    /// 0 for the first march, 1.. for the ring-like loop's later marches.
+    pub round: usize,
+    /// Index into [`Explain::features`] of the path's other end.
+    pub target: Option<usize>,
+    /// `[feature index, D]` of every candidate path (eq. 1), on round 0 only.
+    pub candidates: Vec<(usize, f64)>,
+    /// The sampled path points `p_k`.
+    pub points: Vec<[f64; 3]>,
+    /// The plane normals `n_k`.
+    pub normals: Vec<[f64; 3]>,
+    /// The areas `a_k` (`null`: no section).
+    pub areas: Vec<Option<f64>>,
+    /// `R_k` (`null`: undefined).
+    pub ratios: Vec<Option<f64>>,
+    /// `T_c`.
+    pub threshold: f64,
+    /// The boundary index, if any.
+    pub boundary: Option<usize>,
+    /// Why there is no boundary.
+    pub skipped: Option<String>,
+    /// The boundary section's contour.
+    pub contour: Vec<[f64; 3]>,
+    /// Whether the boundary contour is closed.
+    pub contour_closed: Option<bool>,
+    /// How the feature point's extraction ended.
+    pub outcome: String,
+    /// Why its part is not in the labelling, if it is not.
+    pub dropped: Option<String>,
+    /// The part's label, if it has one.
+    pub label: Option<u32>,
+}
+
+/// A feature point without a march.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ExplainUnmarched {
+    /// Index into [`Explain::features`].
+    pub feature: usize,
+    /// Why (`"no-target"`).
+    pub reason: String,
+}
+
+impl Explain {
+    /// The report of `seg` for the mesh named `mesh`, segmented with the preset `preset`.
+    pub fn new(seg: &Segmentation, mesh: &str, preset: &str, threshold: f64, step: f64) -> Self {
+        let features = seg
+            .features
+            .iter()
+            .map(|f| ExplainFeature {
+                vertex: f.vertex.0,
+                position: f.position.to_array(),
+                score: f.score,
+            })
+            .collect();
+        let mut paths = Vec::new();
+        let mut unmarched = Vec::new();
+        for r in &seg.results {
+            let Some(ex) = &r.extraction else {
+                unmarched.push(ExplainUnmarched {
+                    feature: r.feature,
+                    reason: r.dropped.map_or("none", |d| d.name()).to_string(),
+                });
+                continue;
+            };
+            for (round, pm) in ex.marches.iter().enumerate() {
+                let m = &pm.march;
+                let bs = m.boundary_sample().and_then(|s| s.section.as_ref());
+                paths.push(ExplainPath {
+                    feature: r.feature,
+                    vertex: seg.features[r.feature].vertex.0,
+                    round,
+                    target: r.target,
+                    candidates: if round == 0 {
+                        r.candidates.clone()
+                    } else {
+                        Vec::new()
+                    },
+                    points: m.samples.iter().map(|s| s.point.to_array()).collect(),
+                    normals: m.samples.iter().map(|s| s.normal.to_array()).collect(),
+                    areas: m
+                        .samples
+                        .iter()
+                        .map(|s| s.section.as_ref().map(|c| c.area))
+                        .collect(),
+                    ratios: m.ratios.clone(),
+                    threshold,
+                    boundary: m.boundary,
+                    skipped: m.skipped.map(|s| s.name().to_string()),
+                    contour: bs.map_or_else(Vec::new, |s| {
+                        s.points.iter().map(|p| p.to_array()).collect()
+                    }),
+                    contour_closed: bs.map(|s| s.closed),
+                    outcome: ex.outcome.name().to_string(),
+                    dropped: r.dropped.map(|d| d.name().to_string()),
+                    label: r.label,
+                });
+            }
+        }
+        Self {
+            mesh: mesh.to_string(),
+            preset: preset.to_string(),
+            area: seg.area,
+            faces: seg.labels.len(),
+            step,
+            threshold,
+            features,
+            paths,
+            unmarched,
+            labels_count: seg.num_labels,
+        }
+    }
+}

@@ -1,0 +1,448 @@
+//! The whole marching-plane segmentation: feature points (§3.1), marching paths (§3.2),
+//! marches and cuts (§3.3–3.5), ring-like parts (§3.6) and labels.
+//!
+//! [`segment`] runs everything from a mesh; [`segment_with_features`] starts from feature
+//! points computed (or chosen) elsewhere, so the expensive feature stage can be kept while the
+//! marching parameters change.
+//!
+//! ## Per feature point
+//! 1. A geodesic distance field from the feature point; a geodesic path from it to every other
+//!    feature point of its connected component; the straightest by eq. (1) (evaluated on the
+//!    paths sampled every step) is the marching path.
+//! 2. [`ring_parts::extract_part`] marches along it, cuts at the boundary, and repeats along
+//!    any path left after removing the boundary faces.
+//!
+//! Feature points are processed independently (in parallel); the result does not depend on the
+//! thread count.
+//!
+//! ## Labels (the paper is silent here; these are this crate's rules)
+//! - The body (every face in no part) is label 0.
+//! - A part larger than [`Params::max_part_fraction`] of its component's area is not a salient
+//!   part (the cut was on the wrong side of the body) and is dropped.
+//! - **Nesting and overlap.** Parts are laid down from the smallest to the largest: a face in
+//!   several parts belongs to the smallest. So a part found from one feature point that holds
+//!   another feature point's smaller part (a hand inside an arm) keeps the rest (the forearm),
+//!   and the smaller part keeps its own label.
+//! - A part left with less than [`Params::min_own_fraction`] of its area after smaller parts
+//!   took theirs (two feature points on the same part, cut at nearly the same place) is merged:
+//!   its remaining faces join the part that took most of its area.
+//! - The kept parts are numbered `1..=n` in the order of their feature points (features come
+//!   sorted by descending score, then vertex id).
+
+use mesh_core::{DVec3, FaceId, Topology, TopologyOptions, TriMesh, VertexId};
+use plane_march::{MarchOptions, select_path};
+use rayon::prelude::*;
+use ring_parts::{Extraction, Outcome, RingOptions, extract_part};
+
+/// Errors of [`segment`].
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum SegmentError {
+    /// The mesh's connectivity could not be built.
+    #[error(transparent)]
+    Mesh(#[from] mesh_core::MeshError),
+    /// A feature point names no vertex of the mesh.
+    #[error("feature point {index}: vertex {vertex} is out of range ({num_vertices} vertices)")]
+    FeatureOutOfRange {
+        /// Index in the feature list.
+        index: usize,
+        /// The bad vertex.
+        vertex: VertexId,
+        /// The mesh's vertex count.
+        num_vertices: usize,
+    },
+    /// The mesh has no face: there is nothing to segment.
+    #[error("the mesh has no faces")]
+    EmptyMesh,
+}
+
+/// Parameters of [`segment`]: one options struct per stage.
+#[derive(Clone, Debug, PartialEq)]
+#[non_exhaustive]
+pub struct Params {
+    /// Marching and the ring-like part loop (§3.2–3.6).
+    ///
+    /// Default value: [`Params::DEFAULT`]'s (see there).
+    pub ring: RingOptions,
+    /// A part larger than this fraction of its connected component's area is dropped.
+    ///
+    /// Default value: `0.5`.
+    pub max_part_fraction: f64,
+    /// A part keeps its own label only if at least this fraction of its area is not inside a
+    /// smaller part; otherwise it merges into the part that covers most of it.
+    ///
+    /// Default value: `0.3`.
+    pub min_own_fraction: f64,
+}
+
+impl Params {
+    /// The paper's parameters (§4): step `0.25 * sqrt(0.005 * area)`, `t = 3`, `T_c = 1`,
+    /// first-area limit 0.03, boundary tested from the second section, ring-like parts on.
+    pub const PAPER: Self = Self {
+        ring: RingOptions::PAPER,
+        max_part_fraction: 0.5,
+        min_own_fraction: 0.3,
+    };
+
+    /// The recommended parameters: the paper's, with the changes that measured better on the
+    /// benchmark's development half (see the crate docs for each one and its effect).
+    pub const DEFAULT: Self = Self {
+        ring: RingOptions::PAPER.with_march(MarchOptions::PAPER),
+        max_part_fraction: 0.5,
+        min_own_fraction: 0.3,
+    };
+
+    /// Sets [`Self::ring`].
+    pub const fn with_ring(mut self, ring: RingOptions) -> Self {
+        self.ring = ring;
+        self
+    }
+    /// Sets the marching options inside [`Self::ring`].
+    pub const fn with_march(mut self, march: MarchOptions) -> Self {
+        self.ring = self.ring.with_march(march);
+        self
+    }
+    /// Sets [`Self::max_part_fraction`].
+    pub const fn with_max_part_fraction(mut self, f: f64) -> Self {
+        self.max_part_fraction = f;
+        self
+    }
+    /// Sets [`Self::min_own_fraction`].
+    pub const fn with_min_own_fraction(mut self, f: f64) -> Self {
+        self.min_own_fraction = f;
+        self
+    }
+}
+
+impl Default for Params {
+    fn default() -> Self {
+        Self::DEFAULT
+    }
+}
+
+/// A feature point given to [`segment_with_features`].
+#[derive(Copy, Clone, Debug, PartialEq)]
+pub struct Feature {
+    /// The mesh vertex.
+    pub vertex: VertexId,
+    /// Its position.
+    pub position: DVec3,
+    /// Its prominence score (from the feature stage; only reported).
+    pub score: f64,
+}
+
+/// What happened at one feature point.
+#[derive(Clone, Debug, PartialEq)]
+pub struct FeatureResult {
+    /// Index of the feature point in [`Segmentation::features`].
+    pub feature: usize,
+    /// The other feature point the marching path leads to, if there was one.
+    pub target: Option<usize>,
+    /// Eq. (1) straightness `D` of the path to each other feature point of the component
+    /// (`(feature index, D)`), in feature order.
+    pub candidates: Vec<(usize, f64)>,
+    /// The marches and the cut (absent when the component has no other feature point).
+    pub extraction: Option<Extraction>,
+    /// Why this feature point gave no label of its own, if it did not.
+    pub dropped: Option<Dropped>,
+    /// The label of the part in the final labelling (`None` if it has none).
+    pub label: Option<u32>,
+}
+
+/// Why a feature point's part is not in the final labelling.
+#[derive(Copy, Clone, Debug, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum Dropped {
+    /// No other feature point on its component: no marching path.
+    NoTarget,
+    /// The march or cut gave no part (see the extraction's outcome).
+    NoPart(Outcome),
+    /// The part is larger than [`Params::max_part_fraction`] of the component.
+    TooLarge,
+    /// Most of the part lies in smaller parts; it merged into one of them.
+    Merged,
+}
+
+impl Dropped {
+    /// A short lowercase name for reports.
+    pub fn name(self) -> &'static str {
+        match self {
+            Dropped::NoTarget => "no-target",
+            Dropped::NoPart(o) => o.name(),
+            Dropped::TooLarge => "part-too-large",
+            Dropped::Merged => "merged",
+        }
+    }
+}
+
+/// A segmentation: one label per face and how it was found.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Segmentation {
+    /// One label per face: 0 for the body, `1..num_labels` for the parts.
+    pub labels: Vec<u32>,
+    /// Number of distinct labels (the body and the parts).
+    pub num_labels: u32,
+    /// The mesh's total area.
+    pub area: f64,
+    /// The feature points used.
+    pub features: Vec<Feature>,
+    /// One entry per feature point, in feature order.
+    pub results: Vec<FeatureResult>,
+}
+
+/// Segments a mesh: feature points by `mds-features`, then [`segment_with_features`].
+///
+/// # Errors
+/// [`SegmentError::EmptyMesh`] for a mesh without faces, [`SegmentError::Mesh`] when the
+/// topology cannot be built.
+pub fn segment(mesh: &TriMesh, params: &Params) -> Result<Segmentation, SegmentError> {
+    let topo = topology(mesh)?;
+    let features = crate::features::find_features(mesh, &topo);
+    segment_with_features(mesh, &topo, &features, params)
+}
+
+/// The topology [`segment`] uses: non-manifold edges are accepted (their extra faces are not
+/// adjacent across them).
+///
+/// # Errors
+/// [`SegmentError::EmptyMesh`], [`SegmentError::Mesh`].
+pub fn topology(mesh: &TriMesh) -> Result<Topology, SegmentError> {
+    if mesh.num_faces() == 0 {
+        return Err(SegmentError::EmptyMesh);
+    }
+    Ok(Topology::with_options(
+        mesh,
+        TopologyOptions::DEFAULT.with_allow_non_manifold(true),
+    )?)
+}
+
+/// Segments a mesh from given feature points (§3.2–3.6 and the label rules of this module).
+///
+/// # Errors
+/// [`SegmentError::FeatureOutOfRange`] for a feature vertex that is not in the mesh,
+/// [`SegmentError::EmptyMesh`] for a mesh without faces.
+pub fn segment_with_features(
+    mesh: &TriMesh,
+    topo: &Topology,
+    features: &[Feature],
+    params: &Params,
+) -> Result<Segmentation, SegmentError> {
+    if mesh.num_faces() == 0 {
+        return Err(SegmentError::EmptyMesh);
+    }
+    for (index, f) in features.iter().enumerate() {
+        if f.vertex.to_usize() >= mesh.num_vertices() {
+            return Err(SegmentError::FeatureOutOfRange {
+                index,
+                vertex: f.vertex,
+                num_vertices: mesh.num_vertices(),
+            });
+        }
+    }
+    let area = mesh.total_area();
+    let step = params.ring.march.step_factor * (0.005 * area).sqrt();
+    let solver = geodesic::FmmSolver::new(mesh, topo);
+    let mut results: Vec<FeatureResult> = (0..features.len())
+        .into_par_iter()
+        .map(|i| feature_part(mesh, topo, &solver, features, i, step, params))
+        .collect();
+    let (labels, num_labels) = assign_labels(mesh, topo, &mut results, params);
+    Ok(Segmentation {
+        labels,
+        num_labels,
+        area,
+        features: features.to_vec(),
+        results,
+    })
+}
+
+/// Steps 1–2 of the module docs for feature `i`.
+fn feature_part(
+    mesh: &TriMesh,
+    topo: &Topology,
+    solver: &geodesic::FmmSolver<'_>,
+    features: &[Feature],
+    i: usize,
+    step: f64,
+    params: &Params,
+) -> FeatureResult {
+    let src = features[i].vertex;
+    let dist = crate::paths::field(solver, src);
+    let mut cands: Vec<(usize, Vec<DVec3>)> = Vec::new();
+    for (j, g) in features.iter().enumerate() {
+        if j == i || g.vertex == src || !dist[g.vertex.to_usize()].is_finite() {
+            continue;
+        }
+        if let Some(p) = crate::paths::path_from(mesh, topo, &dist, g.vertex) {
+            cands.push((j, p));
+        }
+    }
+    let paths: Vec<&[DVec3]> = cands.iter().map(|(_, p)| p.as_slice()).collect();
+    let candidates: Vec<(usize, f64)> = cands
+        .iter()
+        .map(|(j, p)| {
+            (
+                *j,
+                plane_march::straightness(&plane_march::resample(p, step)),
+            )
+        })
+        .collect();
+    let Some(best) = select_path(&paths, step) else {
+        return FeatureResult {
+            feature: i,
+            target: None,
+            candidates,
+            extraction: None,
+            dropped: Some(Dropped::NoTarget),
+            label: None,
+        };
+    };
+    let (j, path) = &cands[best];
+    let target = features[*j].vertex;
+    let mut find = |m: &TriMesh, t: &Topology, from: VertexId, to: VertexId| {
+        crate::paths::path_between(m, t, from, to)
+    };
+    let ex = extract_part(mesh, topo, src, target, path, &mut find, &params.ring);
+    let dropped = ex.part.is_none().then_some(Dropped::NoPart(ex.outcome));
+    FeatureResult {
+        feature: i,
+        target: Some(*j),
+        candidates,
+        extraction: Some(ex),
+        dropped,
+        label: None,
+    }
+}
+
+/// The label rules of the module docs.
+fn assign_labels(
+    mesh: &TriMesh,
+    topo: &Topology,
+    results: &mut [FeatureResult],
+    params: &Params,
+) -> (Vec<u32>, u32) {
+    let nf = mesh.num_faces();
+    let face_area = mesh.face_areas();
+    let comp = topo.face_components();
+    let mut comp_area = vec![0.0; topo.num_components()];
+    for f in 0..nf {
+        comp_area[comp[f] as usize] += face_area[f];
+    }
+    // Candidate parts: (result index, area, mask).
+    let mut parts: Vec<(usize, f64)> = Vec::new();
+    for (r, res) in results.iter_mut().enumerate() {
+        let Some(part) = res.extraction.as_ref().and_then(|e| e.part.as_ref()) else {
+            continue;
+        };
+        let c = part
+            .faces
+            .first()
+            .map_or(0, |f| comp[f.to_usize()] as usize);
+        if part.area > params.max_part_fraction * comp_area[c] {
+            res.dropped = Some(Dropped::TooLarge);
+            continue;
+        }
+        parts.push((r, part.area));
+    }
+    // Smallest first; ties by feature order.
+    parts.sort_by(|a, b| a.1.total_cmp(&b.1).then(a.0.cmp(&b.0)));
+    // owner[f]: index into `parts` of the smallest part holding f.
+    const FREE: u32 = u32::MAX;
+    let mut owner = vec![FREE; nf];
+    let mut merged_into: Vec<Option<usize>> = vec![None; parts.len()];
+    for (pi, &(r, area)) in parts.iter().enumerate() {
+        let Some(part) = results[r].extraction.as_ref().and_then(|e| e.part.as_ref()) else {
+            continue;
+        };
+        let own: f64 = part
+            .faces
+            .iter()
+            .filter(|f| owner[f.to_usize()] == FREE)
+            .map(|f| face_area[f.to_usize()])
+            .sum();
+        if own < params.min_own_fraction * area {
+            // Merge: the remaining faces join the part covering most of this one.
+            let mut cover: std::collections::BTreeMap<u32, f64> = Default::default();
+            for f in &part.faces {
+                let o = owner[f.to_usize()];
+                if o != FREE {
+                    *cover.entry(o).or_default() += face_area[f.to_usize()];
+                }
+            }
+            let into = cover
+                .iter()
+                .max_by(|a, b| a.1.total_cmp(b.1).then(b.0.cmp(a.0)))
+                .map(|(&o, _)| o as usize);
+            if let Some(into) = into {
+                let into = resolve(&merged_into, into);
+                merged_into[pi] = Some(into);
+                for f in &part.faces {
+                    if owner[f.to_usize()] == FREE {
+                        owner[f.to_usize()] = into as u32;
+                    }
+                }
+            }
+            results[r].dropped = Some(Dropped::Merged);
+            continue;
+        }
+        for f in &part.faces {
+            if owner[f.to_usize()] == FREE {
+                owner[f.to_usize()] = pi as u32;
+            }
+        }
+    }
+    // Labels 1..=n in feature order among the kept parts.
+    let mut kept: Vec<(usize, usize)> = parts
+        .iter()
+        .enumerate()
+        .filter(|(pi, _)| merged_into[*pi].is_none())
+        .map(|(pi, &(r, _))| (r, pi))
+        .collect();
+    kept.sort();
+    let mut label_of_part = vec![0u32; parts.len()];
+    let mut next = 1u32;
+    for &(r, pi) in &kept {
+        // A kept part may have lost every face to smaller ones only if min_own_fraction is 0.
+        if !owner.contains(&(pi as u32)) {
+            results[r].dropped = Some(Dropped::Merged);
+            continue;
+        }
+        label_of_part[pi] = next;
+        results[r].label = Some(next);
+        next += 1;
+    }
+    for (pi, m) in merged_into.iter().enumerate() {
+        if let Some(into) = m {
+            label_of_part[pi] = label_of_part[*into];
+        }
+    }
+    let labels: Vec<u32> = owner
+        .iter()
+        .map(|&o| {
+            if o == FREE {
+                0
+            } else {
+                label_of_part[o as usize]
+            }
+        })
+        .collect();
+    (labels, next)
+}
+
+/// Follows merge links to the part that finally holds the faces.
+fn resolve(merged_into: &[Option<usize>], mut p: usize) -> usize {
+    while let Some(q) = merged_into[p] {
+        p = q;
+    }
+    p
+}
+
+/// The faces with label `label`, ascending (a helper for splitting a segmentation).
+pub fn faces_with_label(labels: &[u32], label: u32) -> Vec<FaceId> {
+    labels
+        .iter()
+        .enumerate()
+        .filter(|&(_, &l)| l == label)
+        .map(|(f, _)| FaceId::new(f))
+        .collect()
+}
