@@ -9,6 +9,7 @@
 //! - [`plane_march`]: marching paths, planes, cross-sections, boundaries, cuts (§3.2–3.5).
 //! - [`ring_parts`]: ring-like parts (§3.6).
 //! - [`explain`]: the JSON report of why each cut is where it is.
+//! - [`render`] ([`mesh_render`]): PNG previews of segmented meshes.
 //!
 //! ```
 //! use meshseg::mesh::{TriMesh, Topology};
@@ -32,4 +33,5 @@ mod features;
 mod paths;
 pub mod segment;
 
+pub use mesh_render as render;
 pub use segment::{Params, SegmentError, Segmentation, segment, segment_with_features};

@@ -7,6 +7,8 @@ use std::process::ExitCode;
 use clap::{Parser, Subcommand};
 
 mod info;
+mod plot;
+mod render;
 mod segment;
 
 /// Segment triangle meshes into their salient parts (marching-plane method) and score
@@ -24,6 +26,10 @@ enum Command {
     Info(info::Args),
     /// Segment a mesh into its body (label 0) and salient parts (marching-plane method).
     Segment(segment::Args),
+    /// Draw a PNG preview of a mesh coloured by segment, from several views.
+    Render(render::Args),
+    /// Plot cross-section areas and R_k along the marching paths of an explain file.
+    Plot(plot::Args),
 }
 
 fn main() -> ExitCode {
@@ -38,6 +44,8 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Command::Info(a) => info::run(a),
         Command::Segment(a) => segment::run(a),
+        Command::Render(a) => render::run(a),
+        Command::Plot(a) => plot::run(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
