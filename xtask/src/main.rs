@@ -3,6 +3,8 @@
 use anyhow::Result;
 use clap::{Parser, Subcommand};
 
+mod fixtures;
+
 /// meshseg developer tasks.
 #[derive(Parser)]
 #[command(name = "cargo xtask")]
@@ -12,9 +14,13 @@ struct Cli {
 }
 
 #[derive(Subcommand)]
-enum Command {}
+enum Command {
+    /// Generate the test meshes in `fixtures/` (`--check`: fail if the committed ones are stale).
+    Fixtures(fixtures::Args),
+}
 
-#[allow(unreachable_code)] // Until the first task lands.
 fn main() -> Result<()> {
-    match Cli::parse().command {}
+    match Cli::parse().command {
+        Command::Fixtures(a) => fixtures::run(a),
+    }
 }
