@@ -138,7 +138,7 @@ proptest! {
         }
         for seg in 0..k as u32 {
             let faces: Vec<usize> = (0..FACES).filter(|&f| n[f] == seg).collect();
-            let mut seen = vec![false; FACES];
+            let mut seen = [false; FACES];
             let mut stack = vec![faces[0]];
             seen[faces[0]] = true;
             let mut count = 0;

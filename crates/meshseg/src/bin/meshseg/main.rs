@@ -6,6 +6,7 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
 
+mod eval;
 mod info;
 
 /// Segment triangle meshes into their salient parts (marching-plane method) and score
@@ -21,6 +22,9 @@ struct Cli {
 enum Command {
     /// Print counts, area, bounding box, components, boundary loops and manifoldness.
     Info(info::Args),
+    /// Score a segmentation against reference segmentations with the Princeton Segmentation
+    /// Benchmark's metrics (CD, HD, Rm, Rf, RI, GCE, LCE, GCEf, LCEf).
+    Eval(eval::Args),
 }
 
 fn main() -> ExitCode {
@@ -34,6 +38,7 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Info(a) => info::run(a),
+        Command::Eval(a) => eval::run(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
