@@ -8,6 +8,8 @@ use clap::{Parser, Subcommand};
 
 mod eval;
 mod info;
+mod plot;
+mod render;
 
 /// Segment triangle meshes into their salient parts (marching-plane method) and score
 /// segmentations against the Princeton Segmentation Benchmark.
@@ -25,6 +27,10 @@ enum Command {
     /// Score a segmentation against reference segmentations with the Princeton Segmentation
     /// Benchmark's metrics (CD, HD, Rm, Rf, RI, GCE, LCE, GCEf, LCEf).
     Eval(eval::Args),
+    /// Draw a PNG preview of a mesh coloured by segment, from several views.
+    Render(render::Args),
+    /// Plot cross-section areas and R_k along the marching paths of an explain file.
+    Plot(plot::Args),
 }
 
 fn main() -> ExitCode {
@@ -39,6 +45,8 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Command::Info(a) => info::run(a),
         Command::Eval(a) => eval::run(a),
+        Command::Render(a) => render::run(a),
+        Command::Plot(a) => plot::run(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
