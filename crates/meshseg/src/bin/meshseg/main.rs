@@ -6,6 +6,7 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
 
+mod eval;
 mod info;
 mod plot;
 mod render;
@@ -23,6 +24,9 @@ struct Cli {
 enum Command {
     /// Print counts, area, bounding box, components, boundary loops and manifoldness.
     Info(info::Args),
+    /// Score a segmentation against reference segmentations with the Princeton Segmentation
+    /// Benchmark's metrics (CD, HD, Rm, Rf, RI, GCE, LCE, GCEf, LCEf).
+    Eval(eval::Args),
     /// Draw a PNG preview of a mesh coloured by segment, from several views.
     Render(render::Args),
     /// Plot cross-section areas and R_k along the marching paths of an explain file.
@@ -40,6 +44,7 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Info(a) => info::run(a),
+        Command::Eval(a) => eval::run(a),
         Command::Render(a) => render::run(a),
         Command::Plot(a) => plot::run(a),
     };
