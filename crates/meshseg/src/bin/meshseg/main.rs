@@ -6,6 +6,7 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
 
+mod eval;
 mod info;
 mod plot;
 mod render;
@@ -26,6 +27,9 @@ enum Command {
     Info(info::Args),
     /// Segment a mesh into its body (label 0) and salient parts (marching-plane method).
     Segment(segment::Args),
+    /// Score a segmentation against reference segmentations with the Princeton Segmentation
+    /// Benchmark's metrics (CD, HD, Rm, Rf, RI, GCE, LCE, GCEf, LCEf).
+    Eval(eval::Args),
     /// Draw a PNG preview of a mesh coloured by segment, from several views.
     Render(render::Args),
     /// Plot cross-section areas and R_k along the marching paths of an explain file.
@@ -44,6 +48,7 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Command::Info(a) => info::run(a),
         Command::Segment(a) => segment::run(a),
+        Command::Eval(a) => eval::run(a),
         Command::Render(a) => render::run(a),
         Command::Plot(a) => plot::run(a),
     };
