@@ -7,9 +7,11 @@ use std::process::ExitCode;
 use clap::{Parser, Subcommand};
 
 mod convert;
+mod eval;
 mod info;
 mod plot;
 mod render;
+mod segment;
 
 /// Segment triangle meshes into their salient parts (marching-plane method) and score
 /// segmentations against the Princeton Segmentation Benchmark.
@@ -26,6 +28,11 @@ enum Command {
     Info(info::Args),
     /// Convert a mesh between formats, optionally coloured by a segmentation (--seg).
     Convert(convert::Args),
+    /// Segment a mesh into its body (label 0) and salient parts (marching-plane method).
+    Segment(segment::Args),
+    /// Score a segmentation against reference segmentations with the Princeton Segmentation
+    /// Benchmark's metrics (CD, HD, Rm, Rf, RI, GCE, LCE, GCEf, LCEf).
+    Eval(eval::Args),
     /// Draw a PNG preview of a mesh coloured by segment, from several views.
     Render(render::Args),
     /// Plot cross-section areas and R_k along the marching paths of an explain file.
@@ -44,6 +51,8 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Command::Info(a) => info::run(a),
         Command::Convert(a) => convert::run(a),
+        Command::Segment(a) => segment::run(a),
+        Command::Eval(a) => eval::run(a),
         Command::Render(a) => render::run(a),
         Command::Plot(a) => plot::run(a),
     };
