@@ -34,7 +34,10 @@ fn info_text_and_json() {
     assert!(o.status.success(), "{}", stderr(&o));
     let text = String::from_utf8(o.stdout).unwrap();
     assert!(text.contains("faces:         4"), "{text}");
-    assert!(text.contains("(closed)") && text.contains("edge-manifold"), "{text}");
+    assert!(
+        text.contains("(closed)") && text.contains("edge-manifold"),
+        "{text}"
+    );
 
     let o = meshseg(&[p("info"), &malformed("non_manifold.off"), p("--json")]);
     assert!(o.status.success(), "{}", stderr(&o));
@@ -94,7 +97,13 @@ fn convert_with_seg_and_errors() {
 
     // A .seg with the wrong line count: both counts and the file named, no output file.
     let out = dir.path().join("bad.ply");
-    let o = meshseg(&[p("convert"), &tetra, &out, p("--seg"), &malformed("wrong_count.seg")]);
+    let o = meshseg(&[
+        p("convert"),
+        &tetra,
+        &out,
+        p("--seg"),
+        &malformed("wrong_count.seg"),
+    ]);
     assert!(!o.status.success());
     let e = stderr(&o);
     assert!(
