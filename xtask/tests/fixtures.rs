@@ -4,7 +4,7 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use mesh_core::{Topology, VertexId};
+use mesh_core::{FaceId, Topology, VertexId};
 use serde_json::Value;
 
 fn fixtures_dir() -> PathBuf {
@@ -154,5 +154,32 @@ fn committed_fixtures_are_valid() {
             }
         }
         assert_eq!(want_faces, labels.len(), "{name}: labels outside the parts");
+        // Each part is one edge-connected patch.
+        let mut seen = vec![false; labels.len()];
+        let mut patches = vec![0usize; parts.len()];
+        for seed in 0..labels.len() {
+            if seen[seed] {
+                continue;
+            }
+            patches[labels[seed] as usize] += 1;
+            seen[seed] = true;
+            let mut stack = vec![seed];
+            while let Some(f) = stack.pop() {
+                for g in topo.face_neighbors(FaceId::new(f)) {
+                    if g == FaceId::NONE {
+                        continue;
+                    }
+                    let g = g.to_usize();
+                    if !seen[g] && labels[g] == labels[f] {
+                        seen[g] = true;
+                        stack.push(g);
+                    }
+                }
+            }
+        }
+        assert!(
+            patches.iter().all(|&n| n == 1),
+            "{name}: patches per part {patches:?}"
+        );
     }
 }
