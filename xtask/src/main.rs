@@ -3,6 +3,10 @@
 use anyhow::Result;
 use clap::{Parser, Subcommand};
 
+mod golden;
+#[allow(dead_code)] // Until bench-psb calls it.
+mod report;
+
 /// meshseg developer tasks.
 #[derive(Parser)]
 #[command(name = "cargo xtask")]
@@ -12,9 +16,14 @@ struct Cli {
 }
 
 #[derive(Subcommand)]
-enum Command {}
+enum Command {
+    /// Regenerate the golden preview images of `crates/mesh-render/tests/golden/`
+    /// (`--check`: fail if they are stale).
+    Golden(golden::Args),
+}
 
-#[allow(unreachable_code)] // Until the first task lands.
 fn main() -> Result<()> {
-    match Cli::parse().command {}
+    match Cli::parse().command {
+        Command::Golden(a) => golden::run(a),
+    }
 }

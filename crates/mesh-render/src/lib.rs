@@ -114,13 +114,29 @@ impl View {
     /// Camera basis in the frame `axes` (right, up, towards the camera), orthonormal, in
     /// model coordinates.
     fn basis(&self, axes: [DVec3; 3]) -> (DVec3, DVec3, DVec3) {
-        let (a, e) = (self.azimuth.to_radians(), self.elevation.to_radians());
-        let toward = DVec3::new(a.sin() * e.cos(), e.sin(), a.cos() * e.cos());
-        let right = DVec3::new(a.cos(), 0.0, -a.sin());
+        let (sa, ca) = sin_cos_deg(self.azimuth);
+        let (se, ce) = sin_cos_deg(self.elevation);
+        let toward = DVec3::new(sa * ce, se, ca * ce);
+        let right = DVec3::new(ca, 0.0, -sa);
         let up = right.cross(-toward);
         let to_model = |v: DVec3| axes[0] * v.x + axes[1] * v.y + axes[2] * v.z;
         (to_model(right), to_model(up), to_model(toward))
     }
+}
+
+/// `(sin, cos)` of an angle in degrees, exact for multiples of 90 degrees (so the standard
+/// views do not depend on the platform's `sin` and `cos` rounding).
+fn sin_cos_deg(deg: f64) -> (f64, f64) {
+    let q = deg / 90.0;
+    if q == q.round() && q.abs() < 1e9 {
+        return match (q as i64).rem_euclid(4) {
+            0 => (0.0, 1.0),
+            1 => (1.0, 0.0),
+            2 => (0.0, -1.0),
+            _ => (-1.0, 0.0),
+        };
+    }
+    deg.to_radians().sin_cos()
 }
 
 /// Which model axes the views' `x` (right), `y` (up) and `z` (front) are.

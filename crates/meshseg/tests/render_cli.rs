@@ -50,12 +50,12 @@ const EXPLAIN: &str = r#"{
   "paths": [
     {"feature": 0, "vertex": 7,
      "points": [[1,0.5,4],[1,0.5,3.5],[1,0.5,3],[1,0.5,2.5],[1,0.5,2],[1,0.5,1.5]],
-     "areas": [0.2, 0.4, 0.5, 0.55, 2.0, 2.0],
+     "areas": [0.2, 0.4, 0.5, 0.55, 2.0, null],
      "ratios": [null, 0.3, 0.5, 0.8, 1.6, null],
      "threshold": 1.0, "boundary": 4, "skipped": null,
-     "contour": [[0,0,2],[2,0,2],[2,1,2],[0,1,2]], "label": 1},
+     "contour": [[0,0,2],[2,0,2],[2,1,2],[0,1,2]], "contour_closed": true, "label": 1},
     {"feature": 0, "vertex": 7, "points": [], "areas": [5.0], "ratios": [null],
-     "threshold": 1.0, "boundary": null, "skipped": "first cross section too large",
+     "threshold": 1.0, "boundary": null, "skipped": "first-area-too-large",
      "contour": [], "label": null}
   ],
   "labels_count": 2
@@ -197,12 +197,12 @@ fn plot_marks_threshold_and_boundary() {
     assert!(text.starts_with("<svg"));
     assert!(text.contains("boundary k = 4"));
     assert!(text.contains("T_c = 1"));
-    assert!(text.contains("skipped, first cross section too large"));
-    // Two panels per path, and the area series of path 0 has 6 dots plus 5 ratio dots of
-    // which 4 are defined.
+    assert!(text.contains("skipped, first-area-too-large"));
+    // Two panels per path: path 0 has 5 defined areas (one null) and 4 defined ratios, path 1
+    // one area.
     assert_eq!(text.matches("cross-section area a_k").count(), 3); // title + 2 panels
     let dots = text.matches("<circle").count();
-    assert_eq!(dots, 6 + 4 + 1);
+    assert_eq!(dots, 5 + 4 + 1);
 
     let png = dir.path().join("e.png");
     let st = meshseg()

@@ -57,9 +57,9 @@ pub struct MarchPath {
     /// Points on the path where planes were placed.
     #[serde(default)]
     pub points: Vec<[f64; 3]>,
-    /// Cross-section area `a_k` at each point.
+    /// Cross-section area `a_k` at each point (`null` where no section was traced).
     #[serde(default)]
-    pub areas: Vec<f64>,
+    pub areas: Vec<Option<f64>>,
     /// `R_k` (eq. 3) at each point, `null` where it is undefined.
     #[serde(default)]
     pub ratios: Vec<Option<f64>>,
@@ -75,6 +75,12 @@ pub struct MarchPath {
     /// The cut contour.
     #[serde(default)]
     pub contour: Vec<[f64; 3]>,
+    /// Whether the contour is closed (assumed when absent).
+    #[serde(default)]
+    pub contour_closed: Option<bool>,
+    /// 0 for a feature point's first march, 1.. for the later marches of a ring-like part.
+    #[serde(default)]
+    pub round: Option<u64>,
     /// The label given to the part cut off.
     #[serde(default)]
     pub label: Option<u64>,
@@ -277,6 +283,9 @@ fn draw(c: &mut dyn Canvas, e: &Explain) {
         if let Some(v) = p.vertex {
             let _ = write!(head, " (vertex {v})");
         }
+        if let Some(r) = p.round.filter(|&r| r > 0) {
+            let _ = write!(head, ", round {r}");
+        }
         match (p.boundary, &p.skipped) {
             (_, Some(why)) => {
                 let _ = write!(head, ": skipped, {why}");
@@ -294,7 +303,7 @@ fn draw(c: &mut dyn Canvas, e: &Explain) {
         let areas: Vec<Option<f64>> = p
             .areas
             .iter()
-            .map(|&a| Some(a).filter(|a| a.is_finite()))
+            .map(|a| a.filter(|v| v.is_finite()))
             .collect();
         let ratios: Vec<Option<f64>> = p
             .ratios

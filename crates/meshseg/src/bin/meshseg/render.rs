@@ -139,7 +139,7 @@ fn overlay_of(e: &Explain, tile: f64) -> Overlay {
             o.polylines.push(
                 OverlayPolyline::new(path.contour.iter().map(v).collect(), [20, 20, 20])
                     .with_width((tile / 128.0).max(1.5))
-                    .with_closed(true),
+                    .with_closed(path.contour_closed.unwrap_or(true)),
             );
         }
     }
