@@ -3,6 +3,7 @@
 use anyhow::Result;
 use clap::{Parser, Subcommand};
 
+mod fixtures;
 mod golden;
 #[allow(dead_code)] // Until bench-psb calls it.
 mod report;
@@ -17,6 +18,8 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
+    /// Generate the test meshes in `fixtures/` (`--check`: fail if the committed ones are stale).
+    Fixtures(fixtures::Args),
     /// Regenerate the golden preview images of `crates/mesh-render/tests/golden/`
     /// (`--check`: fail if they are stale).
     Golden(golden::Args),
@@ -24,6 +27,7 @@ enum Command {
 
 fn main() -> Result<()> {
     match Cli::parse().command {
+        Command::Fixtures(a) => fixtures::run(a),
         Command::Golden(a) => golden::run(a),
     }
 }
