@@ -9,9 +9,9 @@ use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result, bail};
+use meshseg::explain::Explain;
 use meshseg::mesh::io::write_atomic;
 use meshseg::render::RgbImage;
-use serde::Deserialize;
 
 /// Arguments of `meshseg plot`.
 #[derive(clap::Args)]
@@ -23,81 +23,17 @@ pub struct Args {
     output: PathBuf,
 }
 
-/// The explain file's content that the plots and overlays use (unknown fields are ignored,
-/// missing ones take defaults, so older and newer files still plot).
-#[derive(Debug, Default, Deserialize)]
-pub struct Explain {
-    /// The mesh file the segmentation ran on.
-    #[serde(default)]
-    pub mesh: Option<String>,
-    /// Prominent feature points.
-    #[serde(default)]
-    pub features: Vec<Feature>,
-    /// One marching path per feature point that was marched (or skipped).
-    #[serde(default)]
-    pub paths: Vec<MarchPath>,
-}
-
-/// A prominent feature point.
-#[derive(Debug, Deserialize)]
-pub struct Feature {
-    /// Its position.
-    pub position: [f64; 3],
-}
-
-/// One marching path.
-#[derive(Debug, Default, Deserialize)]
-pub struct MarchPath {
-    /// Index of the feature point in `features`.
-    #[serde(default)]
-    pub feature: Option<u64>,
-    /// The feature's vertex.
-    #[serde(default)]
-    pub vertex: Option<u64>,
-    /// Points on the path where planes were placed.
-    #[serde(default)]
-    pub points: Vec<[f64; 3]>,
-    /// Cross-section area `a_k` at each point (`null` where no section was traced).
-    #[serde(default)]
-    pub areas: Vec<Option<f64>>,
-    /// `R_k` (eq. 3) at each point, `null` where it is undefined.
-    #[serde(default)]
-    pub ratios: Vec<Option<f64>>,
-    /// The boundary threshold `T_c`.
-    #[serde(default)]
-    pub threshold: Option<f64>,
-    /// Index (into `areas`) of the chosen boundary cross section.
-    #[serde(default)]
-    pub boundary: Option<usize>,
-    /// Why the path was not cut, if it was not.
-    #[serde(default)]
-    pub skipped: Option<String>,
-    /// The cut contour.
-    #[serde(default)]
-    pub contour: Vec<[f64; 3]>,
-    /// Whether the contour is closed (assumed when absent).
-    #[serde(default)]
-    pub contour_closed: Option<bool>,
-    /// 0 for a feature point's first march, 1.. for the later marches of a ring-like part.
-    #[serde(default)]
-    pub round: Option<u64>,
-    /// The label given to the part cut off.
-    #[serde(default)]
-    pub label: Option<u64>,
-}
-
-impl Explain {
-    /// Reads and parses an explain file; errors name the file (and line and column).
-    pub fn read(path: &Path) -> Result<Self> {
-        let text = std::fs::read_to_string(path)
-            .with_context(|| format!("{}: cannot read", path.display()))?;
-        serde_json::from_str(&text)
-            .with_context(|| format!("{}: not an explain file", path.display()))
-    }
+/// Reads and parses an explain file (`meshseg::explain::Explain`); errors name the file (and
+/// the line and column of a syntax error).
+pub fn read_explain(path: &Path) -> Result<Explain> {
+    let text = std::fs::read_to_string(path)
+        .with_context(|| format!("{}: cannot read", path.display()))?;
+    serde_json::from_str(&text)
+        .with_context(|| format!("{}: not a `meshseg segment --explain` file", path.display()))
 }
 
 pub fn run(args: Args) -> Result<()> {
-    let explain = Explain::read(&args.explain)?;
+    let explain = read_explain(&args.explain)?;
     let ext = args
         .output
         .extension()
@@ -261,7 +197,7 @@ pub fn plot_png(e: &Explain) -> RgbImage {
 fn draw(c: &mut dyn Canvas, e: &Explain) {
     let title = format!(
         "{}: cross-section area a_k and R_k along {} marching path(s)",
-        e.mesh.as_deref().unwrap_or("(mesh)"),
+        e.mesh,
         e.paths.len()
     );
     c.text([WIDTH / 2.0, 24.0], &title, 15.0, "middle", AXIS);
@@ -276,15 +212,9 @@ fn draw(c: &mut dyn Canvas, e: &Explain) {
     }
     for (i, p) in e.paths.iter().enumerate() {
         let top = HEADER + ROW * i as f64;
-        let mut head = format!("path {i}");
-        if let Some(f) = p.feature {
-            let _ = write!(head, ", feature {f}");
-        }
-        if let Some(v) = p.vertex {
-            let _ = write!(head, " (vertex {v})");
-        }
-        if let Some(r) = p.round.filter(|&r| r > 0) {
-            let _ = write!(head, ", round {r}");
+        let mut head = format!("path {i}, feature {} (vertex {})", p.feature, p.vertex);
+        if p.round > 0 {
+            let _ = write!(head, ", round {}", p.round);
         }
         match (p.boundary, &p.skipped) {
             (_, Some(why)) => {
@@ -294,6 +224,10 @@ fn draw(c: &mut dyn Canvas, e: &Explain) {
                 let _ = write!(head, ": boundary at k = {k}");
             }
             (None, None) => head.push_str(": no boundary found"),
+        }
+        let _ = write!(head, "; {}", p.outcome);
+        if let Some(d) = &p.dropped {
+            let _ = write!(head, ", dropped: {d}");
         }
         if let Some(l) = p.label {
             let _ = write!(head, ", label {l}");
@@ -312,8 +246,21 @@ fn draw(c: &mut dyn Canvas, e: &Explain) {
             .collect();
         let left = Frame::new([70.0, top + 50.0], [390.0, 140.0], n, &areas, None);
         left.draw(c, "cross-section area a_k", AREA, &areas, p.boundary, None);
-        let right = Frame::new([560.0, top + 50.0], [370.0, 140.0], n, &ratios, p.threshold);
-        right.draw(c, "R_k (eq. 3)", RATIO, &ratios, p.boundary, p.threshold);
+        let right = Frame::new(
+            [560.0, top + 50.0],
+            [370.0, 140.0],
+            n,
+            &ratios,
+            Some(p.threshold),
+        );
+        right.draw(
+            c,
+            "R_k (eq. 3)",
+            RATIO,
+            &ratios,
+            p.boundary,
+            Some(p.threshold),
+        );
     }
 }
 

@@ -9,7 +9,9 @@ use meshseg::render::{
     tile_grid,
 };
 
-use crate::plot::Explain;
+use meshseg::explain::Explain;
+
+use crate::plot::read_explain;
 
 /// Arguments of `meshseg render`.
 #[derive(clap::Args)]
@@ -67,7 +69,7 @@ pub fn run(args: Args) -> Result<()> {
         None => None,
     };
     let explain = match &args.explain {
-        Some(p) => Some(Explain::read(p)?),
+        Some(p) => Some(read_explain(p)?),
         None => None,
     };
     let output = args.output.clone().unwrap_or_else(|| {

@@ -50,6 +50,10 @@ pub struct Args {
     /// chosen boundaries (see `meshseg::explain` for the fields).
     #[arg(long, value_name = "FILE.json")]
     explain: Option<PathBuf>,
+    /// Also write a PNG preview of the result (as `meshseg render --explain`: three views,
+    /// 512x512, feature points and cut contours drawn).
+    #[arg(long, value_name = "OUT.png")]
+    png: Option<PathBuf>,
     /// Print a JSON summary on stdout instead of text.
     #[arg(long)]
     json: bool,
@@ -57,7 +61,10 @@ pub struct Args {
 
 pub fn run(args: Args) -> Result<()> {
     let t0 = Instant::now();
-    for out in [&args.output, &args.explain].into_iter().flatten() {
+    for out in [&args.output, &args.explain, &args.png]
+        .into_iter()
+        .flatten()
+    {
         if out == &args.mesh {
             bail!("output {} would overwrite the input mesh", out.display());
         }
@@ -103,6 +110,25 @@ pub fn run(args: Args) -> Result<()> {
             "[{:6.2}s] wrote {}",
             t0.elapsed().as_secs_f64(),
             path.display()
+        );
+    }
+    if let Some(png) = &args.png {
+        let mesh_name = args.mesh.display().to_string();
+        let ex = Explain::new(&seg, &mesh_name, args.preset.name(), threshold, step);
+        crate::render::write_png(
+            &mesh,
+            Some(&seg.labels),
+            Some(&ex),
+            3,
+            (512, 512),
+            false,
+            false,
+            png,
+        )?;
+        eprintln!(
+            "[{:6.2}s] wrote {}",
+            t0.elapsed().as_secs_f64(),
+            png.display()
         );
     }
     let mut sizes = vec![0usize; seg.num_labels as usize];
