@@ -4,6 +4,10 @@ use anyhow::Result;
 use clap::{Parser, Subcommand};
 
 mod features;
+mod fixtures;
+mod golden;
+#[allow(dead_code)] // Until bench-psb calls it.
+mod report;
 
 /// meshseg developer tasks.
 #[derive(Parser)]
@@ -17,10 +21,17 @@ struct Cli {
 enum Command {
     /// Feature points of every benchmark mesh, files to view them, and a per-category table.
     Features(features::Args),
+    /// Generate the test meshes in `fixtures/` (`--check`: fail if the committed ones are stale).
+    Fixtures(fixtures::Args),
+    /// Regenerate the golden preview images of `crates/mesh-render/tests/golden/`
+    /// (`--check`: fail if they are stale).
+    Golden(golden::Args),
 }
 
 fn main() -> Result<()> {
     match Cli::parse().command {
         Command::Features(a) => features::run(a),
+        Command::Fixtures(a) => fixtures::run(a),
+        Command::Golden(a) => golden::run(a),
     }
 }

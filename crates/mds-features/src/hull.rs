@@ -138,6 +138,9 @@ mod tests {
             eigenvalues: vec![1.0; 3],
         };
         let corners = hull_corners(&e);
-        assert_eq!(corners, (first_corner..first_corner + 8).collect::<Vec<_>>());
+        assert_eq!(
+            corners,
+            (first_corner..first_corner + 8).collect::<Vec<_>>()
+        );
     }
 }

@@ -56,7 +56,13 @@ fn three_and_seven_arms() {
         let (mesh, tips) = starfish(4, arms, 1.5);
         let topo = Topology::new(&mesh).unwrap();
         let f = feature_points(&mesh, &topo, &FeatureOptions::DEFAULT).unwrap();
-        assert_tips(&mesh, &topo, &f.vertices(), &tips, 0.05 * mesh.total_area().sqrt());
+        assert_tips(
+            &mesh,
+            &topo,
+            &f.vertices(),
+            &tips,
+            0.05 * mesh.total_area().sqrt(),
+        );
     }
 }
 
@@ -72,7 +78,12 @@ fn sphere_gives_no_features() {
     // only survivors, and they barely stand out: the protrusion test removes them.
     let paper = feature_points(&mesh, &topo, &FeatureOptions::PAPER).unwrap();
     assert!(paper.points.len() <= 12, "{:?}", paper.points);
-    assert!(paper.points.iter().all(|p| p.vertex.0 < 12 && p.protrusion < 0.1));
+    assert!(
+        paper
+            .points
+            .iter()
+            .all(|p| p.vertex.0 < 12 && p.protrusion < 0.1)
+    );
 }
 
 #[test]
@@ -87,10 +98,10 @@ fn tiny_and_degenerate_meshes_are_not_errors() {
         &[[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]],
     )
     .unwrap();
-    let tri = TriMesh::from_arrays(&[[0.0; 3], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]], &[[0, 1, 2]])
-        .unwrap();
-    let flat = TriMesh::from_arrays(&[[0.0; 3], [1.0, 0.0, 0.0], [2.0, 0.0, 0.0]], &[[0, 1, 2]])
-        .unwrap();
+    let tri =
+        TriMesh::from_arrays(&[[0.0; 3], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]], &[[0, 1, 2]]).unwrap();
+    let flat =
+        TriMesh::from_arrays(&[[0.0; 3], [1.0, 0.0, 0.0], [2.0, 0.0, 0.0]], &[[0, 1, 2]]).unwrap();
     let empty = TriMesh::default();
     for mesh in [tet, tri, flat, empty] {
         let topo = Topology::new(&mesh).unwrap();
@@ -99,7 +110,11 @@ fn tiny_and_degenerate_meshes_are_not_errors() {
         // The paper's radius is shorter than the tetrahedron's edges: each corner is alone in
         // its neighbourhood. Few points, no error.
         let f = feature_points(&mesh, &topo, &FeatureOptions::PAPER).unwrap();
-        assert!(f.points.len() <= mesh.num_vertices().min(4), "{:?}", f.points);
+        assert!(
+            f.points.len() <= mesh.num_vertices().min(4),
+            "{:?}",
+            f.points
+        );
     }
 }
 
@@ -114,8 +129,14 @@ fn features_per_component() {
     assert_eq!(f.fields.components.len(), 2);
     let (in_a, in_b): (Vec<&mds_features::FeaturePoint>, Vec<_>) =
         f.points.iter().partition(|p| p.vertex.0 < n);
-    assert!(in_a.iter().all(|p| p.component == f.fields.components[0].component));
-    assert!(in_b.iter().all(|p| p.component == f.fields.components[1].component));
+    assert!(
+        in_a.iter()
+            .all(|p| p.component == f.fields.components[0].component)
+    );
+    assert!(
+        in_b.iter()
+            .all(|p| p.component == f.fields.components[1].component)
+    );
     let tips: Vec<u32> = tips_a
         .iter()
         .copied()
@@ -177,7 +198,11 @@ fn mean_distance_approximation_is_close() {
     for i in (0..c.vertices.len()).step_by(211) {
         let exact = exact_mean_distance(&mesh, &topo, c, i);
         let rel = (c.mean_distance[i] - exact).abs() / exact;
-        assert!(rel < 0.01, "vertex {i}: {} vs exact {exact}", c.mean_distance[i]);
+        assert!(
+            rel < 0.01,
+            "vertex {i}: {} vs exact {exact}",
+            c.mean_distance[i]
+        );
     }
 }
 
@@ -206,12 +231,13 @@ fn bad_inputs_are_typed_errors() {
 fn two_dimensional_embedding_also_finds_a_planar_star() {
     let (mesh, tips) = starfish(4, 5, 1.5);
     let topo = Topology::new(&mesh).unwrap();
-    let f = feature_points(
+    let f = feature_points(&mesh, &topo, &FeatureOptions::DEFAULT.with_mds_dimension(2)).unwrap();
+    assert!(f.embedding.components[0].eigenvalues.len() <= 2);
+    assert_tips(
         &mesh,
         &topo,
-        &FeatureOptions::DEFAULT.with_mds_dimension(2),
-    )
-    .unwrap();
-    assert!(f.embedding.components[0].eigenvalues.len() <= 2);
-    assert_tips(&mesh, &topo, &f.vertices(), &tips, 0.05 * mesh.total_area().sqrt());
+        &f.vertices(),
+        &tips,
+        0.05 * mesh.total_area().sqrt(),
+    );
 }

@@ -1,4 +1,5 @@
 //! Synthetic test meshes: an icosphere, optionally pushed out along a few directions into arms.
+#![allow(dead_code)] // Each test file uses a different subset.
 
 use std::collections::HashMap;
 

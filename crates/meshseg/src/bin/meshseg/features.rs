@@ -4,7 +4,7 @@ use std::io::Write;
 use std::path::PathBuf;
 
 use anyhow::{Context, Result, bail};
-use meshseg::features::{FeatureOptions, feature_points};
+use meshseg::mds_features::{FeatureOptions, feature_points};
 use meshseg::mesh::io::write_atomic;
 use meshseg::mesh::{Topology, read_mesh};
 use serde_json::json;
@@ -53,12 +53,19 @@ pub fn run(args: Args) -> Result<()> {
             writeln!(w, "comment feature points of {}", args.mesh.display())?;
             writeln!(w, "element vertex {}", points.len())?;
             writeln!(w, "property double x\nproperty double y\nproperty double z")?;
-            writeln!(w, "property uchar red\nproperty uchar green\nproperty uchar blue")?;
+            writeln!(
+                w,
+                "property uchar red\nproperty uchar green\nproperty uchar blue"
+            )?;
             writeln!(w, "property int vertex_index\nproperty double score")?;
             writeln!(w, "end_header")?;
             for p in points {
                 let q = p.position;
-                writeln!(w, "{} {} {} 230 30 30 {} {}", q.x, q.y, q.z, p.vertex.0, p.score)?;
+                writeln!(
+                    w,
+                    "{} {} {} 230 30 30 {} {}",
+                    q.x, q.y, q.z, p.vertex.0, p.score
+                )?;
             }
             Ok(())
         })?;

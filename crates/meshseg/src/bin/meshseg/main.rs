@@ -6,8 +6,13 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
 
+mod convert;
+mod eval;
 mod features;
 mod info;
+mod plot;
+mod render;
+mod segment;
 
 /// Segment triangle meshes into their salient parts (marching-plane method) and score
 /// segmentations against the Princeton Segmentation Benchmark.
@@ -24,6 +29,17 @@ enum Command {
     Info(info::Args),
     /// Print the prominent feature points (tips of salient parts; paper section 3.1).
     Features(features::Args),
+    /// Convert a mesh between formats, optionally coloured by a segmentation (--seg).
+    Convert(convert::Args),
+    /// Segment a mesh into its body (label 0) and salient parts (marching-plane method).
+    Segment(segment::Args),
+    /// Score a segmentation against reference segmentations with the Princeton Segmentation
+    /// Benchmark's metrics (CD, HD, Rm, Rf, RI, GCE, LCE, GCEf, LCEf).
+    Eval(eval::Args),
+    /// Draw a PNG preview of a mesh coloured by segment, from several views.
+    Render(render::Args),
+    /// Plot cross-section areas and R_k along the marching paths of an explain file.
+    Plot(plot::Args),
 }
 
 fn main() -> ExitCode {
@@ -38,6 +54,11 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Command::Info(a) => info::run(a),
         Command::Features(a) => features::run(a),
+        Command::Convert(a) => convert::run(a),
+        Command::Segment(a) => segment::run(a),
+        Command::Eval(a) => eval::run(a),
+        Command::Render(a) => render::run(a),
+        Command::Plot(a) => plot::run(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
