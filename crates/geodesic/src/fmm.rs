@@ -55,6 +55,25 @@ pub struct FmmOptions {
     ///
     /// Default value: empty.
     pub targets: Vec<VertexId>,
+    /// The two-point update across a triangle: see [`Update`].
+    ///
+    /// Default value: [`Update::PointSource`].
+    pub update: Update,
+}
+
+/// The two-point update rule of [`fmm_with`].
+#[derive(Copy, Clone, Debug, PartialEq, Eq, Hash)]
+#[non_exhaustive]
+pub enum Update {
+    /// Kimmel & Sethian's planar wavefront through the two known corners, with their
+    /// causality condition. First-order accurate.
+    Planar,
+    /// A point-source (circular) wavefront: the virtual source at distances `T_A`, `T_B` from
+    /// the two known corners, unfolded into the triangle's plane; accepted when the straight
+    /// ray from it to the updated corner crosses the opposite edge (the same causality
+    /// condition), else the planar update is tried. Exact on flat meshes for a point source;
+    /// on the benchmark meshes its error is lower than the planar one's (see the crate docs).
+    PointSource,
 }
 
 impl FmmOptions {
@@ -62,11 +81,18 @@ impl FmmOptions {
     pub const DEFAULT: Self = Self {
         max_distance: f64::INFINITY,
         targets: Vec::new(),
+        update: Update::PointSource,
     };
 
     /// Sets [`Self::max_distance`].
     pub const fn with_max_distance(mut self, max_distance: f64) -> Self {
         self.max_distance = max_distance;
+        self
+    }
+
+    /// Sets [`Self::update`].
+    pub const fn with_update(mut self, update: Update) -> Self {
+        self.update = update;
         self
     }
 
@@ -188,23 +214,50 @@ pub fn fmm_many(mesh: &TriMesh, topo: &Topology, sources: &[VertexId]) -> Vec<Ve
     FmmSolver::new(mesh, topo).solve_many(sources)
 }
 
-/// A neighbour along a mesh edge.
-#[derive(Copy, Clone, Debug)]
-struct Nbr {
-    v: u32,
-    len: f64,
+/// Per-face data for the marching loop, one cache line per face.
+///
+/// `frame[k]` places corner `k` at the origin, corner `k + 1` at `(la, 0)` and corner `k + 2`
+/// at `(bx, by)` with `by > 0`; `len[k]` is the length of the edge from corner `k` to corner
+/// `k + 1`. Bit `k` of `skip` marks a corner without a two-point update from this face (split
+/// by a virtual vertex, or degenerate). `f32` is ample for the geometry (relative rounding
+/// 6e-8, far below the discretisation error) and halves the memory traffic.
+#[derive(Copy, Clone, Debug, Default)]
+#[repr(C, align(64))]
+struct FaceRec {
+    v: [u32; 3],
+    len: [f32; 3],
+    frame: [[f32; 3]; 3],
+    skip: u32,
 }
 
-/// A two-point update triggered when its vertex `u` (the CSR row) is frozen: vertex `c` is
-/// updated from `u` and `o` (which must be frozen already). `(p, r, s)` is the inverse Gram
-/// matrix of `(u - c, o - c)`: `[[p, r], [r, s]]`.
+/// One face around a vertex `u` (the CSR row), with what freezing `u` needs to update the
+/// face's two other corners `a` and `b` (counter-clockwise after `u`): the side lengths
+/// `|ua|`, `|ub|`, `|ab|` and twice the area, from which the 2D frames of corners `a` and `b`
+/// follow with a few flops. 24 bytes, stored per vertex, so that the marching loop reads
+/// little memory and reads it sequentially. The sign bit of `lab` (of `area2`) set means "no
+/// two-point update of `a` (of `b`) from this face" (split by a virtual vertex, or degenerate).
+#[derive(Copy, Clone, Debug, Default)]
+#[repr(C)]
+struct Wedge {
+    a: u32,
+    b: u32,
+    la: f32,
+    lb: f32,
+    lab: f32,
+    area2: f32,
+}
+
+/// A two-point update through a virtual triangle of a split obtuse corner, triggered when
+/// its vertex (the CSR row) is frozen: `c` is updated from the trigger and `o`. The frame is
+/// that of the virtual triangle `(c, first, second)` as in [`FaceRec`]; `l` is the unfolded
+/// distance between `first` and `second`; `first` says whether the trigger is `first`.
 #[derive(Copy, Clone, Debug)]
-struct Trig {
+struct Virt {
     c: u32,
     o: u32,
-    p: f64,
-    r: f64,
-    s: f64,
+    frame: [f32; 3],
+    l: f32,
+    first: bool,
 }
 
 /// Per-mesh geometry for fast marching, computed once and shared by any number of queries
@@ -212,29 +265,31 @@ struct Trig {
 #[derive(Clone, Debug)]
 pub struct FmmSolver<'a> {
     mesh: &'a TriMesh,
-    nbr_off: Vec<u32>,
-    nbr: Vec<Nbr>,
-    trig_off: Vec<u32>,
-    trig: Vec<Trig>,
+    wedge_off: Vec<u32>,
+    wedges: Vec<Wedge>,
+    virt_off: Vec<u32>,
+    virt: Vec<Virt>,
     obtuse_corners: usize,
     unfolded_corners: usize,
 }
 
-/// Inverse of the Gram matrix of `(a, b)`, or `None` if they are (nearly) parallel.
-fn inverse_gram(aa: f64, ab: f64, bb: f64) -> Option<(f64, f64, f64)> {
-    let det = aa * bb - ab * ab;
-    if det.is_nan() || det <= 1e-12 * aa * bb || !det.is_finite() {
-        return None;
+/// The 2D frame of the triangle `(origin, p, q)` given in any 2D coordinates, rotated so that
+/// `p` lies on the positive x axis: `(|p|, qx, qy)`, or `None` if degenerate or not
+/// counter-clockwise.
+fn frame_2d(p: [f64; 2], q: [f64; 2]) -> Option<[f32; 3]> {
+    let lp = (p[0] * p[0] + p[1] * p[1]).sqrt();
+    let lq = (q[0] * q[0] + q[1] * q[1]).sqrt();
+    let qx = (p[0] * q[0] + p[1] * q[1]) / lp;
+    let qy = (p[0] * q[1] - p[1] * q[0]) / lp;
+    if lp.is_finite() && lq.is_finite() && qy > 1e-6 * lp.max(lq) {
+        Some([lp as f32, qx as f32, qy as f32])
+    } else {
+        None
     }
-    let inv = 1.0 / det;
-    Some((bb * inv, -ab * inv, aa * inv))
 }
 
-/// `(C, A, B, Q)` for one update stencil: `Q` the inverse Gram matrix of `(A - C, B - C)`.
-type Stencil = (u32, u32, u32, (f64, f64, f64));
-
 impl<'a> FmmSolver<'a> {
-    /// Precomputes edge lengths, the update geometry of every face corner and the virtual
+    /// Precomputes edge lengths, the 2D geometry of every face corner and the virtual
     /// triangles of obtuse corners.
     ///
     /// # Panics
@@ -252,92 +307,110 @@ impl<'a> FmmSolver<'a> {
         );
         let pos = mesh.positions();
         let n = mesh.num_vertices();
-        let (off, vv, ve) = topo.vertex_graph();
-        let edge_len: Vec<f64> = topo
-            .edges()
-            .iter()
-            .map(|&[a, b]| (pos[b as usize] - pos[a as usize]).length())
-            .collect();
-        let nbr: Vec<Nbr> = vv
-            .iter()
-            .zip(ve)
-            .map(|(&v, &e)| Nbr {
-                v,
-                len: edge_len[e as usize],
-            })
-            .collect();
-        let nbr_off = off.to_vec();
-
-        // Stencils (C, A, B) with the inverse Gram matrix of (A - C, B - C).
         let faces = mesh.faces();
         let ff = topo.face_neighbors_raw();
-        let mut stencils: Vec<Stencil> = Vec::with_capacity(3 * faces.len() + 64);
+        let mut recs = vec![FaceRec::default(); faces.len()];
+        // (c, first, second, frame, unfolded |first second|)
+        let mut virt_list: Vec<(u32, u32, u32, [f32; 3], f32)> = Vec::new();
         let mut obtuse_corners = 0;
         let mut unfolded_corners = 0;
         for (f, tri) in faces.iter().enumerate() {
+            let rec = &mut recs[f];
+            rec.v = *tri;
             for k in 0..3 {
                 let (c, a, b) = (tri[k], tri[(k + 1) % 3], tri[(k + 2) % 3]);
-                if c == a || c == b || a == b {
-                    continue;
-                }
+                rec.len[k] = (pos[a as usize] - pos[c as usize]).length() as f32;
                 let ea = pos[a as usize] - pos[c as usize];
                 let eb = pos[b as usize] - pos[c as usize];
-                let (aa, ab, bb) = (ea.dot(ea), ea.dot(eb), eb.dot(eb));
-                if ab < 0.0 {
+                let la = ea.length();
+                let lb = eb.length();
+                let cos = ea.dot(eb) / (la * lb);
+                let sin = (1.0 - cos * cos).max(0.0).sqrt();
+                let a2 = [la, 0.0];
+                let b2 = [lb * cos, lb * sin];
+                let Some(fr) = frame_2d(a2, b2).filter(|_| c != a && c != b && a != b) else {
+                    rec.skip |= 1 << k;
+                    continue;
+                };
+                rec.frame[k] = fr;
+                if cos < 0.0 {
                     obtuse_corners += 1;
                     if let Some((d, d2)) = unfold(pos, faces, ff, f, k) {
-                        // 2D frame: C at the origin, A on the x axis.
-                        let la = aa.sqrt();
-                        let a2 = [la, 0.0];
-                        let cos = ab / (la * bb.sqrt());
-                        let sin = (1.0 - cos * cos).max(0.0).sqrt();
-                        let lb = bb.sqrt();
-                        let b2 = [lb * cos, lb * sin];
-                        let dot = |x: [f64; 2], y: [f64; 2]| x[0] * y[0] + x[1] * y[1];
-                        let q1 = inverse_gram(dot(a2, a2), dot(a2, d2), dot(d2, d2));
-                        let q2 = inverse_gram(dot(d2, d2), dot(d2, b2), dot(b2, b2));
-                        if let (Some(q1), Some(q2)) = (q1, q2) {
+                        let f1 = frame_2d(a2, d2);
+                        let f2 = frame_2d(d2, b2);
+                        if let (Some(f1), Some(f2)) = (f1, f2) {
+                            let dist2 = |x: [f64; 2], y: [f64; 2]| {
+                                ((x[0] - y[0]).powi(2) + (x[1] - y[1]).powi(2)).sqrt() as f32
+                            };
                             unfolded_corners += 1;
-                            stencils.push((c, a, d, q1));
-                            stencils.push((c, d, b, q2));
-                            continue;
+                            rec.skip |= 1 << k;
+                            virt_list.push((c, a, d, f1, dist2(a2, d2)));
+                            virt_list.push((c, d, b, f2, dist2(d2, b2)));
                         }
                     }
                 }
-                if let Some(q) = inverse_gram(aa, ab, bb) {
-                    stencils.push((c, a, b, q));
-                }
             }
         }
-        // Each stencil is triggered by either of its two known vertices.
-        let mut trig_off = vec![0u32; n + 1];
-        for &(_, a, b, _) in &stencils {
-            trig_off[a as usize + 1] += 1;
-            trig_off[b as usize + 1] += 1;
+        let mut wedge_off = Vec::with_capacity(n + 1);
+        wedge_off.push(0u32);
+        let mut wedges = Vec::with_capacity(3 * faces.len());
+        for v in 0..n {
+            for &f in topo.vertex_faces(VertexId::new(v)) {
+                let rec = &recs[f as usize];
+                let Some(k) = (0..3).find(|&k| rec.v[k] as usize == v) else {
+                    continue;
+                };
+                let (k1, k2) = (NEXT[k], NEXT[NEXT[k]]);
+                let skip_a = (rec.skip >> k1) & 1 != 0;
+                let skip_b = (rec.skip >> k2) & 1 != 0;
+                let sign = |x: f32, neg: bool| if neg { -x } else { x };
+                // Twice the area from corner k's frame (la * by).
+                let area2 = rec.frame[k][0] * rec.frame[k][2];
+                wedges.push(Wedge {
+                    a: rec.v[k1],
+                    b: rec.v[k2],
+                    la: rec.len[k],
+                    lb: rec.len[k2],
+                    lab: sign(rec.len[k1], skip_a),
+                    area2: sign(area2, skip_b),
+                });
+            }
+            wedge_off.push(wedges.len() as u32);
+        }
+        drop(recs);
+        // Each virtual triangle is triggered by either of its two known vertices.
+        let mut virt_off = vec![0u32; n + 1];
+        for &(_, a, b, _, _) in &virt_list {
+            virt_off[a as usize + 1] += 1;
+            virt_off[b as usize + 1] += 1;
         }
         for i in 0..n {
-            trig_off[i + 1] += trig_off[i];
+            virt_off[i + 1] += virt_off[i];
         }
-        let mut fill = trig_off.clone();
-        let mut trig = vec![
-            Trig {
-                c: 0,
-                o: 0,
-                p: 0.0,
-                r: 0.0,
-                s: 0.0
+        let mut fill = virt_off.clone();
+        let blank = Virt {
+            c: 0,
+            o: 0,
+            frame: [0.0; 3],
+            l: 0.0,
+            first: false,
+        };
+        let mut virt = vec![blank; virt_off[n] as usize];
+        for &(c, a, b, frame, l) in &virt_list {
+            virt[fill[a as usize] as usize] = Virt {
+                c,
+                o: b,
+                frame,
+                l,
+                first: true,
             };
-            trig_off[n] as usize
-        ];
-        for &(c, a, b, (p, r, s)) in &stencils {
-            trig[fill[a as usize] as usize] = Trig { c, o: b, p, r, s };
             fill[a as usize] += 1;
-            trig[fill[b as usize] as usize] = Trig {
+            virt[fill[b as usize] as usize] = Virt {
                 c,
                 o: a,
-                p: s,
-                r,
-                s: p,
+                frame,
+                l,
+                first: false,
             };
             fill[b as usize] += 1;
         }
@@ -350,10 +423,10 @@ impl<'a> FmmSolver<'a> {
         );
         Self {
             mesh,
-            nbr_off,
-            nbr,
-            trig_off,
-            trig,
+            wedge_off,
+            wedges,
+            virt_off,
+            virt,
             obtuse_corners,
             unfolded_corners,
         }
@@ -368,95 +441,175 @@ impl<'a> FmmSolver<'a> {
     /// Distances from `sources` with the stop rules of `options` (see [`fmm_with`]).
     pub fn solve(&self, sources: &[Source], options: &FmmOptions) -> Vec<f64> {
         let n = self.mesh.num_vertices();
+        // Frozen vertices hold their distance negated (sign bit set, also for 0 as -0.0), so
+        // one load tells both the value and the state.
         let mut dist = vec![f64::INFINITY; n];
-        let mut state = vec![FAR; n];
-        let mut heap = BinaryHeap::with_capacity(64);
-        for s in sources {
-            if let Err(e) = check_source(self.mesh, s) {
-                tracing::warn!("fast marching: ignoring source: {e}");
-                continue;
-            }
-            match *s {
-                Source::Vertex(v) => {
-                    let v = v.to_usize();
-                    if dist[v] > 0.0 {
-                        dist[v] = 0.0;
-                        heap.push(Entry {
-                            dist: 0.0,
-                            v: v as u32,
-                        });
-                    }
+        // With several sources, each vertex remembers which source's front gave it its value
+        // (`label`), and two-point updates only combine values of the same front: a triangle
+        // whose known corners lie on different fronts has no single wavefront through it.
+        let mut label: Vec<u32> = Vec::new();
+        let mut heap = BinaryHeap::with_capacity(256);
+        let valid: Vec<&Source> = sources
+            .iter()
+            .filter(|s| match check_source(self.mesh, s) {
+                Ok(()) => true,
+                Err(e) => {
+                    tracing::warn!("fast marching: ignoring source: {e}");
+                    false
                 }
+            })
+            .collect();
+        let labelled = valid.len() > 1;
+        if labelled {
+            label = vec![u32::MAX; n];
+        }
+        for (i, s) in valid.iter().enumerate() {
+            let mut seed = |v: u32, d: f64| {
+                if d < dist[v as usize] {
+                    dist[v as usize] = d;
+                    if labelled {
+                        label[v as usize] = i as u32;
+                    }
+                    heap.push(Entry { dist: d, v });
+                }
+            };
+            match **s {
+                Source::Vertex(v) => seed(v.0, 0.0),
                 Source::Point { face, barycentric } => {
                     let tri = self.mesh.faces()[face.to_usize()];
                     let pos = self.mesh.positions();
                     let p: DVec3 = (0..3).map(|i| barycentric[i] * pos[tri[i] as usize]).sum();
                     for &c in &tri {
-                        let d = (pos[c as usize] - p).length();
-                        if d < dist[c as usize] {
-                            dist[c as usize] = d;
-                            heap.push(Entry { dist: d, v: c });
-                        }
+                        seed(c, (pos[c as usize] - p).length());
                     }
                 }
             }
         }
+        let mut is_target = Vec::new();
         let mut targets_left = 0usize;
-        for &t in &options.targets {
-            if let Some(st) = state.get_mut(t.to_usize())
-                && *st & TARGET == 0
-            {
-                *st |= TARGET;
-                targets_left += 1;
+        if !options.targets.is_empty() {
+            is_target = vec![false; n];
+            for &t in &options.targets {
+                if let Some(x) = is_target.get_mut(t.to_usize())
+                    && !*x
+                {
+                    *x = true;
+                    targets_left += 1;
+                }
             }
         }
-        let stop_on_targets = targets_left > 0;
-        let max = options.max_distance;
+        let mut march = March {
+            dist: &mut dist,
+            label: &mut label,
+            heap: &mut heap,
+            is_target: &is_target,
+            targets_left,
+            max: options.max_distance,
+            planar: options.update == Update::Planar,
+        };
+        if labelled {
+            self.march::<true>(&mut march);
+        } else {
+            self.march::<false>(&mut march);
+        }
+        for d in &mut dist {
+            *d = if d.is_sign_negative() {
+                -*d
+            } else {
+                f64::INFINITY
+            };
+        }
+        dist
+    }
+
+    /// The marching loop; `LABELS` enables the same-front rule of several sources.
+    #[inline(never)]
+    fn march<const LABELS: bool>(&self, m: &mut March<'_>) {
+        let dist = &mut *m.dist;
+        let label = &mut *m.label;
+        let heap = &mut *m.heap;
+        let stop_on_targets = m.targets_left > 0;
+        let mut targets_left = m.targets_left;
+        let (max, planar) = (m.max, m.planar);
+        let same = |label: &[u32], x: usize, y: usize| !LABELS || label[x] == label[y];
         while let Some(Entry { dist: d, v: u }) = heap.pop() {
             let ui = u as usize;
-            if state[ui] & FROZEN != 0 || d > dist[ui] {
-                continue;
+            let x = dist[ui];
+            if x.is_sign_negative() || d > x {
+                continue; // stale entry
             }
             if d > max {
                 break;
             }
-            state[ui] |= FROZEN;
-            if state[ui] & TARGET != 0 {
+            dist[ui] = -d;
+            if stop_on_targets && m.is_target[ui] {
                 targets_left -= 1;
-                if stop_on_targets && targets_left == 0 {
+                if targets_left == 0 {
                     break;
                 }
             }
-            let (lo, hi) = (self.nbr_off[ui] as usize, self.nbr_off[ui + 1] as usize);
-            for nb in &self.nbr[lo..hi] {
-                let w = nb.v as usize;
-                if state[w] & FROZEN == 0 {
-                    let nd = d + nb.len;
-                    if nd < dist[w] {
-                        dist[w] = nd;
-                        heap.push(Entry { dist: nd, v: nb.v });
+            let (lo, hi) = (self.wedge_off[ui] as usize, self.wedge_off[ui + 1] as usize);
+            for w in &self.wedges[lo..hi] {
+                let (a, b) = (w.a as usize, w.b as usize);
+                let (xa, xb) = (dist[a], dist[b]);
+                let (fa, fb) = (xa.is_sign_negative(), xb.is_sign_negative());
+                let (la, lb) = (w.la as f64, w.lb as f64);
+                if !fa {
+                    let mut nd = d + la;
+                    if fb && w.lab.is_sign_positive() && same(label, ui, b) {
+                        // Corner a: b on the x axis, then u.
+                        let lab = w.lab as f64;
+                        let area2 = w.area2.abs() as f64;
+                        let bx = (lab * lab + la * la - lb * lb) / (2.0 * lab);
+                        let frame = [lab, bx, area2 / lab];
+                        nd = nd.min(two_point(-xb, d, frame, lb, planar));
+                    }
+                    if nd < xa {
+                        dist[a] = nd;
+                        if LABELS {
+                            label[a] = label[ui];
+                        }
+                        heap.push(Entry { dist: nd, v: w.a });
+                    }
+                }
+                if !fb {
+                    let mut nd = d + lb;
+                    if fa && w.area2.is_sign_positive() && same(label, ui, a) {
+                        // Corner b: u on the x axis, then a.
+                        let lab = w.lab.abs() as f64;
+                        let area2 = w.area2 as f64;
+                        let bx = (lb * lb + lab * lab - la * la) / (2.0 * lb);
+                        let frame = [lb, bx, area2 / lb];
+                        nd = nd.min(two_point(d, -xa, frame, la, planar));
+                    }
+                    if nd < xb {
+                        dist[b] = nd;
+                        if LABELS {
+                            label[b] = label[ui];
+                        }
+                        heap.push(Entry { dist: nd, v: w.b });
                     }
                 }
             }
-            let (lo, hi) = (self.trig_off[ui] as usize, self.trig_off[ui + 1] as usize);
-            for tr in &self.trig[lo..hi] {
-                let c = tr.c as usize;
-                let o = tr.o as usize;
-                if state[c] & FROZEN == 0 && state[o] & FROZEN != 0 {
-                    let nd = two_point(d, dist[o], tr.p, tr.r, tr.s);
-                    if nd < dist[c] {
+            let (lo, hi) = (self.virt_off[ui] as usize, self.virt_off[ui + 1] as usize);
+            for vt in &self.virt[lo..hi] {
+                let (c, o) = (vt.c as usize, vt.o as usize);
+                let xc = dist[c];
+                let xo = dist[o];
+                if !xc.is_sign_negative() && xo.is_sign_negative() && same(label, ui, o) {
+                    let (ta, tb) = if vt.first { (d, -xo) } else { (-xo, d) };
+                    let frame = vt.frame.map(f64::from);
+                    let nd = two_point(ta, tb, frame, vt.l as f64, planar);
+                    if nd < xc {
                         dist[c] = nd;
-                        heap.push(Entry { dist: nd, v: tr.c });
+                        if LABELS {
+                            label[c] = label[ui];
+                        }
+                        heap.push(Entry { dist: nd, v: vt.c });
                     }
                 }
             }
         }
-        for (d, st) in dist.iter_mut().zip(&state) {
-            if st & FROZEN == 0 {
-                *d = f64::INFINITY;
-            }
-        }
-        dist
     }
 
     /// One single-source field per source, in parallel (see [`fmm_many`]).
@@ -468,19 +621,77 @@ impl<'a> FmmSolver<'a> {
     }
 }
 
-const FAR: u8 = 0;
-const FROZEN: u8 = 1;
-const TARGET: u8 = 2;
+const NEXT: [usize; 3] = [1, 2, 0];
 
-/// The two-point update of `c` from `u` (value `du`, just frozen) and `o` (value `dov <= du`).
+/// The state of one marching run.
+struct March<'a> {
+    dist: &'a mut Vec<f64>,
+    label: &'a mut Vec<u32>,
+    heap: &'a mut BinaryHeap<Entry>,
+    is_target: &'a [bool],
+    targets_left: usize,
+    max: f64,
+    planar: bool,
+}
+
+/// How far beyond the opposite edge (as a fraction of its length) the ray from the virtual
+/// point source may cross it for [`Update::PointSource`] to be accepted.
+///
+/// With 0 (the strict causality condition) a vertex whose ray arrives through a sliver face
+/// whose far corner is frozen after it falls back to a worse update, and the error spreads
+/// downstream. Accepting rays that pass just outside the triangle (through the neighbouring
+/// face, which on a smooth surface is nearly coplanar) fixes most such cases. Chosen on PSB
+/// meshes 1 and 305 against exact geodesics (mean error relative to the largest distance,
+/// 3 sources each): 0 → 0.169 % / 0.108 %, 0.3 → 0.119 % / 0.073 %, 0.5 → 0.073 % / 0.047 %,
+/// 0.6 → 0.073 % / 0.061 %, 1 → 0.213 % / 0.199 % (larger values admit rays through faces that
+/// bend away and underestimate).
+pub const RAY_TOLERANCE: f64 = 0.5;
+
+/// The two-point update of corner `C` at the origin of `frame = (la, bx, by)` (`A = (la, 0)`,
+/// `B = (bx, by)`, `by > 0`) from the frozen values `ta` at `A` and `tb` at `B`; `l = |AB|`.
 /// Returns `f64::INFINITY` when the causality condition fails.
 #[inline(always)]
-fn two_point(du: f64, dov: f64, p: f64, r: f64, s: f64) -> f64 {
-    // Values relative to du: delta = (0, x).
-    let x = dov - du;
-    let a = p + 2.0 * r + s;
-    let b = (r + s) * x;
-    let c = s * x * x - 1.0;
+fn two_point(ta: f64, tb: f64, frame: [f64; 3], l: f64, planar: bool) -> f64 {
+    let [la, bx, by] = frame;
+    let tmax = ta.max(tb);
+    if !planar {
+        // Point-source wavefront: the virtual source S with |SA| = ta, |SB| = tb on the far
+        // side of AB; accepted if S lies in the cone of C (the segment SC crosses AB).
+        let il = 1.0 / l;
+        let s = ((ta - tb) * (ta + tb) + l * l) * (0.5 * il);
+        let h2 = (ta - s) * (ta + s);
+        if h2 >= 0.0 {
+            let h = h2.sqrt();
+            let (ex, ey) = ((bx - la) * il, by * il);
+            // The unit normal of AB pointing away from C is (ey, -ex).
+            let sx = la + s * ex + h * ey;
+            let sy = s * ey - h * ex;
+            // Where the ray from S to C crosses the line AB, as A + lambda (B - A): inside
+            // the triangle for lambda in [0, 1], slightly beyond it within the tolerance.
+            let (abx, aby) = (bx - la, by);
+            let den = sx * aby - sy * abx; // S × AB
+            let mu = (la * aby) / den; // (A × AB) / (S × AB): P = mu S
+            let lambda = ((mu * sx - la) * abx + mu * sy * aby) * (il * il);
+            let tol = RAY_TOLERANCE;
+            if mu > 0.0 && mu <= 1.0 && lambda >= -tol && lambda <= 1.0 + tol {
+                let t = (sx * sx + sy * sy).sqrt();
+                if t >= tmax {
+                    return t;
+                }
+            }
+        }
+    }
+    // Planar wavefront (Kimmel & Sethian): T(x) = ta + t + n·(x - C) with |n| = 1; with
+    // Q = (EᵀE)⁻¹ for E = [A, B] and values relative to ta: delta = (0, x).
+    let det = la * la * by * by;
+    let idet = 1.0 / det;
+    let p = (bx * bx + by * by) * idet;
+    let r = -la * bx * idet;
+    let q = la * la * idet;
+    let x = tb - ta;
+    let a = p + 2.0 * r + q;
+    let b = (r + q) * x;
+    let c = q * x * x - 1.0;
     let disc = b * b - a * c;
     if disc < 0.0 {
         return f64::INFINITY;
@@ -488,9 +699,9 @@ fn two_point(du: f64, dov: f64, p: f64, r: f64, s: f64) -> f64 {
     let t = (b + disc.sqrt()) / a;
     // n = E w with w = Q (delta - t 1); the characteristic -n must lie in the cone: w <= 0.
     let w1 = -p * t + r * (x - t);
-    let w2 = -r * t + s * (x - t);
-    if t >= 0.0 && w1 <= 0.0 && w2 <= 0.0 {
-        du + t
+    let w2 = -r * t + q * (x - t);
+    if ta + t >= tmax && w1 <= 0.0 && w2 <= 0.0 {
+        ta + t
     } else {
         f64::INFINITY
     }

@@ -57,5 +57,5 @@ mod path;
 
 pub use dijkstra::dijkstra;
 pub use error::GeodesicError;
-pub use fmm::{FmmOptions, FmmSolver, Source, check_sources, fmm, fmm_many, fmm_with};
+pub use fmm::{FmmOptions, FmmSolver, Source, Update, check_sources, fmm, fmm_many, fmm_with};
 pub use path::{GeodesicPath, Location, SurfacePoint, resample, trace_path};
