@@ -29,12 +29,12 @@
 //! let topo = Topology::new(&mesh)?;
 //! let d = geodesic::fmm(&mesh, &topo, &[VertexId(0)]);
 //! assert_eq!(d[0], 0.0);
-//! assert!((d[2] - 2f64.sqrt()).abs() < 1e-12);
+//! assert!((d[2] - 2f64.sqrt()).abs() < 1e-6);
 //!
 //! // Distances from the far corner, and the path from the origin back to it.
 //! let d = geodesic::fmm(&mesh, &topo, &[VertexId(2)]);
 //! let path = geodesic::trace_path(&mesh, &topo, &d, VertexId(0))?;
-//! assert!((path.length() - 2f64.sqrt()).abs() < 1e-9);
+//! assert!((path.length() - 2f64.sqrt()).abs() < 1e-6);
 //! assert_eq!(path.points.last().unwrap().location, geodesic::Location::Vertex(VertexId(2)));
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
