@@ -531,7 +531,9 @@ impl<'a> FmmSolver<'a> {
         let stop_on_targets = m.targets_left > 0;
         let mut targets_left = m.targets_left;
         let (max, planar) = (m.max, m.planar);
-        let same = |label: &[u32], x: usize, y: usize| !LABELS || label[x] == label[y];
+        // Two corners on different fronts: only the planar update (a plane through both
+        // values is still a fair local model where fronts meet; a single point source is not).
+        let mode = |label: &[u32], x: usize, y: usize| planar || (LABELS && label[x] != label[y]);
         while let Some(Entry { dist: d, v: u }) = heap.pop() {
             let ui = u as usize;
             let x = dist[ui];
@@ -556,13 +558,13 @@ impl<'a> FmmSolver<'a> {
                 let (la, lb) = (w.la as f64, w.lb as f64);
                 if !fa {
                     let mut nd = d + la;
-                    if fb && w.lab.is_sign_positive() && same(label, ui, b) {
+                    if fb && w.lab.is_sign_positive() {
                         // Corner a: b on the x axis, then u.
                         let lab = w.lab as f64;
                         let area2 = w.area2.abs() as f64;
                         let bx = (lab * lab + la * la - lb * lb) / (2.0 * lab);
                         let frame = [lab, bx, area2 / lab];
-                        nd = nd.min(two_point(-xb, d, frame, lb, planar));
+                        nd = nd.min(two_point(-xb, d, frame, lb, mode(label, ui, b)));
                     }
                     if nd < xa {
                         dist[a] = nd;
@@ -574,13 +576,13 @@ impl<'a> FmmSolver<'a> {
                 }
                 if !fb {
                     let mut nd = d + lb;
-                    if fa && w.area2.is_sign_positive() && same(label, ui, a) {
+                    if fa && w.area2.is_sign_positive() {
                         // Corner b: u on the x axis, then a.
                         let lab = w.lab.abs() as f64;
                         let area2 = w.area2 as f64;
                         let bx = (lb * lb + lab * lab - la * la) / (2.0 * lb);
                         let frame = [lb, bx, area2 / lb];
-                        nd = nd.min(two_point(d, -xa, frame, la, planar));
+                        nd = nd.min(two_point(d, -xa, frame, la, mode(label, ui, a)));
                     }
                     if nd < xb {
                         dist[b] = nd;
@@ -596,10 +598,10 @@ impl<'a> FmmSolver<'a> {
                 let (c, o) = (vt.c as usize, vt.o as usize);
                 let xc = dist[c];
                 let xo = dist[o];
-                if !xc.is_sign_negative() && xo.is_sign_negative() && same(label, ui, o) {
+                if !xc.is_sign_negative() && xo.is_sign_negative() {
                     let (ta, tb) = if vt.first { (d, -xo) } else { (-xo, d) };
                     let frame = vt.frame.map(f64::from);
-                    let nd = two_point(ta, tb, frame, vt.l as f64, planar);
+                    let nd = two_point(ta, tb, frame, vt.l as f64, mode(label, ui, o));
                     if nd < xc {
                         dist[c] = nd;
                         if LABELS {

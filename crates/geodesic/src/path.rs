@@ -176,7 +176,7 @@ enum Step {
 
 impl Tracer<'_> {
     fn run(&self, from: u32) -> GeodesicPath {
-        let mut points = vec![self.point(Cur::Vertex(from))];
+        let mut trail = vec![Cur::Vertex(from)];
         let mut cur = Cur::Vertex(from);
         let mut value = self.d[from as usize];
         // Every step lowers the value, but a hard cap keeps termination independent of
@@ -204,9 +204,12 @@ impl Tracer<'_> {
             };
             cur = next;
             value = self.value(cur);
-            points.push(self.point(cur));
+            trail.push(cur);
         }
-        GeodesicPath { points }
+        let trail = self.straighten(&trail);
+        GeodesicPath {
+            points: trail.into_iter().map(|c| self.point(c)).collect(),
+        }
     }
 
     fn value(&self, c: Cur) -> f64 {
@@ -406,6 +409,217 @@ impl Tracer<'_> {
             }
         }
         best
+    }
+
+    /// Shortens the traced path within the strip of faces it crosses: every run of edge points
+    /// between two vertices is unfolded into the plane and replaced by the shortest path
+    /// through the same edges (the funnel algorithm), which bends only at strip vertices.
+    fn straighten(&self, trail: &[Cur]) -> Vec<Cur> {
+        let mut out = Vec::with_capacity(trail.len());
+        let mut i = 0;
+        while i < trail.len() {
+            out.push(trail[i]);
+            if !matches!(trail[i], Cur::Vertex(_)) {
+                i += 1;
+                continue;
+            }
+            // The next vertex of the trail.
+            let Some(j) = (i + 1..trail.len()).find(|&j| matches!(trail[j], Cur::Vertex(_))) else {
+                out.extend_from_slice(&trail[i + 1..]);
+                break;
+            };
+            if j > i + 1 {
+                match self.funnel(&trail[i..=j]) {
+                    Some(run) => out.extend(run),
+                    None => out.extend_from_slice(&trail[i + 1..j]),
+                }
+            }
+            i = j;
+        }
+        out
+    }
+
+    /// The shortest path through the edges of `run` (vertex, edge points, vertex), without
+    /// its two end vertices; `None` if the strip cannot be rebuilt.
+    fn funnel(&self, run: &[Cur]) -> Option<Vec<Cur>> {
+        let faces = self.mesh.faces();
+        let pos = self.mesh.positions();
+        let (Cur::Vertex(v0), Cur::Vertex(v1)) = (run[0], run[run.len() - 1]) else {
+            return None;
+        };
+        let edges: Vec<(u32, u32, u32)> = run[1..run.len() - 1]
+            .iter()
+            .map(|c| match *c {
+                Cur::Edge { e, a, b, .. } => Some((e, a, b)),
+                Cur::Vertex(_) => None,
+            })
+            .collect::<Option<_>>()?;
+        let ef = self.topo.edge_faces_raw();
+        let has = |f: u32, v: u32| f != u32::MAX && faces[f as usize].contains(&v);
+        let shares = |f: u32, e: u32| ef[e as usize].contains(&f);
+        // The faces of the strip: one before each edge point and one after the last.
+        let mut strip = Vec::with_capacity(edges.len() + 1);
+        let first = *ef[edges[0].0 as usize].iter().find(|&&f| has(f, v0))?;
+        strip.push(first);
+        for w in edges.windows(2) {
+            let prev = *strip.last()?;
+            let f = *ef[w[0].0 as usize]
+                .iter()
+                .find(|&&f| f != u32::MAX && shares(f, w[1].0) && f != prev)?;
+            strip.push(f);
+        }
+        let last = *ef[edges[edges.len() - 1].0 as usize]
+            .iter()
+            .find(|&&f| has(f, v1) && f != *strip.last().unwrap())?;
+        strip.push(last);
+
+        // Unfold: 2D positions of the current face's corners.
+        let len = |a: u32, b: u32| (pos[a as usize] - pos[b as usize]).length();
+        let tri = faces[first as usize];
+        let (l01, l02, l12) = (
+            len(tri[0], tri[1]),
+            len(tri[0], tri[2]),
+            len(tri[1], tri[2]),
+        );
+        let x2 = (l01 * l01 + l02 * l02 - l12 * l12) / (2.0 * l01);
+        let y2 = (l02 * l02 - x2 * x2).max(0.0).sqrt();
+        let mut cur: [(u32, [f64; 2]); 3] = [
+            (tri[0], [0.0, 0.0]),
+            (tri[1], [l01, 0.0]),
+            (tri[2], [x2, y2]),
+        ];
+        let at = |cur: &[(u32, [f64; 2]); 3], v: u32| cur.iter().find(|c| c.0 == v).map(|c| c.1);
+        let start = at(&cur, v0)?;
+        // Portals (left, right) with their vertices, in travel order.
+        let mut portals: Vec<([f64; 2], [f64; 2], u32, u32)> = Vec::with_capacity(edges.len());
+        let cross = |o: [f64; 2], a: [f64; 2], b: [f64; 2]| {
+            (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
+        };
+        let mut ends: Vec<([f64; 2], [f64; 2])> = Vec::with_capacity(edges.len());
+        for (k, &(_, a, b)) in edges.iter().enumerate() {
+            let (pa, pb) = (at(&cur, a)?, at(&cur, b)?);
+            let apex = cur.iter().find(|c| c.0 != a && c.0 != b)?.1;
+            ends.push((pa, pb));
+            // Seen from the apex of the face we leave, a is on the right if (a, b) turns
+            // counter-clockwise.
+            if cross(apex, pa, pb) > 0.0 {
+                portals.push((pb, pa, b, a));
+            } else {
+                portals.push((pa, pb, a, b));
+            }
+            // Unfold the next face across (a, b), away from the apex.
+            let g = faces[strip[k + 1] as usize];
+            let x = *g.iter().find(|&&v| v != a && v != b)?;
+            let (ra, rb) = (len(a, x), len(b, x));
+            let d = len(a, b);
+            let ex = [(pb[0] - pa[0]) / d, (pb[1] - pa[1]) / d];
+            let mut ey = [-ex[1], ex[0]];
+            if (apex[0] - pa[0]) * ey[0] + (apex[1] - pa[1]) * ey[1] > 0.0 {
+                ey = [-ey[0], -ey[1]];
+            }
+            let s = (ra * ra - rb * rb + d * d) / (2.0 * d);
+            let h = (ra * ra - s * s).max(0.0).sqrt();
+            let px = [pa[0] + s * ex[0] + h * ey[0], pa[1] + s * ex[1] + h * ey[1]];
+            cur = [(a, pa), (b, pb), (x, px)];
+        }
+        let end = at(&cur, v1)?;
+
+        // Simple funnel: corners are (portal index, vertex, 2D position).
+        let n = portals.len();
+        let portal = |i: usize| -> ([f64; 2], [f64; 2], u32, u32) {
+            if i < n {
+                portals[i]
+            } else {
+                (end, end, v1, v1)
+            }
+        };
+        let mut corners: Vec<(usize, u32, [f64; 2])> = Vec::new();
+        let mut apex = start;
+        let (mut left, mut left_i, mut left_v) = (start, usize::MAX, v0);
+        let (mut right, mut right_i, mut right_v) = (start, usize::MAX, v0);
+        let mut i = 0;
+        let mut guard = 0;
+        while i <= n {
+            guard += 1;
+            if guard > 4 * (n + 2) * (n + 2) {
+                return None;
+            }
+            let (l, r, lv, rv) = portal(i);
+            // Right side.
+            if cross(apex, right, r) >= 0.0 {
+                if apex == right || cross(apex, left, r) <= 0.0 {
+                    (right, right_i, right_v) = (r, i, rv);
+                } else {
+                    corners.push((left_i, left_v, left));
+                    apex = left;
+                    (right, right_i, right_v) = (left, left_i, left_v);
+                    i = left_i.wrapping_add(1);
+                    continue;
+                }
+            }
+            // Left side.
+            if cross(apex, left, l) <= 0.0 {
+                if apex == left || cross(apex, right, l) >= 0.0 {
+                    (left, left_i, left_v) = (l, i, lv);
+                } else {
+                    corners.push((right_i, right_v, right));
+                    apex = right;
+                    (left, left_i, left_v) = (right, right_i, right_v);
+                    i = right_i.wrapping_add(1);
+                    continue;
+                }
+            }
+            i += 1;
+        }
+
+        // Back to surface points: each portal is crossed by the segment between the corners
+        // around it, or passes through a corner.
+        let mut out = Vec::with_capacity(n);
+        let mut seg_start = start;
+        let mut ci = 0;
+        for (k, &(e, a, b)) in edges.iter().enumerate() {
+            while ci < corners.len() && corners[ci].0 < k {
+                ci += 1;
+            }
+            if ci < corners.len() && corners[ci].0 == k {
+                let v = corners[ci].1;
+                if !matches!(out.last(), Some(Cur::Vertex(w)) if *w == v) {
+                    out.push(Cur::Vertex(v));
+                }
+                seg_start = corners[ci].2;
+                continue;
+            }
+            let seg_end = corners.get(ci).map_or(end, |c| c.2);
+            let (pa, pb) = ends[k];
+            let dir = [seg_end[0] - seg_start[0], seg_end[1] - seg_start[1]];
+            let ab = [pb[0] - pa[0], pb[1] - pa[1]];
+            let den = ab[0] * dir[1] - ab[1] * dir[0];
+            let num = (seg_start[0] - pa[0]) * dir[1] - (seg_start[1] - pa[1]) * dir[0];
+            let t = if den != 0.0 {
+                (num / den).clamp(0.0, 1.0)
+            } else {
+                0.5
+            };
+            const SNAP: f64 = 1e-9;
+            let c = if t <= SNAP {
+                Cur::Vertex(a)
+            } else if t >= 1.0 - SNAP {
+                Cur::Vertex(b)
+            } else {
+                Cur::Edge { e, a, b, t }
+            };
+            if let Cur::Vertex(v) = c
+                && matches!(out.last(), Some(Cur::Vertex(w)) if *w == v)
+            {
+                continue;
+            }
+            out.push(c);
+        }
+        // No repeated end vertices.
+        while matches!(out.last(), Some(Cur::Vertex(w)) if *w == v1) {
+            out.pop();
+        }
+        Some(out)
     }
 
     /// The tracer position for barycentric coordinates on the border of face `f` (one

@@ -6,6 +6,7 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
 
+mod distance;
 mod eval;
 mod info;
 mod plot;
@@ -34,6 +35,9 @@ enum Command {
     Render(render::Args),
     /// Plot cross-section areas and R_k along the marching paths of an explain file.
     Plot(plot::Args),
+    /// Print the geodesic (fast marching) or edge-graph distance of every vertex to the
+    /// nearest source, one value per line in vertex order (`inf` where unreachable).
+    Distance(distance::Args),
 }
 
 fn main() -> ExitCode {
@@ -47,6 +51,7 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Info(a) => info::run(a),
+        Command::Distance(a) => distance::run(a),
         Command::Segment(a) => segment::run(a),
         Command::Eval(a) => eval::run(a),
         Command::Render(a) => render::run(a),
