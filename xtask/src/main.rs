@@ -3,6 +3,8 @@
 use anyhow::Result;
 use clap::{Parser, Subcommand};
 
+mod bench_psb;
+
 /// meshseg developer tasks.
 #[derive(Parser)]
 #[command(name = "cargo xtask")]
@@ -12,9 +14,14 @@ struct Cli {
 }
 
 #[derive(Subcommand)]
-enum Command {}
+enum Command {
+    /// Score a method or a baseline on the Princeton Segmentation Benchmark (per category and
+    /// overall; writes summary.json, summary.md and CSV).
+    BenchPsb(bench_psb::Args),
+}
 
-#[allow(unreachable_code)] // Until the first task lands.
 fn main() -> Result<()> {
-    match Cli::parse().command {}
+    match Cli::parse().command {
+        Command::BenchPsb(a) => bench_psb::run(a),
+    }
 }

@@ -95,6 +95,9 @@ pub fn aggregate(per_model: &[(u32, Scores)]) -> Aggregate {
 pub struct ModelScores {
     /// One entry per reference, in the references' order.
     pub per_reference: Vec<Scores>,
+    /// Number of segments of the evaluated segmentation (for [`human_baseline`]: of each human
+    /// segmentation after normalisation, in order).
+    pub segments: Vec<usize>,
     /// Their mean (CD over the references where it is defined).
     pub mean: Scores,
 }
@@ -115,6 +118,7 @@ pub fn evaluate_model(
     let mean = Scores::mean(&per_reference).ok_or(EvalError::TooFewReferences { found: 0 })?;
     Ok(ModelScores {
         per_reference,
+        segments: vec![seg.num_segments()],
         mean,
     })
 }
@@ -127,15 +131,22 @@ pub fn evaluate_model(
 /// score is the mean of these over the humans. For every metric but CD this equals the mean
 /// over all ordered pairs.
 ///
+/// Returns the per-human means in [`ModelScores::per_reference`] (entry `i`: human `i`
+/// against all others) and the model's score in [`ModelScores::mean`].
+///
 /// # Errors
 /// [`EvalError::TooFewReferences`] with fewer than two references.
-pub fn human_baseline(em: &EvalMesh<'_>, references: &[Segmentation]) -> Result<Scores, EvalError> {
+pub fn human_baseline(
+    em: &EvalMesh<'_>,
+    references: &[Segmentation],
+) -> Result<ModelScores, EvalError> {
     if references.len() < 2 {
         return Err(EvalError::TooFewReferences {
             found: references.len(),
         });
     }
     let mut means = Vec::with_capacity(references.len());
+    let mut segments = Vec::with_capacity(references.len());
     for (i, r) in references.iter().enumerate() {
         let normalized = em.normalized(r);
         // Splitting only adds segments: the same count means the same partition.
@@ -150,6 +161,7 @@ pub fn human_baseline(em: &EvalMesh<'_>, references: &[Segmentation]) -> Result<
             );
             &normalized
         };
+        segments.push(seg.num_segments());
         let scores = references
             .iter()
             .enumerate()
@@ -158,5 +170,10 @@ pub fn human_baseline(em: &EvalMesh<'_>, references: &[Segmentation]) -> Result<
             .collect::<Result<Vec<_>, _>>()?;
         means.extend(Scores::mean(&scores));
     }
-    Scores::mean(&means).ok_or(EvalError::TooFewReferences { found: 0 })
+    let mean = Scores::mean(&means).ok_or(EvalError::TooFewReferences { found: 0 })?;
+    Ok(ModelScores {
+        per_reference: means,
+        segments,
+        mean,
+    })
 }

@@ -64,20 +64,38 @@ impl Contingency {
         b: &[u32],
         k2: usize,
     ) -> Self {
+        let ma = Marginals::new(areas, a, k1);
+        let mb = Marginals::new(areas, b, k2);
+        Self::from_parts(areas, total_area, a, &ma, b, &mb)
+    }
+
+    /// As [`Contingency::from_compact`] with the segment sizes and areas precomputed.
+    pub(crate) fn from_parts(
+        areas: &[f64],
+        total_area: f64,
+        a: &[u32],
+        ma: &Marginals,
+        b: &[u32],
+        mb: &Marginals,
+    ) -> Self {
+        Self::build(areas, total_area, a, ma, b, mb, false)
+    }
+
+    fn build(
+        areas: &[f64],
+        total_area: f64,
+        a: &[u32],
+        ma: &Marginals,
+        b: &[u32],
+        mb: &Marginals,
+        force_sparse: bool,
+    ) -> Self {
         let n = a.len();
-        let mut r = vec![0u64; k1];
-        let mut c = vec![0u64; k2];
-        let mut ra = vec![0f64; k1];
-        let mut ca = vec![0f64; k2];
-        for f in 0..n {
-            let (i, j) = (a[f] as usize, b[f] as usize);
-            r[i] += 1;
-            c[j] += 1;
-            ra[i] += areas[f];
-            ca[j] += areas[f];
-        }
+        let (k1, k2) = (ma.counts.len(), mb.counts.len());
+        let (r, ra) = (ma.counts.clone(), ma.areas.clone());
+        let (c, ca) = (mb.counts.clone(), mb.areas.clone());
         let mut cells = Vec::new();
-        if k1.saturating_mul(k2) <= DENSE_CELLS_PER_FACE * n + 1024 {
+        if !force_sparse && k1.saturating_mul(k2) <= DENSE_CELLS_PER_FACE * n + 1024 {
             let mut count = vec![0u64; k1 * k2];
             let mut area = vec![0f64; k1 * k2];
             for f in 0..n {
@@ -184,7 +202,8 @@ impl Contingency {
     /// sums do not depend on the choice): `D12 = A − Σ_j α_{i*(j) j}`,
     /// `D21 = A − Σ_i α_{i j*(i)}`; missing rate `Rm = D12 / A`, false-alarm rate
     /// `Rf = D21 / A`, `HD = (Rm + Rf) / 2`. `A` is the total area (summed in face order);
-    /// a difference that rounding makes negative is clamped to 0.
+    /// `D12` is summed as `Σ_j (C_j − α_{i*(j) j})` (the same value, without the cancellation
+    /// error of `A − Σ`, so one segment against anything has exactly `Rm = 0`).
     pub fn hamming(&self) -> Hamming {
         let mut best_col = vec![0f64; self.c.len()];
         let mut best_row = vec![0f64; self.r.len()];
@@ -198,8 +217,11 @@ impl Contingency {
             }
         }
         let a = self.total_area;
-        let d12 = (a - best_col.iter().sum::<f64>()).max(0.0);
-        let d21 = (a - best_row.iter().sum::<f64>()).max(0.0);
+        // Σ_j (C_j − max_i α_ij) = A − Σ_j max_i α_ij: each term is exactly 0 when the segment
+        // lies in one segment of the other side (its area sums run over the same faces in the
+        // same order), so nested segmentations score exactly 0, and no term is negative.
+        let d12: f64 = best_col.iter().zip(&self.ca).map(|(m, c)| c - m).sum();
+        let d21: f64 = best_row.iter().zip(&self.ra).map(|(m, r)| r - m).sum();
         let rm = d12 / a;
         let rf = d21 / a;
         Hamming {
@@ -259,6 +281,28 @@ impl Contingency {
             gcef: s12.min(s21) / nf,
             lcef: l / nf,
         }
+    }
+}
+
+/// Face count and area of every segment of one segmentation (labels `0..k`), summed in face
+/// order.
+#[derive(Clone, Debug, Default)]
+pub(crate) struct Marginals {
+    pub(crate) counts: Vec<u64>,
+    pub(crate) areas: Vec<f64>,
+}
+
+impl Marginals {
+    pub(crate) fn new(areas: &[f64], labels: &[u32], k: usize) -> Self {
+        let mut m = Marginals {
+            counts: vec![0; k],
+            areas: vec![0.0; k],
+        };
+        for (&l, &a) in labels.iter().zip(areas) {
+            m.counts[l as usize] += 1;
+            m.areas[l as usize] += a;
+        }
+        m
     }
 }
 
@@ -323,4 +367,45 @@ pub fn hamming_distance(areas: &[f64], s1: &[u32], s2: &[u32]) -> Result<Hamming
 /// [`EvalError::LengthMismatch`].
 pub fn consistency_errors(areas: &[f64], s1: &[u32], s2: &[u32]) -> Result<Consistency, EvalError> {
     Ok(Contingency::new(areas, s1, s2)?.consistency())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn sparse_and_dense_tables_agree_bitwise() {
+        // Pseudo-random labels and areas (a fixed LCG), many segments on both sides.
+        let mut x = 12345u64;
+        let mut next = || {
+            x = x
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (x >> 33) as u32
+        };
+        let n = 500;
+        let areas: Vec<f64> = (0..n).map(|_| 0.1 + (next() % 1000) as f64 / 7.0).collect();
+        let a: Vec<u32> = (0..n).map(|_| next() % 37).collect();
+        let b: Vec<u32> = (0..n).map(|_| next() % 11).collect();
+        let (a, k1) = compact_labels(&a);
+        let (b, k2) = compact_labels(&b);
+        let (ma, mb) = (
+            Marginals::new(&areas, &a, k1),
+            Marginals::new(&areas, &b, k2),
+        );
+        let total: f64 = areas.iter().sum();
+        let dense = Contingency::build(&areas, total, &a, &ma, &b, &mb, false);
+        let sparse = Contingency::build(&areas, total, &a, &ma, &b, &mb, true);
+        assert_eq!(dense.cells, sparse.cells);
+        assert_eq!(dense.rand_index(), sparse.rand_index());
+        assert_eq!(dense.hamming(), sparse.hamming());
+        assert_eq!(dense.consistency(), sparse.consistency());
+        assert_eq!(dense.cells.iter().map(|c| c.count).sum::<u64>(), n as u64);
+        // All singletons on one side take the sparse path on their own.
+        let each: Vec<u32> = (0..n as u32).collect();
+        let me = Marginals::new(&areas, &each, n);
+        let t = Contingency::build(&areas, total, &each, &me, &each, &me, false);
+        assert_eq!(t.cells.len(), n);
+        assert_eq!(t.rand_index(), 0.0);
+    }
 }

@@ -3,7 +3,7 @@
 
 use mesh_core::{Topology, TriMesh, VertexId};
 
-use crate::contingency::Contingency;
+use crate::contingency::{Contingency, Marginals};
 use crate::cut::{average_radius, cut_vertices, pooled};
 use crate::error::EvalError;
 use crate::normalize::{compact_labels, normalize_segmentation};
@@ -165,6 +165,7 @@ pub struct EvalMesh<'a> {
 pub struct Segmentation {
     labels: Vec<u32>,
     num_segments: usize,
+    marginals: Marginals,
     cut_vertices: Vec<VertexId>,
     cut_distances: Vec<f64>,
 }
@@ -271,9 +272,11 @@ impl<'a> EvalMesh<'a> {
             geodesic::dijkstra(self.mesh, self.topo, &cut_vertices)
         };
         let (labels, num_segments) = compact_labels(labels);
+        let marginals = Marginals::new(&self.areas, &labels, num_segments);
         Ok(Segmentation {
             labels,
             num_segments,
+            marginals,
             cut_vertices,
             cut_distances,
         })
@@ -294,9 +297,11 @@ impl<'a> EvalMesh<'a> {
         // The labels have the right length by construction, so this cannot fail.
         let labels = normalize_segmentation(self.topo, &seg.labels).unwrap_or_default();
         let num_segments = labels.iter().max().map_or(0, |&m| m as usize + 1);
+        let marginals = Marginals::new(&self.areas, &labels, num_segments);
         Segmentation {
             labels,
             num_segments,
+            marginals,
             cut_vertices: seg.cut_vertices.clone(),
             cut_distances: seg.cut_distances.clone(),
         }
@@ -319,13 +324,13 @@ impl<'a> EvalMesh<'a> {
                 });
             }
         }
-        Ok(Contingency::from_compact(
+        Ok(Contingency::from_parts(
             &self.areas,
             self.total_area,
             &seg.labels,
-            seg.num_segments,
+            &seg.marginals,
             &reference.labels,
-            reference.num_segments,
+            &reference.marginals,
         ))
     }
 

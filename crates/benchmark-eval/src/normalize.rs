@@ -11,15 +11,36 @@ use crate::error::EvalError;
 ///
 /// Label classes (which faces share a label) are unchanged, so no metric changes.
 pub fn compact_labels(labels: &[u32]) -> (Vec<u32>, usize) {
-    let mut map: HashMap<u32, u32> = HashMap::new();
-    let out = labels
-        .iter()
-        .map(|&l| {
-            let next = map.len() as u32;
-            *map.entry(l).or_insert(next)
-        })
-        .collect();
-    (out, map.len())
+    const UNSET: u32 = u32::MAX;
+    let max = labels.iter().copied().max().unwrap_or(0) as usize;
+    let mut k = 0u32;
+    let out = if max <= 2 * labels.len() + 1024 {
+        // Small labels (the usual case): a lookup table instead of hashing.
+        let mut map = vec![UNSET; max + 1];
+        labels
+            .iter()
+            .map(|&l| {
+                let m = &mut map[l as usize];
+                if *m == UNSET {
+                    *m = k;
+                    k += 1;
+                }
+                *m
+            })
+            .collect()
+    } else {
+        let mut map: HashMap<u32, u32> = HashMap::new();
+        labels
+            .iter()
+            .map(|&l| {
+                *map.entry(l).or_insert_with(|| {
+                    k += 1;
+                    k - 1
+                })
+            })
+            .collect()
+    };
+    (out, k as usize)
 }
 
 /// The benchmark protocol's normalisation of an evaluated segmentation (Chen et al. 2009,
@@ -82,4 +103,18 @@ pub fn normalize_segmentation(topo: &Topology, labels: &[u32]) -> Result<Vec<u32
         tracing::debug!(labels = k, segments = next, "normalisation split labels");
     }
     Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::compact_labels;
+
+    #[test]
+    fn compact_small_and_large_labels() {
+        assert_eq!(compact_labels(&[5, 5, 2, 9, 2]), (vec![0, 0, 1, 2, 1], 3));
+        // Labels far above the face count take the hashing path, with the same result.
+        let big = [4_000_000_000, 7, 4_000_000_000, 3_000_000_000];
+        assert_eq!(compact_labels(&big), (vec![0, 1, 0, 2], 3));
+        assert_eq!(compact_labels(&[]), (vec![], 0));
+    }
 }

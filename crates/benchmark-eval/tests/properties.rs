@@ -82,6 +82,12 @@ proptest! {
         }
         let one_segment = s.iter().all(|&l| l == s[0]);
         prop_assert_eq!(e.cd.is_none(), one_segment);
+        // One segment against anything: every reference segment lies inside it, so the
+        // missing rate is exactly 0, and the consistency errors are 0 by the one-segment rule.
+        let none = evaluate(&m, &t, &[0; FACES], &s).unwrap();
+        prop_assert_eq!(none.rm, 0.0);
+        prop_assert_eq!(none.gce + none.lce + none.gcef + none.lcef, 0.0);
+        prop_assert_eq!(none.cd, None);
     }
 
     #[test]

@@ -53,7 +53,7 @@ fn two_humans_of_one_model() {
         .iter()
         .map(|(_, l)| em.prepare(l).unwrap())
         .collect();
-    let h = human_baseline(&em, &refs).unwrap();
+    let h = human_baseline(&em, &refs).unwrap().mean;
     assert!(h.ri > 0.0 && h.ri < 0.5, "{h:?}");
 }
 

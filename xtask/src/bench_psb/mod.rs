@@ -1,0 +1,190 @@
+//! `cargo xtask bench-psb`: run a segmentation method (or a baseline) over the Princeton
+//! Segmentation Benchmark and report its scores per model, per category and overall.
+//!
+//! ```text
+//! cargo xtask bench-psb [--data DIR] (--baseline human|none | --segs SEGDIR) [--out DIR]
+//!                       [--models IDS] [--name NAME]
+//! ```
+//!
+//! - `--data DIR`: the benchmark folder (`off/<id>.off`, `seg/<id>/<id>_<k>.seg`); default
+//!   `../shared/psb` beside the workspace when it exists.
+//! - `--baseline human`: every human segmentation against every other one of its model;
+//!   `--baseline none`: one segment per mesh.
+//! - `--segs SEGDIR`: an existing folder of `<id>.seg` files (e.g. another program's output),
+//!   evaluated on every model of DIR that has one.
+//! - `--out DIR`: where `summary.json`, `summary.md`, `per_model.csv` and `categories.csv`
+//!   go; default `target/bench-psb` in the workspace.
+//! - `--models IDS`: only these models (`1,2,5-9`).
+//!
+//! The per-category and overall table is printed on stdout, progress on stderr. Models run in
+//! parallel with rayon; results are collected and aggregated in ascending id order, so the
+//! scores do not depend on the thread count.
+//!
+//! # API (for adding methods and reports)
+//! - [`runner::run_segmenter`]`(data, models, name, progress, |mesh: &TriMesh| ->
+//!   anyhow::Result<Vec<u32>>)`: segment every model with a closure, time it, normalise and
+//!   score against the human segmentations; [`runner::run_segmenter_with_id`] also passes
+//!   the model id. [`runner::run_none_baseline`], [`runner::run_seg_dir`] and
+//!   [`runner::run_human_baseline`] are the built-in methods.
+//! - They return a [`runner::BenchResults`]: per model ([`runner::ModelResult`]: id,
+//!   category, faces, references, segments, mean scores, per-reference scores, load /
+//!   segment / eval seconds), per category, overall, wall seconds, threads. Nothing is
+//!   printed or written by the runner except the progress bar passed in.
+//! - [`report`] turns it into text ([`report::table`]), CSV, Markdown and `summary.json`
+//!   ([`report::summary_json`], [`report::write_outputs`]); [`report::PUBLISHED_RI`] holds
+//!   the published 2009 Rand Index anchors printed beside results.
+
+pub mod report;
+pub mod runner;
+
+use std::path::PathBuf;
+
+use anyhow::{Context, Result, bail};
+use benchmark_eval::PsbDataset;
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+
+use report::RunInfo;
+
+/// The workspace root (the parent of the xtask crate).
+pub fn workspace_root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .map(PathBuf::from)
+        .unwrap_or_else(|| PathBuf::from("."))
+}
+
+/// A baseline method.
+#[derive(Copy, Clone, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum Baseline {
+    /// Every human segmentation against every other one of the same model.
+    Human,
+    /// One segment for the whole mesh.
+    None,
+}
+
+/// Arguments of `cargo xtask bench-psb`.
+#[derive(clap::Args, Debug)]
+pub struct Args {
+    /// The benchmark folder (default: ../shared/psb beside the workspace, when it exists).
+    #[arg(long, value_name = "DIR")]
+    pub data: Option<PathBuf>,
+    /// Evaluate an existing folder of <id>.seg files.
+    #[arg(long, value_name = "SEGDIR", conflicts_with = "baseline")]
+    pub segs: Option<PathBuf>,
+    /// Compute a baseline instead.
+    #[arg(long, value_enum)]
+    pub baseline: Option<Baseline>,
+    /// Output folder (default: target/bench-psb in the workspace).
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+    /// Only these model ids, e.g. `1,2,21-30`.
+    #[arg(long, value_name = "IDS")]
+    pub models: Option<String>,
+    /// The method's name in the reports (default: human, none, or the SEGDIR folder's name).
+    #[arg(long)]
+    pub name: Option<String>,
+    /// No progress bar.
+    #[arg(long)]
+    pub quiet: bool,
+}
+
+/// Parses `1,2,5-9`.
+pub fn parse_ids(s: &str) -> Result<Vec<u32>> {
+    let mut ids = Vec::new();
+    for part in s.split(',').map(str::trim).filter(|p| !p.is_empty()) {
+        let num = |t: &str| {
+            t.trim()
+                .parse::<u32>()
+                .with_context(|| format!("bad model id {t:?} in {s:?}"))
+        };
+        match part.split_once('-') {
+            Some((a, b)) => {
+                let (a, b) = (num(a)?, num(b)?);
+                if a > b {
+                    bail!("bad model range {part:?}");
+                }
+                ids.extend(a..=b);
+            }
+            None => ids.push(num(part)?),
+        }
+    }
+    ids.sort_unstable();
+    ids.dedup();
+    Ok(ids)
+}
+
+/// The default benchmark folder, `../shared/psb` beside the workspace, if it exists.
+pub fn default_data_dir() -> Option<PathBuf> {
+    let d = workspace_root().join("../shared/psb");
+    d.is_dir().then_some(d)
+}
+
+/// A progress bar on stderr (hidden with `quiet`).
+pub fn progress_bar(quiet: bool) -> ProgressBar {
+    let pb = ProgressBar::with_draw_target(Some(0), ProgressDrawTarget::stderr());
+    if quiet {
+        pb.set_draw_target(ProgressDrawTarget::hidden());
+    }
+    pb.set_style(
+        ProgressStyle::with_template("{elapsed_precise} [{bar:40}] {pos}/{len} models ({eta})")
+            .unwrap_or_else(|_| ProgressStyle::default_bar())
+            .progress_chars("=> "),
+    );
+    pb
+}
+
+/// `cargo xtask bench-psb`.
+pub fn run(args: Args) -> Result<()> {
+    let data_dir = match &args.data {
+        Some(d) => d.clone(),
+        None => default_data_dir()
+            .context("no --data DIR given and ../shared/psb does not exist beside the workspace")?,
+    };
+    let data = PsbDataset::open(&data_dir)?;
+    let models = match &args.models {
+        Some(s) => {
+            let want = parse_ids(s)?;
+            let missing: Vec<u32> = want
+                .iter()
+                .copied()
+                .filter(|id| !data.models().contains(id))
+                .collect();
+            if !missing.is_empty() {
+                bail!("models {missing:?} are not in {}", data_dir.display());
+            }
+            want
+        }
+        None => data.models().to_vec(),
+    };
+    let pb = progress_bar(args.quiet);
+    let results = match (&args.segs, args.baseline) {
+        (Some(dir), _) => {
+            let name = args.name.clone().unwrap_or_else(|| {
+                dir.file_name()
+                    .map_or_else(|| dir.display().to_string(), |n| n.to_string_lossy().into())
+            });
+            runner::run_seg_dir(&data, &models, dir, &name, &pb)?
+        }
+        (None, Some(Baseline::Human)) => runner::run_human_baseline(&data, &models, &pb)?,
+        (None, Some(Baseline::None)) => runner::run_none_baseline(&data, &models, &pb)?,
+        (None, None) => bail!("give --segs SEGDIR or --baseline human|none"),
+    };
+    let mut results = results;
+    if let (Some(name), None) = (&args.name, &args.segs) {
+        results.method = name.clone();
+    }
+    let out = args
+        .out
+        .clone()
+        .unwrap_or_else(|| workspace_root().join("target/bench-psb"));
+    let info = RunInfo::detect(&workspace_root());
+    print!("{}", report::table(&results));
+    let written = report::write_outputs(&results, &info, &out)?;
+    for p in written {
+        eprintln!("wrote {}", p.display());
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,251 @@
+//! Running a method over the benchmark: per-model evaluation in parallel, then aggregation.
+
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+use anyhow::{Context, Result, bail};
+use benchmark_eval::{
+    CategoryScores, EvalMesh, PsbDataset, Scores, aggregate, category, evaluate_model,
+    human_baseline,
+};
+use indicatif::ProgressBar;
+use mesh_core::TriMesh;
+use rayon::prelude::*;
+
+/// The result of one model.
+#[derive(Clone, Debug)]
+pub struct ModelResult {
+    /// The model id.
+    pub id: u32,
+    /// Its category ([`benchmark_eval::CATEGORIES`]), `"Other"` outside the benchmark's ids.
+    pub category: &'static str,
+    /// Number of faces of the mesh.
+    pub faces: usize,
+    /// Number of human segmentations it was scored against.
+    pub references: usize,
+    /// Number of segments of the evaluated segmentation after normalisation (for the Human
+    /// baseline: the mean over the human segmentations).
+    pub segments: f64,
+    /// The model's score: the mean over its references (CD over those where it is defined).
+    pub scores: Scores,
+    /// One entry per reference, in reference order (for the Human baseline: entry `i` is human
+    /// `i` against all the others).
+    #[allow(dead_code)] // For reports (the HTML report); the text ones show means only.
+    pub per_reference: Vec<Scores>,
+    /// Seconds spent reading the mesh and its references.
+    pub load_seconds: f64,
+    /// Seconds spent in the segmenter (0 for the Human baseline).
+    pub segment_seconds: f64,
+    /// Seconds spent evaluating (preparing references and scoring).
+    pub eval_seconds: f64,
+}
+
+/// The result of a whole run.
+#[derive(Clone, Debug)]
+pub struct BenchResults {
+    /// The method's name (`"human"`, `"none"`, the segmentation folder's name, a preset...).
+    pub method: String,
+    /// The benchmark folder.
+    pub data: PathBuf,
+    /// Per model, ascending id.
+    pub models: Vec<ModelResult>,
+    /// Per category, in category order (see [`benchmark_eval::aggregate`]).
+    pub categories: Vec<CategoryScores>,
+    /// The mean over all models.
+    pub overall: Scores,
+    /// Wall-clock seconds of the whole run.
+    pub seconds: f64,
+    /// Number of rayon threads used.
+    pub threads: usize,
+}
+
+fn timed<T>(f: impl FnOnce() -> T) -> (T, f64) {
+    let t = Instant::now();
+    let v = f();
+    (v, t.elapsed().as_secs_f64())
+}
+
+/// Runs `per_model` over `models` in parallel (order-independent map, collected in input
+/// order), then aggregates. `per_model` must be deterministic for the run to be.
+fn run_models<F>(
+    data: &PsbDataset,
+    models: &[u32],
+    method: &str,
+    progress: &ProgressBar,
+    per_model: F,
+) -> Result<BenchResults>
+where
+    F: Fn(u32) -> Result<ModelResult> + Sync,
+{
+    if models.is_empty() {
+        bail!("no models to evaluate in {}", data.root().display());
+    }
+    let start = Instant::now();
+    progress.set_length(models.len() as u64);
+    let mut results = models
+        .par_iter()
+        .map(|&id| {
+            let r = per_model(id).with_context(|| format!("model {id}"));
+            progress.inc(1);
+            r
+        })
+        .collect::<Result<Vec<_>>>()?;
+    progress.finish_and_clear();
+    results.sort_by_key(|r| r.id);
+    let per: Vec<(u32, Scores)> = results.iter().map(|r| (r.id, r.scores)).collect();
+    let agg = aggregate(&per);
+    Ok(BenchResults {
+        method: method.to_string(),
+        data: data.root().to_path_buf(),
+        models: results,
+        categories: agg.categories,
+        overall: agg.overall.context("no models")?,
+        seconds: start.elapsed().as_secs_f64(),
+        threads: rayon::current_num_threads(),
+    })
+}
+
+/// Segments every model of `models` with `segmenter` (given the model id and its mesh) and
+/// scores the result against the model's human segmentations with the benchmark's protocol
+/// (normalisation, then the mean over references).
+///
+/// The segmenter must return one label per face; any error fails the run, naming the model.
+pub fn run_segmenter_with_id<F>(
+    data: &PsbDataset,
+    models: &[u32],
+    method: &str,
+    progress: &ProgressBar,
+    segmenter: F,
+) -> Result<BenchResults>
+where
+    F: Fn(u32, &TriMesh) -> Result<Vec<u32>> + Sync,
+{
+    run_models(data, models, method, progress, |id| {
+        let (model, load_seconds) = timed(|| data.load_model(id));
+        let model = model?;
+        let (labels, segment_seconds) = timed(|| segmenter(id, &model.mesh));
+        let labels = labels.context("segmenting")?;
+        let (evaluated, eval_seconds) = timed(|| -> Result<_> {
+            let em = EvalMesh::new(&model.mesh, &model.topology)?;
+            let refs = model
+                .references
+                .iter()
+                .map(|(_, l)| em.prepare(l))
+                .collect::<Result<Vec<_>, _>>()?;
+            let seg = em.prepare_normalized(&labels)?;
+            Ok((seg.num_segments(), evaluate_model(&em, &seg, &refs)?))
+        });
+        let (segments, scores) = evaluated?;
+        Ok(ModelResult {
+            id,
+            category: category(id).unwrap_or("Other"),
+            faces: model.mesh.num_faces(),
+            references: model.references.len(),
+            segments: segments as f64,
+            scores: scores.mean,
+            per_reference: scores.per_reference,
+            load_seconds,
+            segment_seconds,
+            eval_seconds,
+        })
+    })
+}
+
+/// As [`run_segmenter_with_id`] for a segmenter that needs only the mesh, e.g.
+/// `|mesh| meshseg::segment(mesh, &options)`.
+pub fn run_segmenter<F>(
+    data: &PsbDataset,
+    models: &[u32],
+    method: &str,
+    progress: &ProgressBar,
+    segmenter: F,
+) -> Result<BenchResults>
+where
+    F: Fn(&TriMesh) -> Result<Vec<u32>> + Sync,
+{
+    run_segmenter_with_id(data, models, method, progress, |_, mesh| segmenter(mesh))
+}
+
+/// The None baseline: one segment for the whole mesh.
+pub fn run_none_baseline(
+    data: &PsbDataset,
+    models: &[u32],
+    progress: &ProgressBar,
+) -> Result<BenchResults> {
+    run_segmenter(data, models, "none", progress, |mesh| {
+        Ok(vec![0; mesh.num_faces()])
+    })
+}
+
+/// The models of `models` that have a `<dir>/<id>.seg` file.
+pub fn models_with_segs(dir: &Path, models: &[u32]) -> Vec<u32> {
+    models
+        .iter()
+        .copied()
+        .filter(|id| dir.join(format!("{id}.seg")).is_file())
+        .collect()
+}
+
+/// Evaluates an existing folder of `<id>.seg` files (one label per face) on every model of
+/// `models` that has one.
+pub fn run_seg_dir(
+    data: &PsbDataset,
+    models: &[u32],
+    dir: &Path,
+    method: &str,
+    progress: &ProgressBar,
+) -> Result<BenchResults> {
+    if !dir.is_dir() {
+        bail!("{}: no such segmentation folder", dir.display());
+    }
+    let with = models_with_segs(dir, models);
+    if with.is_empty() {
+        bail!(
+            "{}: no <id>.seg file for any of the {} models of {}",
+            dir.display(),
+            models.len(),
+            data.root().display()
+        );
+    }
+    run_segmenter_with_id(data, &with, method, progress, |id, mesh| {
+        let path = dir.join(format!("{id}.seg"));
+        Ok(mesh_core::read_seg(&path, Some(mesh.num_faces()))?)
+    })
+}
+
+/// The Human baseline: every human segmentation of each model against every other one
+/// ([`benchmark_eval::human_baseline`]).
+pub fn run_human_baseline(
+    data: &PsbDataset,
+    models: &[u32],
+    progress: &ProgressBar,
+) -> Result<BenchResults> {
+    run_models(data, models, "human", progress, |id| {
+        let (model, load_seconds) = timed(|| data.load_model(id));
+        let model = model?;
+        let (result, eval_seconds) = timed(|| -> Result<_> {
+            let em = EvalMesh::new(&model.mesh, &model.topology)?;
+            let refs = model
+                .references
+                .iter()
+                .map(|(_, l)| em.prepare(l))
+                .collect::<Result<Vec<_>, _>>()?;
+            Ok(human_baseline(&em, &refs)?)
+        });
+        let scores = result?;
+        let segments =
+            scores.segments.iter().sum::<usize>() as f64 / scores.segments.len().max(1) as f64;
+        Ok(ModelResult {
+            id,
+            category: category(id).unwrap_or("Other"),
+            faces: model.mesh.num_faces(),
+            references: model.references.len(),
+            segments,
+            scores: scores.mean,
+            per_reference: scores.per_reference,
+            load_seconds,
+            segment_seconds: 0.0,
+            eval_seconds,
+        })
+    })
+}

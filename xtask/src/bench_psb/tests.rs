@@ -1,0 +1,219 @@
+//! bench-psb on a tiny synthetic benchmark folder.
+
+use std::path::Path;
+
+use benchmark_eval::PsbDataset;
+use indicatif::ProgressBar;
+use serde_json::Value;
+
+use super::parse_ids;
+use super::report::{self, RunInfo};
+use super::runner::{self, BenchResults};
+
+/// The raised octahedron (8 faces) of benchmark-eval's hand-computed tests.
+const OFF: &str = "OFF\n6 8 0\n1 0 0\n0 1 0\n-1 0 0\n0 -1 0\n0 0 2\n0 0 -1\n\
+3 0 1 4\n3 1 2 4\n3 2 3 4\n3 3 0 4\n3 1 0 5\n3 2 1 5\n3 3 2 5\n3 0 3 5\n";
+const TOP_BOTTOM: [u32; 8] = [0, 0, 0, 0, 1, 1, 1, 1];
+const THREE: [u32; 8] = [0, 0, 1, 1, 0, 2, 2, 2];
+
+fn seg(labels: &[u32]) -> String {
+    labels.iter().map(|l| format!("{l}\n")).collect()
+}
+
+/// Models 1 (Human) and 21 (Cup), each with the two labellings as human segmentations.
+fn dataset(dir: &Path) -> PsbDataset {
+    std::fs::create_dir_all(dir.join("off")).unwrap();
+    for id in [1, 21] {
+        std::fs::write(dir.join(format!("off/{id}.off")), OFF).unwrap();
+        let s = dir.join(format!("seg/{id}"));
+        std::fs::create_dir_all(&s).unwrap();
+        std::fs::write(s.join(format!("{id}_0.seg")), seg(&TOP_BOTTOM)).unwrap();
+        std::fs::write(s.join(format!("{id}_1.seg")), seg(&THREE)).unwrap();
+    }
+    PsbDataset::open(dir).unwrap()
+}
+
+fn info() -> RunInfo {
+    RunInfo {
+        host: "test".into(),
+        git_revision: "abc".into(),
+    }
+}
+
+fn in_pool<T: Send>(threads: usize, f: impl FnOnce() -> T + Send) -> T {
+    rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .unwrap()
+        .install(f)
+}
+
+/// The summary without the fields that legitimately change between runs.
+fn stable(r: &BenchResults) -> String {
+    let mut v = report::summary_json(r, &info());
+    let o = v.as_object_mut().unwrap();
+    o.remove("seconds");
+    o.remove("threads");
+    serde_json::to_string(&v).unwrap()
+}
+
+#[test]
+fn none_baseline_scores_and_summary() {
+    let d = tempfile::tempdir().unwrap();
+    let data = dataset(d.path());
+    let pb = ProgressBar::hidden();
+    let r = runner::run_none_baseline(&data, data.models(), &pb).unwrap();
+    assert_eq!(r.method, "none");
+    assert_eq!(r.models.len(), 2);
+    // One segment against top/bottom: 16 of 24 (integer-division denominator 8 · 3); against
+    // the three-part labelling ΣP(c) = 3 + 1 + 3 = 7 pairs are together, so 28 − 7 = 21 pairs
+    // differ: 21 / 24. Mean over the two references: (16 + 21) / 48.
+    assert_eq!(r.models[0].scores.ri, (16.0 / 24.0 + 21.0 / 24.0) / 2.0);
+    assert_eq!(r.models[0].scores.cd, None);
+    assert_eq!(r.models[0].segments, 1.0);
+    assert_eq!(r.overall.ri, r.models[0].scores.ri);
+
+    let v = report::summary_json(&r, &info());
+    let o = v.as_object().unwrap();
+    let keys: Vec<&str> = o.keys().map(String::as_str).collect();
+    assert_eq!(
+        keys,
+        [
+            "categories",
+            "data",
+            "git_revision",
+            "host",
+            "method",
+            "models",
+            "overall",
+            "per_model",
+            "seconds",
+            "threads"
+        ]
+    );
+    assert_eq!(o["models"], 2);
+    assert_eq!(o["method"], "none");
+    assert!(o["overall"]["cd"].is_null());
+    assert_eq!(o["categories"]["Human"]["models"], 1);
+    assert_eq!(o["categories"]["Cup"]["models"], 1);
+    assert_eq!(o["per_model"]["21"]["ri"].as_f64().unwrap(), r.overall.ri);
+    let per: Vec<&str> = o["per_model"]["1"]
+        .as_object()
+        .unwrap()
+        .keys()
+        .map(String::as_str)
+        .collect();
+    assert_eq!(
+        per,
+        ["cd", "gce", "gcef", "hd", "lce", "lcef", "rf", "ri", "rm"]
+    );
+
+    let text = report::table(&r);
+    assert!(text.contains("Human") && text.contains("overall") && text.contains("0.103"));
+    let out = d.path().join("out");
+    let written = report::write_outputs(&r, &info(), &out).unwrap();
+    assert_eq!(written.len(), 4);
+    let text = std::fs::read_to_string(out.join("summary.json")).unwrap();
+    assert_eq!(text, serde_json::to_string_pretty(&v).unwrap() + "\n");
+    let back: Value = serde_json::from_str(&text).unwrap();
+    assert_eq!(back["overall"]["rm"], 0.0);
+    let csv = std::fs::read_to_string(out.join("per_model.csv")).unwrap();
+    assert_eq!(csv.lines().count(), 3);
+    assert!(csv.lines().nth(1).unwrap().starts_with("1,Human,8,2,1,"));
+}
+
+#[test]
+fn human_baseline_is_symmetric_and_deterministic() {
+    let d = tempfile::tempdir().unwrap();
+    let data = dataset(d.path());
+    let pb = ProgressBar::hidden();
+    let one = in_pool(1, || {
+        runner::run_human_baseline(&data, data.models(), &pb).unwrap()
+    });
+    let two = in_pool(2, || {
+        runner::run_human_baseline(&data, data.models(), &pb).unwrap()
+    });
+    assert_eq!(stable(&one), stable(&two));
+    // Two humans: each against the other, so the mean has Rm = Rf and RI = 9/24 (the
+    // hand-computed value of benchmark-eval's tests).
+    let s = one.models[0].scores;
+    assert_eq!(s.ri, 9.0 / 24.0);
+    assert!((s.rm - s.rf).abs() < 1e-15);
+    assert!((s.hd - 0.25).abs() < 1e-12);
+    assert_eq!(one.models[0].segments, 2.5);
+}
+
+#[test]
+fn seg_dir_and_errors() {
+    let d = tempfile::tempdir().unwrap();
+    let data = dataset(d.path());
+    let pb = ProgressBar::hidden();
+    let segs = d.path().join("mine");
+    std::fs::create_dir_all(&segs).unwrap();
+    // Only model 21 has a segmentation: only it is evaluated. It equals human 1.
+    std::fs::write(segs.join("21.seg"), seg(&THREE)).unwrap();
+    let r = runner::run_seg_dir(&data, data.models(), &segs, "mine", &pb).unwrap();
+    assert_eq!(r.models.len(), 1);
+    assert_eq!(r.models[0].id, 21);
+    assert_eq!(r.categories.len(), 1);
+    assert_eq!(r.models[0].per_reference[1].ri, 0.0);
+    assert_eq!(r.models[0].per_reference[0].ri, 9.0 / 24.0);
+
+    std::fs::write(segs.join("1.seg"), seg(&[0; 5])).unwrap();
+    let e = format!(
+        "{:#}",
+        runner::run_seg_dir(&data, data.models(), &segs, "mine", &pb).unwrap_err()
+    );
+    assert!(
+        e.contains("model 1") && e.contains("1.seg") && e.contains("5 labels"),
+        "{e}"
+    );
+    std::fs::write(segs.join("1.seg"), "0\n0\nx\n0\n0\n0\n0\n0\n").unwrap();
+    let e = format!(
+        "{:#}",
+        runner::run_seg_dir(&data, data.models(), &segs, "mine", &pb).unwrap_err()
+    );
+    assert!(e.contains("line 3"), "{e}");
+
+    let e = runner::run_seg_dir(&data, data.models(), &d.path().join("nope"), "x", &pb)
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("nope"), "{e}");
+
+    std::fs::remove_dir_all(d.path().join("seg/21")).unwrap();
+    let e = format!(
+        "{:#}",
+        runner::run_human_baseline(&data, data.models(), &pb).unwrap_err()
+    );
+    assert!(
+        e.contains("model 21") && e.contains("seg/21") && e.contains("does not exist"),
+        "{e}"
+    );
+}
+
+#[test]
+fn segmenter_closure_is_timed_and_checked() {
+    let d = tempfile::tempdir().unwrap();
+    let data = dataset(d.path());
+    let pb = ProgressBar::hidden();
+    let r = runner::run_segmenter(&data, &[1], "top-bottom", &pb, |mesh| {
+        assert_eq!(mesh.num_faces(), 8);
+        Ok(TOP_BOTTOM.to_vec())
+    })
+    .unwrap();
+    assert_eq!(r.method, "top-bottom");
+    assert_eq!(r.models[0].per_reference[0].ri, 0.0);
+    assert!(r.models[0].segment_seconds >= 0.0);
+    let e = format!(
+        "{:#}",
+        runner::run_segmenter(&data, &[1], "bad", &pb, |_| Ok(vec![0; 3])).unwrap_err()
+    );
+    assert!(e.contains("model 1") && e.contains("3 labels"), "{e}");
+}
+
+#[test]
+fn model_lists() {
+    assert_eq!(parse_ids("3,1-2, 10").unwrap(), [1, 2, 3, 10]);
+    assert!(parse_ids("5-2").is_err());
+    assert!(parse_ids("a").is_err());
+}
