@@ -4,6 +4,10 @@ use anyhow::Result;
 use clap::{Parser, Subcommand};
 
 mod bench_psb;
+mod fixtures;
+mod golden;
+#[allow(dead_code)] // Until bench-psb calls it.
+mod report;
 
 /// meshseg developer tasks.
 #[derive(Parser)]
@@ -18,10 +22,17 @@ enum Command {
     /// Score a method or a baseline on the Princeton Segmentation Benchmark (per category and
     /// overall; writes summary.json, summary.md and CSV).
     BenchPsb(bench_psb::Args),
+    /// Generate the test meshes in `fixtures/` (`--check`: fail if the committed ones are stale).
+    Fixtures(fixtures::Args),
+    /// Regenerate the golden preview images of `crates/mesh-render/tests/golden/`
+    /// (`--check`: fail if they are stale).
+    Golden(golden::Args),
 }
 
 fn main() -> Result<()> {
     match Cli::parse().command {
         Command::BenchPsb(a) => bench_psb::run(a),
+        Command::Fixtures(a) => fixtures::run(a),
+        Command::Golden(a) => golden::run(a),
     }
 }

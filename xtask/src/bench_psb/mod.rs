@@ -30,11 +30,14 @@
 //!   category, faces, references, segments, mean scores, per-reference scores, load /
 //!   segment / eval seconds), per category, overall, wall seconds, threads. Nothing is
 //!   printed or written by the runner except the progress bar passed in.
-//! - [`report`] turns it into text ([`report::table`]), CSV, Markdown and `summary.json`
-//!   ([`report::summary_json`], [`report::write_outputs`]); [`report::PUBLISHED_RI`] holds
-//!   the published 2009 Rand Index anchors printed beside results.
+//! - [`output`] turns it into text ([`output::table`]), CSV, Markdown and `summary.json`
+//!   ([`output::summary_json`], [`output::write_outputs`]); [`crate::report::PUBLISHED_RI`]
+//!   holds the published 2009 Rand Index anchors printed beside results. The HTML report
+//!   (`crate::report`) can be filled from a `BenchResults`: the method's labels are kept
+//!   per model in [`runner::ModelResult::labels`], mesh and human paths come from
+//!   [`benchmark_eval::PsbDataset`].
 
-pub mod report;
+pub mod output;
 pub mod runner;
 
 use std::path::PathBuf;
@@ -43,7 +46,7 @@ use anyhow::{Context, Result, bail};
 use benchmark_eval::PsbDataset;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 
-use report::RunInfo;
+use output::RunInfo;
 
 /// The workspace root (the parent of the xtask crate).
 pub fn workspace_root() -> PathBuf {
@@ -178,8 +181,8 @@ pub fn run(args: Args) -> Result<()> {
         .clone()
         .unwrap_or_else(|| workspace_root().join("target/bench-psb"));
     let info = RunInfo::detect(&workspace_root());
-    print!("{}", report::table(&results));
-    let written = report::write_outputs(&results, &info, &out)?;
+    print!("{}", output::table(&results));
+    let written = output::write_outputs(&results, &info, &out)?;
     for p in written {
         eprintln!("wrote {}", p.display());
     }

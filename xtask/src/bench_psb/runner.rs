@@ -32,6 +32,10 @@ pub struct ModelResult {
     /// `i` against all the others).
     #[allow(dead_code)] // For reports (the HTML report); the text ones show means only.
     pub per_reference: Vec<Scores>,
+    /// The evaluated labels as the method returned them (before normalisation), one per face;
+    /// `None` for the Human baseline. Kept for reports that show the segmentation.
+    #[allow(dead_code)] // Read by reports (the HTML report).
+    pub labels: Option<Vec<u32>>,
     /// Seconds spent reading the mesh and its references.
     pub load_seconds: f64,
     /// Seconds spent in the segmenter (0 for the Human baseline).
@@ -144,6 +148,7 @@ where
             segments: segments as f64,
             scores: scores.mean,
             per_reference: scores.per_reference,
+            labels: Some(labels),
             load_seconds,
             segment_seconds,
             eval_seconds,
@@ -243,6 +248,7 @@ pub fn run_human_baseline(
             segments,
             scores: scores.mean,
             per_reference: scores.per_reference,
+            labels: None,
             load_seconds,
             segment_seconds: 0.0,
             eval_seconds,

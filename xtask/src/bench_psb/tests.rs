@@ -6,8 +6,8 @@ use benchmark_eval::PsbDataset;
 use indicatif::ProgressBar;
 use serde_json::Value;
 
+use super::output::{self, RunInfo};
 use super::parse_ids;
-use super::report::{self, RunInfo};
 use super::runner::{self, BenchResults};
 
 /// The raised octahedron (8 faces) of benchmark-eval's hand-computed tests.
@@ -50,7 +50,7 @@ fn in_pool<T: Send>(threads: usize, f: impl FnOnce() -> T + Send) -> T {
 
 /// The summary without the fields that legitimately change between runs.
 fn stable(r: &BenchResults) -> String {
-    let mut v = report::summary_json(r, &info());
+    let mut v = output::summary_json(r, &info());
     let o = v.as_object_mut().unwrap();
     o.remove("seconds");
     o.remove("threads");
@@ -73,7 +73,7 @@ fn none_baseline_scores_and_summary() {
     assert_eq!(r.models[0].segments, 1.0);
     assert_eq!(r.overall.ri, r.models[0].scores.ri);
 
-    let v = report::summary_json(&r, &info());
+    let v = output::summary_json(&r, &info());
     let o = v.as_object().unwrap();
     let keys: Vec<&str> = o.keys().map(String::as_str).collect();
     assert_eq!(
@@ -108,10 +108,10 @@ fn none_baseline_scores_and_summary() {
         ["cd", "gce", "gcef", "hd", "lce", "lcef", "rf", "ri", "rm"]
     );
 
-    let text = report::table(&r);
+    let text = output::table(&r);
     assert!(text.contains("Human") && text.contains("overall") && text.contains("0.103"));
     let out = d.path().join("out");
-    let written = report::write_outputs(&r, &info(), &out).unwrap();
+    let written = output::write_outputs(&r, &info(), &out).unwrap();
     assert_eq!(written.len(), 4);
     let text = std::fs::read_to_string(out.join("summary.json")).unwrap();
     assert_eq!(text, serde_json::to_string_pretty(&v).unwrap() + "\n");

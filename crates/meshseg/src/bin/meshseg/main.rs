@@ -10,6 +10,7 @@ mod eval;
 mod info;
 mod plot;
 mod render;
+mod segment;
 
 /// Segment triangle meshes into their salient parts (marching-plane method) and score
 /// segmentations against the Princeton Segmentation Benchmark.
@@ -24,6 +25,8 @@ struct Cli {
 enum Command {
     /// Print counts, area, bounding box, components, boundary loops and manifoldness.
     Info(info::Args),
+    /// Segment a mesh into its body (label 0) and salient parts (marching-plane method).
+    Segment(segment::Args),
     /// Score a segmentation against reference segmentations with the Princeton Segmentation
     /// Benchmark's metrics (CD, HD, Rm, Rf, RI, GCE, LCE, GCEf, LCEf).
     Eval(eval::Args),
@@ -44,6 +47,7 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Info(a) => info::run(a),
+        Command::Segment(a) => segment::run(a),
         Command::Eval(a) => eval::run(a),
         Command::Render(a) => render::run(a),
         Command::Plot(a) => plot::run(a),

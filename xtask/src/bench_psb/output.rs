@@ -9,20 +9,7 @@ use benchmark_eval::{Metric, Scores};
 use serde_json::{Map, Value};
 
 use super::runner::BenchResults;
-
-/// The Rand Index (complement) of the Human baseline and the algorithms of the benchmark
-/// paper, over all 380 meshes (Chen, Golovinskiy & Funkhouser 2009), for printing
-/// beside results. The development half alone gives slightly different numbers.
-pub const PUBLISHED_RI: [(&str, f64); 8] = [
-    ("Human", 0.103),
-    ("RandCuts", 0.150),
-    ("NormCuts", 0.167),
-    ("ShapeDiam", 0.170),
-    ("CoreExtra", 0.206),
-    ("FitPrim", 0.209),
-    ("RandWalks", 0.214),
-    ("KMeans", 0.250),
-];
+use crate::report::PUBLISHED_RI;
 
 /// Where a run happened: stored in `summary.json` so runs can be compared.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -255,7 +242,7 @@ pub fn markdown(r: &BenchResults, info: &RunInfo) -> String {
         "\nPublished Rand Index over all 380 meshes (Chen, Golovinskiy & Funkhouser 2009):\n\n",
     );
     s.push_str("| method | RI |\n|---|---:|\n");
-    for (n, v) in PUBLISHED_RI {
+    for &(n, v) in PUBLISHED_RI {
         let _ = writeln!(s, "| {n} | {v:.3} |");
     }
     s
