@@ -6,6 +6,7 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
 
+mod convert;
 mod eval;
 mod info;
 mod plot;
@@ -25,6 +26,8 @@ struct Cli {
 enum Command {
     /// Print counts, area, bounding box, components, boundary loops and manifoldness.
     Info(info::Args),
+    /// Convert a mesh between formats, optionally coloured by a segmentation (--seg).
+    Convert(convert::Args),
     /// Segment a mesh into its body (label 0) and salient parts (marching-plane method).
     Segment(segment::Args),
     /// Score a segmentation against reference segmentations with the Princeton Segmentation
@@ -47,6 +50,7 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Info(a) => info::run(a),
+        Command::Convert(a) => convert::run(a),
         Command::Segment(a) => segment::run(a),
         Command::Eval(a) => eval::run(a),
         Command::Render(a) => render::run(a),
