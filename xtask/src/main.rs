@@ -3,6 +3,7 @@
 use anyhow::Result;
 use clap::{Parser, Subcommand};
 
+mod bench_psb;
 mod features;
 mod fixtures;
 mod golden;
@@ -21,6 +22,9 @@ struct Cli {
 enum Command {
     /// Feature points of every benchmark mesh, files to view them, and a per-category table.
     Features(features::Args),
+    /// Score a method or a baseline on the Princeton Segmentation Benchmark (per category and
+    /// overall; writes summary.json, summary.md and CSV).
+    BenchPsb(bench_psb::Args),
     /// Generate the test meshes in `fixtures/` (`--check`: fail if the committed ones are stale).
     Fixtures(fixtures::Args),
     /// Regenerate the golden preview images of `crates/mesh-render/tests/golden/`
@@ -31,6 +35,7 @@ enum Command {
 fn main() -> Result<()> {
     match Cli::parse().command {
         Command::Features(a) => features::run(a),
+        Command::BenchPsb(a) => bench_psb::run(a),
         Command::Fixtures(a) => fixtures::run(a),
         Command::Golden(a) => golden::run(a),
     }
