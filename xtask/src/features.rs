@@ -8,7 +8,9 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Instant;
 
 use anyhow::{Context, Result, bail};
-use mds_features::{FeatureOptions, Features, exact_mean_distance, feature_points, filter_radius};
+use mds_features::{
+    FeatureOptions, Features, Metric, exact_mean_distance, feature_points, filter_radius,
+};
 use mesh_core::io::write_atomic;
 use mesh_core::{Topology, TriMesh, read_mesh, read_seg};
 use rayon::prelude::*;
@@ -32,6 +34,9 @@ pub struct Args {
     /// Override the minimum protrusion.
     #[arg(long)]
     min_protrusion: Option<f64>,
+    /// Override the metric: `fmm` or `dijkstra`.
+    #[arg(long)]
+    metric: Option<String>,
     /// Override snapping to the score maximum.
     #[arg(long)]
     snap: Option<bool>,
@@ -168,7 +173,7 @@ fn run_model(args: &Args, options: &FeatureOptions, id: u32) -> Result<ModelResu
             let r = filter_radius(comp.area, options);
             for k in 0..args.check_score.min(n) {
                 let i = k * n / args.check_score.min(n);
-                let exact = exact_mean_distance(&mesh, &topo, comp, i);
+                let exact = exact_mean_distance(&mesh, &topo, comp, i, options.metric);
                 let err = (comp.mean_distance[i] - exact).abs();
                 score_errors.push((err / exact.max(f64::MIN_POSITIVE), err / r));
             }
@@ -195,6 +200,12 @@ pub fn run(args: Args) -> Result<()> {
     }
     if let Some(m) = args.min_protrusion {
         options = options.with_min_protrusion(m);
+    }
+    match args.metric.as_deref() {
+        None => {}
+        Some("fmm") => options = options.with_metric(Metric::FastMarching),
+        Some("dijkstra") => options = options.with_metric(Metric::EdgeDijkstra),
+        Some(m) => bail!("unknown metric {m:?} (expected fmm or dijkstra)"),
     }
     if let Some(s) = args.snap {
         options = options.with_snap_to_maximum(s);

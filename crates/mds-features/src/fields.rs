@@ -4,7 +4,7 @@
 use mesh_core::{Topology, TriMesh, VertexId};
 
 use crate::FeatureOptions;
-use crate::geo;
+use crate::geo::Geo;
 
 /// The geodesic fields of one connected component's landmarks.
 ///
@@ -86,8 +86,7 @@ fn argmax(values: &[f64]) -> Option<usize> {
 
 /// Computes stage 1 for one component.
 fn component_fields(
-    mesh: &TriMesh,
-    topo: &Topology,
+    geo: &Geo,
     component: usize,
     vertices: Vec<VertexId>,
     vareas: &[f64],
@@ -107,7 +106,7 @@ fn component_fields(
 
     // Start farthest-point sampling at the vertex farthest from the component's first vertex,
     // a deterministic choice that lands on an extremity.
-    let d0 = gather(geo::field(mesh, topo, &vertices[..1]));
+    let d0 = gather(geo.field(vertices[0]));
     let mut next = argmax(&d0).unwrap_or(0);
     let mut min_d = vec![f64::INFINITY; n];
     let mut nearest = vec![0u32; n];
@@ -115,7 +114,7 @@ fn component_fields(
     let mut fields = Vec::with_capacity(count);
     while landmarks.len() < count {
         let l = landmarks.len() as u32;
-        let f = gather(geo::field(mesh, topo, &[vertices[next]]));
+        let f = gather(geo.field(vertices[next]));
         for i in 0..n {
             if f[i] < min_d[i] {
                 min_d[i] = f[i];
@@ -169,11 +168,12 @@ pub fn landmark_fields(
     options: &FeatureOptions,
 ) -> LandmarkFields {
     let vareas = vertex_areas(mesh);
+    let geo = Geo::new(mesh, topo, options.metric);
     let components = component_vertices(topo)
         .into_iter()
         .enumerate()
         .filter(|(_, vs)| !vs.is_empty())
-        .map(|(c, vs)| component_fields(mesh, topo, c, vs, &vareas, options))
+        .map(|(c, vs)| component_fields(&geo, c, vs, &vareas, options))
         .collect();
     LandmarkFields {
         components,
@@ -182,16 +182,17 @@ pub fn landmark_fields(
 }
 
 /// The exact area-weighted mean geodesic distance from local vertex `i` of `comp` to the
-/// component (one full geodesic field), to measure [`ComponentFields::mean_distance`]'s
+/// component (one full geodesic field in `metric`), to measure [`ComponentFields::mean_distance`]'s
 /// approximation error.
 pub fn exact_mean_distance(
     mesh: &TriMesh,
     topo: &Topology,
     comp: &ComponentFields,
     i: usize,
+    metric: crate::Metric,
 ) -> f64 {
     let vareas = vertex_areas(mesh);
-    let f = geo::field(mesh, topo, &[comp.vertices[i]]);
+    let f = Geo::new(mesh, topo, metric).field(comp.vertices[i]);
     let (mut s, mut a) = (0.0, 0.0);
     for v in &comp.vertices {
         s += vareas[v.to_usize()] * f[v.to_usize()];

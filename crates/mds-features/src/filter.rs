@@ -6,7 +6,7 @@ use std::collections::BinaryHeap;
 use mesh_core::{DVec3, Topology, TriMesh, VertexId};
 
 use crate::fields::{ComponentFields, LandmarkFields};
-use crate::geo;
+use crate::geo::Geo;
 use crate::hull::CoarsePoints;
 use crate::{FeatureOptions, Selection};
 
@@ -112,6 +112,7 @@ impl PartialOrd for Peak {
 fn filter_component(
     mesh: &TriMesh,
     topo: &Topology,
+    geo: Option<&Geo>,
     comp: &ComponentFields,
     coarse: &[VertexId],
     local_of: &[u32],
@@ -160,21 +161,21 @@ fn filter_component(
             Selection::RadiusMaximum => {
                 let mut min_s = sc;
                 let mut is_max = true;
-                geo::ball(mesh, topo, vc, r, |w| {
-                    let lw = local_of[w as usize];
-                    if lw == u32::MAX {
-                        return true;
+                let Some(geo) = geo else {
+                    continue; // not reached: the solver exists for this selection
+                };
+                let d = geo.ball(vc, r);
+                for (i, &v) in comp.vertices.iter().enumerate() {
+                    if !d[v.to_usize()].is_finite() {
+                        continue;
                     }
-                    let lw = lw as usize;
-                    covered[lw] = true;
-                    let sw = s[lw];
-                    if w != vc.0 && beats(sw, w, sc, vc.0) {
+                    covered[i] = true;
+                    if v != vc && beats(s[i], v.0, sc, vc.0) {
                         is_max = false;
-                        return false;
+                        break;
                     }
-                    min_s = min_s.min(sw);
-                    true
-                });
+                    min_s = min_s.min(s[i]);
+                }
                 if !is_max {
                     continue;
                 }
@@ -205,12 +206,23 @@ pub fn filter(
     options: &FeatureOptions,
 ) -> Vec<FeaturePoint> {
     let mut local_of = vec![u32::MAX; mesh.num_vertices()];
+    // The solver is only needed for the radius test.
+    let geo = (options.selection == Selection::RadiusMaximum)
+        .then(|| Geo::new(mesh, topo, options.metric));
     let mut out = Vec::new();
     for (comp, pts) in fields.components.iter().zip(&coarse.components) {
         for (i, v) in comp.vertices.iter().enumerate() {
             local_of[v.to_usize()] = i as u32;
         }
-        out.extend(filter_component(mesh, topo, comp, pts, &local_of, options));
+        out.extend(filter_component(
+            mesh,
+            topo,
+            geo.as_ref(),
+            comp,
+            pts,
+            &local_of,
+            options,
+        ));
         for v in &comp.vertices {
             local_of[v.to_usize()] = u32::MAX;
         }

@@ -28,9 +28,11 @@
 //! 2. [`embed`]: landmark MDS of the geodesic distances into 3 dimensions ([`Embedding`]).
 //! 3. [`coarse_points`]: the vertices whose embedded points are corners of the embedding's
 //!    convex hull ([`CoarsePoints`]): the paper's *coarse feature points*.
-//! 4. [`filter`]: a coarse point survives when its sum of geodesic distances to all vertices
-//!    is the maximum within the geodesic radius `radius_factor * sqrt(0.005 * area)` (the
-//!    paper's `sqrt(0.005 × area(mesh)) × 4`); survivors are the [`FeaturePoint`]s.
+//! 4. [`filter`]: the paper keeps a coarse point when its sum of geodesic distances to all
+//!    vertices is the maximum within the geodesic radius `radius_factor * sqrt(0.005 * area)`
+//!    (the paper's `sqrt(0.005 × area(mesh)) × 4`; [`Selection::RadiusMaximum`]); the default
+//!    uses the prominence of the maximum instead ([`Selection::Prominence`], below). The
+//!    survivors are the [`FeaturePoint`]s, on vertices of the original mesh.
 //!
 //! [`feature_fields`] computes a full geodesic field from each feature point for later stages
 //! (marching-path selection).
@@ -49,7 +51,7 @@
 //!   `SymmetricEigen` took 0.18 s for `m = 500` and 6.8 s for `m = 1500` on the development
 //!   machine, against 0.3 ms for the 64 × 64 landmark matrix, so the cost of landmark MDS is
 //!   its `L` geodesic fields (about 80 % of the stage; `cargo bench -p mds-features`).
-//! - **Landmark count.** On the 190 development meshes of the benchmark, 96, 64 and 48
+//! - **Landmark count.** With the default filter, on the 190 development meshes of the benchmark, 96, 64 and 48
 //!   landmarks gave the same per-category feature counts to within 0.3; the count differed
 //!   from the 96-landmark run on 11 models with 64 landmarks and on 17 with 48. 64 is the
 //!   default: the fields are two thirds of the 96-landmark cost.
@@ -58,7 +60,10 @@
 //!   not depend on the tessellation; the filter only compares values within a component, so
 //!   this changes nothing on a uniform mesh. It is approximated from the landmark fields:
 //!   `s(v) = Σ_l w_l d(l, v)`, `w_l` the area share of landmark `l`'s geodesic Voronoi cell.
-//!   `cargo xtask features --check-score N` measures it against the exact value.
+//!   `cargo xtask features --check-score 20` measures it against the exact value at 20
+//!   vertices of each of the 190 development meshes: relative error mean 0.33 %, max 1.7 %;
+//!   error relative to the filter radius mean 0.6 %, max 2.5 % (edge metric; with fast
+//!   marching 0.35 % / 2.0 % and 0.6 % / 4.2 %), well below the `0.1 r` prominence threshold.
 //! - **Local maximum.** "Whether the sum … is the local maxima within a radius of the
 //!   geodesic neighbourhood" is read as: the coarse point's score is larger than that of
 //!   *every vertex* within the radius (ties broken by the smaller vertex id).
@@ -82,15 +87,22 @@
 //!   meshes.
 //!
 //! ## Geodesic distances
-//! Fields come from the `geodesic` crate (edge-graph Dijkstra today; the switch to fast
-//! marching is one line in `geo.rs`).
+//! The fields come from the `geodesic` crate, in the metric of [`FeatureOptions::metric`]:
+//! fast marching (surface distances; [`FeatureOptions::PAPER`]) or shortest edge paths
+//! ([`FeatureOptions::DEFAULT`]). Edge paths overestimate surface distances by a few percent
+//! depending on edge directions, which moves neither the hull's extreme points nor the
+//! maxima of the mean distance much, and a field costs less than half as much (measured on
+//! PSB model 390 in one run: 3.9 ms against 8.9 ms per field, `cargo run --release -p
+//! mds-features --example fmm_vs_dijkstra -- 390.off`); the landmark fields are most of the
+//! stage's time. On the development meshes the per-category feature counts of the two
+//! metrics agree to within 0.5 (all categories: 4.8 features per model with either; 29 of 190
+//! models get a different count). [`feature_fields`] is always fast marching.
 //!
 //! ## Dependencies
 //! - `nalgebra`: the symmetric eigendecomposition of the landmark matrix (`SymmetricEigen`),
 //!   already the workspace's dense linear algebra crate.
 //! - `parry3d-f64`: the 3D convex hull (quickhull in `f64`, maintained by dimforge, robust
 //!   to coplanar and degenerate input, returns the input points so corners map back exactly).
-//! - `rayon`: the filter's neighbourhood searches run in parallel (order-preserving collect).
 //!
 //! ## Determinism
 //! Farthest-point ties go to the smallest index, hull corners are sorted, heap ties are broken
@@ -110,7 +122,7 @@ pub use fields::{ComponentFields, LandmarkFields, exact_mean_distance, landmark_
 pub use filter::{FeaturePoint, filter, filter_radius};
 pub use hull::{CoarsePoints, coarse_points, hull_corners};
 pub use mds::{ComponentEmbedding, Embedding, embed, embed_component};
-pub use options::{FeatureOptions, Selection};
+pub use options::{FeatureOptions, Metric, Selection};
 
 use mesh_core::{Topology, TriMesh, VertexId};
 
@@ -186,12 +198,10 @@ pub fn feature_points(
     })
 }
 
-/// One full geodesic distance field (length `mesh.num_vertices()`, `f64::INFINITY` off the
-/// point's component) from each feature point, in the order given, computed in parallel.
+/// One full fast-marching distance field (length `mesh.num_vertices()`, `f64::INFINITY` off
+/// the point's component) from each feature point, in the order given, computed in parallel
+/// (`geodesic::fmm_many`; bit-identical whatever the thread count).
 pub fn feature_fields(mesh: &TriMesh, topo: &Topology, points: &[FeaturePoint]) -> Vec<Vec<f64>> {
-    use rayon::prelude::*;
-    points
-        .par_iter()
-        .map(|p| geo::field(mesh, topo, &[p.vertex]))
-        .collect()
+    let sources: Vec<VertexId> = points.iter().map(|p| p.vertex).collect();
+    geodesic::fmm_many(mesh, topo, &sources)
 }

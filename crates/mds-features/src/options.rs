@@ -46,6 +46,12 @@ pub struct FeatureOptions {
     /// Default value: `true`; [`FeatureOptions::PAPER`]: `false`.
     pub snap_to_maximum: bool,
 
+    /// The distance used for every geodesic field of the stage (see [`Metric`]).
+    ///
+    /// Default value: [`Metric::EdgeDijkstra`]; [`FeatureOptions::PAPER`]:
+    /// [`Metric::FastMarching`].
+    pub metric: Metric,
+
     /// Which candidates survive the filter (see [`Selection`]).
     ///
     /// Default value: [`Selection::Prominence`]; [`FeatureOptions::PAPER`]:
@@ -68,6 +74,7 @@ impl FeatureOptions {
         radius_factor: 4.0,
         mds_dimension: 3,
         snap_to_maximum: false,
+        metric: Metric::FastMarching,
         selection: Selection::RadiusMaximum,
         min_protrusion: 0.0,
     };
@@ -75,6 +82,7 @@ impl FeatureOptions {
     /// The default: the paper's values plus snapping and a protrusion threshold.
     pub const DEFAULT: Self = Self {
         snap_to_maximum: true,
+        metric: Metric::EdgeDijkstra,
         selection: Selection::Prominence,
         min_protrusion: 0.1,
         ..Self::PAPER
@@ -101,6 +109,12 @@ impl FeatureOptions {
     /// Sets [`Self::snap_to_maximum`].
     pub const fn with_snap_to_maximum(mut self, snap: bool) -> Self {
         self.snap_to_maximum = snap;
+        self
+    }
+
+    /// Sets [`Self::metric`].
+    pub const fn with_metric(mut self, metric: Metric) -> Self {
+        self.metric = metric;
         self
     }
 
@@ -154,6 +168,17 @@ impl FeatureOptions {
         }
         Ok(())
     }
+}
+
+/// The geodesic distance of the feature stage.
+#[derive(Copy, Clone, Debug, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum Metric {
+    /// Fast marching on the triangles (`geodesic::FmmSolver`): surface distances.
+    FastMarching,
+    /// Shortest paths along mesh edges (`geodesic::dijkstra`): a few percent longer than
+    /// surface distances, depending on edge directions, and less than half the cost.
+    EdgeDijkstra,
 }
 
 /// How the filter decides which candidates (coarse points, or the maxima they climb to) are

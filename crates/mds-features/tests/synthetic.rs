@@ -73,16 +73,15 @@ fn sphere_gives_no_features() {
     let topo = Topology::new(&mesh).unwrap();
     let default = feature_points(&mesh, &topo, &FeatureOptions::DEFAULT).unwrap();
     assert!(default.points.is_empty(), "{:?}", default.points);
-    // The paper's filter has no threshold: on an icosphere the 12 valence-5 vertices are
-    // local maxima of the (edge-metric) score, 1.1 apart for a radius of 1.0. They are the
-    // only survivors, and they barely stand out: the protrusion test removes them.
+    // The paper's filter has no threshold: the icosphere's tessellation ripples the score, and
+    // its maxima near the 12 valence-5 vertices (1.1 apart, for a radius of 1.0) can survive.
+    // They barely stand out: the protrusion test of the default removes them.
     let paper = feature_points(&mesh, &topo, &FeatureOptions::PAPER).unwrap();
     assert!(paper.points.len() <= 12, "{:?}", paper.points);
     assert!(
-        paper
-            .points
-            .iter()
-            .all(|p| p.vertex.0 < 12 && p.protrusion < 0.1)
+        paper.points.iter().all(|p| p.protrusion < 0.1),
+        "{:?}",
+        paper.points
     );
 }
 
@@ -196,7 +195,7 @@ fn mean_distance_approximation_is_close() {
     let f = feature_points(&mesh, &topo, &FeatureOptions::DEFAULT).unwrap();
     let c = &f.fields.components[0];
     for i in (0..c.vertices.len()).step_by(211) {
-        let exact = exact_mean_distance(&mesh, &topo, c, i);
+        let exact = exact_mean_distance(&mesh, &topo, c, i, FeatureOptions::DEFAULT.metric);
         let rel = (c.mean_distance[i] - exact).abs() / exact;
         assert!(
             rel < 0.01,
