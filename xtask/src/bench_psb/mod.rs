@@ -71,7 +71,7 @@ pub struct Args {
     /// The benchmark folder (default: ../shared/psb beside the workspace, when it exists).
     #[arg(long, value_name = "DIR")]
     pub data: Option<PathBuf>,
-    /// Evaluate an existing folder of <id>.seg files.
+    /// Evaluate an existing folder of `<id>.seg` files.
     #[arg(long, value_name = "SEGDIR", conflicts_with = "baseline")]
     pub segs: Option<PathBuf>,
     /// Compute a baseline instead.
