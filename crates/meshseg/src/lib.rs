@@ -6,6 +6,7 @@
 //!
 //! - [`mesh`] ([`mesh_core`]): the mesh type, topology, file formats and `.seg` labels.
 //! - [`geodesic`]: distances along the surface.
+//! - [`mds_features`]: prominent feature points (section 3.1).
 //! - [`plane_march`]: marching paths, planes, cross-sections, boundaries, cuts (§3.2–3.5).
 //! - [`ring_parts`]: ring-like parts (§3.6).
 //! - [`explain`]: the JSON report of why each cut is where it is.
@@ -24,6 +25,7 @@
 //! ```
 
 pub use geodesic;
+pub use mds_features;
 pub use mesh_core as mesh;
 pub use plane_march;
 pub use ring_parts;
