@@ -8,7 +8,8 @@
 //! `SOURCES` is a comma-separated list of vertex ids. Writes `OUT_PREFIX.fmm.f64` and
 //! `OUT_PREFIX.fmm_planar.f64` (Kimmel & Sethian's planar update), `OUT_PREFIX.dijkstra.f64` (little-endian `f64`, one field of `num_vertices` values per
 //! source, in source order) and prints one JSON line with the timings: the solver set-up once,
-//! then the best over `REPEATS` (default 5) of the mean time per source, single-threaded.
+//! then the best over at least `REPEATS` rounds (default 5; and at least 1 s, at most 50
+//! rounds) of the mean time per source, single-threaded.
 
 use std::io::Write;
 use std::time::Instant;
@@ -43,7 +44,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let time_fmm = |options: &FmmOptions| {
         let mut best = f64::INFINITY;
         let mut fields = Vec::new();
-        for _ in 0..repeats {
+        let start = Instant::now();
+        let mut rounds = 0;
+        while rounds < repeats || (start.elapsed().as_secs_f64() < 1.0 && rounds < 50) {
+            rounds += 1;
             let t = Instant::now();
             fields = sources
                 .iter()
@@ -57,7 +61,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let (planar_best, planar_fields) = time_fmm(&FmmOptions::DEFAULT.with_update(Update::Planar));
     let mut dij_fields = Vec::new();
     let mut dij_best = f64::INFINITY;
-    for _ in 0..repeats {
+    let start = Instant::now();
+    let mut rounds = 0;
+    while rounds < repeats || (start.elapsed().as_secs_f64() < 1.0 && rounds < 50) {
+        rounds += 1;
         let t = Instant::now();
         let fields: Vec<Vec<f64>> = sources
             .iter()

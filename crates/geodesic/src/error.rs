@@ -4,7 +4,7 @@ use mesh_core::{FaceId, VertexId};
 
 /// Everything that can go wrong computing distances or tracing paths.
 ///
-/// The distance functions themselves ([`crate::fmm`], [`crate::fmm_with`], [`crate::dijkstra`])
+/// The distance functions themselves ([`crate::fmm()`], [`crate::fmm_with`], [`crate::dijkstra`])
 /// never fail: they ignore invalid sources (logging a warning). Call
 /// [`crate::check_sources`] first to turn invalid sources into these errors.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]

@@ -1,33 +1,54 @@
-//! Fast marching on triangle meshes (Kimmel & Sethian 1998).
+//! Fast marching on triangle meshes (Kimmel & Sethian 1998), with a point-source update.
 //!
 //! The solver follows R. Kimmel and J. A. Sethian, "Computing geodesic paths on manifolds",
-//! PNAS 95(15), 1998, §"Fast marching on triangulated domains":
+//! PNAS 95(15), 1998, §"Fast marching on triangulated domains" (the method the paper, Hong &
+//! Kim §3, measures everything with):
 //!
-//! - **Two-point update.** A vertex `C` of a triangle `(C, A, B)` whose corners `A` and `B`
-//!   are frozen with values `T_A`, `T_B` gets the value `T_C = t` of the planar wavefront
-//!   `T(x) = t + n·(x - C)`, `|n| = 1`, through `(A, T_A)` and `(B, T_B)`. With
-//!   `E = [A - C, B - C]`, `Q = (EᵀE)⁻¹` and `δ = (T_A, T_B)`, `t` is the larger root of
-//!   `(1ᵀQ1) t² - 2 (1ᵀQδ) t + δᵀQδ - 1 = 0` (the paper's quadratic written with the inverse
-//!   Gram matrix, as in the vector form of the update; `Q` is precomputed per face corner).
-//! - **Causality (upwind) condition.** The update is accepted only if the characteristic that
-//!   reaches `C` comes from inside the triangle, i.e. `-n` lies in the cone spanned by
-//!   `A - C` and `B - C` (`Q(δ - t1) <= 0` componentwise), and `t >= max(T_A, T_B)`.
-//! - **One-point fallback.** Otherwise `C` gets `min(T_A + |CA|, T_B + |CB|)`; these edge
-//!   updates are applied along every edge when a vertex is frozen, so the minimum over all
-//!   updates is exactly the paper's rule.
-//! - **Obtuse triangles.** At a corner `C` with an obtuse angle the paper's "splitting
-//!   section": the faces across the opposite edge are unfolded into the plane of the triangle
-//!   until a vertex `D` lands in the section bounded by the two rays from `C` perpendicular to
-//!   `CA` and `CB`. The triangle is then replaced by the two acute virtual triangles
-//!   `(C, A, D)` and `(C, D, B)` for the updates of `C`. The search stops after
-//!   [`MAX_UNFOLD`] faces or at the boundary, in which case the obtuse triangle is used as it
-//!   is (still guarded by the causality condition).
 //! - **Marching.** Vertices are frozen in increasing order of `(distance, id)` from a binary
-//!   heap (lazy deletion), so the result does not depend on anything but the input.
+//!   heap (lazy deletion, ties by id), so the result depends on nothing but the input. When a
+//!   vertex is frozen, every not-yet-frozen corner of its faces is updated.
+//! - **Two-point update** of a corner `C` of a triangle `(C, A, B)` whose corners `A`, `B` are
+//!   frozen with values `T_A`, `T_B`. Two rules ([`Update`]):
+//!   - [`Update::Planar`], the paper's: `T_C = T_A + t` for the planar wavefront
+//!     `T(x) = T_A + t + n·(x - C)`, `|n| = 1`, through `(A, T_A)` and `(B, T_B)`. With
+//!     `E = [A - C, B - C]`, `Q = (EᵀE)⁻¹` and `δ = (0, T_B - T_A)`, `t` is the larger root of
+//!     `(1ᵀQ1) t² - 2 (1ᵀQδ) t + δᵀQδ - 1 = 0` (the paper's quadratic in the vector form).
+//!     **Causality (upwind) condition:** accepted only if the characteristic reaching `C`
+//!     comes from inside the triangle (`-n` in the cone of `A - C`, `B - C`, i.e.
+//!     `Q(δ - t1) <= 0` componentwise) and `T_C >= max(T_A, T_B)`.
+//!   - [`Update::PointSource`], the default: the wavefront of a point source `S` unfolded into
+//!     the triangle's plane on the far side of `AB`, with `|SA| = T_A` and `|SB| = T_B`;
+//!     `T_C = |SC|`. The same causality condition in its point-source form: the ray from `S`
+//!     to `C` must cross the edge `AB` (within [`RAY_TOLERANCE`] of its length beyond its
+//!     ends) and `T_C >= max(T_A, T_B)`. When it fails (the circles do not meet, or the ray
+//!     misses), the planar update is tried. This is the "virtual source" refinement of fast
+//!     marching; it is exact on a plane for a point source and, against exact geodesics on the
+//!     benchmark meshes, about ten times more accurate than the planar rule (see the crate
+//!     docs) at the same cost. It departs from the paper's planar approximation; the planar
+//!     rule stays available.
+//! - **One-point fallback.** `C` also gets `min(T_A + |CA|, T_B + |CB|)`: these edge updates
+//!   are applied along every edge when a vertex is frozen, so taking the minimum over all
+//!   updates is exactly the paper's "two-point if causal, else one-point" rule (a causal
+//!   two-point value never exceeds the one-point values).
+//! - **Obtuse triangles.** At a corner `C` with an obtuse angle (the paper's "splitting
+//!   section"): the faces across the opposite edge are unfolded into the plane of the triangle
+//!   until a vertex `D` lands in the section bounded by the two rays from `C` perpendicular to
+//!   `CA` and `CB`. The triangle's update of `C` is then replaced by those of the two acute
+//!   virtual triangles `(C, A, D)` and `(C, D, B)`. The search stops after [`MAX_UNFOLD`]
+//!   faces or at the boundary; the obtuse triangle is then used as it is (still guarded by the
+//!   causality condition). On the benchmark meshes 99.8-100 % of obtuse corners are split.
+//! - **Several sources.** Each vertex remembers the source whose front reached it; a
+//!   two-point update of corners on two different fronts uses the planar rule (there is no
+//!   single point source behind them). Away from where fronts meet, the field equals the
+//!   minimum of the single-source fields exactly; where they meet, within a fraction of an
+//!   edge length (`tests/properties.rs`).
+//! - **Stop rules** ([`FmmOptions`]): a maximum distance, and a set of targets.
 //!
-//! The geometry (edge lengths, the inverse Gram matrix of every corner, the virtual triangles)
-//! is computed once per mesh by [`FmmSolver::new`]; each query then only allocates its output
-//! and its heap.
+//! The per-mesh geometry (edge lengths, the side lengths and area of every face, seen from
+//! each vertex, and the virtual triangles) is computed once by [`FmmSolver::new`] and stored
+//! per vertex (24 bytes per face corner, `f32`), so that the loop reads memory sequentially;
+//! frozen vertices are marked by the sign bit of their distance. A query allocates only its
+//! output, the heap and (with several sources) the front labels.
 
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
@@ -550,6 +571,12 @@ impl<'a> FmmSolver<'a> {
                     break;
                 }
             }
+            // The next vertex to freeze is most likely the heap's top: start loading its
+            // wedges now (they are the loop's main cache misses).
+            if let Some(next) = heap.peek() {
+                let lo = self.wedge_off[next.v as usize] as usize;
+                prefetch(self.wedges.as_ptr().wrapping_add(lo));
+            }
             let (lo, hi) = (self.wedge_off[ui] as usize, self.wedge_off[ui + 1] as usize);
             for w in &self.wedges[lo..hi] {
                 let (a, b) = (w.a as usize, w.b as usize);
@@ -624,6 +651,21 @@ impl<'a> FmmSolver<'a> {
 }
 
 const NEXT: [usize; 3] = [1, 2, 0];
+
+/// A cache prefetch hint (no effect on results; a no-op off x86-64).
+#[inline(always)]
+fn prefetch<T>(p: *const T) {
+    #[cfg(target_arch = "x86_64")]
+    {
+        use std::arch::x86_64::{_MM_HINT_T0, _mm_prefetch};
+        // SAFETY: prefetching never faults, whatever the address; SSE is part of x86-64.
+        unsafe { _mm_prefetch::<_MM_HINT_T0>(p.cast::<i8>()) };
+        unsafe { _mm_prefetch::<_MM_HINT_T0>(p.cast::<i8>().wrapping_add(64)) };
+        unsafe { _mm_prefetch::<_MM_HINT_T0>(p.cast::<i8>().wrapping_add(128)) };
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    let _ = p;
+}
 
 /// The state of one marching run.
 struct March<'a> {

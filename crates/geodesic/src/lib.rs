@@ -2,7 +2,7 @@
 //!
 //! Distances along the surface of a triangle mesh, and the geodesic paths they define.
 //!
-//! - [`fmm`], [`fmm_with`], [`fmm_many`], [`FmmSolver`]: fast marching (R. Kimmel and
+//! - [`fmm()`], [`fmm_with`], [`fmm_many`], [`FmmSolver`]: fast marching (R. Kimmel and
 //!   J. A. Sethian, "Computing geodesic paths on manifolds", PNAS 95, 1998), the distance the
 //!   paper (Hong & Kim, §3) measures everything with. Two-point updates with the causality
 //!   condition, one-point fallback, obtuse triangles split by unfolding to a virtual vertex;
@@ -40,14 +40,30 @@
 //! ```
 //!
 //! ## Accuracy
-//! Against analytic distances (the crate's tests, `tests/accuracy.rs`), the fast-marching
-//! error is several times smaller than the edge-graph (Dijkstra) error on the same mesh and
-//! falls with refinement; see the tests for the measured ratios.
+//! Against analytic distances (`tests/accuracy.rs`; error = mean absolute error over all
+//! vertices divided by the largest distance), on the same meshes:
+//!
+//! | mesh | fast marching | planar (Kimmel & Sethian) | Dijkstra | Dijkstra / FMM |
+//! |---|---|---|---|---|
+//! | flat irregular, 2048 faces | 6.9e-6 | 1.6e-2 | 4.1e-2 | 6000 |
+//! | sphere, 5120 faces | 1.8e-3 | 8.6e-3 | 3.3e-2 | 19 |
+//! | cylinder, 4096 faces | 1.4e-4 | 5.3e-3 | 5.1e-2 | 360 |
+//!
+//! The tests assert that the errors fall with refinement and that fast marching is at least
+//! 1000x (plane), 12x (sphere) and 150x (cylinder) more accurate than Dijkstra there.
+//! Against exact geodesics (MMP, `tvb-gdist`) on Princeton benchmark meshes 1, 101, 281 and
+//! 305, the mean error of [`fmm()`] is 0.05-0.10 % of the largest distance, against
+//! 0.43-0.62 % for the planar rule, 0.39-0.83 % for geometry-central's fast marching, its heat
+//! method and meshlib, and 2.0-3.5 % for Dijkstra. The comparison (also of speed) is
+//! reproduced by `bash crates/geodesic/benches/peers/run.sh` (see that folder), the speed
+//! against Dijkstra by `cargo bench -p geodesic --bench fmm`.
 //!
 //! ## Dependencies
 //! - `mesh-core`: the mesh, ids and topology.
 //! - `rayon`: [`fmm_many`] runs independent sources in parallel (map/collect only, so the
 //!   result does not depend on the thread count).
+//! - No heap crate: `std`'s binary heap with lazy deletion; profiling shows the loop bound by
+//!   loads of the per-vertex geometry, not by the heap.
 //! - `thiserror`, `tracing`: the error enum and logs, as in every library crate here.
 
 mod dijkstra;

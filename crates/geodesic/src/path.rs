@@ -7,8 +7,10 @@
 //! no face offers a descent direction that stays inside it (a degenerate gradient: at a ridge,
 //! on a flat or degenerate face, at a saddle vertex) it steps along the mesh edge that descends
 //! most steeply instead. Every step lowers the interpolated distance, so the path cannot loop;
-//! it ends at a vertex where the field has a local minimum on the edge graph, which for a field
-//! computed by [`crate::fmm`] or [`crate::dijkstra`] is a source vertex (distance 0). For point
+//! each run of edge points between two vertices is then straightened within its strip of faces
+//! (funnel algorithm). The path
+//! ends at a vertex where the field has a local minimum on the edge graph, which for a field
+//! computed by [`crate::fmm()`] or [`crate::dijkstra`] is a source vertex (distance 0). For point
 //! sources ([`crate::Source::Point`]) the path ends at the nearest corner of the source's face.
 
 use mesh_core::{DVec3, EdgeId, FaceId, Topology, TriMesh, VertexId};
@@ -113,9 +115,21 @@ enum Cur {
 }
 
 /// Traces the geodesic from vertex `from` back to the source set of `distances` by steepest
-/// descent across faces (see the [module docs](self)).
+/// descent across faces, then shortens it within the strip of faces it crossed.
 ///
-/// `distances` has one value per vertex, e.g. from [`crate::fmm`]; infinite values are never
+/// The descent follows `-∇T` of the field's piecewise-linear interpolant (Kimmel & Sethian
+/// 1998 back-track geodesics along `-∇T` the same way): from a vertex it enters the incident
+/// face whose gradient descends most steeply into that face, crosses it in a straight line to
+/// the opposite edge, and continues across the next face. Where no face offers a descent
+/// direction that stays inside it (a degenerate gradient: along a valley of the interpolant,
+/// on a flat or degenerate face, at a saddle) it steps along the most steeply descending mesh
+/// edge instead. Every step lowers the interpolated distance, and a hard step cap finishes
+/// along the edge graph, so the tracer cannot loop. Each run of edge points between two
+/// vertices of the result is then unfolded into the plane and replaced by the shortest path
+/// through the same edges (the funnel algorithm), which removes the zig-zag of the
+/// piecewise-linear gradient (on a plane such runs become exactly straight).
+///
+/// `distances` has one value per vertex, e.g. from [`crate::fmm()`]; infinite values are never
 /// descended into. The returned path starts at `from` and ends at a vertex where the field has
 /// a local minimum (a source for fields from this crate); a path from a source is that single
 /// point.

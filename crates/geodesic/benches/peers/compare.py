@@ -37,14 +37,19 @@ def read_off(path):
 
 
 def best_time(fn, sources, repeats):
-    """Best over `repeats` of the mean time per source; returns (seconds, fields)."""
+    """Best over at least `repeats` rounds (and at least 1 s, at most 50 rounds) of the mean
+    time per source; returns (seconds, fields). The best round is the least disturbed by other
+    load on the machine."""
     best = float("inf")
     fields = None
-    for _ in range(repeats):
+    start = time.perf_counter()
+    rounds = 0
+    while rounds < repeats or (time.perf_counter() - start < 1.0 and rounds < 50):
         t = time.perf_counter()
         out = [fn(s) for s in sources]
         best = min(best, (time.perf_counter() - t) / len(sources))
         fields = out
+        rounds += 1
     return best, fields
 
 
@@ -61,7 +66,7 @@ def main():
     root = os.path.abspath(os.path.join(here, "..", "..", "..", ".."))
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--data", default=os.path.join(root, "..", "shared", "psb"))
-    ap.add_argument("--meshes", default="1,281,305", help="benchmark mesh ids")
+    ap.add_argument("--meshes", default="1,101,281,305", help="benchmark mesh ids")
     ap.add_argument("--sources", type=int, default=5, help="sources per mesh")
     ap.add_argument("--repeats", type=int, default=5)
     ap.add_argument("--example", default=os.path.join(root, "target", "release", "examples", "peer_timing"))
