@@ -4,6 +4,7 @@ use anyhow::Result;
 use clap::{Parser, Subcommand};
 
 mod bench_psb;
+mod features;
 mod fixtures;
 mod golden;
 #[allow(dead_code)] // Until bench-psb calls it.
@@ -19,6 +20,8 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
+    /// Feature points of every benchmark mesh, files to view them, and a per-category table.
+    Features(features::Args),
     /// Score a method or a baseline on the Princeton Segmentation Benchmark (per category and
     /// overall; writes summary.json, summary.md and CSV).
     BenchPsb(bench_psb::Args),
@@ -31,6 +34,7 @@ enum Command {
 
 fn main() -> Result<()> {
     match Cli::parse().command {
+        Command::Features(a) => features::run(a),
         Command::BenchPsb(a) => bench_psb::run(a),
         Command::Fixtures(a) => fixtures::run(a),
         Command::Golden(a) => golden::run(a),

@@ -1,0 +1,28 @@
+//! On the benchmark's development half (skipped without the data): each plier has two handle
+//! ends and two jaw ends, so four feature points.
+
+mod common;
+
+use mds_features::{FeatureOptions, feature_points};
+use mesh_core::{Topology, read_mesh};
+
+#[test]
+fn pliers_have_four_ends() {
+    let Some(dir) = common::psb_dir() else {
+        eprintln!("skipped: no benchmark data (set PSB_DIR or provide ../shared/psb)");
+        return;
+    };
+    let mut checked = 0;
+    for id in 201..=220 {
+        let path = dir.join("off").join(format!("{id}.off"));
+        if !path.exists() {
+            continue;
+        }
+        let mesh = read_mesh(&path).unwrap();
+        let topo = Topology::new(&mesh).unwrap();
+        let f = feature_points(&mesh, &topo, &FeatureOptions::DEFAULT).unwrap();
+        assert_eq!(f.points.len(), 4, "plier {id}: {:?}", f.vertices());
+        checked += 1;
+    }
+    eprintln!("checked {checked} pliers");
+}
