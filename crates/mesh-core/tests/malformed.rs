@@ -162,3 +162,13 @@ fn gltf_files() {
     let e = expect_err("garbage.glb", &["glTF"]);
     assert!(matches!(e.kind(), MeshError::Gltf { .. }), "{e}");
 }
+
+#[test]
+fn fuzz_found_inputs() {
+    // A POSITION attribute naming a missing accessor made gltf-json's validation panic.
+    let e = expect_err(
+        "fuzz_position_accessor.gltf",
+        &["accessor 0, but there are 0 accessors"],
+    );
+    assert!(matches!(e.kind(), MeshError::Gltf { .. }), "{e}");
+}

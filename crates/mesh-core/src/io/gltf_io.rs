@@ -217,11 +217,25 @@ fn read_indices(acc: &gltf::Accessor<'_>, buffers: &[Vec<u8>]) -> Result<Vec<u32
 }
 
 pub(crate) fn parse_gltf_counted(bytes: &[u8], base: Option<&Path>) -> Result<Parsed, MeshError> {
-    let g = gltf::Gltf::from_slice(bytes).map_err(|e| gerr(e.to_string()))?;
-    let gltf::Gltf {
-        document: doc,
-        blob,
-    } = g;
+    let g = gltf::Gltf::from_slice_without_validation(bytes).map_err(|e| gerr(e.to_string()))?;
+    let gltf::Gltf { document, blob } = g;
+    let json = document.into_json();
+    // gltf-json 1.4's validation indexes the POSITION accessor without a bounds check (found by
+    // fuzzing): check it first.
+    for (mi, m) in json.meshes.iter().enumerate() {
+        for (pi, p) in m.primitives.iter().enumerate() {
+            for (sem, acc) in &p.attributes {
+                if acc.value() >= json.accessors.len() {
+                    return Err(gerr(format!(
+                        "meshes[{mi}].primitives[{pi}].attributes[{sem:?}] names accessor {}, but there are {} accessors",
+                        acc.value(),
+                        json.accessors.len()
+                    )));
+                }
+            }
+        }
+    }
+    let doc = gltf::Document::from_json(json).map_err(|e| gerr(e.to_string()))?;
     let buffers = load_buffers(&doc, blob, base)?;
 
     // Roots to walk.

@@ -10,47 +10,9 @@ use std::io::{self, Write};
 use glam::DVec3;
 
 use crate::error::MeshError;
-use crate::io::Parsed;
+use crate::io::{Parsed, fan};
 use crate::mesh::TriMesh;
 use crate::palette::label_color;
-
-/// Line-oriented tokenizer that skips comments and blank lines and counts lines.
-struct Lines<'a> {
-    rest: &'a [u8],
-    line: usize,
-}
-
-impl<'a> Lines<'a> {
-    /// The next non-empty line (without comment), with its 1-based number.
-    fn next_line(&mut self) -> Option<(usize, &'a [u8])> {
-        while !self.rest.is_empty() {
-            let end = self
-                .rest
-                .iter()
-                .position(|&b| b == b'\n')
-                .unwrap_or(self.rest.len());
-            let mut l = &self.rest[..end];
-            self.rest = if end < self.rest.len() {
-                &self.rest[end + 1..]
-            } else {
-                &[]
-            };
-            self.line += 1;
-            if let Some(h) = l.iter().position(|&b| b == b'#') {
-                l = &l[..h];
-            }
-            if l.iter().any(|b| !b.is_ascii_whitespace()) {
-                return Some((self.line, l));
-            }
-        }
-        None
-    }
-}
-
-fn tokens(l: &[u8]) -> impl Iterator<Item = &[u8]> {
-    l.split(|b| b.is_ascii_whitespace())
-        .filter(|t| !t.is_empty())
-}
 
 fn parse_err(line: usize, message: impl Into<String>) -> MeshError {
     MeshError::Parse {
@@ -59,17 +21,154 @@ fn parse_err(line: usize, message: impl Into<String>) -> MeshError {
     }
 }
 
-fn num<T: std::str::FromStr>(tok: Option<&[u8]>, line: usize, what: &str) -> Result<T, MeshError> {
+/// Number parsing with a fast path for the plain decimal tokens benchmark files are made of;
+/// anything else goes to `str::parse`, so the accepted syntax and the values are exactly
+/// `str::parse`'s.
+pub(crate) trait FastParse: std::str::FromStr {
+    fn fast(tok: &[u8]) -> Option<Self>;
+
+    #[inline]
+    fn parse_token(tok: &[u8]) -> Option<Self> {
+        Self::fast(tok).or_else(|| std::str::from_utf8(tok).ok()?.parse().ok())
+    }
+}
+
+/// Digits-only unsigned integer (no sign, at most 19 digits so it cannot overflow `u64`).
+#[inline]
+fn fast_u64(tok: &[u8]) -> Option<u64> {
+    if tok.is_empty() || tok.len() > 19 {
+        return None;
+    }
+    let mut v = 0u64;
+    for &b in tok {
+        let d = b.wrapping_sub(b'0');
+        if d > 9 {
+            return None;
+        }
+        v = v * 10 + u64::from(d);
+    }
+    Some(v)
+}
+
+impl FastParse for u64 {
+    #[inline]
+    fn fast(tok: &[u8]) -> Option<Self> {
+        fast_u64(tok)
+    }
+}
+
+impl FastParse for usize {
+    #[inline]
+    fn fast(tok: &[u8]) -> Option<Self> {
+        fast_u64(tok).and_then(|v| usize::try_from(v).ok())
+    }
+}
+
+/// Exact powers of ten (all representable in `f64`).
+const POW10: [f64; 23] = [
+    1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15, 1e16,
+    1e17, 1e18, 1e19, 1e20, 1e21, 1e22,
+];
+
+impl FastParse for f64 {
+    /// Clinger's fast path: `[-+]digits[.digits][(e|E)[-+]digits]` with at most 19
+    /// significant digits whose value `m` is below 2^53 and a decimal exponent `|e| <= 22`.
+    /// Then `m` and `10^|e|` are exact and one IEEE multiplication or division rounds
+    /// correctly, so the result is bit-identical to `str::parse`.
+    #[inline]
+    fn fast(tok: &[u8]) -> Option<Self> {
+        let mut i = 0;
+        let neg = match tok.first()? {
+            b'-' => {
+                i = 1;
+                true
+            }
+            b'+' => {
+                i = 1;
+                false
+            }
+            _ => false,
+        };
+        let mut m = 0u64;
+        let mut digits = 0u32;
+        let mut exp = 0i32;
+        let mut any = false;
+        while let Some(&b) = tok.get(i) {
+            let d = b.wrapping_sub(b'0');
+            if d > 9 {
+                break;
+            }
+            m = m.wrapping_mul(10).wrapping_add(u64::from(d));
+            digits += u32::from(m != 0);
+            any = true;
+            i += 1;
+        }
+        if tok.get(i) == Some(&b'.') {
+            i += 1;
+            while let Some(&b) = tok.get(i) {
+                let d = b.wrapping_sub(b'0');
+                if d > 9 {
+                    break;
+                }
+                m = m.wrapping_mul(10).wrapping_add(u64::from(d));
+                digits += u32::from(m != 0);
+                exp -= 1;
+                any = true;
+                i += 1;
+            }
+        }
+        if !any || digits > 19 {
+            return None;
+        }
+        if let Some(b'e' | b'E') = tok.get(i) {
+            i += 1;
+            let eneg = match tok.get(i) {
+                Some(b'-') => {
+                    i += 1;
+                    true
+                }
+                Some(b'+') => {
+                    i += 1;
+                    false
+                }
+                _ => false,
+            };
+            let start = i;
+            let mut e = 0i32;
+            while let Some(&b) = tok.get(i) {
+                let d = b.wrapping_sub(b'0');
+                if d > 9 || e > 10_000 {
+                    break;
+                }
+                e = e * 10 + i32::from(d);
+                i += 1;
+            }
+            if i == start {
+                return None;
+            }
+            exp += if eneg { -e } else { e };
+        }
+        if i != tok.len() || m >= 1 << 53 || !(-22..=22).contains(&exp) {
+            return None;
+        }
+        let v = m as f64;
+        let v = if exp < 0 {
+            v / POW10[(-exp) as usize]
+        } else {
+            v * POW10[exp as usize]
+        };
+        Some(if neg { -v } else { v })
+    }
+}
+
+fn num<T: FastParse>(tok: Option<&[u8]>, line: usize, what: &str) -> Result<T, MeshError> {
     let tok = tok.ok_or_else(|| parse_err(line, format!("missing {what}")))?;
-    std::str::from_utf8(tok)
-        .ok()
-        .and_then(|s| s.parse().ok())
-        .ok_or_else(|| {
-            parse_err(
-                line,
-                format!("expected {what}, found {:?}", String::from_utf8_lossy(tok)),
-            )
-        })
+    T::parse_token(tok).ok_or_else(|| {
+        parse_err(
+            line,
+            format!("expected {what}, found {:?}", String::from_utf8_lossy(tok)),
+        )
+    })
 }
 
 /// Parses an OFF file's bytes. Errors name the 1-based line.
@@ -82,36 +181,41 @@ pub fn parse_off(bytes: &[u8]) -> Result<TriMesh, MeshError> {
 }
 
 pub(crate) fn parse_off_counted(bytes: &[u8]) -> Result<Parsed, MeshError> {
-    let mut lines = Lines {
-        rest: bytes,
-        line: 0,
+    let mut c = Cursor {
+        b: bytes,
+        i: 0,
+        line: 1,
     };
-    let (mut ln, mut l) = lines
-        .next_line()
-        .ok_or_else(|| parse_err(1, "empty file: expected an OFF header"))?;
-    let first = tokens(l).next().unwrap_or(&[]);
+    if !c.next_line() {
+        return Err(parse_err(1, "empty file: expected an OFF header"));
+    }
+    let first = c.peek_token().unwrap_or(&[]);
     let header = matches!(first, b"OFF" | b"COFF" | b"NOFF" | b"CNOFF" | b"NCOFF");
-    let mut counts: Vec<&[u8]> = tokens(l).collect();
     if header {
-        counts.remove(0);
-        if counts.is_empty() {
-            (ln, l) = lines
-                .next_line()
-                .ok_or_else(|| parse_err(ln + 1, "truncated: expected vertex and face counts"))?;
-            counts = tokens(l).collect();
+        c.token();
+        if c.peek_token().is_none() {
+            let ln = c.line;
+            c.end_line();
+            if !c.next_line() {
+                return Err(parse_err(
+                    ln + 1,
+                    "truncated: expected vertex and face counts",
+                ));
+            }
         }
     } else if first.first().is_some_and(|b| b.is_ascii_alphabetic()) {
         return Err(parse_err(
-            ln,
+            c.line,
             format!(
                 "expected an OFF header, found {:?}",
                 String::from_utf8_lossy(first)
             ),
         ));
     }
-    let mut t = counts.into_iter();
-    let nv: usize = num(t.next(), ln, "the vertex count")?;
-    let nf: usize = num(t.next(), ln, "the face count")?;
+    let ln = c.line;
+    let nv: usize = num(c.token(), ln, "the vertex count")?;
+    let nf: usize = num(c.token(), ln, "the face count")?;
+    c.end_line();
     // Guard against absurd counts before allocating.
     let max_items = bytes.len() / 2 + 1;
     if nv > max_items || nf > max_items {
@@ -123,16 +227,17 @@ pub(crate) fn parse_off_counted(bytes: &[u8]) -> Result<Parsed, MeshError> {
 
     let mut positions = Vec::with_capacity(nv);
     for i in 0..nv {
-        let (ln, l) = lines.next_line().ok_or_else(|| {
-            parse_err(
-                lines.line + 1,
+        if !c.next_line() {
+            return Err(parse_err(
+                c.line,
                 format!("truncated: expected {nv} vertices, found {i}"),
-            )
-        })?;
-        let mut t = tokens(l);
-        let x: f64 = num(t.next(), ln, "x coordinate")?;
-        let y: f64 = num(t.next(), ln, "y coordinate")?;
-        let z: f64 = num(t.next(), ln, "z coordinate")?;
+            ));
+        }
+        let ln = c.line;
+        let x: f64 = num(c.token(), ln, "x coordinate")?;
+        let y: f64 = num(c.token(), ln, "y coordinate")?;
+        let z: f64 = num(c.token(), ln, "z coordinate")?;
+        c.end_line();
         let p = DVec3::new(x, y, z);
         if !p.is_finite() {
             return Err(parse_err(
@@ -146,14 +251,14 @@ pub(crate) fn parse_off_counted(bytes: &[u8]) -> Result<Parsed, MeshError> {
     let mut faces = Vec::with_capacity(nf);
     let mut corners: Vec<u32> = Vec::with_capacity(8);
     for i in 0..nf {
-        let (ln, l) = lines.next_line().ok_or_else(|| {
-            parse_err(
-                lines.line + 1,
+        if !c.next_line() {
+            return Err(parse_err(
+                c.line,
                 format!("truncated: expected {nf} faces, found {i}"),
-            )
-        })?;
-        let mut t = tokens(l);
-        let n: usize = num(t.next(), ln, "the face's corner count")?;
+            ));
+        }
+        let ln = c.line;
+        let n: usize = num(c.token(), ln, "the face's corner count")?;
         if n < 3 {
             return Err(parse_err(
                 ln,
@@ -162,7 +267,7 @@ pub(crate) fn parse_off_counted(bytes: &[u8]) -> Result<Parsed, MeshError> {
         }
         corners.clear();
         for _ in 0..n {
-            let v: u64 = num(t.next(), ln, "a vertex index")?;
+            let v: u64 = num(c.token(), ln, "a vertex index")?;
             if v >= nv as u64 {
                 return Err(parse_err(
                     ln,
@@ -173,14 +278,81 @@ pub(crate) fn parse_off_counted(bytes: &[u8]) -> Result<Parsed, MeshError> {
             }
             corners.push(v as u32);
         }
-        for k in 1..n - 1 {
-            faces.push([corners[0], corners[k], corners[k + 1]]);
-        }
+        c.end_line();
+        fan(&corners, &mut faces);
     }
     Ok(Parsed {
         mesh: TriMesh::new(positions, faces)?,
         polygons: nf,
     })
+}
+
+/// A single-pass byte cursor over lines and tokens: `#` starts a comment that runs to the end
+/// of the line, blank lines are skipped, `line` is the 1-based line the cursor is on.
+struct Cursor<'a> {
+    b: &'a [u8],
+    i: usize,
+    line: usize,
+}
+
+impl<'a> Cursor<'a> {
+    #[inline]
+    fn skip_blanks(&mut self) {
+        while let Some(&x) = self.b.get(self.i) {
+            if x == b' ' || x == b'\t' || x == b'\r' || x == 0x0b || x == 0x0c {
+                self.i += 1;
+            } else {
+                break;
+            }
+        }
+    }
+
+    /// Moves to the first token of the next line that has one; `false` at the end of the file.
+    #[inline]
+    fn next_line(&mut self) -> bool {
+        loop {
+            self.skip_blanks();
+            match self.b.get(self.i) {
+                None => return false,
+                Some(b'\n') => {
+                    self.i += 1;
+                    self.line += 1;
+                }
+                Some(b'#') => self.end_line(),
+                Some(_) => return true,
+            }
+        }
+    }
+
+    /// The next token on the current line (`None` at its end or at a comment).
+    #[inline]
+    fn token(&mut self) -> Option<&'a [u8]> {
+        self.skip_blanks();
+        let start = self.i;
+        while let Some(&x) = self.b.get(self.i) {
+            if x.is_ascii_whitespace() || x == b'#' {
+                break;
+            }
+            self.i += 1;
+        }
+        (self.i > start).then(|| &self.b[start..self.i])
+    }
+
+    fn peek_token(&mut self) -> Option<&'a [u8]> {
+        let (i, line) = (self.i, self.line);
+        let t = self.token();
+        (self.i, self.line) = (i, line);
+        t
+    }
+
+    /// Skips the rest of the current line (extra columns, comments) up to its newline.
+    #[inline]
+    fn end_line(&mut self) {
+        match self.b[self.i..].iter().position(|&x| x == b'\n') {
+            Some(k) => self.i += k,
+            None => self.i = self.b.len(),
+        }
+    }
 }
 
 /// Writes a mesh as ASCII OFF with shortest round-trip coordinates.
@@ -259,6 +431,65 @@ mod tests {
         assert!(matches!(e, MeshError::Parse { line: 1, .. }), "{e}");
         let e = parse_off(b"OFF\n999999999999 1 0\n").unwrap_err();
         assert!(matches!(e, MeshError::Parse { line: 2, .. }), "{e}");
+    }
+
+    #[test]
+    fn fast_float_matches_std() {
+        for t in [
+            "0",
+            "-0",
+            "1",
+            "0.144529",
+            "-0.014328",
+            "1e-7",
+            "3.5E+2",
+            "+2.5",
+            "123456789012345678",
+            "1234567890123456789",
+            "12345678901234567890",
+            "9007199254740993",
+            "0.1",
+            "1e22",
+            "1e23",
+            "4.9e-324",
+            "1.7976931348623157e308",
+            ".5",
+            "5.",
+            "-.5e-3",
+            "00000.000001",
+        ] {
+            let want: f64 = t.parse().unwrap();
+            let got = <f64 as FastParse>::parse_token(t.as_bytes()).unwrap();
+            assert_eq!(got.to_bits(), want.to_bits(), "{t}");
+        }
+        for t in ["", "-", ".", "e5", "1e", "1.2.3", "1e+", "--1", "nan"] {
+            let want = t.parse::<f64>().ok();
+            let got = <f64 as FastParse>::parse_token(t.as_bytes());
+            assert_eq!(got.map(f64::to_bits), want.map(f64::to_bits), "{t:?}");
+        }
+        assert_eq!(<usize as FastParse>::parse_token(b"+7"), Some(7));
+        assert_eq!(
+            <u64 as FastParse>::parse_token(b"18446744073709551615"),
+            Some(u64::MAX)
+        );
+        assert_eq!(
+            <u64 as FastParse>::parse_token(b"18446744073709551616"),
+            None
+        );
+    }
+
+    proptest::proptest! {
+        #[test]
+        fn fast_float_matches_std_on_random_values(bits in proptest::prelude::any::<u64>(), prec in 0usize..20) {
+            let x = f64::from_bits(bits);
+            if x.is_finite() {
+                for t in [format!("{x}"), format!("{x:.prec$}"), format!("{x:e}"), format!("{x:.prec$e}")] {
+                    let want: f64 = t.parse().unwrap();
+                    let got = <f64 as FastParse>::parse_token(t.as_bytes()).unwrap();
+                    proptest::prop_assert_eq!(got.to_bits(), want.to_bits(), "{}", t);
+                }
+            }
+        }
     }
 
     #[test]

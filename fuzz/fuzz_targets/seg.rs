@@ -1,0 +1,9 @@
+#![no_main]
+//! Fuzzes the `.seg` label parser.
+
+use libfuzzer_sys::fuzz_target;
+
+fuzz_target!(|data: &[u8]| {
+    let _ = mesh_core::seg::parse_seg(data, None);
+    let _ = mesh_core::seg::parse_seg(data, Some(8));
+});
