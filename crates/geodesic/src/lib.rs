@@ -58,6 +58,24 @@
 //! reproduced by `bash crates/geodesic/benches/peers/run.sh` (see that folder), the speed
 //! against Dijkstra by `cargo bench -p geodesic --bench fmm`.
 //!
+//! ## Speed
+//! One run of that command (single-threaded, one core, best of at least 5 rounds of 5
+//! sources; milliseconds per source to all vertices / mean error in % of the largest
+//! distance; per-mesh set-up excluded, e.g. 7-50 ms for [`FmmSolver::new`], 0.2-1.5 s for the
+//! heat method's factorisation). The machine was shared and heavily loaded (load average
+//! about 14 on 2 cores), so absolute times are inflated; ratios within a row are the measure.
+//!
+//! | mesh | faces | this FMM | planar FMM | Dijkstra | geometry-central FMM | heat method | meshlib |
+//! |---|---|---|---|---|---|---|---|
+//! | 1 | 9408 | 1.74 / 0.10 | 1.84 / 0.62 | 0.44 / 2.01 | 14.3 / 0.83 | 1.94 / 0.69 | 3.39 / 0.60 |
+//! | 101 | 16998 | 4.53 / 0.08 | 4.40 / 0.54 | 0.88 / 3.46 | 39.4 / 0.55 | 6.63 / 0.50 | 6.49 / 0.55 |
+//! | 281 | 50542 | 25.1 / 0.05 | 22.5 / 0.52 | 11.8 / 2.33 | 214 / 0.55 | 28.8 / 0.64 | 36.8 / 0.51 |
+//! | 305 | 55644 | 27.4 / 0.05 | 25.9 / 0.43 | 10.6 / 2.52 | 151 / 0.45 | 31.1 / 0.39 | 41.8 / 0.43 |
+//!
+//! Fast marching here is 1.4-2x faster than the fastest fast-marching peer (meshlib) and
+//! 5-8x more accurate than the most accurate peer on each mesh; it is 2-5x slower than edge
+//! Dijkstra. (The goal of 2x over the fastest peer is met on mesh 1 only in this run.)
+//!
 //! ## Dependencies
 //! - `mesh-core`: the mesh, ids and topology.
 //! - `rayon`: [`fmm_many`] runs independent sources in parallel (map/collect only, so the
