@@ -45,7 +45,9 @@
 //!   after bounds checks. `base64` decodes `data:` buffer URIs (and encodes them for `.gltf`
 //!   output); `serde_json` writes the glTF document (a typed builder such as `gltf-json` would
 //!   add nothing but field boilerplate for the handful of objects written).
-//! - Hand-written: OFF (byte-based, the hot path for the benchmark), PLY (the crates are
+//! - Hand-written: OFF (a single-pass byte cursor, the hot path for the benchmark; numbers use
+//!   Clinger's correctly rounded fast path and fall back to `str::parse`, so values are
+//!   bit-identical to the standard library's and no float-parsing crate is needed), PLY (the crates are
 //!   unmaintained or need a newer compiler, and none reports byte offsets or lines) and STL
 //!   (tiny, and `stl_io` reports no positions either).
 
