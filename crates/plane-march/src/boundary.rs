@@ -34,6 +34,13 @@ pub struct BoundaryOptions {
     ///
     /// Default value: `1` (paper).
     pub first_k: usize,
+    /// How many sections ahead the jump is measured: `R_k = (a_{k+lag} - a_k) / mean(..)`.
+    /// The paper compares neighbours (`lag = 1`); a larger lag also catches parts that widen
+    /// into the body over a few sections rather than at once (a jaw, a neck), at the price of
+    /// cutting up to `lag - 1` sections early where the body really starts suddenly.
+    ///
+    /// Default value: `1` (paper).
+    pub lag: usize,
 }
 
 impl BoundaryOptions {
@@ -42,6 +49,7 @@ impl BoundaryOptions {
         t: 3,
         threshold: 1.0,
         first_k: 1,
+        lag: 1,
     };
     /// The default options (the paper's).
     pub const DEFAULT: Self = Self::PAPER;
@@ -54,6 +62,11 @@ impl BoundaryOptions {
     /// Sets [`Self::threshold`].
     pub const fn with_threshold(mut self, threshold: f64) -> Self {
         self.threshold = threshold;
+        self
+    }
+    /// Sets [`Self::lag`].
+    pub const fn with_lag(mut self, lag: usize) -> Self {
+        self.lag = lag;
         self
     }
     /// Sets [`Self::first_k`].
@@ -73,25 +86,33 @@ impl Default for BoundaryOptions {
 /// where any area involved is missing (NaN, no section traced) or where the mean area is not
 /// positive.
 pub fn ratios(areas: &[f64], t: usize) -> Vec<Option<f64>> {
+    ratios_lag(areas, t, 1)
+}
+
+/// [`ratios`] with the jump measured `lag` sections ahead (see [`BoundaryOptions::lag`]):
+/// `R_k = (a_{k+lag} - a_k) / mean(a_{max(0, k-t)} ..= a_k)`, `None` where `k + lag` is past
+/// the end.
+pub fn ratios_lag(areas: &[f64], t: usize, lag: usize) -> Vec<Option<f64>> {
     let n = areas.len();
+    let lag = lag.max(1);
     (0..n)
         .map(|k| {
-            if k == 0 || k + 1 >= n {
+            if k == 0 || k + lag >= n {
                 return None;
             }
             let window = &areas[k.saturating_sub(t)..=k];
-            if window.iter().any(|a| !a.is_finite()) || !areas[k + 1].is_finite() {
+            if window.iter().any(|a| !a.is_finite()) || !areas[k + lag].is_finite() {
                 return None;
             }
             let mean = window.iter().sum::<f64>() / window.len() as f64;
-            (mean > 0.0).then(|| (areas[k + 1] - areas[k]) / mean)
+            (mean > 0.0).then(|| (areas[k + lag] - areas[k]) / mean)
         })
         .collect()
 }
 
 /// The boundary section: the first index `k >= first_k` with `R_k > T_c`, if any.
 pub fn detect_boundary(areas: &[f64], options: &BoundaryOptions) -> Option<usize> {
-    first_above(&ratios(areas, options.t), options)
+    first_above(&ratios_lag(areas, options.t, options.lag), options)
 }
 
 /// As [`detect_boundary`], from ratios already computed with [`ratios`].
@@ -158,5 +179,19 @@ mod tests {
         assert_eq!(r[4], None);
         assert_eq!(detect_boundary(&a, &BoundaryOptions::PAPER), None);
         assert_eq!(detect_boundary(&[], &BoundaryOptions::PAPER), None);
+    }
+
+    #[test]
+    fn lag_catches_gradual_widening() {
+        // The area doubles over three sections: no single step exceeds T_c, three do.
+        let a = [1.0, 1.0, 1.0, 1.0, 1.5, 2.2, 3.0, 3.1, 3.1];
+        assert_eq!(detect_boundary(&a, &BoundaryOptions::PAPER), None);
+        let lag3 = BoundaryOptions::PAPER.with_lag(3);
+        // R_2 = (a_5 - a_2) / mean(a_0..=a_2) = 1.2.
+        assert_eq!(detect_boundary(&a, &lag3), Some(2));
+        let r = ratios_lag(&a, 3, 3);
+        assert!((r[2].unwrap() - 1.2).abs() < 1e-12);
+        assert_eq!(r[3], Some(2.0));
+        assert_eq!(r[6], None);
     }
 }

@@ -3,8 +3,8 @@
 
 use mesh_core::{DVec3, FaceId, Topology, TriMesh, VertexId};
 
-use crate::boundary::{BoundaryOptions, first_above, ratios};
-use crate::path::{marching_normals, resample};
+use crate::boundary::{BoundaryOptions, first_above, ratios_lag};
+use crate::path::{NormalMode, normals_with, resample};
 use crate::section::{CrossSection, Plane, SectionTracer};
 
 /// Options of [`Marcher`].
@@ -19,6 +19,10 @@ pub struct MarchOptions {
     ///
     /// Default value: `3` (paper).
     pub normal_t: usize,
+    /// How `n_k` is estimated.
+    ///
+    /// Default value: [`NormalMode::Centered`] (eq. 2).
+    pub normal_mode: NormalMode,
     /// Boundary detection (eq. 3): `t`, `T_c` and the first tested section.
     ///
     /// Default value: [`BoundaryOptions::PAPER`].
@@ -28,6 +32,13 @@ pub struct MarchOptions {
     ///
     /// Default value: `0.03` (paper).
     pub max_first_area: f64,
+    /// The first-area rule looks at the smallest of the first `first_area_samples` sections.
+    /// The paper uses the first section only (`1`). At a round tip (a head) the first planes
+    /// are perpendicular to the surface and cut the whole tip, so the first section is large
+    /// even though a salient part is there; a few sections later it is not.
+    ///
+    /// Default value: `1` (paper).
+    pub first_area_samples: usize,
 }
 
 impl MarchOptions {
@@ -35,8 +46,10 @@ impl MarchOptions {
     pub const PAPER: Self = Self {
         step_factor: 0.25,
         normal_t: 3,
+        normal_mode: NormalMode::Centered,
         boundary: BoundaryOptions::PAPER,
         max_first_area: 0.03,
+        first_area_samples: 1,
     };
     /// The default options (the paper's).
     pub const DEFAULT: Self = Self::PAPER;
@@ -51,9 +64,19 @@ impl MarchOptions {
         self.normal_t = t;
         self
     }
+    /// Sets [`Self::normal_mode`].
+    pub const fn with_normal_mode(mut self, m: NormalMode) -> Self {
+        self.normal_mode = m;
+        self
+    }
     /// Sets [`Self::boundary`].
     pub const fn with_boundary(mut self, b: BoundaryOptions) -> Self {
         self.boundary = b;
+        self
+    }
+    /// Sets [`Self::first_area_samples`].
+    pub const fn with_first_area_samples(mut self, n: usize) -> Self {
+        self.first_area_samples = n;
         self
     }
     /// Sets [`Self::max_first_area`].
@@ -187,7 +210,7 @@ impl<'a> Marcher<'a> {
     /// Marches along already sampled points. With `check_first`, the first-area rule
     /// ([`MarchOptions::max_first_area`]) applies.
     pub fn march_points(&mut self, points: &[DVec3], check_first: bool) -> March {
-        let normals = marching_normals(points, self.options.normal_t);
+        let normals = normals_with(points, self.options.normal_t, self.options.normal_mode);
         let mut samples = Vec::with_capacity(points.len());
         let mut hint = None;
         for (&point, &normal) in points.iter().zip(&normals) {
@@ -206,7 +229,7 @@ impl<'a> Marcher<'a> {
             });
         }
         let areas: Vec<f64> = samples.iter().map(Sample::area).collect();
-        let rs = ratios(&areas, self.options.boundary.t);
+        let rs = ratios_lag(&areas, self.options.boundary.t, self.options.boundary.lag);
         if samples.len() < 3 {
             return March {
                 samples,
@@ -215,8 +238,14 @@ impl<'a> Marcher<'a> {
                 skipped: Some(Skip::PathTooShort),
             };
         }
+        let first = areas
+            .iter()
+            .copied()
+            .filter(|a| a.is_finite())
+            .take(self.options.first_area_samples.max(1))
+            .reduce(f64::min);
         if check_first
-            && let Some(a0) = areas.iter().copied().find(|a| a.is_finite())
+            && let Some(a0) = first
             && a0 > self.options.max_first_area * self.area
         {
             return March {

@@ -115,6 +115,40 @@ pub fn marching_normals(points: &[DVec3], t: usize) -> Vec<DVec3> {
     out.into_iter().map(|v| v.unwrap_or(DVec3::X)).collect()
 }
 
+/// How the marching-plane normal `n_k` is estimated from the path points.
+#[derive(Copy, Clone, Debug, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum NormalMode {
+    /// Eq. (2) as read in [`marching_normals`]: next `t` points' mean minus previous `t`
+    /// points' mean (the paper).
+    Centered,
+    /// `normalize(p_k - mean(p_{k-t} ..= p_{k-1}))`: only the points already marched over, so
+    /// that the plane at the last section before the body stays perpendicular to the part
+    /// rather than tilting towards where the path turns onto the body. Forward at `k = 0`.
+    Backward,
+}
+
+/// Plane normals for `points` with the given mode (see [`NormalMode`]).
+pub fn normals_with(points: &[DVec3], t: usize, mode: NormalMode) -> Vec<DVec3> {
+    match mode {
+        NormalMode::Centered => marching_normals(points, t),
+        NormalMode::Backward => {
+            let t = t.max(1);
+            let central = marching_normals(points, t);
+            (0..points.len())
+                .map(|k| {
+                    if k == 0 {
+                        return central[0];
+                    }
+                    let lo = k.saturating_sub(t);
+                    let prev = points[lo..k].iter().copied().sum::<DVec3>() / (k - lo) as f64;
+                    (points[k] - prev).try_normalize().unwrap_or(central[k])
+                })
+                .collect()
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -179,6 +213,20 @@ mod tests {
         let n = marching_normals(&line, 3);
         assert!(n.iter().all(|v| (*v - DVec3::Z).length() < 1e-12));
         assert_eq!(marching_normals(&[DVec3::ONE], 3), vec![DVec3::X]);
+        // Backward normals along a line are the line's direction too; at a corner they keep
+        // the incoming direction.
+        let n = normals_with(&line, 3, NormalMode::Backward);
+        assert!(n.iter().all(|v| (*v - DVec3::Z).length() < 1e-12));
+        let corner = [
+            DVec3::ZERO,
+            DVec3::new(1.0, 0.0, 0.0),
+            DVec3::new(2.0, 0.0, 0.0),
+            DVec3::new(2.0, 1.0, 0.0),
+        ];
+        let b = normals_with(&corner, 3, NormalMode::Backward);
+        let c = marching_normals(&corner, 3);
+        assert!((b[2] - DVec3::X).length() < 1e-12);
+        assert!(c[2].y > 0.5, "the centred normal turns early: {:?}", c[2]);
         // A repeated point does not give a NaN.
         let n = marching_normals(&[DVec3::ONE, DVec3::ONE], 3);
         assert!(n.iter().all(|v| v.is_finite()));
