@@ -28,11 +28,15 @@
 //!   its remaining faces join the part that took most of its area.
 //! - The kept parts are numbered `1..=n` in the order of their feature points (features come
 //!   sorted by descending score, then vertex id).
+//! - On a mesh with several connected components, the body of the component holding the
+//!   lowest-numbered body face is 0 and the body of every other component gets its own label
+//!   after the parts (`n + 1, ...`, in order of their lowest face): bodies of separate objects
+//!   are separate segments.
 
 use mesh_core::{DVec3, FaceId, Topology, TopologyOptions, TriMesh, VertexId};
 use plane_march::{MarchOptions, select_path};
 use rayon::prelude::*;
-use ring_parts::{Extraction, Outcome, RingOptions, extract_part};
+use ring_parts::{Extraction, Outcome, RingOptions, extract_part_in_field};
 
 /// Errors of [`segment`].
 #[derive(Debug, thiserror::Error)]
@@ -302,7 +306,16 @@ fn feature_part(
     let mut find = |m: &TriMesh, t: &Topology, from: VertexId, to: VertexId| {
         crate::paths::path_between(m, t, from, to)
     };
-    let ex = extract_part(mesh, topo, src, target, path, &mut find, &params.ring);
+    let ex = extract_part_in_field(
+        mesh,
+        topo,
+        src,
+        target,
+        path,
+        Some(&dist),
+        &mut find,
+        &params.ring,
+    );
     let dropped = ex.part.is_none().then_some(Dropped::NoPart(ex.outcome));
     FeatureResult {
         feature: i,
@@ -416,7 +429,7 @@ fn assign_labels(
             label_of_part[pi] = label_of_part[*into];
         }
     }
-    let labels: Vec<u32> = owner
+    let mut labels: Vec<u32> = owner
         .iter()
         .map(|&o| {
             if o == FREE {
@@ -426,6 +439,29 @@ fn assign_labels(
             }
         })
         .collect();
+    // The body of every connected component after the first with a body face gets its own
+    // label, after the parts' labels, in component order.
+    let mut body_label: Vec<Option<u32>> = vec![None; topo.num_components()];
+    let mut first_body = None;
+    for f in 0..nf {
+        if labels[f] != 0 {
+            continue;
+        }
+        let c = comp[f] as usize;
+        match first_body {
+            None => first_body = Some(c),
+            Some(b) if b == c => {}
+            Some(_) => {
+                if body_label[c].is_none() {
+                    body_label[c] = Some(next);
+                    next += 1;
+                }
+            }
+        }
+        if let Some(l) = body_label[c] {
+            labels[f] = l;
+        }
+    }
     (labels, next)
 }
 

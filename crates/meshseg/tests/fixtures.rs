@@ -33,3 +33,55 @@ fn fixtures_match_their_ground_truth() {
     }
     assert!(bad.is_empty(), "RI error >= 0.05 on {bad:?}");
 }
+
+#[test]
+fn mug_handle_is_one_part_cut_at_both_ends() {
+    for name in ["mug", "mug-pose", "mug-noise", "mug-coarse", "mug-fine"] {
+        let dir = fixtures();
+        let mesh = read_mesh(dir.join(format!("{name}.off"))).unwrap();
+        let truth = read_seg(dir.join(format!("{name}.seg")), Some(mesh.num_faces())).unwrap();
+        let seg = segment(&mesh, &Params::DEFAULT).unwrap();
+        assert_eq!(seg.num_labels, 2, "{name}: body and handle");
+        let handle = seg
+            .results
+            .iter()
+            .find(|r| r.label == Some(1))
+            .expect("a feature point gave the handle");
+        let ex = handle.extraction.as_ref().unwrap();
+        let cuts = ex.marches.iter().filter(|m| m.march.boundary.is_some()).count();
+        assert_eq!(cuts, 2, "{name}: the handle is cut at both ends");
+        // The part is the handle: intersection over union with the ground truth's handle.
+        let inter = (0..mesh.num_faces())
+            .filter(|&f| seg.labels[f] == 1 && truth[f] == 1)
+            .count();
+        let union = (0..mesh.num_faces())
+            .filter(|&f| seg.labels[f] == 1 || truth[f] == 1)
+            .count();
+        let iou = inter as f64 / union as f64;
+        assert!(iou > 0.8, "{name}: handle IoU {iou:.3}");
+    }
+}
+
+#[test]
+fn boundaries_components_and_partless_meshes_segment() {
+    for name in ["open-cup", "two-starfish", "sphere"] {
+        let dir = fixtures();
+        let mesh = read_mesh(dir.join(format!("{name}.off"))).unwrap();
+        for params in [Params::PAPER, Params::DEFAULT] {
+            let seg = segment(&mesh, &params).unwrap();
+            assert_eq!(seg.labels.len(), mesh.num_faces(), "{name}");
+            assert!(seg.labels.iter().all(|&l| l < seg.num_labels), "{name}");
+        }
+    }
+    // A sphere has no salient part.
+    let dir = fixtures();
+    let sphere = read_mesh(dir.join("sphere.off")).unwrap();
+    let seg = segment(&sphere, &Params::DEFAULT).unwrap();
+    assert_eq!(seg.num_labels, 1);
+    // The two starfish are two bodies with five arms each.
+    let two = read_mesh(dir.join("two-starfish.off")).unwrap();
+    let truth = read_seg(dir.join("two-starfish.seg"), Some(two.num_faces())).unwrap();
+    let seg = segment(&two, &Params::DEFAULT).unwrap();
+    let e = benchmark_eval::rand_index(&seg.labels, &truth).unwrap();
+    assert!(e < 0.1, "two-starfish RI error {e:.3}");
+}

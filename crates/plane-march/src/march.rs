@@ -39,6 +39,24 @@ pub struct MarchOptions {
     ///
     /// Default value: `1` (paper).
     pub first_area_samples: usize,
+    /// Take `n_k` from the axis of the part instead of the path: the direction between the
+    /// centroids of the geodesic bands (from the feature point, width one step either side)
+    /// at the samples before and after `p_k`, each band restricted to its loop through
+    /// `p_k`'s face. On a limb the bands are rings around it, so their centroids follow its
+    /// axis even where the path itself runs across a flat or round tip (where path-based
+    /// normals lie in the surface and the plane cuts the limb lengthwise). Needs the
+    /// feature's distance field ([`Marcher::march_points_in_field`]); kept only where it
+    /// points along the path.
+    ///
+    /// Default value: `false` (paper: normals from the path, eq. 2).
+    pub level_set_normals: bool,
+    /// With [`Self::level_set_normals`], use them only for the first this many samples (the
+    /// tip, where path normals fail); `0` for the whole path. Past the tip the bands of a
+    /// part meeting the body lean onto the body and smear the jump, so path normals are
+    /// better there.
+    ///
+    /// Default value: `0`.
+    pub level_set_samples: usize,
 }
 
 impl MarchOptions {
@@ -50,6 +68,8 @@ impl MarchOptions {
         boundary: BoundaryOptions::PAPER,
         max_first_area: 0.03,
         first_area_samples: 1,
+        level_set_normals: false,
+        level_set_samples: 0,
     };
     /// The default options (the paper's).
     pub const DEFAULT: Self = Self::PAPER;
@@ -72,6 +92,11 @@ impl MarchOptions {
     /// Sets [`Self::boundary`].
     pub const fn with_boundary(mut self, b: BoundaryOptions) -> Self {
         self.boundary = b;
+        self
+    }
+    /// Sets [`Self::level_set_normals`].
+    pub const fn with_level_set_normals(mut self, on: bool) -> Self {
+        self.level_set_normals = on;
         self
     }
     /// Sets [`Self::first_area_samples`].
@@ -176,6 +201,8 @@ pub struct Marcher<'a> {
     area: f64,
     options: MarchOptions,
     tracer: SectionTracer<'a>,
+    band_stamp: Vec<u32>,
+    band_gen: u32,
 }
 
 impl<'a> Marcher<'a> {
@@ -187,6 +214,8 @@ impl<'a> Marcher<'a> {
             area: mesh.total_area(),
             options,
             tracer: SectionTracer::new(mesh, topo),
+            band_stamp: vec![0; mesh.num_faces()],
+            band_gen: 0,
         }
     }
 
@@ -210,12 +239,52 @@ impl<'a> Marcher<'a> {
     /// Marches along already sampled points. With `check_first`, the first-area rule
     /// ([`MarchOptions::max_first_area`]) applies.
     pub fn march_points(&mut self, points: &[DVec3], check_first: bool) -> March {
-        let normals = normals_with(points, self.options.normal_t, self.options.normal_mode);
-        let mut samples = Vec::with_capacity(points.len());
+        self.march_points_in_field(points, check_first, None)
+    }
+
+    /// As [`Self::march_points`], with the geodesic distance field from the feature point
+    /// (one value per vertex), which [`MarchOptions::level_set_normals`] needs; without a
+    /// field the normals come from the path points only.
+    pub fn march_points_in_field(
+        &mut self,
+        points: &[DVec3],
+        check_first: bool,
+        field: Option<&[f64]>,
+    ) -> March {
+        let mut normals = normals_with(points, self.options.normal_t, self.options.normal_mode);
+        let mut located = Vec::with_capacity(points.len());
         let mut hint = None;
-        for (&point, &normal) in points.iter().zip(&normals) {
+        for &point in points {
             let (face, v) = locate(self.mesh, self.topo, point, hint);
             hint = Some(v);
+            located.push((face, v));
+        }
+        if self.options.level_set_normals
+            && let Some(field) = field.filter(|f| f.len() == self.mesh.num_vertices())
+        {
+            let h = self.step();
+            let centres: Vec<Option<DVec3>> = located
+                .iter()
+                .map(|&(face, v)| self.band_centroid(field, field[v.to_usize()], h, face))
+                .collect();
+            let n = points.len();
+            let upto = if self.options.level_set_samples == 0 {
+                n
+            } else {
+                self.options.level_set_samples.min(n)
+            };
+            for k in 0..upto {
+                let (a, b) = (k.saturating_sub(1), (k + 1).min(n - 1));
+                if let (Some(ca), Some(cb)) = (centres[a], centres[b])
+                    && let Some(d) = (cb - ca).try_normalize()
+                    && d.dot(normals[k]) > 0.0
+                {
+                    normals[k] = d;
+                }
+            }
+        }
+        let mut samples = Vec::with_capacity(points.len());
+        for ((&point, &normal), &(face, v)) in points.iter().zip(&normals).zip(&located) {
             let plane = Plane {
                 origin: point,
                 normal,
@@ -262,6 +331,49 @@ impl<'a> Marcher<'a> {
             boundary,
             skipped: boundary.is_none().then_some(Skip::NoBoundary),
         }
+    }
+
+    /// The area-weighted centroid of the geodesic band `[d - h, d + h]` of `field`, taking
+    /// only the band's faces edge-connected to `face` (the loop around the part the path is
+    /// on, not other parts at the same distance).
+    fn band_centroid(&mut self, field: &[f64], d: f64, h: f64, face: FaceId) -> Option<DVec3> {
+        if !d.is_finite() || !face.is_some() {
+            return None;
+        }
+        let faces = self.mesh.faces();
+        let in_band = |f: u32| {
+            let t = faces[f as usize];
+            let ds = t.map(|v| field[v as usize]);
+            let lo = ds.iter().copied().fold(f64::INFINITY, f64::min);
+            let hi = ds.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+            lo <= d + h && hi >= d - h && hi.is_finite()
+        };
+        if !in_band(face.0) {
+            return None;
+        }
+        self.band_gen = self.band_gen.wrapping_add(1);
+        if self.band_gen == 0 {
+            self.band_stamp.fill(0);
+            self.band_gen = 1;
+        }
+        let g = self.band_gen;
+        let mut stack = vec![face.0];
+        self.band_stamp[face.to_usize()] = g;
+        let mut acc = DVec3::ZERO;
+        let mut area = 0.0;
+        let nbr = self.topo.face_neighbors_raw();
+        while let Some(f) = stack.pop() {
+            let a = self.mesh.face_area(FaceId(f));
+            acc += self.mesh.face_centroid(FaceId(f)) * a;
+            area += a;
+            for &n in &nbr[f as usize] {
+                if n != u32::MAX && self.band_stamp[n as usize] != g && in_band(n) {
+                    self.band_stamp[n as usize] = g;
+                    stack.push(n);
+                }
+            }
+        }
+        (area > 0.0).then(|| acc / area)
     }
 
     /// The section of `plane` through `face`, or through the crossed face nearest to `p_k`

@@ -172,6 +172,25 @@ pub fn extract_part<F>(
 where
     F: FnMut(&TriMesh, &Topology, VertexId, VertexId) -> Option<Vec<DVec3>>,
 {
+    extract_part_in_field(mesh, topo, feature, target, path, None, find_path, options)
+}
+
+/// As [`extract_part`], with the geodesic distance field from `feature` on the whole mesh
+/// (for [`plane_march::MarchOptions::level_set_normals`]); it is used for every march.
+#[allow(clippy::too_many_arguments)]
+pub fn extract_part_in_field<F>(
+    mesh: &TriMesh,
+    topo: &Topology,
+    feature: VertexId,
+    target: VertexId,
+    path: &[DVec3],
+    field: Option<&[f64]>,
+    find_path: &mut F,
+    options: &RingOptions,
+) -> Extraction
+where
+    F: FnMut(&TriMesh, &Topology, VertexId, VertexId) -> Option<Vec<DVec3>>,
+{
     let mut marcher = Marcher::new(mesh, topo, options.march);
     let mut marches: Vec<PathMarch> = Vec::new();
     let mut removed = vec![false; mesh.num_faces()];
@@ -179,7 +198,7 @@ where
     let mut separated = false;
     for round in 0..options.max_cuts.max(1) {
         let resampled = plane_march::resample(&current, marcher.step());
-        let march = marcher.march_points(&resampled, round == 0);
+        let march = marcher.march_points_in_field(&resampled, round == 0, field);
         let boundary = march.boundary;
         let skipped = march.skipped;
         marches.push(PathMarch {
