@@ -5,7 +5,8 @@ use std::time::Instant;
 
 use anyhow::{Context, Result, bail};
 use meshseg::explain::Explain;
-use meshseg::mesh::{read_mesh, write_seg};
+use meshseg::mesh::io::write_mesh_with_labels;
+use meshseg::mesh::{TriMesh, read_mesh, write_mesh, write_seg};
 use meshseg::{Params, segment};
 
 /// A parameter preset.
@@ -43,6 +44,16 @@ pub struct Args {
     /// Write the face labels here (`.seg`: one label per line, in face order; 0 is the body).
     #[arg(short = 'o', long = "output", value_name = "OUT.seg")]
     output: Option<PathBuf>,
+    /// Write the mesh coloured by segment as binary PLY (per-face colours).
+    #[arg(long, value_name = "COLOURED.ply")]
+    ply: Option<PathBuf>,
+    /// Write the mesh as glTF binary with one node (and material) per segment.
+    #[arg(long, value_name = "PARTS.glb")]
+    glb: Option<PathBuf>,
+    /// Write one OFF file per segment into this folder (created if missing):
+    /// `<mesh stem>_<label>.off`, vertices renumbered, faces in their original order.
+    #[arg(long, value_name = "DIR")]
+    split_dir: Option<PathBuf>,
     /// Parameter preset.
     #[arg(long, value_enum, default_value = "default")]
     preset: Preset,
@@ -69,6 +80,14 @@ pub fn run(args: Args) -> Result<()> {
             bail!("output {} would overwrite the input mesh", out.display());
         }
     }
+    for (p, ext) in [(&args.ply, "ply"), (&args.glb, "glb")] {
+        if let Some(p) = p
+            && p.extension().and_then(|e| e.to_str()).map(str::to_ascii_lowercase)
+                != Some(ext.to_string())
+        {
+            bail!("{} must end in .{ext}", p.display());
+        }
+    }
     let mesh = read_mesh(&args.mesh)?;
     eprintln!(
         "[{:6.2}s] read {} ({} vertices, {} faces)",
@@ -92,6 +111,31 @@ pub fn run(args: Args) -> Result<()> {
             "[{:6.2}s] wrote {}",
             t0.elapsed().as_secs_f64(),
             out.display()
+        );
+    }
+    for p in [&args.ply, &args.glb].into_iter().flatten() {
+        write_mesh_with_labels(p, &mesh, Some(&seg.labels))?;
+        eprintln!("[{:6.2}s] wrote {}", t0.elapsed().as_secs_f64(), p.display());
+    }
+    if let Some(dir) = &args.split_dir {
+        std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
+        let stem = args
+            .mesh
+            .file_stem()
+            .map_or("mesh".into(), |s| s.to_string_lossy().into_owned());
+        for label in 0..seg.num_labels {
+            let part = submesh(&mesh, &seg.labels, label)?;
+            if part.num_faces() == 0 {
+                continue;
+            }
+            let p = dir.join(format!("{stem}_{label}.off"));
+            write_mesh(&p, &part)?;
+        }
+        eprintln!(
+            "[{:6.2}s] wrote {} parts into {}",
+            t0.elapsed().as_secs_f64(),
+            seg.num_labels,
+            dir.display()
         );
     }
     let step = params.ring.march.step_factor * (0.005 * seg.area).sqrt();
@@ -160,4 +204,25 @@ pub fn run(args: Args) -> Result<()> {
         }
     }
     Ok(())
+}
+
+/// The faces with `label`, with only the vertices they use (renumbered in order of first use).
+fn submesh(mesh: &TriMesh, labels: &[u32], label: u32) -> Result<TriMesh> {
+    let mut map = vec![u32::MAX; mesh.num_vertices()];
+    let mut pos = Vec::new();
+    let mut faces = Vec::new();
+    for (f, tri) in mesh.faces().iter().enumerate() {
+        if labels[f] != label {
+            continue;
+        }
+        let t = tri.map(|v| {
+            if map[v as usize] == u32::MAX {
+                map[v as usize] = pos.len() as u32;
+                pos.push(mesh.positions()[v as usize]);
+            }
+            map[v as usize]
+        });
+        faces.push(t);
+    }
+    Ok(TriMesh::new(pos, faces)?)
 }
