@@ -3,6 +3,7 @@
 use anyhow::Result;
 use clap::{Parser, Subcommand};
 
+mod bench_psb;
 mod fixtures;
 mod golden;
 #[allow(dead_code)] // Until bench-psb calls it.
@@ -18,6 +19,9 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
+    /// Score a method or a baseline on the Princeton Segmentation Benchmark (per category and
+    /// overall; writes summary.json, summary.md and CSV).
+    BenchPsb(bench_psb::Args),
     /// Generate the test meshes in `fixtures/` (`--check`: fail if the committed ones are stale).
     Fixtures(fixtures::Args),
     /// Regenerate the golden preview images of `crates/mesh-render/tests/golden/`
@@ -27,6 +31,7 @@ enum Command {
 
 fn main() -> Result<()> {
     match Cli::parse().command {
+        Command::BenchPsb(a) => bench_psb::run(a),
         Command::Fixtures(a) => fixtures::run(a),
         Command::Golden(a) => golden::run(a),
     }
