@@ -34,7 +34,7 @@
 //!   are separate segments.
 
 use mesh_core::{DVec3, FaceId, Topology, TopologyOptions, TriMesh, VertexId};
-use plane_march::{MarchOptions, select_path};
+use plane_march::{BoundaryOptions, MarchOptions, NormalMode, select_path};
 use rayon::prelude::*;
 use ring_parts::{Extraction, Outcome, RingOptions, extract_part_in_field};
 
@@ -91,7 +91,12 @@ impl Params {
     /// The recommended parameters: the paper's, with the changes that measured better on the
     /// benchmark's development half (see the crate docs for each one and its effect).
     pub const DEFAULT: Self = Self {
-        ring: RingOptions::PAPER.with_march(MarchOptions::PAPER),
+        ring: RingOptions::PAPER.with_march(
+            MarchOptions::PAPER
+                .with_normal_mode(NormalMode::Backward)
+                .with_boundary(BoundaryOptions::PAPER.with_first_k(4))
+                .with_first_area_samples(8),
+        ),
         max_part_fraction: 0.5,
         min_own_fraction: 0.3,
     };

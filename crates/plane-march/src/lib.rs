@@ -60,7 +60,9 @@ mod test_meshes;
 pub use boundary::{BoundaryOptions, detect_boundary, ratios, ratios_lag};
 pub use cut::{Cut, Part, cut_part, flood};
 pub use march::{March, MarchOptions, Marcher, Sample, Skip, locate};
-pub use path::{NormalMode, marching_normals, normals_with, polyline_length, resample, straightness};
+pub use path::{
+    NormalMode, marching_normals, normals_with, polyline_length, resample, straightness,
+};
 pub use section::{CrossSection, Plane, SectionTracer, polygon_area};
 
 /// Errors of the marching stages.

@@ -273,13 +273,13 @@ impl<'a> Marcher<'a> {
             } else {
                 self.options.level_set_samples.min(n)
             };
-            for k in 0..upto {
+            for (k, nk) in normals.iter_mut().enumerate().take(upto) {
                 let (a, b) = (k.saturating_sub(1), (k + 1).min(n - 1));
                 if let (Some(ca), Some(cb)) = (centres[a], centres[b])
                     && let Some(d) = (cb - ca).try_normalize()
-                    && d.dot(normals[k]) > 0.0
+                    && d.dot(*nk) > 0.0
                 {
-                    normals[k] = d;
+                    *nk = d;
                 }
             }
         }

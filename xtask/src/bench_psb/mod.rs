@@ -2,10 +2,14 @@
 //! Segmentation Benchmark and report its scores per model, per category and overall.
 //!
 //! ```text
-//! cargo xtask bench-psb [--data DIR] (--baseline human|none | --segs SEGDIR) [--out DIR]
-//!                       [--models IDS] [--name NAME]
+//! cargo xtask bench-psb [--data DIR] [--preset paper|default | --baseline human|none |
+//!                       --segs SEGDIR] [--out DIR] [--models IDS] [--name NAME]
 //! ```
 //!
+//! - `--preset paper|default` (the default mode, `default` when nothing else is given):
+//!   segment every model with `meshseg::segment` and the preset's parameters; the None
+//!   baseline is measured in the same run and printed beside the method's RI, with the
+//!   segmentation time per mesh against its face count ([`method`]).
 //! - `--data DIR`: the benchmark folder (`off/<id>.off`, `seg/<id>/<id>_<k>.seg`); default
 //!   `../shared/psb` beside the workspace when it exists.
 //! - `--baseline human`: every human segmentation against every other one of its model;
@@ -37,6 +41,7 @@
 //!   per model in [`runner::ModelResult::labels`], mesh and human paths come from
 //!   [`benchmark_eval::PsbDataset`].
 
+pub mod method;
 pub mod output;
 pub mod runner;
 
@@ -77,6 +82,10 @@ pub struct Args {
     /// Compute a baseline instead.
     #[arg(long, value_enum)]
     pub baseline: Option<Baseline>,
+    /// Segment with `meshseg::segment` and this parameter preset (the default mode when
+    /// neither --segs nor --baseline is given: `--preset default`).
+    #[arg(long, value_enum, conflicts_with_all = ["segs", "baseline"])]
+    pub preset: Option<method::Preset>,
     /// Output folder (default: target/bench-psb in the workspace).
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
@@ -170,7 +179,21 @@ pub fn run(args: Args) -> Result<()> {
         }
         (None, Some(Baseline::Human)) => runner::run_human_baseline(&data, &models, &pb)?,
         (None, Some(Baseline::None)) => runner::run_none_baseline(&data, &models, &pb)?,
-        (None, None) => bail!("give --segs SEGDIR or --baseline human|none"),
+        (None, None) => {
+            let preset = args.preset.unwrap_or(method::Preset::Default);
+            method::run_preset(&data, &models, preset, &pb)?
+        }
+    };
+    // The method mode also measures the None baseline in the same run, for comparison.
+    let versus = if args.segs.is_none() && args.baseline.is_none() {
+        let none = runner::run_none_baseline(&data, &models, &progress_bar(true))?;
+        Some(format!(
+            "{}\n{}",
+            method::versus_none(&results, &none),
+            method::timing(&results)
+        ))
+    } else {
+        None
     };
     let mut results = results;
     if let (Some(name), None) = (&args.name, &args.segs) {
@@ -182,6 +205,9 @@ pub fn run(args: Args) -> Result<()> {
         .unwrap_or_else(|| workspace_root().join("target/bench-psb"));
     let info = RunInfo::detect(&workspace_root());
     print!("{}", output::table(&results));
+    if let Some(v) = &versus {
+        print!("\n{v}");
+    }
     let written = output::write_outputs(&results, &info, &out)?;
     for p in written {
         eprintln!("wrote {}", p.display());

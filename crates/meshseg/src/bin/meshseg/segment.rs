@@ -82,7 +82,9 @@ pub fn run(args: Args) -> Result<()> {
     }
     for (p, ext) in [(&args.ply, "ply"), (&args.glb, "glb")] {
         if let Some(p) = p
-            && p.extension().and_then(|e| e.to_str()).map(str::to_ascii_lowercase)
+            && p.extension()
+                .and_then(|e| e.to_str())
+                .map(str::to_ascii_lowercase)
                 != Some(ext.to_string())
         {
             bail!("{} must end in .{ext}", p.display());
@@ -115,7 +117,11 @@ pub fn run(args: Args) -> Result<()> {
     }
     for p in [&args.ply, &args.glb].into_iter().flatten() {
         write_mesh_with_labels(p, &mesh, Some(&seg.labels))?;
-        eprintln!("[{:6.2}s] wrote {}", t0.elapsed().as_secs_f64(), p.display());
+        eprintln!(
+            "[{:6.2}s] wrote {}",
+            t0.elapsed().as_secs_f64(),
+            p.display()
+        );
     }
     if let Some(dir) = &args.split_dir {
         std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;

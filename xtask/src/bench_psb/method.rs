@@ -1,0 +1,137 @@
+//! The method mode of `cargo xtask bench-psb` (`--preset paper|default`, the default mode):
+//! segments every model with `meshseg::segment`, then prints beside the method's table the
+//! None baseline's RI per category (measured in the same run) and the time per mesh against
+//! its face count.
+
+use std::fmt::Write as _;
+
+use anyhow::Result;
+use benchmark_eval::PsbDataset;
+use indicatif::ProgressBar;
+
+use super::runner::{self, BenchResults};
+
+/// A `meshseg::segment` parameter preset.
+#[derive(Copy, Clone, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum Preset {
+    /// The paper's parameters and readings (`meshseg::Params::PAPER`).
+    Paper,
+    /// The recommended parameters (`meshseg::Params::DEFAULT`).
+    Default,
+}
+
+impl Preset {
+    /// The preset's parameters.
+    pub fn params(self) -> meshseg::Params {
+        match self {
+            Preset::Paper => meshseg::Params::PAPER,
+            Preset::Default => meshseg::Params::DEFAULT,
+        }
+    }
+
+    /// The method name in reports: `marching-plane-<preset>`.
+    pub fn method_name(self) -> &'static str {
+        match self {
+            Preset::Paper => "marching-plane-paper",
+            Preset::Default => "marching-plane-default",
+        }
+    }
+}
+
+/// Segments and scores every model with the preset.
+pub fn run_preset(
+    data: &PsbDataset,
+    models: &[u32],
+    preset: Preset,
+    progress: &ProgressBar,
+) -> Result<BenchResults> {
+    let params = preset.params();
+    runner::run_segmenter_with_id(data, models, preset.method_name(), progress, |id, mesh| {
+        let seg =
+            meshseg::segment(mesh, &params).map_err(|e| anyhow::anyhow!("model {id}: {e}"))?;
+        Ok(seg.labels)
+    })
+}
+
+/// The method's RI beside the None baseline's, per category and overall, with `worse` where
+/// the method is worse than doing nothing.
+pub fn versus_none(method: &BenchResults, none: &BenchResults) -> String {
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
+        "{:<10} {:>8} {:>8}  (RI error; None measured in this run)",
+        "category", "RI", "None"
+    );
+    for c in &method.categories {
+        let n = none.categories.iter().find(|d| d.name == c.name);
+        let nv = n.map_or(f64::NAN, |d| d.mean.ri);
+        let _ = writeln!(
+            s,
+            "{:<10} {:>8.4} {:>8.4}{}",
+            c.name,
+            c.mean.ri,
+            nv,
+            if c.mean.ri > nv {
+                "  worse than None"
+            } else {
+                ""
+            }
+        );
+    }
+    let _ = writeln!(
+        s,
+        "{:<10} {:>8.4} {:>8.4}",
+        "overall", method.overall.ri, none.overall.ri
+    );
+    s
+}
+
+/// Segmentation time per mesh against its face count: bins of faces with the mean and
+/// largest time, and the seconds per thousand faces over all meshes.
+pub fn timing(method: &BenchResults) -> String {
+    let mut s = String::new();
+    let bins = [0usize, 5_000, 10_000, 20_000, 30_000, 40_000, usize::MAX];
+    let _ = writeln!(
+        s,
+        "{:>15} {:>6} {:>10} {:>10}",
+        "faces", "meshes", "mean s", "max s"
+    );
+    for w in bins.windows(2) {
+        let ms: Vec<_> = method
+            .models
+            .iter()
+            .filter(|m| m.faces >= w[0] && m.faces < w[1])
+            .collect();
+        if ms.is_empty() {
+            continue;
+        }
+        let mean = ms.iter().map(|m| m.segment_seconds).sum::<f64>() / ms.len() as f64;
+        let max = ms.iter().map(|m| m.segment_seconds).fold(0.0, f64::max);
+        let hi = if w[1] == usize::MAX {
+            "+".to_string()
+        } else {
+            format!("-{}", w[1])
+        };
+        let _ = writeln!(
+            s,
+            "{:>15} {:>6} {:>10.3} {:>10.3}",
+            format!("{}{}", w[0], hi),
+            ms.len(),
+            mean,
+            max
+        );
+    }
+    let faces: usize = method.models.iter().map(|m| m.faces).sum();
+    let secs: f64 = method.models.iter().map(|m| m.segment_seconds).sum();
+    let _ = writeln!(
+        s,
+        "segmentation: {:.2} s in total over {} meshes ({:.3} s per 1000 faces, one thread each); \
+         whole run (load, segment, evaluate, {} threads): {:.2} s",
+        secs,
+        method.models.len(),
+        1000.0 * secs / faces.max(1) as f64,
+        method.threads,
+        method.seconds
+    );
+    s
+}
