@@ -31,7 +31,6 @@ pub use plane_march;
 pub use ring_parts;
 
 pub mod explain;
-mod features;
 mod paths;
 pub mod segment;
 

@@ -15,6 +15,32 @@
 //! Feature points are processed independently (in parallel); the result does not depend on the
 //! thread count.
 //!
+//! ## Presets: `PAPER` and `DEFAULT`
+//! [`Params::PAPER`] is the paper as faithfully as the text allows (§3.2–3.6 with the readings
+//! documented in `plane-march`: eq. 2 as the difference of the next and previous `t = 3`
+//! points' means, eq. 3 with numerator and denominator swapped, `T_c = 1`, first-area limit
+//! 0.03 on the first section, step `0.25 * sqrt(0.005 * area)`).
+//!
+//! [`Params::DEFAULT`] changes three things where the paper's reading fails on real meshes.
+//! Effect on the benchmark's development half (190 meshes, Rand Index error averaged over
+//! the meshes, plain face-count RI against every human segmentation; each line adds one
+//! change to the previous):
+//!
+//! | change | RI error |
+//! |---|---:|
+//! | `PAPER` | 0.304 |
+//! | + backward plane normals ([`NormalMode::Backward`]): at the last section before the body the plane stays perpendicular to the part instead of tilting towards where the path turns | 0.279 |
+//! | + boundary tested from the 5th section (`first_k = 4`): at a pointed tip the areas start near 0, so the relative jump is large right at the tip | 0.265 |
+//! | + first-area rule on the smallest of the first 8 sections (`first_area_samples = 8`): at a flat or round tip (teddy limbs, heads) the first planes lie along the surface and cut the whole tip lengthwise, so the first section is large although a part is there | **0.235** |
+//!
+//! Tried and left out (switchable, off): a smaller threshold (`T_c = 0.5` with the first two
+//! changes: 0.287; `T_c = 0.7` with all three but the last: 0.271), measuring the jump over 3
+//! sections ([`plane_march::BoundaryOptions::lag`]; on the fixtures the mean RI error went
+//! from 0.119 to 0.172, cutting early on tapered arms), the first-area rule over 16 sections
+//! (0.235, no change) and level-set normals
+//! ([`plane_march::MarchOptions::level_set_normals`]; fixtures 0.12 to 0.42: the bands lean
+//! onto the body and smear the jump). None of these was tuned on single meshes.
+//!
 //! ## Labels (the paper is silent here; these are this crate's rules)
 //! - The body (every face in no part) is label 0.
 //! - A part larger than [`Params::max_part_fraction`] of its component's area is not a salient
@@ -55,6 +81,9 @@ pub enum SegmentError {
         /// The mesh's vertex count.
         num_vertices: usize,
     },
+    /// The feature stage failed.
+    #[error(transparent)]
+    Features(#[from] mds_features::FeatureError),
     /// The mesh has no face: there is nothing to segment.
     #[error("the mesh has no faces")]
     EmptyMesh,
@@ -64,6 +93,11 @@ pub enum SegmentError {
 #[derive(Clone, Debug, PartialEq)]
 #[non_exhaustive]
 pub struct Params {
+    /// The prominent feature points (§3.1, `mds-features`).
+    ///
+    /// Default value: [`mds_features::FeatureOptions::DEFAULT`] (in [`Params::PAPER`]:
+    /// [`mds_features::FeatureOptions::PAPER`]).
+    pub features: mds_features::FeatureOptions,
     /// Marching and the ring-like part loop (§3.2–3.6).
     ///
     /// Default value: [`Params::DEFAULT`]'s (see there).
@@ -83,14 +117,17 @@ impl Params {
     /// The paper's parameters (§4): step `0.25 * sqrt(0.005 * area)`, `t = 3`, `T_c = 1`,
     /// first-area limit 0.03, boundary tested from the second section, ring-like parts on.
     pub const PAPER: Self = Self {
+        features: mds_features::FeatureOptions::PAPER,
         ring: RingOptions::PAPER,
         max_part_fraction: 0.5,
         min_own_fraction: 0.3,
     };
 
-    /// The recommended parameters: the paper's, with the changes that measured better on the
-    /// benchmark's development half (see the crate docs for each one and its effect).
+    /// The recommended parameters: the paper's, with backward normals, the boundary tested
+    /// from the 5th section and the first-area rule on the smallest of the first 8 sections
+    /// (see the module docs for why and the measured effect of each).
     pub const DEFAULT: Self = Self {
+        features: mds_features::FeatureOptions::DEFAULT,
         ring: RingOptions::PAPER.with_march(
             MarchOptions::PAPER
                 .with_normal_mode(NormalMode::Backward)
@@ -101,6 +138,11 @@ impl Params {
         min_own_fraction: 0.3,
     };
 
+    /// Sets [`Self::features`].
+    pub const fn with_features(mut self, features: mds_features::FeatureOptions) -> Self {
+        self.features = features;
+        self
+    }
     /// Sets [`Self::ring`].
     pub const fn with_ring(mut self, ring: RingOptions) -> Self {
         self.ring = ring;
@@ -203,10 +245,19 @@ pub struct Segmentation {
 ///
 /// # Errors
 /// [`SegmentError::EmptyMesh`] for a mesh without faces, [`SegmentError::Mesh`] when the
-/// topology cannot be built.
+/// topology cannot be built, [`SegmentError::Features`] when the feature stage fails.
 pub fn segment(mesh: &TriMesh, params: &Params) -> Result<Segmentation, SegmentError> {
     let topo = topology(mesh)?;
-    let features = crate::features::find_features(mesh, &topo);
+    let found = mds_features::feature_points(mesh, &topo, &params.features)?;
+    let features: Vec<Feature> = found
+        .points
+        .iter()
+        .map(|p| Feature {
+            vertex: p.vertex,
+            position: p.position,
+            score: p.score,
+        })
+        .collect();
     segment_with_features(mesh, &topo, &features, params)
 }
 

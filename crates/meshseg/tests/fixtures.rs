@@ -19,9 +19,10 @@ fn ri_error(name: &str, params: &Params) -> (f64, u32) {
 }
 
 /// The target. Not met yet (measured with `Params::DEFAULT`: starfish variants
-/// 0.06-0.21, stick 0.20-0.23 (the head, a round blob on a neck, widens too gradually for the
-/// jump test), mug 0.03-0.04, plier 0.10-0.16 (the jaw widens gradually)); run with
-/// `cargo test -p meshseg --test fixtures -- --ignored` to see the current values.
+/// 0.046-0.097, stick 0.18-0.20 (the head, a round blob on a neck, widens too gradually for
+/// the jump test, so it stays with the body), mug 0.02-0.04, plier 0.03-0.10 (the posed
+/// plier's jaw is missed)); run with `cargo test -p meshseg --test fixtures -- --ignored`
+/// to see the current values.
 #[test]
 #[ignore = "target not met yet: RI error under 0.05 on every fixture"]
 fn fixtures_match_their_ground_truth() {
