@@ -67,6 +67,7 @@ const THRESH: Rgb = [214, 39, 40];
 const BOUND: Rgb = [44, 160, 44];
 const AXIS: Rgb = [60, 60, 60];
 const GRID: Rgb = [225, 225, 225];
+const CLIPPED: Rgb = [140, 20, 20];
 
 /// Drawing primitives shared by the SVG and PNG outputs.
 trait Canvas {
@@ -246,13 +247,18 @@ fn draw(c: &mut dyn Canvas, e: &Explain) {
             .collect();
         let left = Frame::new([70.0, top + 50.0], [390.0, 140.0], n, &areas, None);
         left.draw(c, "cross-section area a_k", AREA, &areas, p.boundary, None);
-        let right = Frame::new(
+        let mut right = Frame::new(
             [560.0, top + 50.0],
             [370.0, 140.0],
             n,
             &ratios,
             Some(p.threshold),
         );
+        // The chosen boundary's R_k is always on the axis.
+        if let Some(v) = p.boundary.and_then(|k| ratios.get(k).copied().flatten()) {
+            right.hi = right.hi.max(v * 1.05);
+            right.lo = right.lo.min(v);
+        }
         right.draw(
             c,
             "R_k (eq. 3)",
@@ -377,11 +383,17 @@ impl Frame {
         }
         // Runs of defined values as polylines, each value as a dot.
         let mut run: Vec<[f64; 2]> = Vec::new();
+        let mut clipped = 0;
         for (k, v) in ys.iter().enumerate() {
             match v {
                 Some(v) => {
                     let q = [self.x(k as f64), self.y(*v)];
-                    c.dot(q, 2.5, color);
+                    if *v > self.hi || *v < self.lo {
+                        clipped += 1;
+                        c.dot(q, 3.5, CLIPPED);
+                    } else {
+                        c.dot(q, 2.5, color);
+                    }
                     run.push(q);
                 }
                 None => {
@@ -394,6 +406,15 @@ impl Frame {
         }
         if run.len() > 1 {
             c.polyline(&run, color, 1.5, false);
+        }
+        if clipped > 0 {
+            c.text(
+                [x0 + 4.0, y1 + 30.0],
+                &format!("{clipped} value(s) beyond the axis, drawn at its edge"),
+                10.0,
+                "start",
+                CLIPPED,
+            );
         }
     }
 }
