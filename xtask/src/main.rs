@@ -6,7 +6,6 @@ use clap::{Parser, Subcommand};
 mod bench_psb;
 mod fixtures;
 mod golden;
-#[allow(dead_code)] // Until bench-psb calls it.
 mod report;
 
 /// meshseg developer tasks.

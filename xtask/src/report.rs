@@ -7,18 +7,31 @@
 //! chart of RI per category, and for every model a thumbnail of the result next to one human
 //! segmentation, sorted worst first within each category so that failures are found quickly.
 //!
+//! `bench-psb` calls [`write_bench_report`] after `summary.json` (skip with `--no-report`).
+//! The Human and None columns come from those baselines run over the same models; they are
+//! cached in `report-files/baselines.json` (keyed by data folder, models and git revision), so
+//! only the first report of a revision pays for them. Thumbnails are rendered in parallel
+//! (rayon map, one file per model, collected in model order).
+//!
 //! A small inline script counts images that failed to load and writes the counts to
 //! `<body data-images-total=… data-images-broken=…>` on `load`, so a headless browser's
 //! `--dump-dom` can check the page (see the test below).
 
+use std::collections::BTreeMap;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::{Duration, Instant};
 
 use anyhow::{Context, Result};
+use benchmark_eval::PsbDataset;
 use mesh_core::io::write_atomic;
 use mesh_core::{TriMesh, read_mesh, read_seg};
 use mesh_render::{Overlay, RenderOptions, View, render};
+use rayon::prelude::*;
+
+use crate::bench_psb::output::RunInfo;
+use crate::bench_psb::runner::{BenchResults, run_human_baseline, run_none_baseline};
 
 /// Published overall Rand Index errors of the 2009 benchmark paper (lower is better).
 pub const PUBLISHED_RI: &[(&str, f64)] = &[
@@ -109,35 +122,44 @@ pub fn write_report(dir: &Path, report: &Report) -> Result<ReportStats> {
     let files = dir.join(FILES_DIR);
     std::fs::create_dir_all(&files)
         .with_context(|| format!("{}: cannot create", files.display()))?;
-    let mut images = 0;
-    let mut thumbs: Vec<(Option<String>, Option<String>)> = Vec::with_capacity(report.models.len());
-    for (i, m) in report.models.iter().enumerate() {
-        if i % 20 == 0 {
-            eprintln!("report: thumbnails {}/{}", i, report.models.len());
-        }
-        let mesh = read_mesh(&m.mesh)?;
-        let result = match &m.result {
-            Some(labels) => {
-                let name = format!("{}-result.png", m.id);
-                thumbnail(&mesh, labels, &files.join(&name))
-                    .with_context(|| format!("model {}: result thumbnail", m.id))?;
-                images += 1;
-                Some(format!("{FILES_DIR}/{name}"))
+    // One independent job per model (rayon map, collected in model order): the files do
+    // not depend on the thread count.
+    let done = AtomicUsize::new(0);
+    let total = report.models.len();
+    let thumbs = report
+        .models
+        .par_iter()
+        .map(|m| -> Result<(Option<String>, Option<String>)> {
+            let mesh = read_mesh(&m.mesh)?;
+            let result = match &m.result {
+                Some(labels) => {
+                    let name = format!("{}-result.png", m.id);
+                    thumbnail(&mesh, labels, &files.join(&name))
+                        .with_context(|| format!("model {}: result thumbnail", m.id))?;
+                    Some(format!("{FILES_DIR}/{name}"))
+                }
+                None => None,
+            };
+            let human = match &m.human {
+                Some(seg) => {
+                    let labels = read_seg(seg, Some(mesh.num_faces()))?;
+                    let name = format!("{}-human.png", m.id);
+                    thumbnail(&mesh, &labels, &files.join(&name))?;
+                    Some(format!("{FILES_DIR}/{name}"))
+                }
+                None => None,
+            };
+            let n = done.fetch_add(1, Ordering::Relaxed) + 1;
+            if n % 20 == 0 || n == total {
+                eprintln!("report: thumbnails of {n}/{total} models");
             }
-            None => None,
-        };
-        let human = match &m.human {
-            Some(seg) => {
-                let labels = read_seg(seg, Some(mesh.num_faces()))?;
-                let name = format!("{}-human.png", m.id);
-                thumbnail(&mesh, &labels, &files.join(&name))?;
-                images += 1;
-                Some(format!("{FILES_DIR}/{name}"))
-            }
-            None => None,
-        };
-        thumbs.push((result, human));
-    }
+            Ok((result, human))
+        })
+        .collect::<Result<Vec<_>>>()?;
+    let images = thumbs
+        .iter()
+        .map(|(a, b)| usize::from(a.is_some()) + usize::from(b.is_some()))
+        .sum();
     let html = page(report, &thumbs);
     let path = dir.join("report.html");
     write_atomic(&path, |w| w.write_all(html.as_bytes()))?;
@@ -146,6 +168,175 @@ pub fn write_report(dir: &Path, report: &Report) -> Result<ReportStats> {
         images,
         elapsed: start.elapsed(),
     })
+}
+
+/// A baseline's Rand Index errors: per category name and overall.
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct RiTable {
+    /// Per category name.
+    pub categories: BTreeMap<String, f64>,
+    /// Over all models.
+    pub overall: f64,
+}
+
+impl RiTable {
+    /// The RI column of a run.
+    pub fn of(b: &BenchResults) -> Self {
+        Self {
+            categories: b
+                .categories
+                .iter()
+                .map(|c| (c.name.to_string(), c.mean.ri))
+                .collect(),
+            overall: b.overall.ri,
+        }
+    }
+}
+
+/// The Human and None baselines of a set of models, cached in `report-files/baselines.json`
+/// so that later runs over the same data, models and revision skip recomputing them.
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+struct BaselineCache {
+    data: String,
+    models: Vec<u32>,
+    revision: String,
+    human: RiTable,
+    none: RiTable,
+}
+
+/// Fills a [`Report`] from a `bench-psb` run: the method's per-category and overall RI, the
+/// Human and None baselines' (over the same models, when given), and per model the method's
+/// labels beside the model's first human segmentation.
+///
+/// # Errors
+/// When a model's human segmentations cannot be listed.
+pub fn from_bench(
+    results: &BenchResults,
+    data: &PsbDataset,
+    human: Option<&RiTable>,
+    none: Option<&RiTable>,
+    info: Vec<String>,
+) -> Result<Report> {
+    let cat_ri = |b: Option<&RiTable>, name: &str| b.and_then(|b| b.categories.get(name).copied());
+    let categories = results
+        .categories
+        .iter()
+        .map(|c| CategoryRow {
+            name: c.name.to_string(),
+            models: c.models,
+            ri: Some(c.mean.ri),
+            human: cat_ri(human, c.name),
+            none: cat_ri(none, c.name),
+        })
+        .collect();
+    let overall = Some(CategoryRow {
+        name: "All".into(),
+        models: results.models.len(),
+        ri: Some(results.overall.ri),
+        human: human.map(|b| b.overall),
+        none: none.map(|b| b.overall),
+    });
+    let mut models = Vec::with_capacity(results.models.len());
+    for m in &results.models {
+        let refs = data.reference_paths(m.id)?;
+        models.push(ModelEntry {
+            id: m.id,
+            category: m.category.to_string(),
+            ri: Some(m.scores.ri),
+            mesh: data.mesh_path(m.id),
+            result: m.labels.clone(),
+            human: refs.first().cloned(),
+            note: Some(format!(
+                "{} faces, {:.1} segments, {} human segmentations",
+                m.faces, m.segments, m.references
+            )),
+        });
+    }
+    Ok(Report {
+        title: format!("bench-psb: {}", results.method),
+        method: results.method.clone(),
+        info,
+        categories,
+        overall,
+        models,
+    })
+}
+
+/// What `bench-psb` calls after writing `summary.json`: the Human and None baselines over the
+/// same models (from the cache `out/report-files/baselines.json` when it matches the data
+/// folder, the models and the git revision; computed and cached otherwise; the run's own
+/// numbers when it is one of them), then `out/report.html` and its thumbnails. Progress on
+/// stderr.
+///
+/// # Errors
+/// As [`from_bench`] and [`write_report`], and the baselines' errors.
+pub fn write_bench_report(
+    results: &BenchResults,
+    data: &PsbDataset,
+    info: &RunInfo,
+    out: &Path,
+) -> Result<ReportStats> {
+    let start = Instant::now();
+    let models: Vec<u32> = results.models.iter().map(|m| m.id).collect();
+    let cache_path = out.join(FILES_DIR).join("baselines.json");
+    let key = (
+        results.data.display().to_string(),
+        models.clone(),
+        info.git_revision.clone(),
+    );
+    let cached: Option<BaselineCache> = std::fs::read_to_string(&cache_path)
+        .ok()
+        .and_then(|t| serde_json::from_str(&t).ok())
+        .filter(|c: &BaselineCache| (c.data.clone(), c.models.clone(), c.revision.clone()) == key);
+    let (human, none) = match cached {
+        Some(c) => {
+            eprintln!(
+                "report: Human and None baselines from {}",
+                cache_path.display()
+            );
+            (c.human, c.none)
+        }
+        None => {
+            let hidden = indicatif::ProgressBar::hidden();
+            let timed = |name: &str, f: &dyn Fn() -> Result<BenchResults>| -> Result<RiTable> {
+                if results.method == name {
+                    return Ok(RiTable::of(results));
+                }
+                let t = Instant::now();
+                let b = f()?;
+                eprintln!(
+                    "report: {name} baseline over {} models: {:.2} s",
+                    models.len(),
+                    t.elapsed().as_secs_f64()
+                );
+                Ok(RiTable::of(&b))
+            };
+            let human = timed("human", &|| run_human_baseline(data, &models, &hidden))?;
+            let none = timed("none", &|| run_none_baseline(data, &models, &hidden))?;
+            let c = BaselineCache {
+                data: key.0.clone(),
+                models: models.clone(),
+                revision: key.2.clone(),
+                human: human.clone(),
+                none: none.clone(),
+            };
+            std::fs::create_dir_all(out.join(FILES_DIR))?;
+            let text = serde_json::to_string_pretty(&c)?;
+            write_atomic(&cache_path, |w| w.write_all(text.as_bytes()))?;
+            (human, none)
+        }
+    };
+    let lines = vec![
+        format!("data: {}", results.data.display()),
+        format!(
+            "host: {}, revision: {}, {} threads, run {:.1} s",
+            info.host, info.git_revision, results.threads, results.seconds
+        ),
+    ];
+    let report = from_bench(results, data, Some(&human), Some(&none), lines)?;
+    let mut stats = write_report(out, &report)?;
+    stats.elapsed = start.elapsed();
+    Ok(stats)
 }
 
 fn thumbnail(mesh: &TriMesh, labels: &[u32], path: &Path) -> Result<()> {
@@ -184,7 +375,8 @@ tr.ours { font-weight: bold; background: #eef5ff; }
 .pair { display: flex; gap: 0.3em; }
 .pair figure { margin: 0; }
 figcaption { font-size: 0.8em; color: #666; }
-.note { color: #a00; max-width: 480px; }
+.note { color: #666; max-width: 480px; }
+.error { color: #a00; max-width: 480px; }
 .info { color: #555; font-size: 0.9em; }
 "#;
 
@@ -329,7 +521,8 @@ fn page(r: &Report, thumbs: &[(Option<String>, Option<String>)]) -> String {
             }
             h.push_str("</div>");
             if let Some(n) = &m.note {
-                let _ = write!(h, "<div class=\"note\">{}</div>", esc(n));
+                let class = if res.is_none() { "error" } else { "note" };
+                let _ = write!(h, "<div class=\"{class}\">{}</div>", esc(n));
             }
             h.push_str("</div>\n");
         }
@@ -371,6 +564,7 @@ fn bar_chart(r: &Report) -> String {
         "<svg id=\"ri-chart\" xmlns=\"http://www.w3.org/2000/svg\" width=\"{}\" height=\"{height}\" font-family=\"sans-serif\" font-size=\"12\">",
         left + width + 150.0
     );
+    let step = if max <= 0.5 { 0.05 } else { 0.1 };
     let mut t = 0.0;
     while t <= max + 1e-9 {
         let _ = writeln!(
@@ -379,7 +573,7 @@ fn bar_chart(r: &Report) -> String {
             x(t),
             height - 10.0
         );
-        t += 0.05;
+        t += step;
     }
     for (i, c) in rows.iter().enumerate() {
         let y = 24.0 + i as f64 * (bar + gap);
@@ -557,6 +751,108 @@ mod tests {
                     == html.matches("http://www.w3.org/2000/svg").count()
         );
         assert!(!html.contains("https://"));
+    }
+
+    /// A fake benchmark folder from the fixtures (ids 1, 2: Human; 21: Cup), run through
+    /// bench-psb's runner, then the report: tables filled, baselines cached and reused.
+    #[test]
+    fn bench_results_fill_the_report_and_baselines_are_cached() {
+        let fx = root().join("fixtures");
+        if !fx.join("mug.off").is_file() {
+            eprintln!("skipping: no fixtures/ folder (generated by `cargo xtask fixtures`)");
+            return;
+        }
+        let psb = tempfile::tempdir().unwrap();
+        let cases = [
+            (1u32, "stick", "stick-noise"),
+            (2, "stick-pose", "stick-pose"),
+            (21, "mug", "mug-noise"),
+        ];
+        std::fs::create_dir_all(psb.path().join("off")).unwrap();
+        for (id, mesh, other) in cases {
+            std::fs::copy(
+                fx.join(format!("{mesh}.off")),
+                psb.path().join(format!("off/{id}.off")),
+            )
+            .unwrap();
+            let d = psb.path().join(format!("seg/{id}"));
+            std::fs::create_dir_all(&d).unwrap();
+            std::fs::copy(
+                fx.join(format!("{mesh}.seg")),
+                d.join(format!("{id}_0.seg")),
+            )
+            .unwrap();
+            // A second "human": the other variant's labels when it has the same face count,
+            // else everything in one segment.
+            let truth = read_seg(fx.join(format!("{mesh}.seg")), None).unwrap();
+            let alt = read_seg(fx.join(format!("{other}.seg")), None).unwrap();
+            let alt = if alt.len() == truth.len() && other != mesh {
+                alt
+            } else {
+                vec![0; truth.len()]
+            };
+            mesh_core::write_seg(d.join(format!("{id}_1.seg")), &alt).unwrap();
+        }
+        let data = PsbDataset::open(psb.path()).unwrap();
+        let pb = indicatif::ProgressBar::hidden();
+        // The "method": body only for the Human models, the ground truth for the mug.
+        let results = crate::bench_psb::runner::run_segmenter_with_id(
+            &data,
+            &[1, 2, 21],
+            "test-method",
+            &pb,
+            |id, mesh| {
+                Ok(if id == 21 {
+                    read_seg(fx.join("mug.seg"), None)?
+                } else {
+                    vec![0; mesh.num_faces()]
+                })
+            },
+        )
+        .unwrap();
+        let out = tempfile::tempdir().unwrap();
+        let info = RunInfo {
+            host: "test".into(),
+            git_revision: "abc".into(),
+        };
+        let stats = write_bench_report(&results, &data, &info, out.path()).unwrap();
+        assert_eq!(stats.images, 6);
+        let html = std::fs::read_to_string(&stats.html).unwrap();
+        let human = run_human_baseline(&data, &[1, 2, 21], &pb).unwrap();
+        let row = |c: &benchmark_eval::CategoryScores, h: f64| {
+            format!(
+                "<td>{}</td><td>{:.3}</td><td>{h:.3}</td>",
+                c.models, c.mean.ri
+            )
+        };
+        for (c, hc) in results.categories.iter().zip(&human.categories) {
+            assert_eq!(c.name, hc.name);
+            assert!(html.contains(&row(c, hc.mean.ri)), "{} row", c.name);
+        }
+        // The mug's "method" is its ground truth (and its second reference only moves vertices),
+        // so it scores near 0; the body-only sticks score worse and come first in Human.
+        let ri = |id: u32| {
+            results
+                .models
+                .iter()
+                .find(|m| m.id == id)
+                .unwrap()
+                .scores
+                .ri
+        };
+        assert!(ri(21) < 0.02 && ri(1) > ri(21), "{} {}", ri(21), ri(1));
+        assert!(html.contains("id=\"cat-human\"") && html.contains("id=\"cat-cup\""));
+        let cache = out.path().join(FILES_DIR).join("baselines.json");
+        let first = std::fs::read_to_string(&cache).unwrap();
+        assert!(first.contains("\"revision\": \"abc\""));
+        // Second run: same cache (a changed revision would recompute).
+        write_bench_report(&results, &data, &info, out.path()).unwrap();
+        assert_eq!(std::fs::read_to_string(&cache).unwrap(), first);
+        assert_eq!(
+            std::fs::read_to_string(&stats.html).unwrap(),
+            html,
+            "same input, same page"
+        );
     }
 
     fn chromium() -> Option<PathBuf> {

@@ -89,6 +89,9 @@ pub struct Args {
     /// No progress bar.
     #[arg(long)]
     pub quiet: bool,
+    /// Skip report.html (and the Human and None baselines it computes).
+    #[arg(long)]
+    pub no_report: bool,
 }
 
 /// Parses `1,2,5-9`.
@@ -185,6 +188,15 @@ pub fn run(args: Args) -> Result<()> {
     let written = output::write_outputs(&results, &info, &out)?;
     for p in written {
         eprintln!("wrote {}", p.display());
+    }
+    if !args.no_report {
+        let stats = crate::report::write_bench_report(&results, &data, &info, &out)?;
+        eprintln!(
+            "wrote {} ({} thumbnails, {:.2} s)",
+            stats.html.display(),
+            stats.images,
+            stats.elapsed.as_secs_f64()
+        );
     }
     Ok(())
 }
