@@ -7,7 +7,9 @@ use std::process::ExitCode;
 use clap::{Parser, Subcommand};
 
 mod convert;
+mod distance;
 mod eval;
+mod features;
 mod info;
 mod plot;
 mod render;
@@ -26,6 +28,8 @@ struct Cli {
 enum Command {
     /// Print counts, area, bounding box, components, boundary loops and manifoldness.
     Info(info::Args),
+    /// Print the prominent feature points (tips of salient parts; paper section 3.1).
+    Features(features::Args),
     /// Convert a mesh between formats, optionally coloured by a segmentation (--seg).
     Convert(convert::Args),
     /// Segment a mesh into its body (label 0) and salient parts (marching-plane method).
@@ -37,6 +41,9 @@ enum Command {
     Render(render::Args),
     /// Plot cross-section areas and R_k along the marching paths of an explain file.
     Plot(plot::Args),
+    /// Print the geodesic (fast marching) or edge-graph distance of every vertex to the
+    /// nearest source, one value per line in vertex order (`inf` where unreachable).
+    Distance(distance::Args),
 }
 
 fn main() -> ExitCode {
@@ -50,6 +57,8 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Info(a) => info::run(a),
+        Command::Features(a) => features::run(a),
+        Command::Distance(a) => distance::run(a),
         Command::Convert(a) => convert::run(a),
         Command::Segment(a) => segment::run(a),
         Command::Eval(a) => eval::run(a),
