@@ -586,12 +586,10 @@ impl<'a> FmmSolver<'a> {
                 if !fa {
                     let mut nd = d + la;
                     if fb && w.lab.is_sign_positive() {
-                        // Corner a: b on the x axis, then u.
-                        let lab = w.lab as f64;
-                        let area2 = w.area2.abs() as f64;
-                        let bx = (lab * lab + la * la - lb * lb) / (2.0 * lab);
-                        let frame = [lab, bx, area2 / lab];
-                        nd = nd.min(two_point(-xb, d, frame, lb, mode(label, ui, b)));
+                        // Corner a, from b and u.
+                        let (lab, area2) = (w.lab as f64, w.area2.abs() as f64);
+                        let t = two_point(-xb, d, lab, la, lb, area2, mode(label, ui, b));
+                        nd = nd.min(t);
                     }
                     if nd < xa {
                         dist[a] = nd;
@@ -604,12 +602,10 @@ impl<'a> FmmSolver<'a> {
                 if !fb {
                     let mut nd = d + lb;
                     if fa && w.area2.is_sign_positive() {
-                        // Corner b: u on the x axis, then a.
-                        let lab = w.lab.abs() as f64;
-                        let area2 = w.area2 as f64;
-                        let bx = (lb * lb + lab * lab - la * la) / (2.0 * lb);
-                        let frame = [lb, bx, area2 / lb];
-                        nd = nd.min(two_point(d, -xa, frame, la, mode(label, ui, a)));
+                        // Corner b, from u and a.
+                        let (lab, area2) = (w.lab.abs() as f64, w.area2 as f64);
+                        let t = two_point(d, -xa, lb, lab, la, area2, mode(label, ui, a));
+                        nd = nd.min(t);
                     }
                     if nd < xb {
                         dist[b] = nd;
@@ -627,8 +623,10 @@ impl<'a> FmmSolver<'a> {
                 let xo = dist[o];
                 if !xc.is_sign_negative() && xo.is_sign_negative() {
                     let (ta, tb) = if vt.first { (d, -xo) } else { (-xo, d) };
-                    let frame = vt.frame.map(f64::from);
-                    let nd = two_point(ta, tb, frame, vt.l as f64, mode(label, ui, o));
+                    let [la, bx, by] = vt.frame.map(f64::from);
+                    let lcb = (bx * bx + by * by).sqrt();
+                    let planar = mode(label, ui, o);
+                    let nd = two_point(ta, tb, la, lcb, vt.l as f64, la * by, planar);
                     if nd < xc {
                         dist[c] = nd;
                         if LABELS {
@@ -691,42 +689,42 @@ struct March<'a> {
 /// bend away and underestimate).
 pub const RAY_TOLERANCE: f64 = 0.5;
 
-/// The two-point update of corner `C` at the origin of `frame = (la, bx, by)` (`A = (la, 0)`,
-/// `B = (bx, by)`, `by > 0`) from the frozen values `ta` at `A` and `tb` at `B`; `l = |AB|`.
-/// Returns `f64::INFINITY` when the causality condition fails.
+/// The two-point update of corner `C` of a triangle `(C, A, B)` given by its side lengths
+/// `lca = |CA|`, `lcb = |CB|`, `lab = |AB|` and twice its area, from the frozen values `ta` at
+/// `A` and `tb` at `B`. Returns `f64::INFINITY` when the causality condition fails.
 #[inline(always)]
-fn two_point(ta: f64, tb: f64, frame: [f64; 3], l: f64, planar: bool) -> f64 {
-    let [la, bx, by] = frame;
+fn two_point(ta: f64, tb: f64, lca: f64, lcb: f64, lab: f64, area2: f64, planar: bool) -> f64 {
     let tmax = ta.max(tb);
     if !planar {
-        // Point-source wavefront: the virtual source S with |SA| = ta, |SB| = tb on the far
-        // side of AB; accepted if S lies in the cone of C (the segment SC crosses AB).
-        let il = 1.0 / l;
-        let s = ((ta - tb) * (ta + tb) + l * l) * (0.5 * il);
+        // Point-source wavefront, in the frame A = (0, 0), B = (lab, 0), C below the x axis:
+        // the virtual source S = (s, h) above it with |SA| = ta, |SB| = tb; T_C = |SC|,
+        // accepted if the segment SC crosses AB (within the tolerance beyond its ends).
+        let il = 1.0 / lab;
+        let s = ((ta - tb) * (ta + tb) + lab * lab) * (0.5 * il);
         let h2 = (ta - s) * (ta + s);
         if h2 >= 0.0 {
             let h = h2.sqrt();
-            let (ex, ey) = ((bx - la) * il, by * il);
-            // The unit normal of AB pointing away from C is (ey, -ex).
-            let sx = la + s * ex + h * ey;
-            let sy = s * ey - h * ex;
-            // Where the ray from S to C crosses the line AB, as A + lambda (B - A): inside
-            // the triangle for lambda in [0, 1], slightly beyond it within the tolerance.
-            let (abx, aby) = (bx - la, by);
-            let den = sx * aby - sy * abx; // S × AB
-            let mu = (la * aby) / den; // (A × AB) / (S × AB): P = mu S
-            let lambda = ((mu * sx - la) * abx + mu * sy * aby) * (il * il);
+            let cx = ((lca - lcb) * (lca + lcb) + lab * lab) * (0.5 * il);
+            let cy = -area2 * il;
+            // SC crosses y = 0 at x = s + (cx - s) h / (h - cy); compared without dividing.
+            let hc = h - cy;
+            let xnum = s * hc + (cx - s) * h;
             let tol = RAY_TOLERANCE;
-            if mu > 0.0 && mu <= 1.0 && lambda >= -tol && lambda <= 1.0 + tol {
-                let t = (sx * sx + sy * sy).sqrt();
+            if xnum >= -tol * lab * hc && xnum <= (1.0 + tol) * lab * hc {
+                let (dx, dy) = (s - cx, hc);
+                let t = (dx * dx + dy * dy).sqrt();
                 if t >= tmax {
                     return t;
                 }
             }
         }
     }
-    // Planar wavefront (Kimmel & Sethian): T(x) = ta + t + n·(x - C) with |n| = 1; with
-    // Q = (EᵀE)⁻¹ for E = [A, B] and values relative to ta: delta = (0, x).
+    // Planar wavefront (Kimmel & Sethian), in the frame C = (0, 0), A = (la, 0),
+    // B = (bx, by): T(x) = ta + t + n·(x - C) with |n| = 1; with Q = (EᵀE)⁻¹ for E = [A, B]
+    // and values relative to ta: delta = (0, x).
+    let la = lca;
+    let bx = ((lca - lab) * (lca + lab) + lcb * lcb) / (2.0 * lca);
+    let by = area2 / lca;
     let det = la * la * by * by;
     let idet = 1.0 / det;
     let p = (bx * bx + by * by) * idet;

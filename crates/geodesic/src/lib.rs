@@ -61,20 +61,22 @@
 //! ## Speed
 //! One run of that command (single-threaded, one core, best of at least 5 rounds of 5
 //! sources; milliseconds per source to all vertices / mean error in % of the largest
-//! distance; per-mesh set-up excluded, e.g. 7-50 ms for [`FmmSolver::new`], 0.2-1.5 s for the
-//! heat method's factorisation). The machine was shared and heavily loaded (load average
-//! about 14 on 2 cores), so absolute times are inflated; ratios within a row are the measure.
+//! distance; per-mesh set-up excluded: 7-40 ms for [`FmmSolver::new`], 6-33 ms for meshlib,
+//! 0.1-1 s for the heat method's factorisation). The machine was shared with other jobs (load
+//! average 8-12 on 2 cores), so absolute times are inflated and vary between runs by up to 2x
+//! per method; ratios within a row are the measure, and even they vary.
 //!
 //! | mesh | faces | this FMM | planar FMM | Dijkstra | geometry-central FMM | heat method | meshlib |
 //! |---|---|---|---|---|---|---|---|
-//! | 1 | 9408 | 1.74 / 0.10 | 1.84 / 0.62 | 0.44 / 2.01 | 14.3 / 0.83 | 1.94 / 0.69 | 3.39 / 0.60 |
-//! | 101 | 16998 | 4.53 / 0.08 | 4.40 / 0.54 | 0.88 / 3.46 | 39.4 / 0.55 | 6.63 / 0.50 | 6.49 / 0.55 |
-//! | 281 | 50542 | 25.1 / 0.05 | 22.5 / 0.52 | 11.8 / 2.33 | 214 / 0.55 | 28.8 / 0.64 | 36.8 / 0.51 |
-//! | 305 | 55644 | 27.4 / 0.05 | 25.9 / 0.43 | 10.6 / 2.52 | 151 / 0.45 | 31.1 / 0.39 | 41.8 / 0.43 |
+//! | 1 | 9408 | 1.10 / 0.10 | 1.02 / 0.62 | 0.44 / 2.01 | 9.54 / 0.83 | 2.06 / 0.69 | 2.51 / 0.60 |
+//! | 101 | 16998 | 2.75 / 0.08 | 2.89 / 0.54 | 0.73 / 3.46 | 26.2 / 0.55 | 3.81 / 0.50 | 3.92 / 0.55 |
+//! | 281 | 50542 | 17.2 / 0.05 | 16.6 / 0.52 | 4.88 / 2.33 | 130 / 0.55 | 14.9 / 0.64 | 16.0 / 0.51 |
+//! | 305 | 55644 | 16.8 / 0.05 | 15.9 / 0.43 | 8.11 / 2.52 | 115 / 0.45 | 21.3 / 0.39 | 20.8 / 0.43 |
 //!
-//! Fast marching here is 1.4-2x faster than the fastest fast-marching peer (meshlib) and
-//! 5-8x more accurate than the most accurate peer on each mesh; it is 2-5x slower than edge
-//! Dijkstra. (The goal of 2x over the fastest peer is met on mesh 1 only in this run.)
+//! Fast marching here is 5-8x more accurate than the most accurate peer on every mesh. Its
+//! speed against the fastest fast-marching peer (meshlib) was 2.3x, 1.4x, 0.9x and 1.2x in this
+//! run, and 1.3-2.8x in other runs of the same code on the same meshes; it is 2-4x slower than
+//! edge Dijkstra. The goal of twice meshlib's speed is therefore not reliably met.
 //!
 //! ## Dependencies
 //! - `mesh-core`: the mesh, ids and topology.
