@@ -7,7 +7,6 @@ mod bench_psb;
 mod features;
 mod fixtures;
 mod golden;
-#[allow(dead_code)] // Until bench-psb calls it.
 mod report;
 
 /// meshseg developer tasks.
