@@ -3,8 +3,8 @@
 
 use mesh_core::{DVec3, FaceId, Topology, TriMesh, VertexId};
 
-use crate::boundary::{BoundaryOptions, first_above, ratios};
-use crate::path::{marching_normals, resample};
+use crate::boundary::{BoundaryOptions, first_above, ratios_lag};
+use crate::path::{NormalMode, normals_with, resample};
 use crate::section::{CrossSection, Plane, SectionTracer};
 
 /// Options of [`Marcher`].
@@ -19,6 +19,10 @@ pub struct MarchOptions {
     ///
     /// Default value: `3` (paper).
     pub normal_t: usize,
+    /// How `n_k` is estimated.
+    ///
+    /// Default value: [`NormalMode::Centered`] (eq. 2).
+    pub normal_mode: NormalMode,
     /// Boundary detection (eq. 3): `t`, `T_c` and the first tested section.
     ///
     /// Default value: [`BoundaryOptions::PAPER`].
@@ -28,6 +32,31 @@ pub struct MarchOptions {
     ///
     /// Default value: `0.03` (paper).
     pub max_first_area: f64,
+    /// The first-area rule looks at the smallest of the first `first_area_samples` sections.
+    /// The paper uses the first section only (`1`). At a round tip (a head) the first planes
+    /// are perpendicular to the surface and cut the whole tip, so the first section is large
+    /// even though a salient part is there; a few sections later it is not.
+    ///
+    /// Default value: `1` (paper).
+    pub first_area_samples: usize,
+    /// Take `n_k` from the axis of the part instead of the path: the direction between the
+    /// centroids of the geodesic bands (from the feature point, width one step either side)
+    /// at the samples before and after `p_k`, each band restricted to its loop through
+    /// `p_k`'s face. On a limb the bands are rings around it, so their centroids follow its
+    /// axis even where the path itself runs across a flat or round tip (where path-based
+    /// normals lie in the surface and the plane cuts the limb lengthwise). Needs the
+    /// feature's distance field ([`Marcher::march_points_in_field`]); kept only where it
+    /// points along the path.
+    ///
+    /// Default value: `false` (paper: normals from the path, eq. 2).
+    pub level_set_normals: bool,
+    /// With [`Self::level_set_normals`], use them only for the first this many samples (the
+    /// tip, where path normals fail); `0` for the whole path. Past the tip the bands of a
+    /// part meeting the body lean onto the body and smear the jump, so path normals are
+    /// better there.
+    ///
+    /// Default value: `0`.
+    pub level_set_samples: usize,
 }
 
 impl MarchOptions {
@@ -35,8 +64,12 @@ impl MarchOptions {
     pub const PAPER: Self = Self {
         step_factor: 0.25,
         normal_t: 3,
+        normal_mode: NormalMode::Centered,
         boundary: BoundaryOptions::PAPER,
         max_first_area: 0.03,
+        first_area_samples: 1,
+        level_set_normals: false,
+        level_set_samples: 0,
     };
     /// The default options (the paper's).
     pub const DEFAULT: Self = Self::PAPER;
@@ -51,9 +84,24 @@ impl MarchOptions {
         self.normal_t = t;
         self
     }
+    /// Sets [`Self::normal_mode`].
+    pub const fn with_normal_mode(mut self, m: NormalMode) -> Self {
+        self.normal_mode = m;
+        self
+    }
     /// Sets [`Self::boundary`].
     pub const fn with_boundary(mut self, b: BoundaryOptions) -> Self {
         self.boundary = b;
+        self
+    }
+    /// Sets [`Self::level_set_normals`].
+    pub const fn with_level_set_normals(mut self, on: bool) -> Self {
+        self.level_set_normals = on;
+        self
+    }
+    /// Sets [`Self::first_area_samples`].
+    pub const fn with_first_area_samples(mut self, n: usize) -> Self {
+        self.first_area_samples = n;
         self
     }
     /// Sets [`Self::max_first_area`].
@@ -153,6 +201,8 @@ pub struct Marcher<'a> {
     area: f64,
     options: MarchOptions,
     tracer: SectionTracer<'a>,
+    band_stamp: Vec<u32>,
+    band_gen: u32,
 }
 
 impl<'a> Marcher<'a> {
@@ -164,6 +214,8 @@ impl<'a> Marcher<'a> {
             area: mesh.total_area(),
             options,
             tracer: SectionTracer::new(mesh, topo),
+            band_stamp: vec![0; mesh.num_faces()],
+            band_gen: 0,
         }
     }
 
@@ -187,12 +239,52 @@ impl<'a> Marcher<'a> {
     /// Marches along already sampled points. With `check_first`, the first-area rule
     /// ([`MarchOptions::max_first_area`]) applies.
     pub fn march_points(&mut self, points: &[DVec3], check_first: bool) -> March {
-        let normals = marching_normals(points, self.options.normal_t);
-        let mut samples = Vec::with_capacity(points.len());
+        self.march_points_in_field(points, check_first, None)
+    }
+
+    /// As [`Self::march_points`], with the geodesic distance field from the feature point
+    /// (one value per vertex), which [`MarchOptions::level_set_normals`] needs; without a
+    /// field the normals come from the path points only.
+    pub fn march_points_in_field(
+        &mut self,
+        points: &[DVec3],
+        check_first: bool,
+        field: Option<&[f64]>,
+    ) -> March {
+        let mut normals = normals_with(points, self.options.normal_t, self.options.normal_mode);
+        let mut located = Vec::with_capacity(points.len());
         let mut hint = None;
-        for (&point, &normal) in points.iter().zip(&normals) {
+        for &point in points {
             let (face, v) = locate(self.mesh, self.topo, point, hint);
             hint = Some(v);
+            located.push((face, v));
+        }
+        if self.options.level_set_normals
+            && let Some(field) = field.filter(|f| f.len() == self.mesh.num_vertices())
+        {
+            let h = self.step();
+            let centres: Vec<Option<DVec3>> = located
+                .iter()
+                .map(|&(face, v)| self.band_centroid(field, field[v.to_usize()], h, face))
+                .collect();
+            let n = points.len();
+            let upto = if self.options.level_set_samples == 0 {
+                n
+            } else {
+                self.options.level_set_samples.min(n)
+            };
+            for (k, nk) in normals.iter_mut().enumerate().take(upto) {
+                let (a, b) = (k.saturating_sub(1), (k + 1).min(n - 1));
+                if let (Some(ca), Some(cb)) = (centres[a], centres[b])
+                    && let Some(d) = (cb - ca).try_normalize()
+                    && d.dot(*nk) > 0.0
+                {
+                    *nk = d;
+                }
+            }
+        }
+        let mut samples = Vec::with_capacity(points.len());
+        for ((&point, &normal), &(face, v)) in points.iter().zip(&normals).zip(&located) {
             let plane = Plane {
                 origin: point,
                 normal,
@@ -206,7 +298,7 @@ impl<'a> Marcher<'a> {
             });
         }
         let areas: Vec<f64> = samples.iter().map(Sample::area).collect();
-        let rs = ratios(&areas, self.options.boundary.t);
+        let rs = ratios_lag(&areas, self.options.boundary.t, self.options.boundary.lag);
         if samples.len() < 3 {
             return March {
                 samples,
@@ -215,8 +307,14 @@ impl<'a> Marcher<'a> {
                 skipped: Some(Skip::PathTooShort),
             };
         }
+        let first = areas
+            .iter()
+            .copied()
+            .filter(|a| a.is_finite())
+            .take(self.options.first_area_samples.max(1))
+            .reduce(f64::min);
         if check_first
-            && let Some(a0) = areas.iter().copied().find(|a| a.is_finite())
+            && let Some(a0) = first
             && a0 > self.options.max_first_area * self.area
         {
             return March {
@@ -233,6 +331,49 @@ impl<'a> Marcher<'a> {
             boundary,
             skipped: boundary.is_none().then_some(Skip::NoBoundary),
         }
+    }
+
+    /// The area-weighted centroid of the geodesic band `[d - h, d + h]` of `field`, taking
+    /// only the band's faces edge-connected to `face` (the loop around the part the path is
+    /// on, not other parts at the same distance).
+    fn band_centroid(&mut self, field: &[f64], d: f64, h: f64, face: FaceId) -> Option<DVec3> {
+        if !d.is_finite() || !face.is_some() {
+            return None;
+        }
+        let faces = self.mesh.faces();
+        let in_band = |f: u32| {
+            let t = faces[f as usize];
+            let ds = t.map(|v| field[v as usize]);
+            let lo = ds.iter().copied().fold(f64::INFINITY, f64::min);
+            let hi = ds.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+            lo <= d + h && hi >= d - h && hi.is_finite()
+        };
+        if !in_band(face.0) {
+            return None;
+        }
+        self.band_gen = self.band_gen.wrapping_add(1);
+        if self.band_gen == 0 {
+            self.band_stamp.fill(0);
+            self.band_gen = 1;
+        }
+        let g = self.band_gen;
+        let mut stack = vec![face.0];
+        self.band_stamp[face.to_usize()] = g;
+        let mut acc = DVec3::ZERO;
+        let mut area = 0.0;
+        let nbr = self.topo.face_neighbors_raw();
+        while let Some(f) = stack.pop() {
+            let a = self.mesh.face_area(FaceId(f));
+            acc += self.mesh.face_centroid(FaceId(f)) * a;
+            area += a;
+            for &n in &nbr[f as usize] {
+                if n != u32::MAX && self.band_stamp[n as usize] != g && in_band(n) {
+                    self.band_stamp[n as usize] = g;
+                    stack.push(n);
+                }
+            }
+        }
+        (area > 0.0).then(|| acc / area)
     }
 
     /// The section of `plane` through `face`, or through the crossed face nearest to `p_k`
