@@ -50,7 +50,7 @@
 //!   `m` vertices costs `m` fields on it plus a dense `m × m` eigenproblem: nalgebra's
 //!   `SymmetricEigen` took 0.18 s for `m = 500` and 6.8 s for `m = 1500` on the development
 //!   machine, against 0.3 ms for the 64 × 64 landmark matrix, so the cost of landmark MDS is
-//!   its `L` geodesic fields (about 80 % of the stage; `cargo bench -p mds-features`).
+//!   its `L` geodesic fields (86 % of the stage on PSB model 390; `cargo bench -p mds-features`).
 //! - **Landmark count.** With the default filter, on the 190 development meshes of the benchmark, 96, 64 and 48
 //!   landmarks gave the same per-category feature counts to within 0.3; the count differed
 //!   from the 96-landmark run on 11 models with 64 landmarks and on 17 with 48. 64 is the
@@ -85,6 +85,14 @@
 //!   the per-category counts barely move between `0.05 r` and `0.15 r` (except Armadillo and
 //!   Mech, whose bumps sit near the threshold), so the threshold is not tuned to single
 //!   meshes.
+//!
+//! ## Speed
+//! `cargo bench -p mds-features --bench features` on PSB model 390 (18,474 faces, one thread):
+//! the default preset takes 152 ms (fields 131 ms, MDS 4.2 ms, hull 1.0 ms, filter 5.2 ms);
+//! the paper preset 269 ms (fast-marching fields 242 ms). The paper's radius test runs one
+//! truncated fast-marching search per uncovered candidate, each allocating a full-length
+//! field: on round meshes with thousands of hull corners (busts, vases, mechanical parts) it
+//! takes seconds to tens of seconds per mesh; the default's prominence floods do not.
 //!
 //! ## Geodesic distances
 //! The fields come from the `geodesic` crate, in the metric of [`FeatureOptions::metric`]:
