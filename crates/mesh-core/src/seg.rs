@@ -100,6 +100,16 @@ mod tests {
         let p = dir.path().join("a.seg");
         write_seg(&p, &[4, 0, 2]).unwrap();
         assert_eq!(read_seg(&p, Some(3)).unwrap(), vec![4, 0, 2]);
+        #[cfg(unix)]
+        {
+            use std::os::unix::fs::PermissionsExt;
+            let mode = std::fs::metadata(&p).unwrap().permissions().mode();
+            assert_eq!(
+                mode & 0o777,
+                0o644,
+                "output files are world-readable, not 0600"
+            );
+        }
         let e = read_seg(&p, Some(4)).unwrap_err();
         assert!(e.to_string().contains("a.seg"), "{e}");
     }

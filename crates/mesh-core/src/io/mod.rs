@@ -390,6 +390,14 @@ where
         write(&mut w).map_err(io_err)?;
         w.flush().map_err(io_err)?;
     }
+    // Temporary files are created owner-only (0600); the result is an ordinary output file.
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::PermissionsExt;
+        tmp.as_file()
+            .set_permissions(std::fs::Permissions::from_mode(0o644))
+            .map_err(io_err)?;
+    }
     tmp.persist(path).map_err(|e| io_err(e.error))?;
     Ok(())
 }
