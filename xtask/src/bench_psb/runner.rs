@@ -30,11 +30,10 @@ pub struct ModelResult {
     pub scores: Scores,
     /// One entry per reference, in reference order (for the Human baseline: entry `i` is human
     /// `i` against all the others).
-    #[allow(dead_code)] // For reports (the HTML report); the text ones show means only.
+    #[allow(dead_code)] // Read by the tests; no report shows per-reference scores yet.
     pub per_reference: Vec<Scores>,
     /// The evaluated labels as the method returned them (before normalisation), one per face;
     /// `None` for the Human baseline. Kept for reports that show the segmentation.
-    #[allow(dead_code)] // Read by reports (the HTML report).
     pub labels: Option<Vec<u32>>,
     /// Seconds spent reading the mesh and its references.
     pub load_seconds: f64,
