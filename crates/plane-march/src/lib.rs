@@ -40,6 +40,54 @@
 //!   the first `k` with `R_k > T_c = 1`.
 //! - [`march`]: the whole march along one path ([`Marcher`]), with the §4 rule that skips a
 //!   feature point whose first section exceeds 0.03 of the mesh area.
+//! - [`section::SectionTracer::trace_level`]: the same edge-to-edge walk on a level set of a
+//!   per-vertex field (a geodesic circle), used by [`CircleNormals`].
+//!
+//! ## Beyond the paper: planes across the part's axis at blunt tips
+//! Eq. (2) takes the plane normal from the marching path. At a flat or round tip (the end of a
+//! cylinder, the top of a head, the face of a box) the geodesic path starts tangent to the
+//! surface and runs across the tip, so the first planes contain the part's axis and cut the
+//! whole part lengthwise; the first sections are huge and the first-area rule skips the
+//! feature point although a part is there. [`MarchOptions::circle_normals`]
+//! ([`CircleNormals`], off in [`MarchOptions::PAPER`]) takes the normal at the tip from the
+//! geodesic circle through `p_k` instead (Newell's normal of the level set of the feature's
+//! distance field: a ring around the part, perpendicular to its axis), and switches to the
+//! path normals for good at the first sample where the path's section is no more than 1.5
+//! times the circle's; the boundary is searched from two sections after the switch.
+//!
+//! Measured on the PSB development half (190 meshes, mean Rand Index error, `cargo xtask
+//! bench-psb --preset default`, meshseg's `Params::DEFAULT` with and without the option):
+//!
+//! | category | DEFAULT | + `circle_normals` |
+//! |---|---:|---:|
+//! | Human | 0.227 | 0.213 |
+//! | Cup | 0.125 | 0.140 |
+//! | Glasses | 0.399 | 0.399 |
+//! | Airplane | 0.182 | 0.181 |
+//! | Ant | 0.226 | 0.193 |
+//! | Chair | 0.118 | 0.104 |
+//! | Octopus | 0.090 | 0.090 |
+//! | Table | 0.108 | 0.084 |
+//! | Teddy | 0.196 | 0.202 |
+//! | Hand | 0.139 | 0.142 |
+//! | Plier | 0.044 | 0.044 |
+//! | Fish | 0.289 | 0.297 |
+//! | Bird | 0.208 | 0.210 |
+//! | Armadillo | 0.374 | 0.399 |
+//! | Bust | 0.601 | 0.585 |
+//! | Mech | 0.312 | 0.287 |
+//! | Bearing | 0.343 | 0.346 |
+//! | Vase | 0.319 | 0.339 |
+//! | Fourleg | 0.294 | 0.294 |
+//! | **overall** | **0.242** | **0.239** |
+//!
+//! On Bust, Mech and Bearing (first 10 models each) the first marches skipped by the
+//! first-area rule went from 42 of 69 to 4; most of the freed marches then find no jump
+//! (`no-boundary`: a head widens into the neck without one), so the RI gain is small. On the
+//! generated fixtures (`cargo test -p meshseg --release -- --ignored`) the mean RI error went
+//! from 0.085 to 0.062 (the stick figure's flat-ended part is found on 4 of its 5 variants).
+//! With the option the first-area rule no longer needs the minimum over 8 sections
+//! (`first_area_samples = 1` gives the same 0.239).
 //! - [`cut`]: the part on the feature's side of the boundary contours ([`cut_part`]); faces
 //!   crossed by a contour go to the side holding most of their area.
 //!
@@ -59,11 +107,11 @@ mod test_meshes;
 
 pub use boundary::{BoundaryOptions, detect_boundary, ratios, ratios_lag};
 pub use cut::{Cut, Part, cut_part, flood};
-pub use march::{March, MarchOptions, Marcher, Sample, Skip, locate};
+pub use march::{CircleNormals, March, MarchOptions, Marcher, Sample, Skip, locate};
 pub use path::{
     NormalMode, marching_normals, normals_with, polyline_length, resample, straightness,
 };
-pub use section::{CrossSection, Plane, SectionTracer, polygon_area};
+pub use section::{CrossSection, LevelLoop, Plane, SectionTracer, polygon_area, vector_area};
 
 /// Errors of the marching stages.
 #[derive(Debug, thiserror::Error)]

@@ -57,6 +57,13 @@ pub struct MarchOptions {
     ///
     /// Default value: `0`.
     pub level_set_samples: usize,
+    /// Plane normals from the geodesic circles around the feature point at the tip, where the
+    /// path's own direction is wrong (see [`CircleNormals`] for what, why and the measured
+    /// effect). Needs the feature's distance field
+    /// ([`Marcher::march_points_in_field`]); without one the option does nothing.
+    ///
+    /// Default value: `None` (paper: normals from the path, eq. 2).
+    pub circle_normals: Option<CircleNormals>,
 }
 
 impl MarchOptions {
@@ -70,6 +77,7 @@ impl MarchOptions {
         first_area_samples: 1,
         level_set_normals: false,
         level_set_samples: 0,
+        circle_normals: None,
     };
     /// The default options (the paper's).
     pub const DEFAULT: Self = Self::PAPER;
@@ -99,6 +107,11 @@ impl MarchOptions {
         self.level_set_normals = on;
         self
     }
+    /// Sets [`Self::circle_normals`].
+    pub const fn with_circle_normals(mut self, c: Option<CircleNormals>) -> Self {
+        self.circle_normals = c;
+        self
+    }
     /// Sets [`Self::first_area_samples`].
     pub const fn with_first_area_samples(mut self, n: usize) -> Self {
         self.first_area_samples = n;
@@ -112,6 +125,75 @@ impl MarchOptions {
 }
 
 impl Default for MarchOptions {
+    fn default() -> Self {
+        Self::DEFAULT
+    }
+}
+
+/// Plane normals perpendicular to the part's axis at a blunt tip ([`MarchOptions::circle_normals`]).
+///
+/// **Why.** Eq. (2) takes `n_k` from the marching path. At a flat or round tip (the end of a
+/// cylinder, the top of a head, the face of a box) the geodesic path starts tangent to the
+/// surface and runs across the tip, so the first planes contain the part's axis and slice the
+/// whole part lengthwise: the first sections are huge although a salient part is there, and
+/// the first-area rule (§4) skips the feature point.
+///
+/// **What.** Around a tip, the geodesic circles of the feature point (level sets of its
+/// distance field) are rings around the part, so the normal of the ring through `p_k` is the
+/// part's axis there: Newell's normal (the vector area `1/2 ∮ x × dx`) of the level-set loop
+/// through `p_k`'s face, turned away from the feature point (by the orientation of the faces
+/// and the sign of the mesh's volume). On a flat cap the loop lies in the cap and its normal is
+/// the cap's; on a round tip the loops are the parallels of the dome; at a box corner it is
+/// the corner's diagonal. From the first sample on, both planes through `p_k` are cut: the
+/// circle's plane is used as long as the path's section is more than
+/// [`Self::switch_ratio`] times larger (the path plane still cuts the tip lengthwise); at the
+/// first sample where it is not, the march switches to path normals for good. The switch
+/// happens where both sections are alike, so it does not create a jump in the areas.
+/// Past the tip the path normals are kept on purpose: near the part's base the geodesic
+/// circles spread onto the body and lean, and planes following them cut glancing, small
+/// sections that hide the jump (measured: circle normals along the whole path raised the
+/// benchmark error from 0.242 to 0.320).
+///
+/// The boundary is searched from [`Self::guard`] sections after the tip region at the
+/// earliest: inside it the sections are the growing sections of the tip itself, whose
+/// relative growth exceeds `T_c` at a pointed or dome-shaped end.
+///
+/// **Measured** (PSB development half, 190 meshes, mean Rand Index error, `cargo xtask
+/// bench-psb`): see the crate docs of `plane-march`.
+#[derive(Copy, Clone, Debug, PartialEq)]
+#[non_exhaustive]
+pub struct CircleNormals {
+    /// The tip region ends at the first sample whose path-normal section is at most this many
+    /// times the circle-normal section.
+    ///
+    /// Default value: `1.5`.
+    pub switch_ratio: f64,
+    /// The first boundary tested is at least this many sections after the tip region.
+    ///
+    /// Default value: `2`.
+    pub guard: usize,
+}
+
+impl CircleNormals {
+    /// The recommended values (`switch_ratio = 1.5`, `guard = 2`).
+    pub const DEFAULT: Self = Self {
+        switch_ratio: 1.5,
+        guard: 2,
+    };
+
+    /// Sets [`Self::switch_ratio`].
+    pub const fn with_switch_ratio(mut self, r: f64) -> Self {
+        self.switch_ratio = r;
+        self
+    }
+    /// Sets [`Self::guard`].
+    pub const fn with_guard(mut self, g: usize) -> Self {
+        self.guard = g;
+        self
+    }
+}
+
+impl Default for CircleNormals {
     fn default() -> Self {
         Self::DEFAULT
     }
@@ -203,6 +285,8 @@ pub struct Marcher<'a> {
     tracer: SectionTracer<'a>,
     band_stamp: Vec<u32>,
     band_gen: u32,
+    /// `1` when the faces are oriented outwards (positive signed volume), `-1` otherwise.
+    orientation: f64,
 }
 
 impl<'a> Marcher<'a> {
@@ -216,6 +300,7 @@ impl<'a> Marcher<'a> {
             tracer: SectionTracer::new(mesh, topo),
             band_stamp: vec![0; mesh.num_faces()],
             band_gen: 0,
+            orientation: if signed_volume(mesh) < 0.0 { -1.0 } else { 1.0 },
         }
     }
 
@@ -283,19 +368,63 @@ impl<'a> Marcher<'a> {
                 }
             }
         }
+        let circle = self
+            .options
+            .circle_normals
+            .zip(field.filter(|f| f.len() == self.mesh.num_vertices()));
+        // While `tip` holds, the planes follow the geodesic circles (see `CircleNormals`);
+        // `tip_end` is the first sample with a path normal.
+        let mut tip = circle.is_some();
+        let mut tip_end = 0;
         let mut samples = Vec::with_capacity(points.len());
-        for ((&point, &normal), &(face, v)) in points.iter().zip(&normals).zip(&located) {
+        for (k, (&point, &(face, v))) in points.iter().zip(&located).enumerate() {
+            let mut normal = normals[k];
             let plane = Plane {
                 origin: point,
                 normal,
             };
-            let section = self.section_near(&plane, face, v);
+            let mut section = self.section_near(&plane, face, v);
+            if tip && let Some((opts, field)) = circle {
+                // At the feature point itself the circle is a point: use the next one's.
+                let c = self
+                    .circle_normal(field, points[k], located[k])
+                    .or_else(|| {
+                        (k == 0 && points.len() > 1)
+                            .then(|| self.circle_normal(field, points[1], located[1]))
+                            .flatten()
+                    });
+                match c {
+                    Some(c) => {
+                        let alt = Plane {
+                            origin: point,
+                            normal: c,
+                        };
+                        let s = self.section_near(&alt, face, v);
+                        let a_circle = s.as_ref().map_or(f64::NAN, |s| s.area);
+                        let a_path = section.as_ref().map_or(f64::NAN, |s| s.area);
+                        if a_path <= opts.switch_ratio * a_circle {
+                            tip = false;
+                            tip_end = k;
+                        } else {
+                            section = s;
+                            normal = c;
+                        }
+                    }
+                    None => {
+                        tip = false;
+                        tip_end = k;
+                    }
+                }
+            }
             samples.push(Sample {
                 point,
                 normal,
                 face,
                 section,
             });
+        }
+        if tip {
+            tip_end = samples.len();
         }
         let areas: Vec<f64> = samples.iter().map(Sample::area).collect();
         let rs = ratios_lag(&areas, self.options.boundary.t, self.options.boundary.lag);
@@ -324,13 +453,73 @@ impl<'a> Marcher<'a> {
                 skipped: Some(Skip::FirstAreaTooLarge),
             };
         }
-        let boundary = first_above(&rs, &self.options.boundary);
+        let mut bopt = self.options.boundary;
+        if let Some(c) = self.options.circle_normals
+            && tip_end > 0
+        {
+            bopt.first_k = bopt.first_k.max(tip_end + c.guard);
+        }
+        let boundary = first_above(&rs, &bopt);
         March {
             samples,
             ratios: rs,
             boundary,
             skipped: boundary.is_none().then_some(Skip::NoBoundary),
         }
+    }
+
+    /// The normal of the geodesic circle through `p` (located on `face`, nearest vertex `v`):
+    /// the level set of `field` at `p`'s (interpolated) value, traced from `p`'s face; the
+    /// unit vector of its vector area (Newell's normal of the loop), turned away from the
+    /// feature point. `None` at the feature point itself (level 0) or where no level set is
+    /// found near `p`.
+    fn circle_normal(
+        &mut self,
+        field: &[f64],
+        p: DVec3,
+        (face, v): (FaceId, VertexId),
+    ) -> Option<DVec3> {
+        if !face.is_some() {
+            return None;
+        }
+        let level = interpolate(field, self.mesh.face(face), self.mesh.triangle(face), p);
+        if !(level.is_finite() && level > 0.0) {
+            return None;
+        }
+        let circle = self.level_near(field, level, face, v, p)?;
+        // The low side (the geodesic disc around the feature point) has vector area along
+        // the outward normal at the tip; the marching direction is the opposite.
+        (-circle.low_vector_area * self.orientation).try_normalize()
+    }
+
+    /// [`SectionTracer::trace_level`] through `face`, or the crossed face nearest to `p`
+    /// around `face`'s corners and `v`.
+    fn level_near(
+        &mut self,
+        field: &[f64],
+        level: f64,
+        face: FaceId,
+        v: VertexId,
+        p: DVec3,
+    ) -> Option<crate::section::LevelLoop> {
+        if let Some(l) = self.tracer.trace_level(field, level, face) {
+            return Some(l);
+        }
+        let mut cands: Vec<(f64, FaceId)> = Vec::new();
+        let mut corners: Vec<VertexId> = self.mesh.face(face).to_vec();
+        corners.push(v);
+        for c in corners {
+            for &g in self.topo.vertex_faces(c) {
+                let g = FaceId(g);
+                if g != face && !cands.iter().any(|&(_, h)| h == g) {
+                    cands.push((point_triangle_distance(p, self.mesh.triangle(g)), g));
+                }
+            }
+        }
+        cands.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+        cands
+            .into_iter()
+            .find_map(|(_, g)| self.tracer.trace_level(field, level, g))
     }
 
     /// The area-weighted centroid of the geodesic band `[d - h, d + h]` of `field`, taking
@@ -401,6 +590,39 @@ impl<'a> Marcher<'a> {
             .into_iter()
             .find_map(|(_, g)| self.tracer.trace(plane, g))
     }
+}
+
+/// Six times the signed volume enclosed by the mesh (positive when its faces are oriented
+/// outwards), summed over faces as `a · (b × c)`.
+fn signed_volume(mesh: &TriMesh) -> f64 {
+    (0..mesh.num_faces())
+        .map(|f| {
+            let [a, b, c] = mesh.triangle(FaceId::new(f));
+            a.dot(b.cross(c))
+        })
+        .sum()
+}
+
+/// The linear interpolation of per-vertex `field` at `p` on triangle `tri` (corners `ids`),
+/// with barycentric coordinates of `p`'s projection, clamped to the triangle.
+fn interpolate(field: &[f64], ids: [VertexId; 3], tri: [DVec3; 3], p: DVec3) -> f64 {
+    let [a, b, c] = tri;
+    let (v0, v1, v2) = (b - a, c - a, p - a);
+    let (d00, d01, d11) = (v0.dot(v0), v0.dot(v1), v1.dot(v1));
+    let (d20, d21) = (v2.dot(v0), v2.dot(v1));
+    let den = d00 * d11 - d01 * d01;
+    let f = ids.map(|v| field[v.to_usize()]);
+    if den.abs() <= f64::EPSILON * d00 * d11 || !den.is_finite() {
+        return (f[0] + f[1] + f[2]) / 3.0;
+    }
+    let mut w1 = ((d11 * d20 - d01 * d21) / den).clamp(0.0, 1.0);
+    let mut w2 = ((d00 * d21 - d01 * d20) / den).clamp(0.0, 1.0);
+    if w1 + w2 > 1.0 {
+        let s = w1 + w2;
+        w1 /= s;
+        w2 /= s;
+    }
+    (1.0 - w1 - w2) * f[0] + w1 * f[1] + w2 * f[2]
 }
 
 /// The face nearest to `p` and the vertex nearest to `p`.
@@ -626,5 +848,152 @@ mod tests {
         let tri = [DVec3::ZERO, DVec3::X, DVec3::Y];
         assert!((point_triangle_distance(DVec3::new(0.2, 0.2, 1.0), tri) - 1.0).abs() < 1e-15);
         assert!((point_triangle_distance(DVec3::new(2.0, 0.0, 0.0), tri) - 1.0).abs() < 1e-15);
+    }
+}
+
+#[cfg(test)]
+mod circle_tests {
+    use super::*;
+    use std::f64::consts::PI;
+
+    /// A cylinder of radius 1 standing on a wide disc-shaped "body" (radius 3), one closed
+    /// surface, with the exact geodesic distance from the centre of the cylinder's flat top
+    /// (radially across the top, then straight down the side and out across the body's top).
+    fn post_on_base(seg: usize) -> (TriMesh, Vec<f64>) {
+        use std::f64::consts::TAU;
+        let (r, top, base) = (1.0, 6.0, 1.0);
+        let mut rings: Vec<(f64, f64)> = Vec::new();
+        for k in 1..=8 {
+            rings.push((r * k as f64 / 8.0, top));
+        }
+        for k in 1..=40 {
+            rings.push((r, top - (top - base) * k as f64 / 40.0));
+        }
+        for k in 1..=16 {
+            rings.push((r + 2.0 * k as f64 / 16.0, base));
+        }
+        for k in 1..=8 {
+            rings.push((3.0, base - base * k as f64 / 8.0));
+        }
+        let mut p = vec![DVec3::new(0.0, 0.0, top)];
+        let mut d = vec![0.0];
+        for (i, &(rho, z)) in rings.iter().enumerate() {
+            // Geodesic distance: across the top, down the post, across the body's top, down.
+            let g = if i < 8 {
+                rho
+            } else if i < 48 {
+                r + (top - z)
+            } else if i < 64 {
+                r + (top - base) + (rho - r)
+            } else {
+                3.0 + (top - base) + (base - z)
+            };
+            for j in 0..seg {
+                let a = TAU * (j as f64 + 0.5 * (i % 2) as f64) / seg as f64;
+                p.push(DVec3::new(rho * a.cos(), rho * a.sin(), z));
+                d.push(g);
+            }
+        }
+        let bottom = p.len() as u32;
+        p.push(DVec3::ZERO);
+        d.push(3.0 + top);
+        let id = |i: usize, j: usize| (1 + i * seg + j % seg) as u32;
+        let mut f = Vec::new();
+        for j in 0..seg {
+            f.push([0, id(0, j), id(0, j + 1)]);
+        }
+        for i in 0..rings.len() - 1 {
+            for j in 0..seg {
+                // Rings alternate a half-step twist: zig-zag strips.
+                if i % 2 == 0 {
+                    f.push([id(i, j), id(i + 1, j), id(i, j + 1)]);
+                    f.push([id(i, j + 1), id(i + 1, j), id(i + 1, j + 1)]);
+                } else {
+                    f.push([id(i, j), id(i + 1, j), id(i + 1, j + 1)]);
+                    f.push([id(i, j), id(i + 1, j + 1), id(i, j + 1)]);
+                }
+            }
+        }
+        let last = rings.len() - 1;
+        for j in 0..seg {
+            f.push([bottom, id(last, j + 1), id(last, j)]);
+        }
+        (TriMesh::new(p, f).unwrap(), d)
+    }
+
+    /// The geodesic path from the top's centre: across the top, down the side, onto the body.
+    fn path() -> Vec<DVec3> {
+        resample(
+            &[
+                DVec3::new(0.0, 0.0, 6.0),
+                DVec3::new(1.0, 0.0, 6.0),
+                DVec3::new(1.0, 0.0, 1.0),
+                DVec3::new(3.0, 0.0, 1.0),
+            ],
+            0.2,
+        )
+    }
+
+    #[test]
+    fn flat_tip_sections_follow_the_axis() {
+        let (m, field) = post_on_base(48);
+        let t = Topology::new(&m).unwrap();
+        let pts = path();
+        let post = PI * 1.0;
+        let base = MarchOptions::PAPER
+            .with_normal_mode(NormalMode::Backward)
+            .with_boundary(BoundaryOptions::PAPER.with_first_k(4));
+        // Path normals: the first planes stand across the flat top and cut the post lengthwise
+        // (a rectangle of about 2 x 5 plus the body, far more than the post's section).
+        let mut plain = Marcher::new(&m, &t, base);
+        let res = plain.march_points_in_field(&pts, true, Some(&field));
+        let a = res.areas();
+        assert!(a[0] > 3.0 * post, "lengthwise first section: {}", a[0]);
+        // Circle normals: every section from the rim down is the post's disc, and the first
+        // area (the smallest finite of the first sections) is not larger than it.
+        let circ = base.with_circle_normals(Some(CircleNormals::DEFAULT));
+        let mut m2 = Marcher::new(&m, &t, circ);
+        let res = m2.march_points_in_field(&pts, true, Some(&field));
+        let a = res.areas();
+        let polygon = 0.5 * 48.0 * (2.0 * PI / 48.0).sin();
+        assert!(
+            a.iter().take(4).all(|x| x.is_nan() || *x <= 1.01 * polygon),
+            "{a:?}"
+        );
+        for (k, s) in res.samples.iter().enumerate() {
+            if s.point.z > 1.3 {
+                // Never a lengthwise cut; at the switch to path normals (just over the rim,
+                // where the backward normal still leans over the top) at most the allowed
+                // ratio.
+                assert!(a[k].is_nan() || a[k] <= 1.5 * polygon, "k {k}: {}", a[k]);
+            }
+            if s.point.z < 5.2 && s.point.z > 1.3 {
+                assert!(
+                    (a[k] - polygon).abs() / polygon < 0.02,
+                    "k {k}: {} vs {polygon}",
+                    a[k]
+                );
+                assert!(s.normal.z < -0.999, "k {k}: {:?}", s.normal);
+            }
+        }
+        // With max_first_area just above the post's section, the plain march is skipped and
+        // the circle one finds the post's base.
+        let limit = 1.5 * post / m.total_area();
+        let mut plain = Marcher::new(&m, &t, base.with_max_first_area(limit));
+        assert_eq!(
+            plain
+                .march_points_in_field(&pts, true, Some(&field))
+                .skipped,
+            Some(Skip::FirstAreaTooLarge)
+        );
+        let mut m3 = Marcher::new(&m, &t, circ.with_max_first_area(limit));
+        let res = m3.march_points_in_field(&pts, true, Some(&field));
+        let k = res.boundary.expect("a boundary at the post's base");
+        let z = res.samples[k].point.z;
+        assert!(z > 1.0 && z < 1.5, "cut at z = {z}");
+        // Without a field the option changes nothing.
+        let mut m4 = Marcher::new(&m, &t, circ);
+        let mut m5 = Marcher::new(&m, &t, base);
+        assert_eq!(m4.march_points(&pts, true), m5.march_points(&pts, true));
     }
 }

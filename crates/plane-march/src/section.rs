@@ -98,6 +98,43 @@ pub fn polygon_area(points: &[DVec3], plane: &Plane) -> f64 {
     0.5 * s.abs()
 }
 
+/// One traced level-set curve of a scalar field ([`SectionTracer::trace_level`]).
+#[derive(Clone, Debug, PartialEq)]
+pub struct LevelLoop {
+    /// The crossing points, one per crossed edge, in walking order.
+    pub points: Vec<DVec3>,
+    /// The faces the curve passes through, in walking order.
+    pub faces: Vec<FaceId>,
+    /// Whether the curve closed on itself.
+    pub closed: bool,
+    /// The curve's vector area `1/2 Σ x_i × x_{i+1}` (closed by its chord when open), oriented
+    /// like the integral of the face normals over the low side (see
+    /// [`SectionTracer::trace_level`]).
+    pub low_vector_area: DVec3,
+}
+
+/// The vector area `1/2 Σ (x_i - x_0) × (x_{i+1} - x_0)` of a closed polygon (an open chain
+/// is closed by the segment from its last point to its first). Its direction is the normal of
+/// the polygon's best plane in the sense of Newell's method, its length the area enclosed
+/// once projected there; for a planar polygon it is `area × normal`.
+pub fn vector_area(points: &[DVec3]) -> DVec3 {
+    let Some(&o) = points.first() else {
+        return DVec3::ZERO;
+    };
+    let mut s = DVec3::ZERO;
+    for w in points.windows(2) {
+        s += (w[0] - o).cross(w[1] - o);
+    }
+    0.5 * s
+}
+
+/// What decides the sides of a vertex: a plane or a level of a scalar field.
+#[derive(Copy, Clone)]
+enum Side<'s> {
+    Plane(&'s Plane),
+    Level(&'s [f64], f64),
+}
+
 /// Traces cross-sections of one mesh, caching vertex sides between calls of the same plane.
 ///
 /// Reuse one tracer for many planes: it keeps an `O(V)` scratch array and only touches the
@@ -137,21 +174,27 @@ impl<'a> SectionTracer<'a> {
     }
 
     #[inline]
-    fn d(&mut self, plane: &Plane, v: u32) -> f64 {
+    fn d(&mut self, side: Side<'_>, v: u32) -> f64 {
         let x = self.dist[v as usize];
         if !x.is_nan() {
             return x;
         }
-        let x = plane.signed_distance(self.mesh.positions()[v as usize]);
+        let x = match side {
+            Side::Plane(plane) => plane.signed_distance(self.mesh.positions()[v as usize]),
+            Side::Level(values, level) => {
+                let x = values.get(v as usize).map_or(f64::INFINITY, |&x| x - level);
+                if x.is_nan() { f64::INFINITY } else { x }
+            }
+        };
         self.dist[v as usize] = x;
         self.touched.push(v);
         x
     }
 
     /// The two local edge indices of face `f` crossed by the plane, if any.
-    fn crossed(&mut self, plane: &Plane, f: FaceId) -> Option<[usize; 2]> {
+    fn crossed(&mut self, side: Side<'_>, f: FaceId) -> Option<[usize; 2]> {
         let tri = self.mesh.faces()[f.to_usize()];
-        let s = [0, 1, 2].map(|i| self.d(plane, tri[i]) >= 0.0);
+        let s = [0, 1, 2].map(|i| self.d(side, tri[i]) >= 0.0);
         let mut out = [usize::MAX; 2];
         let mut n = 0;
         for i in 0..3 {
@@ -164,10 +207,10 @@ impl<'a> SectionTracer<'a> {
     }
 
     /// The crossing point on edge `e` (interpolated from its smaller vertex).
-    fn crossing(&mut self, plane: &Plane, e: EdgeId) -> DVec3 {
+    fn crossing(&mut self, side: Side<'_>, e: EdgeId) -> DVec3 {
         let [a, b] = self.topo.edge_vertices(e);
-        let da = self.d(plane, a.0);
-        let db = self.d(plane, b.0);
+        let da = self.d(side, a.0);
+        let db = self.d(side, b.0);
         let pa = self.mesh.position(a);
         let pb = self.mesh.position(b);
         let den = da - db;
@@ -182,7 +225,7 @@ impl<'a> SectionTracer<'a> {
     /// Whether `plane` crosses face `f` (under the perturbation rule).
     pub fn crosses(&mut self, plane: &Plane, f: FaceId) -> bool {
         self.reset();
-        self.crossed(plane, f).is_some()
+        self.crossed(Side::Plane(plane), f).is_some()
     }
 
     /// Traces the contour of `plane` through face `start`; `None` when the plane does not cross
@@ -190,17 +233,73 @@ impl<'a> SectionTracer<'a> {
     ///
     /// The walk visits each face at most once, so it ends on any mesh, manifold or not.
     pub fn trace(&mut self, plane: &Plane, start: FaceId) -> Option<CrossSection> {
+        let (points, edges, faces, closed) = self.trace_side(Side::Plane(plane), start)?;
+        let area = polygon_area(&points, plane);
+        Some(CrossSection {
+            points,
+            edges,
+            faces,
+            closed,
+            area,
+        })
+    }
+
+    /// Traces the level-set curve `values[v] = level` of a per-vertex scalar field (linear on
+    /// each face) through face `start`: the same walk as [`Self::trace`], with a vertex on the
+    /// positive side when `values[v] >= level` (NaN and missing values count as `+inf`).
+    /// `None` when the level does not cross `start`.
+    ///
+    /// [`LevelLoop::low_vector_area`] is the vector area of the curve oriented so that, on a
+    /// mesh whose faces are oriented consistently, it equals the integral of the unit face
+    /// normal over the low side (`values < level`) when that side is a disc (Stokes: both are
+    /// `1/2 ∮ x × dx` over its boundary).
+    pub fn trace_level(&mut self, values: &[f64], level: f64, start: FaceId) -> Option<LevelLoop> {
+        let side = Side::Level(values, level);
+        let (points, _edges, faces, closed) = self.trace_side(side, start)?;
+        let mut low_vector_area = vector_area(&points);
+        // Orientation of the walk: the start face's segment runs from points[0] to points[1];
+        // the low side is on its left (seen against the face normal) for a positive sign.
+        if points.len() >= 2 {
+            let tri = self.mesh.faces()[start.to_usize()];
+            let [a, b, c] = self.mesh.triangle(start);
+            let normal = (b - a).cross(c - a);
+            let low = tri
+                .iter()
+                .position(|&v| self.d(side, v) < 0.0)
+                .map(|i| self.mesh.positions()[tri[i] as usize]);
+            if let Some(low) = low {
+                let left = (points[1] - points[0]).cross(low - points[0]).dot(normal);
+                if left < 0.0 {
+                    low_vector_area = -low_vector_area;
+                }
+            }
+        }
+        Some(LevelLoop {
+            points,
+            faces,
+            closed,
+            low_vector_area,
+        })
+    }
+
+    /// The walk shared by [`Self::trace`] and [`Self::trace_level`].
+    #[allow(clippy::type_complexity)]
+    fn trace_side(
+        &mut self,
+        side: Side<'_>,
+        start: FaceId,
+    ) -> Option<(Vec<DVec3>, Vec<EdgeId>, Vec<FaceId>, bool)> {
         self.reset();
         if start.to_usize() >= self.mesh.num_faces() {
             return None;
         }
-        let [i0, i1] = self.crossed(plane, start)?;
+        let [i0, i1] = self.crossed(side, start)?;
         self.stamp[start.to_usize()] = self.generation;
         let fe = self.topo.face_edges(start);
         let (e0, e1) = (fe[i0], fe[i1]);
         // Forward from `start` leaving through e1.
-        let (fwd_pts, fwd_edges, fwd_faces, closed) = self.walk(plane, start, e1);
-        let mut points = vec![self.crossing(plane, e0)];
+        let (fwd_pts, fwd_edges, fwd_faces, closed) = self.walk(side, start, e1);
+        let mut points = vec![self.crossing(side, e0)];
         let mut edges = vec![e0];
         let mut faces = vec![start];
         if closed {
@@ -209,7 +308,7 @@ impl<'a> SectionTracer<'a> {
             faces.extend(fwd_faces);
         } else {
             // Backward from `start` leaving through e0, then reverse and join.
-            let (bp, be, bf, _) = self.walk(plane, start, e0);
+            let (bp, be, bf, _) = self.walk(side, start, e0);
             let mut p: Vec<DVec3> = bp.into_iter().rev().collect();
             let mut e: Vec<EdgeId> = be.into_iter().rev().collect();
             let mut f: Vec<FaceId> = bf.into_iter().rev().collect();
@@ -226,14 +325,7 @@ impl<'a> SectionTracer<'a> {
             edges.extend(fwd_edges);
             faces.extend(fwd_faces);
         }
-        let area = polygon_area(&points, plane);
-        Some(CrossSection {
-            points,
-            edges,
-            faces,
-            closed,
-            area,
-        })
+        Some((points, edges, faces, closed))
     }
 
     /// Walks from `start` out through `exit`; returns the crossing points and edges from `exit`
@@ -242,7 +334,7 @@ impl<'a> SectionTracer<'a> {
     #[allow(clippy::type_complexity)]
     fn walk(
         &mut self,
-        plane: &Plane,
+        side: Side<'_>,
         start: FaceId,
         mut exit: EdgeId,
     ) -> (Vec<DVec3>, Vec<EdgeId>, Vec<FaceId>, bool) {
@@ -255,16 +347,16 @@ impl<'a> SectionTracer<'a> {
             let [f0, f1] = self.topo.edge_faces(exit);
             let next = if f0 == cur { f1 } else { f0 };
             if !next.is_some() {
-                pts.push(self.crossing(plane, exit));
+                pts.push(self.crossing(side, exit));
                 edges.push(exit);
                 return (pts, edges, faces, false);
             }
             if next == start {
                 return (pts, edges, faces, true);
             }
-            pts.push(self.crossing(plane, exit));
+            pts.push(self.crossing(side, exit));
             edges.push(exit);
-            let Some([j0, j1]) = self.crossed(plane, next) else {
+            let Some([j0, j1]) = self.crossed(side, next) else {
                 // Cannot happen with consistent vertex sides; treat as the end of the mesh.
                 return (pts, edges, faces, false);
             };
@@ -475,6 +567,54 @@ mod tests {
         for p in &s.points {
             assert_eq!(p.x.signum(), s.points[0].x.signum());
         }
+    }
+
+    #[test]
+    fn level_set_loop_and_orientation() {
+        // The field z on a closed cylinder (outward faces): the level 1.3 is a ring. The low side
+        // (z < 1.3, the bottom cap and the lower side) has face normals integrating to minus
+        // the top's, i.e. -z times the ring's area; the vector area says so whichever face the
+        // walk starts from.
+        let m = cylinder(1.0, 4.0, 32, 16);
+        let t = Topology::new(&m).unwrap();
+        let z: Vec<f64> = m.positions().iter().map(|p| p.z).collect();
+        let mut tr = SectionTracer::new(&m, &t);
+        let polygon = 0.5 * 32.0 * (2.0 * PI / 32.0).sin();
+        let mut traced = 0;
+        for f in 0..m.num_faces() {
+            let Some(l) = tr.trace_level(&z, 1.3, FaceId::new(f)) else {
+                continue;
+            };
+            traced += 1;
+            assert!(l.closed);
+            assert_eq!(l.points.len(), 64);
+            assert!(l.points.iter().all(|p| (p.z - 1.3).abs() < 1e-12));
+            let expected = DVec3::new(0.0, 0.0, -polygon);
+            assert!(
+                (l.low_vector_area - expected).length() < 1e-9,
+                "{:?}",
+                l.low_vector_area
+            );
+        }
+        assert_eq!(traced, 64);
+        // Flipping the faces flips the orientation.
+        let (p, f) = m.clone().into_parts();
+        let flipped = TriMesh::new(p, f.iter().map(|t| [t[0], t[2], t[1]]).collect()).unwrap();
+        let tf = Topology::new(&flipped).unwrap();
+        let mut tr = SectionTracer::new(&flipped, &tf);
+        let start = (0..flipped.num_faces())
+            .map(FaceId::new)
+            .find_map(|f| tr.trace_level(&z, 1.3, f))
+            .unwrap();
+        assert!((start.low_vector_area.z - polygon).abs() < 1e-9);
+        // A level outside the field's range crosses nothing; NaN values count as +inf.
+        assert!(tr.trace_level(&z, 9.0, FaceId(0)).is_none());
+        let nan = vec![f64::NAN; m.num_vertices()];
+        assert!((0..m.num_faces()).all(|f| tr.trace_level(&nan, 1.0, FaceId::new(f)).is_none()));
+        // vector_area of a planar square is its area times its normal.
+        let sq = [DVec3::ZERO, DVec3::X, DVec3::new(1.0, 1.0, 0.0), DVec3::Y];
+        assert!((vector_area(&sq) - DVec3::Z).length() < 1e-15);
+        assert_eq!(vector_area(&[]), DVec3::ZERO);
     }
 
     #[test]
