@@ -21,7 +21,7 @@
 //! points' means, eq. 3 with numerator and denominator swapped, `T_c = 1`, first-area limit
 //! 0.03 on the first section, step `0.25 * sqrt(0.005 * area)`).
 //!
-//! [`Params::DEFAULT`] changes three things where the paper's reading fails on real meshes.
+//! [`Params::DEFAULT`] changes four things where the paper's reading fails on real meshes.
 //! Effect on the benchmark's development half (190 meshes, Rand Index error averaged over
 //! the meshes, plain face-count RI against every human segmentation; each line adds one
 //! change to the previous):
@@ -31,8 +31,15 @@
 //! | `PAPER` | 0.304 |
 //! | + backward plane normals ([`NormalMode::Backward`]): at the last section before the body the plane stays perpendicular to the part instead of tilting towards where the path turns | 0.279 |
 //! | + boundary tested from the 5th section (`first_k = 4`): at a pointed tip the areas start near 0, so the relative jump is large right at the tip | 0.265 |
-//! | + first-area rule on the smallest of the first 8 sections (`first_area_samples = 8`): at a flat or round tip (teddy limbs, heads) the first planes lie along the surface and cut the whole tip lengthwise, so the first section is large although a part is there | **0.235** |
+//! | + first-area rule on the smallest of the first 8 sections (`first_area_samples = 8`): at a flat or round tip (teddy limbs, heads) the first planes lie along the surface and cut the whole tip lengthwise, so the first section is large although a part is there | 0.235 |
+//! | the same, re-measured with the feature stage's later defaults (prominence filter) | 0.242 |
+//! | + the growth rule ([`plane_march::Growth`], window 4, factor 2.5, cone discount, two sections in a row) where eq. (3) finds no earlier boundary: parts that widen into the body over a few sections (glasses' arms: Glasses 0.399 to 0.215; bird wings: Bird 0.208 to 0.157); no category worse by more than 0.007 (Fourleg 0.294 to 0.300) | **0.230** |
 //!
+//! The growth rule alone, replacing eq. (3) (window 4, factor 2.5) gave 0.244 and with factor
+//! 2 0.234: it keeps Glasses' and Birds' gains and cuts Armadillo's limbs at the torso rather
+//! than at the fingers (0.374 to 0.310), but misses the legs of people (a 2.1-fold jump at the
+//! hip; factor 2.5: Human 0.227 to 0.407) and the single-section jump that cuts some chair
+//! backs (Chair 0.118 to 0.172).
 //! Tried and left out (switchable, off): a smaller threshold (`T_c = 0.5` with the first two
 //! changes: 0.287; `T_c = 0.7` with all three but the last: 0.271), measuring the jump over 3
 //! sections ([`plane_march::BoundaryOptions::lag`]; on the fixtures the mean RI error went
@@ -60,7 +67,7 @@
 //!   are separate segments.
 
 use mesh_core::{DVec3, FaceId, Topology, TopologyOptions, TriMesh, VertexId};
-use plane_march::{BoundaryOptions, MarchOptions, NormalMode, select_path};
+use plane_march::{BoundaryOptions, Growth, MarchOptions, NormalMode, select_path};
 use rayon::prelude::*;
 use ring_parts::{Extraction, Outcome, RingOptions, extract_part_in_field};
 
@@ -124,14 +131,19 @@ impl Params {
     };
 
     /// The recommended parameters: the paper's, with backward normals, the boundary tested
-    /// from the 5th section and the first-area rule on the smallest of the first 8 sections
-    /// (see the module docs for why and the measured effect of each).
+    /// from the 5th section, the first-area rule on the smallest of the first 8 sections and
+    /// the growth rule beside eq. (3) (see the module docs for why and the measured effect of
+    /// each).
     pub const DEFAULT: Self = Self {
         features: mds_features::FeatureOptions::DEFAULT,
         ring: RingOptions::PAPER.with_march(
             MarchOptions::PAPER
                 .with_normal_mode(NormalMode::Backward)
-                .with_boundary(BoundaryOptions::PAPER.with_first_k(4))
+                .with_boundary(
+                    BoundaryOptions::PAPER
+                        .with_first_k(4)
+                        .with_growth(Some(Growth::DEFAULT)),
+                )
                 .with_first_area_samples(8),
         ),
         max_part_fraction: 0.5,

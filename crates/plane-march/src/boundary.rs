@@ -41,6 +41,52 @@ pub struct BoundaryOptions {
     ///
     /// Default value: `1` (paper).
     pub lag: usize,
+    /// The growth rule ([`Growth`]) instead of the first `R_k > T_c`, if set.
+    ///
+    /// Default value: `None` (paper: eq. 3).
+    pub growth: Option<Growth>,
+}
+
+/// A boundary rule that goes beyond eq. (3): the part ends where the area grows by a large
+/// factor within a few sections, after discounting the growth a cone would show from the
+/// tip.
+///
+/// With `b_k` the mean of `a_{k-t} ..= a_k` (as in eq. 3), the growth at `k` is
+///
+/// ```text
+/// g_k = max over 1 <= j <= window of  min(a_{k+j}, a_{k+j+1}) / b_k / ((k + j) / k)^2
+/// ```
+///
+/// - **Several sections, not one.** Eq. (3) compares neighbours, so a part that widens
+///   into the body over a few sections (an arm of a pair of glasses into the frame, a wing
+///   into a bird's body) never shows one step above `T_c` although its area grows fivefold.
+/// - **Persistence.** `min(a_{k+j}, a_{k+j+1})`: a single section that picks up a stray
+///   loop (one large value between small ones) is not a jump.
+/// - **Cone discount.** `((k + j) / k)^2` is how a cone's section grows from its apex
+///   (`k` counts sections from the tip). It keeps the fast relative growth at a pointed tip
+///   from passing for a boundary, which eq. (3) only avoids by skipping sections
+///   ([`BoundaryOptions::first_k`]).
+///
+/// The boundary is the first `k >= first_k` with `g_k > factor`; the cut is at the start of
+/// the largest single-section increase (by ratio) between `k` and the section that made
+/// `g_k` exceed the factor, so the part keeps its full length.
+#[derive(Copy, Clone, Debug, PartialEq)]
+pub struct Growth {
+    /// How many sections ahead the growth is measured.
+    pub window: usize,
+    /// The growth factor that marks a boundary.
+    pub factor: f64,
+    /// Also cut where eq. (3) finds a boundary first (the earlier of the two).
+    pub or_ratio: bool,
+}
+
+impl Growth {
+    /// The recommended values (see `meshseg`'s module docs for the measured effect).
+    pub const DEFAULT: Self = Self {
+        window: 4,
+        factor: 2.5,
+        or_ratio: true,
+    };
 }
 
 impl BoundaryOptions {
@@ -50,6 +96,7 @@ impl BoundaryOptions {
         threshold: 1.0,
         first_k: 1,
         lag: 1,
+        growth: None,
     };
     /// The default options (the paper's).
     pub const DEFAULT: Self = Self::PAPER;
@@ -67,6 +114,11 @@ impl BoundaryOptions {
     /// Sets [`Self::lag`].
     pub const fn with_lag(mut self, lag: usize) -> Self {
         self.lag = lag;
+        self
+    }
+    /// Sets [`Self::growth`].
+    pub const fn with_growth(mut self, growth: Option<Growth>) -> Self {
+        self.growth = growth;
         self
     }
     /// Sets [`Self::first_k`].
@@ -110,9 +162,53 @@ pub fn ratios_lag(areas: &[f64], t: usize, lag: usize) -> Vec<Option<f64>> {
         .collect()
 }
 
-/// The boundary section: the first index `k >= first_k` with `R_k > T_c`, if any.
+/// The boundary section: the first index `k >= first_k` with `R_k > T_c` (or, with
+/// [`BoundaryOptions::growth`], the [`Growth`] rule's cut), if any.
 pub fn detect_boundary(areas: &[f64], options: &BoundaryOptions) -> Option<usize> {
-    first_above(&ratios_lag(areas, options.t, options.lag), options)
+    match options.growth {
+        Some(g) => growth_boundary(areas, options.t, options.first_k, &g),
+        None => first_above(&ratios_lag(areas, options.t, options.lag), options),
+    }
+}
+
+/// The [`Growth`] rule's cut section (see there).
+pub fn growth_boundary(areas: &[f64], t: usize, first_k: usize, g: &Growth) -> Option<usize> {
+    let n = areas.len();
+    let window = g.window.max(1);
+    let ok = |a: f64| a.is_finite() && a > 0.0;
+    for k in first_k.max(1)..n {
+        let w = &areas[k.saturating_sub(t)..=k];
+        if !w.iter().all(|&a| ok(a)) {
+            continue;
+        }
+        let base = w.iter().sum::<f64>() / w.len() as f64;
+        for j in 1..=window {
+            if k + j + 1 >= n {
+                break;
+            }
+            let (a, b) = (areas[k + j], areas[k + j + 1]);
+            if !ok(a) || !ok(b) {
+                continue;
+            }
+            let cone = ((k + j) as f64 / k as f64).powi(2);
+            if a.min(b) / base / cone > g.factor {
+                // The cut: the start of the largest single-section increase in k..k+j.
+                let mut best = k;
+                let mut best_r = f64::NEG_INFINITY;
+                for m in k..k + j {
+                    if ok(areas[m]) && ok(areas[m + 1]) {
+                        let r = areas[m + 1] / areas[m];
+                        if r > best_r {
+                            best_r = r;
+                            best = m;
+                        }
+                    }
+                }
+                return Some(best);
+            }
+        }
+    }
+    None
 }
 
 /// As [`detect_boundary`], from ratios already computed with [`ratios`].
@@ -193,5 +289,40 @@ mod tests {
         assert!((r[2].unwrap() - 1.2).abs() < 1e-12);
         assert_eq!(r[3], Some(2.0));
         assert_eq!(r[6], None);
+    }
+
+    #[test]
+    fn growth_catches_gradual_widening_and_cuts_at_its_start() {
+        // A thin part (area 1) widening fivefold over five sections: no neighbour ratio
+        // exceeds T_c = 1, the growth rule cuts at the start of the steepest step.
+        let mut a = vec![1.0; 12];
+        a.extend([1.3, 1.8, 2.6, 3.6, 5.0, 5.0, 5.0, 5.0]);
+        assert_eq!(detect_boundary(&a, &BoundaryOptions::PAPER), None);
+        let g = BoundaryOptions::PAPER.with_growth(Some(Growth::DEFAULT));
+        let k = detect_boundary(&a, &g).expect("a boundary");
+        // The steepest step by ratio is 1.8 -> 2.6 (k = 13); the window first exceeds 2.5
+        // from k = 11 on, and the cut is the steepest step's start inside it.
+        assert_eq!(k, 13);
+    }
+
+    #[test]
+    fn growth_ignores_cones_and_single_spikes() {
+        // A cone from its apex: a_k = k^2 never triggers, even from the first section.
+        let cone: Vec<f64> = (1..60).map(|k| (k * k) as f64).collect();
+        let g = Growth::DEFAULT;
+        assert_eq!(growth_boundary(&cone, 3, 1, &g), None);
+        // One stray large section between small ones is not a jump...
+        let mut a = vec![2.0; 30];
+        a[15] = 40.0;
+        assert_eq!(growth_boundary(&a, 3, 1, &g), None);
+        // ... but eq. (3) takes it for one.
+        assert_eq!(detect_boundary(&a, &BoundaryOptions::PAPER), Some(14));
+        // Two large sections in a row are.
+        a[16] = 40.0;
+        assert_eq!(growth_boundary(&a, 3, 1, &g), Some(14));
+        // Missing sections are skipped, never a panic.
+        let b = [1.0, f64::NAN, 1.0, 1.0, 0.0, 9.0, 9.0, 9.0];
+        assert_eq!(growth_boundary(&b, 3, 1, &g), None);
+        assert_eq!(growth_boundary(&[], 3, 1, &g), None);
     }
 }

@@ -37,7 +37,10 @@
 //!   boundary is traced both ways and closed by its chord.
 //! - [`boundary`]: §3.5, eq. (3) with numerator and denominator swapped (the printed ratio
 //!   exceeds 1 almost everywhere): `R_k = (a_{k+1} - a_k) / mean(a_{k-t..=k})`, boundary at
-//!   the first `k` with `R_k > T_c = 1`.
+//!   the first `k` with `R_k > T_c = 1`. Beyond the paper, switchable
+//!   ([`BoundaryOptions::growth`]): the [`Growth`] rule, which also finds parts that widen
+//!   into the body over a few sections, ignores single stray sections and discounts a cone's
+//!   growth from its tip.
 //! - [`march`]: the whole march along one path ([`Marcher`]), with the §4 rule that skips a
 //!   feature point whose first section exceeds 0.03 of the mesh area.
 //! - [`cut`]: the part on the feature's side of the boundary contours ([`cut_part`]); faces
@@ -57,7 +60,7 @@ pub mod section;
 #[cfg(test)]
 mod test_meshes;
 
-pub use boundary::{BoundaryOptions, detect_boundary, ratios, ratios_lag};
+pub use boundary::{BoundaryOptions, Growth, detect_boundary, growth_boundary, ratios, ratios_lag};
 pub use cut::{Cut, Part, cut_part, flood};
 pub use march::{March, MarchOptions, Marcher, Sample, Skip, locate};
 pub use path::{
