@@ -118,6 +118,13 @@ pub struct Params {
     ///
     /// Default value: `0.3`.
     pub min_own_fraction: f64,
+    /// Merge fragments: every edge-connected piece of a label other than the label's largest
+    /// piece joins the neighbouring label it shares most edges with (smallest pieces first).
+    /// The paper is silent; cuts along contours that graze the surface leave single faces or
+    /// strips on the wrong side, and the benchmark counts every piece as a segment.
+    ///
+    /// Default value: `true` (in [`Params::PAPER`]: `false`).
+    pub merge_fragments: bool,
 }
 
 impl Params {
@@ -128,6 +135,7 @@ impl Params {
         ring: RingOptions::PAPER,
         max_part_fraction: 0.5,
         min_own_fraction: 0.3,
+        merge_fragments: false,
     };
 
     /// The recommended parameters: the paper's, with backward normals, the boundary tested
@@ -148,6 +156,7 @@ impl Params {
         ),
         max_part_fraction: 0.5,
         min_own_fraction: 0.3,
+        merge_fragments: true,
     };
 
     /// Sets [`Self::features`].
@@ -168,6 +177,11 @@ impl Params {
     /// Sets [`Self::max_part_fraction`].
     pub const fn with_max_part_fraction(mut self, f: f64) -> Self {
         self.max_part_fraction = f;
+        self
+    }
+    /// Sets [`Self::merge_fragments`].
+    pub const fn with_merge_fragments(mut self, on: bool) -> Self {
+        self.merge_fragments = on;
         self
     }
     /// Sets [`Self::min_own_fraction`].
@@ -530,7 +544,75 @@ fn assign_labels(
             labels[f] = l;
         }
     }
+    if params.merge_fragments {
+        merge_fragments(topo, &face_area, &mut labels);
+    }
     (labels, next)
+}
+
+/// [`Params::merge_fragments`]: every edge-connected piece of a label but the label's largest
+/// joins the neighbouring label sharing most edges with it, smallest pieces first (ties by
+/// lowest face). A piece without a differently labelled neighbour stays.
+fn merge_fragments(topo: &Topology, face_area: &[f64], labels: &mut [u32]) {
+    let nf = labels.len();
+    const NONE: u32 = u32::MAX;
+    let mut piece = vec![NONE; nf];
+    // (label, area, faces)
+    let mut pieces: Vec<(u32, f64, Vec<u32>)> = Vec::new();
+    let mut stack = Vec::new();
+    for start in 0..nf {
+        if piece[start] != NONE {
+            continue;
+        }
+        let id = pieces.len() as u32;
+        let l = labels[start];
+        let mut faces = Vec::new();
+        let mut area = 0.0;
+        piece[start] = id;
+        stack.push(start as u32);
+        while let Some(f) = stack.pop() {
+            faces.push(f);
+            area += face_area[f as usize];
+            for g in topo.face_neighbors(FaceId(f)) {
+                if g.is_some() && piece[g.to_usize()] == NONE && labels[g.to_usize()] == l {
+                    piece[g.to_usize()] = id;
+                    stack.push(g.0);
+                }
+            }
+        }
+        pieces.push((l, area, faces));
+    }
+    // The largest piece of each label stays (ties: the piece found first, i.e. lowest face).
+    let mut largest: std::collections::BTreeMap<u32, usize> = Default::default();
+    for (i, p) in pieces.iter().enumerate() {
+        let e = largest.entry(p.0).or_insert(i);
+        if p.1 > pieces[*e].1 {
+            *e = i;
+        }
+    }
+    let mut order: Vec<usize> = (0..pieces.len())
+        .filter(|i| largest.get(&pieces[*i].0) != Some(i))
+        .collect();
+    order.sort_by(|&a, &b| pieces[a].1.total_cmp(&pieces[b].1).then(a.cmp(&b)));
+    for i in order {
+        let own = labels[pieces[i].2[0] as usize];
+        let mut count: std::collections::BTreeMap<u32, usize> = Default::default();
+        for &f in &pieces[i].2 {
+            for g in topo.face_neighbors(FaceId(f)) {
+                if g.is_some() && labels[g.to_usize()] != own {
+                    *count.entry(labels[g.to_usize()]).or_default() += 1;
+                }
+            }
+        }
+        // Most shared edges; ties to the lowest label.
+        let Some((&into, _)) = count.iter().max_by(|a, b| a.1.cmp(b.1).then(b.0.cmp(a.0)))
+        else {
+            continue;
+        };
+        for &f in &pieces[i].2 {
+            labels[f as usize] = into;
+        }
+    }
 }
 
 /// Follows merge links to the part that finally holds the faces.
