@@ -15,7 +15,8 @@
 //!     "areas": [0.01, ...], "ratios": [null, 0.2, ..., null],
 //!     "threshold": 1.0, "boundary": 8, "skipped": null,
 //!     "contour": [[x, y, z], ...], "contour_closed": true,
-//!     "outcome": "separated", "label": 1
+//!     "outcome": "separated", "label": 1,
+//!     "outer": [{"boundary": 30, "label": 2, "dropped": null}]
 //!   }],
 //!   "labels_count": 4
 //! }
@@ -29,7 +30,8 @@
 //!   - `points`: the sampled path points `p_k` (every `step` from the feature point);
 //!     `normals`: the plane normals `n_k`; `areas`: the cross-section areas `a_k` (`null` where
 //!     no section could be traced); `ratios`: `R_k` (`null` where undefined).
-//!   - `boundary`: the index `k` of the cut (the first `R_k > threshold`), or `null`;
+//!   - `boundary`: the index `k` of the cut (the first `R_k > threshold`, or the growth
+//!     rule's cut when that comes first), or `null`;
 //!     `skipped`: why there is no boundary (`"first-area-too-large"`, `"no-boundary"`,
 //!     `"path-too-short"`), or `null`; `contour`: the boundary cross-section's points (empty
 //!     without a boundary).
@@ -38,6 +40,8 @@
 //!     labels (`"part-too-large"`, `"merged"`, ...) or `null`; `label`: its part's label in
 //!     the output, or `null`. These three are the same on every round of a feature point.
 //!   - `candidates`: `[feature index, D]` for every path considered, eq. (1).
+//!   - `outer` (round 0 only): the outer parts cut further along the march (`boundary`: its
+//!     section index; `label`, `dropped` as above), innermost first.
 //! - `labels_count`: the number of labels in the output (body included).
 
 use serde::{Deserialize, Serialize};
@@ -117,6 +121,21 @@ pub struct ExplainPath {
     pub dropped: Option<String>,
     /// The part's label, if it has one.
     pub label: Option<u32>,
+    /// The outer parts cut further along this march (first march only; see
+    /// [`crate::Params::outer_parts`]).
+    #[serde(default)]
+    pub outer: Vec<ExplainOuter>,
+}
+
+/// An outer part of a march.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ExplainOuter {
+    /// The section index of its boundary.
+    pub boundary: usize,
+    /// Its label, if it has one.
+    pub label: Option<u32>,
+    /// Why it is not in the labelling, if it is not.
+    pub dropped: Option<String>,
 }
 
 /// A feature point without a march.
@@ -181,6 +200,18 @@ impl Explain {
                     outcome: ex.outcome.name().to_string(),
                     dropped: r.dropped.map(|d| d.name().to_string()),
                     label: r.label,
+                    outer: if round == 0 {
+                        r.outer
+                            .iter()
+                            .map(|o| ExplainOuter {
+                                boundary: o.boundary,
+                                label: o.label,
+                                dropped: o.dropped.map(|d| d.name().to_string()),
+                            })
+                            .collect()
+                    } else {
+                        Vec::new()
+                    },
                 });
             }
         }

@@ -21,7 +21,7 @@
 //! points' means, eq. 3 with numerator and denominator swapped, `T_c = 1`, first-area limit
 //! 0.03 on the first section, step `0.25 * sqrt(0.005 * area)`).
 //!
-//! [`Params::DEFAULT`] changes four things where the paper's reading fails on real meshes.
+//! [`Params::DEFAULT`] changes six things where the paper's reading fails on real meshes.
 //! Effect on the benchmark's development half (190 meshes, Rand Index error averaged over
 //! the meshes, plain face-count RI against every human segmentation; each line adds one
 //! change to the previous):
@@ -33,7 +33,9 @@
 //! | + boundary tested from the 5th section (`first_k = 4`): at a pointed tip the areas start near 0, so the relative jump is large right at the tip | 0.265 |
 //! | + first-area rule on the smallest of the first 8 sections (`first_area_samples = 8`): at a flat or round tip (teddy limbs, heads) the first planes lie along the surface and cut the whole tip lengthwise, so the first section is large although a part is there | 0.235 |
 //! | the same, re-measured with the feature stage's later defaults (prominence filter) | 0.242 |
-//! | + the growth rule ([`plane_march::Growth`], window 4, factor 2.5, cone discount, two sections in a row) where eq. (3) finds no earlier boundary: parts that widen into the body over a few sections (glasses' arms: Glasses 0.399 to 0.215; bird wings: Bird 0.208 to 0.157); no category worse by more than 0.007 (Fourleg 0.294 to 0.300) | **0.230** |
+//! | + the growth rule ([`plane_march::Growth`], window 4, factor 2.5, cone discount, two sections in a row) where eq. (3) finds no earlier boundary: parts that widen into the body over a few sections (glasses' arms: Glasses 0.399 to 0.215; bird wings: Bird 0.208 to 0.157); no category worse by more than 0.007 (Fourleg 0.294 to 0.300) | 0.230 |
+//! | + fragments merged into their neighbours ([`Params::merge_fragments`]): a cut that grazes the surface leaves strips of single faces, each a segment for the benchmark (Cup 25: 180 pieces) | 0.230 |
+//! | + one outer part per march ([`Params::outer_parts`]): the next boundary by the growth rule past the first cut (an arm beyond its hand), a part nested around the first (Armadillo 0.374 to 0.269, Fourleg 0.300 to 0.270, Bird 0.157 to 0.136, Human 0.227 to 0.214; no category worse by more than 0.001) | **0.220** |
 //!
 //! The growth rule alone, replacing eq. (3) (window 4, factor 2.5) gave 0.244 and with factor
 //! 2 0.234: it keeps Glasses' and Birds' gains and cuts Armadillo's limbs at the torso rather
@@ -50,6 +52,8 @@
 //!
 //! ## Labels (the paper is silent here; these are this crate's rules)
 //! - The body (every face in no part) is label 0.
+//! - Outer parts ([`Params::outer_parts`]) are parts like the others, holding the part of the
+//!   same feature point (which, being smaller, keeps its faces and label).
 //! - A part larger than [`Params::max_part_fraction`] of its component's area is not a salient
 //!   part (the cut was on the wrong side of the body) and is dropped.
 //! - **Nesting and overlap.** Parts are laid down from the smallest to the largest: a face in
@@ -125,6 +129,15 @@ pub struct Params {
     ///
     /// Default value: `true` (in [`Params::PAPER`]: `false`).
     pub merge_fragments: bool,
+    /// Outer parts: after the boundary, the march is searched on for the next boundary by the
+    /// [`Growth`] rule (the body's junction beyond a hand's wrist); the faces between the two
+    /// cuts become a part of their own (an arm without its hand), nested around the first.
+    /// Up to this many outer parts are cut along a march, each at the next boundary; they
+    /// obey [`Params::max_part_fraction`] like any part. The paper cuts once per feature
+    /// point (`0`); people segment limbs into several pieces.
+    ///
+    /// Default value: `1` (in [`Params::PAPER`]: `0`).
+    pub outer_parts: usize,
 }
 
 impl Params {
@@ -136,12 +149,13 @@ impl Params {
         max_part_fraction: 0.5,
         min_own_fraction: 0.3,
         merge_fragments: false,
+        outer_parts: 0,
     };
 
     /// The recommended parameters: the paper's, with backward normals, the boundary tested
-    /// from the 5th section, the first-area rule on the smallest of the first 8 sections and
-    /// the growth rule beside eq. (3) (see the module docs for why and the measured effect of
-    /// each).
+    /// from the 5th section, the first-area rule on the smallest of the first 8 sections,
+    /// the growth rule beside eq. (3), merged fragments and one outer part per march (see the
+    /// module docs for why and the measured effect of each).
     pub const DEFAULT: Self = Self {
         features: mds_features::FeatureOptions::DEFAULT,
         ring: RingOptions::PAPER.with_march(
@@ -157,6 +171,7 @@ impl Params {
         max_part_fraction: 0.5,
         min_own_fraction: 0.3,
         merge_fragments: true,
+        outer_parts: 1,
     };
 
     /// Sets [`Self::features`].
@@ -182,6 +197,11 @@ impl Params {
     /// Sets [`Self::merge_fragments`].
     pub const fn with_merge_fragments(mut self, on: bool) -> Self {
         self.merge_fragments = on;
+        self
+    }
+    /// Sets [`Self::outer_parts`].
+    pub const fn with_outer_parts(mut self, n: usize) -> Self {
+        self.outer_parts = n;
         self
     }
     /// Sets [`Self::min_own_fraction`].
@@ -223,6 +243,22 @@ pub struct FeatureResult {
     /// Why this feature point gave no label of its own, if it did not.
     pub dropped: Option<Dropped>,
     /// The label of the part in the final labelling (`None` if it has none).
+    pub label: Option<u32>,
+    /// The outer parts ([`Params::outer_parts`]), innermost first.
+    pub outer: Vec<OuterPart>,
+}
+
+/// A part cut at the second boundary along the same march ([`Params::outer_parts`]); it
+/// holds the first part, which keeps its own label.
+#[derive(Clone, Debug, PartialEq)]
+pub struct OuterPart {
+    /// The section index of the second boundary on the first march.
+    pub boundary: usize,
+    /// Everything on the feature point's side of the second boundary.
+    pub part: plane_march::Part,
+    /// Why it is not in the labelling, if it is not.
+    pub dropped: Option<Dropped>,
+    /// Its label (of the faces outside the first part), if it has one.
     pub label: Option<u32>,
 }
 
@@ -381,6 +417,7 @@ fn feature_part(
             extraction: None,
             dropped: Some(Dropped::NoTarget),
             label: None,
+            outer: Vec::new(),
         };
     };
     let (j, path) = &cands[best];
@@ -399,6 +436,7 @@ fn feature_part(
         &params.ring,
     );
     let dropped = ex.part.is_none().then_some(Dropped::NoPart(ex.outcome));
+    let outer = outer_parts(mesh, topo, src, target, &ex, params);
     FeatureResult {
         feature: i,
         target: Some(*j),
@@ -406,7 +444,68 @@ fn feature_part(
         extraction: Some(ex),
         dropped,
         label: None,
+        outer,
     }
+}
+
+/// [`Params::outer_parts`]: the next boundaries along a single-cut march, and their parts.
+fn outer_parts(
+    mesh: &TriMesh,
+    topo: &Topology,
+    src: VertexId,
+    target: VertexId,
+    ex: &Extraction,
+    params: &Params,
+) -> Vec<OuterPart> {
+    let mut out: Vec<OuterPart> = Vec::new();
+    if ex.outcome != Outcome::Separated || ex.marches.len() != 1 {
+        return out;
+    }
+    let (Some(inner), Some(mut b)) = (ex.part.as_ref(), ex.marches[0].march.boundary) else {
+        return out;
+    };
+    let m = &ex.marches[0].march;
+    let areas = m.areas();
+    let bo = &params.ring.march.boundary;
+    let growth = bo.growth.unwrap_or(Growth::DEFAULT);
+    let mut prev_area = inner.area;
+    while out.len() < params.outer_parts {
+        // The growth base (the `t + 1` sections before k) must lie past the last jump.
+        let Some(k) = plane_march::growth_boundary(&areas, bo.t, b + bo.t + 2, &growth) else {
+            break;
+        };
+        b = k;
+        let s = &m.samples[k];
+        let Some(section) = s.section.as_ref() else {
+            continue;
+        };
+        let part = plane_march::cut_part(
+            mesh,
+            topo,
+            src,
+            &[plane_march::Cut {
+                plane: s.plane(),
+                section,
+            }],
+        );
+        let holds_target = topo
+            .vertex_faces(target)
+            .iter()
+            .any(|&f| part.mask[f as usize]);
+        if holds_target {
+            break;
+        }
+        if part.area > prev_area {
+            prev_area = part.area;
+            out.push(OuterPart {
+                boundary: k,
+                part,
+                dropped: None,
+                label: None,
+            });
+        }
+    }
+    out
 }
 
 /// The label rules of the module docs.
@@ -423,8 +522,8 @@ fn assign_labels(
     for f in 0..nf {
         comp_area[comp[f] as usize] += face_area[f];
     }
-    // Candidate parts: (result index, area, mask).
-    let mut parts: Vec<(usize, f64)> = Vec::new();
+    // Candidate parts: (result index, 0 for the own part or 1 + outer index, area).
+    let mut parts: Vec<(usize, usize, f64)> = Vec::new();
     for (r, res) in results.iter_mut().enumerate() {
         let Some(part) = res.extraction.as_ref().and_then(|e| e.part.as_ref()) else {
             continue;
@@ -437,16 +536,30 @@ fn assign_labels(
             res.dropped = Some(Dropped::TooLarge);
             continue;
         }
-        parts.push((r, part.area));
+        parts.push((r, 0, part.area));
+        for (i, o) in res.outer.iter_mut().enumerate() {
+            if o.part.area > params.max_part_fraction * comp_area[c] {
+                o.dropped = Some(Dropped::TooLarge);
+            } else {
+                parts.push((r, i + 1, o.part.area));
+            }
+        }
     }
+    let part_of = |results: &[FeatureResult], r: usize, outer: usize| {
+        let res = &results[r];
+        match outer {
+            0 => res.extraction.as_ref().and_then(|e| e.part.clone()),
+            o => res.outer.get(o - 1).map(|o| o.part.clone()),
+        }
+    };
     // Smallest first; ties by feature order.
-    parts.sort_by(|a, b| a.1.total_cmp(&b.1).then(a.0.cmp(&b.0)));
+    parts.sort_by(|a, b| a.2.total_cmp(&b.2).then(a.0.cmp(&b.0)).then(a.1.cmp(&b.1)));
     // owner[f]: index into `parts` of the smallest part holding f.
     const FREE: u32 = u32::MAX;
     let mut owner = vec![FREE; nf];
     let mut merged_into: Vec<Option<usize>> = vec![None; parts.len()];
-    for (pi, &(r, area)) in parts.iter().enumerate() {
-        let Some(part) = results[r].extraction.as_ref().and_then(|e| e.part.as_ref()) else {
+    for (pi, &(r, outer, area)) in parts.iter().enumerate() {
+        let Some(part) = part_of(results, r, outer) else {
             continue;
         };
         let own: f64 = part
@@ -477,7 +590,7 @@ fn assign_labels(
                     }
                 }
             }
-            results[r].dropped = Some(Dropped::Merged);
+            set_dropped(&mut results[r], outer, Dropped::Merged);
             continue;
         }
         for f in &part.faces {
@@ -487,23 +600,27 @@ fn assign_labels(
         }
     }
     // Labels 1..=n in feature order among the kept parts.
-    let mut kept: Vec<(usize, usize)> = parts
+    // (result, outer, part index): a feature's own part before its outer part.
+    let mut kept: Vec<(usize, usize, usize)> = parts
         .iter()
         .enumerate()
         .filter(|(pi, _)| merged_into[*pi].is_none())
-        .map(|(pi, &(r, _))| (r, pi))
+        .map(|(pi, &(r, outer, _))| (r, outer, pi))
         .collect();
     kept.sort();
     let mut label_of_part = vec![0u32; parts.len()];
     let mut next = 1u32;
-    for &(r, pi) in &kept {
+    for &(r, outer, pi) in &kept {
         // A kept part may have lost every face to smaller ones only if min_own_fraction is 0.
         if !owner.contains(&(pi as u32)) {
-            results[r].dropped = Some(Dropped::Merged);
+            set_dropped(&mut results[r], outer, Dropped::Merged);
             continue;
         }
         label_of_part[pi] = next;
-        results[r].label = Some(next);
+        match outer {
+            0 => results[r].label = Some(next),
+            o => results[r].outer[o - 1].label = Some(next),
+        }
         next += 1;
     }
     for (pi, m) in merged_into.iter().enumerate() {
@@ -605,13 +722,20 @@ fn merge_fragments(topo: &Topology, face_area: &[f64], labels: &mut [u32]) {
             }
         }
         // Most shared edges; ties to the lowest label.
-        let Some((&into, _)) = count.iter().max_by(|a, b| a.1.cmp(b.1).then(b.0.cmp(a.0)))
-        else {
+        let Some((&into, _)) = count.iter().max_by(|a, b| a.1.cmp(b.1).then(b.0.cmp(a.0))) else {
             continue;
         };
         for &f in &pieces[i].2 {
             labels[f as usize] = into;
         }
+    }
+}
+
+/// Records why a feature's own (or outer) part is not in the labelling.
+fn set_dropped(res: &mut FeatureResult, outer: usize, why: Dropped) {
+    match outer {
+        0 => res.dropped = Some(why),
+        o => res.outer[o - 1].dropped = Some(why),
     }
 }
 

@@ -73,3 +73,95 @@ fn two_components_and_open_meshes_segment() {
     let s = segment(&m, &Params::DEFAULT).unwrap();
     assert_eq!(s.labels.len(), m.num_faces());
 }
+
+/// A closed surface of revolution around z through the rings `(z, r)` (poles at both ends).
+fn revolution(rings: &[(f64, f64)], seg: usize) -> TriMesh {
+    let mut p = vec![DVec3::new(0.0, 0.0, rings[0].0)];
+    for &(z, r) in &rings[1..rings.len() - 1] {
+        for i in 0..seg {
+            let a = TAU * i as f64 / seg as f64;
+            p.push(DVec3::new(r * a.cos(), r * a.sin(), z));
+        }
+    }
+    let last = p.len() as u32;
+    p.push(DVec3::new(0.0, 0.0, rings[rings.len() - 1].0));
+    let n = rings.len() - 2;
+    let id = |k: usize, i: usize| (1 + k * seg + i % seg) as u32;
+    let mut f = Vec::new();
+    for i in 0..seg {
+        f.push([0, id(0, i + 1), id(0, i)]);
+        f.push([last, id(n - 1, i), id(n - 1, i + 1)]);
+    }
+    for k in 0..n - 1 {
+        for i in 0..seg {
+            f.push([id(k, i), id(k, i + 1), id(k + 1, i + 1)]);
+            f.push([id(k, i), id(k + 1, i + 1), id(k + 1, i)]);
+        }
+    }
+    TriMesh::new(p, f).unwrap()
+}
+
+/// A finger on an arm on a body: the default preset cuts the finger at its base and, as an
+/// outer part, the arm at the body; the paper's single cut gives one part only.
+#[test]
+fn outer_part_is_cut_at_the_next_boundary() {
+    // Rings every 0.05: a hemispherical tip, r = 0.15 up to z = 1, 0.4 up to z = 2, 1.2 up
+    // to z = 4, with flat steps (two rings at z = 1 and at z = 2).
+    let radius = |i: usize| match i {
+        0..=2 => {
+            let z = i as f64 * 0.05;
+            (0.15f64.powi(2) - (0.15 - z).powi(2)).sqrt()
+        }
+        3..=20 => 0.15,
+        21..=40 => 0.4,
+        _ => 1.2,
+    };
+    let mut rings = vec![(0.0, 0.0)];
+    for i in 1..80 {
+        let z = i as f64 * 0.05;
+        if i == 20 || i == 40 {
+            rings.push((z, radius(i)));
+            rings.push((z, radius(i + 1)));
+        } else {
+            rings.push((z, radius(i)));
+        }
+    }
+    rings.push((4.0, 0.0));
+    let m = revolution(&rings, 32);
+    let topo = meshseg::segment::topology(&m).unwrap();
+    let feature = |v: usize| meshseg::segment::Feature {
+        vertex: meshseg::mesh::VertexId::new(v),
+        position: m.positions()[v],
+        score: 1.0,
+    };
+    let features = [feature(0), feature(m.num_vertices() - 1)];
+    let label_at = |s: &meshseg::Segmentation, z: f64| -> Vec<u32> {
+        let mut l: Vec<u32> = m
+            .faces()
+            .iter()
+            .enumerate()
+            .filter(|(_, t)| {
+                let c = t.iter().map(|&v| m.positions()[v as usize].z).sum::<f64>() / 3.0;
+                (c - z).abs() < 0.04
+            })
+            .map(|(f, _)| s.labels[f])
+            .collect();
+        l.sort();
+        l.dedup();
+        l
+    };
+    let s = meshseg::segment_with_features(&m, &topo, &features, &Params::DEFAULT).unwrap();
+    let (finger, arm, body) = (label_at(&s, 0.5), label_at(&s, 1.5), label_at(&s, 3.0));
+    assert_eq!(finger.len(), 1, "{finger:?}");
+    assert_eq!(arm.len(), 1, "{arm:?}");
+    assert_eq!(body, vec![0]);
+    assert!(finger[0] != 0 && arm[0] != 0 && finger != arm);
+    assert_eq!(s.results[0].outer.len(), 1);
+    let p = meshseg::segment_with_features(&m, &topo, &features, &Params::PAPER).unwrap();
+    assert!(p.results[0].outer.is_empty());
+    assert_eq!(
+        label_at(&p, 1.5),
+        vec![0],
+        "the paper leaves the arm with the body"
+    );
+}
