@@ -98,22 +98,7 @@ pub fn run(args: Args) -> Result<()> {
         mesh.num_vertices(),
         mesh.num_faces()
     );
-    let mut params = args.preset.params();
-    if let Ok(e) = std::env::var("EXP_GROWTH") {
-        let v: Vec<f64> = e.split(',').map(|x| x.parse().unwrap()).collect();
-        let mut m = params.ring.march;
-        let g = if v[0] > 0.0 {
-            Some(meshseg::plane_march::Growth {
-                window: v[0] as usize,
-                factor: v[1],
-                or_ratio: v.get(3).copied().unwrap_or(0.0) > 0.0,
-            })
-        } else {
-            None
-        };
-        m.boundary = m.boundary.with_growth(g).with_first_k(v[2] as usize);
-        params = params.with_march(m);
-    }
+    let params = args.preset.params();
     let seg =
         segment(&mesh, &params).with_context(|| format!("segmenting {}", args.mesh.display()))?;
     eprintln!(
