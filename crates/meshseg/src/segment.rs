@@ -21,7 +21,7 @@
 //! points' means, eq. 3 with numerator and denominator swapped, `T_c = 1`, first-area limit
 //! 0.03 on the first section, step `0.25 * sqrt(0.005 * area)`).
 //!
-//! [`Params::DEFAULT`] changes six things where the paper's reading fails on real meshes.
+//! [`Params::DEFAULT`] changes seven things where the paper's reading fails on real meshes.
 //! Effect on the benchmark's development half (190 meshes, Rand Index error averaged over
 //! the meshes, plain face-count RI against every human segmentation; each line adds one
 //! change to the previous):
@@ -35,7 +35,8 @@
 //! | the same, re-measured with the feature stage's later defaults (prominence filter) | 0.242 |
 //! | + the growth rule ([`plane_march::Growth`], window 4, factor 2.5, cone discount, two sections in a row) where eq. (3) finds no earlier boundary: parts that widen into the body over a few sections (glasses' arms: Glasses 0.399 to 0.215; bird wings: Bird 0.208 to 0.157); no category worse by more than 0.007 (Fourleg 0.294 to 0.300) | 0.230 |
 //! | + fragments merged into their neighbours ([`Params::merge_fragments`]): a cut that grazes the surface leaves strips of single faces, each a segment for the benchmark (Cup 25: 180 pieces) | 0.230 |
-//! | + one outer part per march ([`Params::outer_parts`]): the next boundary by the growth rule past the first cut (an arm beyond its hand), a part nested around the first (Armadillo 0.374 to 0.269, Fourleg 0.300 to 0.270, Bird 0.157 to 0.136, Human 0.227 to 0.214; no category worse by more than 0.001) | **0.220** |
+//! | + one outer part per march ([`Params::outer_parts`]): the next boundary by the growth rule past the first cut (an arm beyond its hand), a part nested around the first (Armadillo 0.374 to 0.269, Fourleg 0.300 to 0.270, Bird 0.157 to 0.136, Human 0.227 to 0.214; no category worse by more than 0.001) | 0.220 |
+//! | + a feature point alone on its component marches to the farthest vertex ([`Params::lone_target`]; Vase 0.319 to 0.311) | **0.219** |
 //!
 //! The growth rule alone, replacing eq. (3) (window 4, factor 2.5) gave 0.244 and with factor
 //! 2 0.234: it keeps Glasses' and Birds' gains and cuts Armadillo's limbs at the torso rather
@@ -138,6 +139,12 @@ pub struct Params {
     ///
     /// Default value: `1` (in [`Params::PAPER`]: `0`).
     pub outer_parts: usize,
+    /// A feature point alone on its connected component marches towards the vertex farthest
+    /// from it. The paper marches only towards other feature points, so such a part (a vase
+    /// whose only feature point is on its handle) is never cut.
+    ///
+    /// Default value: `true` (in [`Params::PAPER`]: `false`).
+    pub lone_target: bool,
 }
 
 impl Params {
@@ -150,12 +157,14 @@ impl Params {
         min_own_fraction: 0.3,
         merge_fragments: false,
         outer_parts: 0,
+        lone_target: false,
     };
 
     /// The recommended parameters: the paper's, with backward normals, the boundary tested
     /// from the 5th section, the first-area rule on the smallest of the first 8 sections,
-    /// the growth rule beside eq. (3), merged fragments and one outer part per march (see the
-    /// module docs for why and the measured effect of each).
+    /// the growth rule beside eq. (3), merged fragments, one outer part per march and lone
+    /// feature points marching to the farthest vertex (see the module docs for why and the
+    /// measured effect of each).
     pub const DEFAULT: Self = Self {
         features: mds_features::FeatureOptions::DEFAULT,
         ring: RingOptions::PAPER.with_march(
@@ -172,6 +181,7 @@ impl Params {
         min_own_fraction: 0.3,
         merge_fragments: true,
         outer_parts: 1,
+        lone_target: true,
     };
 
     /// Sets [`Self::features`].
@@ -197,6 +207,11 @@ impl Params {
     /// Sets [`Self::merge_fragments`].
     pub const fn with_merge_fragments(mut self, on: bool) -> Self {
         self.merge_fragments = on;
+        self
+    }
+    /// Sets [`Self::lone_target`].
+    pub const fn with_lone_target(mut self, on: bool) -> Self {
+        self.lone_target = on;
         self
     }
     /// Sets [`Self::outer_parts`].
@@ -235,6 +250,9 @@ pub struct FeatureResult {
     pub feature: usize,
     /// The other feature point the marching path leads to, if there was one.
     pub target: Option<usize>,
+    /// The vertex the marching path leads to: the target feature point's, or the vertex
+    /// farthest from a feature point alone on its component ([`Params::lone_target`]).
+    pub target_vertex: Option<VertexId>,
     /// Eq. (1) straightness `D` of the path to each other feature point of the component
     /// (`(feature index, D)`), in feature order.
     pub candidates: Vec<(usize, f64)>,
@@ -410,9 +428,18 @@ fn feature_part(
         })
         .collect();
     let Some(best) = select_path(&paths, step) else {
+        if params.lone_target
+            && cands.is_empty()
+            && let Some(far) = farthest(&dist, src)
+            && let Some(p) = crate::paths::path_from(mesh, topo, &dist, far)
+            && p.len() >= 2
+        {
+            return march_to(mesh, topo, src, far, None, &p, &dist, i, candidates, params);
+        }
         return FeatureResult {
             feature: i,
             target: None,
+            target_vertex: None,
             candidates,
             extraction: None,
             dropped: Some(Dropped::NoTarget),
@@ -421,7 +448,35 @@ fn feature_part(
         };
     };
     let (j, path) = &cands[best];
-    let target = features[*j].vertex;
+    let (target, target_feature) = (features[*j].vertex, Some(*j));
+    march_to(
+        mesh,
+        topo,
+        src,
+        target,
+        target_feature,
+        path,
+        &dist,
+        i,
+        candidates,
+        params,
+    )
+}
+
+/// Marches from `src` along `path` to `target` and cuts (ring-parts and outer parts).
+#[allow(clippy::too_many_arguments)]
+fn march_to(
+    mesh: &TriMesh,
+    topo: &Topology,
+    src: VertexId,
+    target: VertexId,
+    target_feature: Option<usize>,
+    path: &[DVec3],
+    dist: &[f64],
+    i: usize,
+    candidates: Vec<(usize, f64)>,
+    params: &Params,
+) -> FeatureResult {
     let mut find = |m: &TriMesh, t: &Topology, from: VertexId, to: VertexId| {
         crate::paths::path_between(m, t, from, to)
     };
@@ -431,7 +486,7 @@ fn feature_part(
         src,
         target,
         path,
-        Some(&dist),
+        Some(dist),
         &mut find,
         &params.ring,
     );
@@ -439,13 +494,25 @@ fn feature_part(
     let outer = outer_parts(mesh, topo, src, target, &ex, params);
     FeatureResult {
         feature: i,
-        target: Some(*j),
+        target: target_feature,
+        target_vertex: Some(target),
         candidates,
         extraction: Some(ex),
         dropped,
         label: None,
         outer,
     }
+}
+
+/// The vertex farthest from `src` by `dist` (ties: lowest id), other than `src`.
+fn farthest(dist: &[f64], src: VertexId) -> Option<VertexId> {
+    let mut best: Option<(f64, usize)> = None;
+    for (v, &d) in dist.iter().enumerate() {
+        if v != src.to_usize() && d.is_finite() && best.is_none_or(|(b, _)| d > b) {
+            best = Some((d, v));
+        }
+    }
+    best.map(|(_, v)| VertexId::new(v))
 }
 
 /// [`Params::outer_parts`]: the next boundaries along a single-cut march, and their parts.
