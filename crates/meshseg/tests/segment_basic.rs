@@ -164,4 +164,21 @@ fn outer_part_is_cut_at_the_next_boundary() {
         vec![0],
         "the paper leaves the arm with the body"
     );
+
+    // The tip alone: the paper has no path to march on; the default marches to the farthest
+    // vertex (the other pole) and cuts the same finger.
+    let lone = [feature(0)];
+    let p = meshseg::segment_with_features(&m, &topo, &lone, &Params::PAPER).unwrap();
+    assert_eq!(p.num_labels, 1);
+    assert_eq!(
+        p.results[0].dropped,
+        Some(meshseg::segment::Dropped::NoTarget)
+    );
+    let d = meshseg::segment_with_features(&m, &topo, &lone, &Params::DEFAULT).unwrap();
+    assert_eq!(d.results[0].target, None);
+    assert_eq!(
+        d.results[0].target_vertex,
+        Some(meshseg::mesh::VertexId::new(m.num_vertices() - 1))
+    );
+    assert_eq!(label_at(&d, 0.5), finger);
 }
