@@ -3,7 +3,7 @@
 
 use mesh_core::{DVec3, FaceId, Topology, TriMesh, VertexId};
 
-use crate::boundary::{BoundaryOptions, first_above, ratios_lag};
+use crate::boundary::{BoundaryOptions, first_above, growth_boundary, ratios_lag};
 use crate::path::{NormalMode, normals_with, resample};
 use crate::section::{CrossSection, Plane, SectionTracer};
 
@@ -459,7 +459,21 @@ impl<'a> Marcher<'a> {
         {
             bopt.first_k = bopt.first_k.max(tip_end + c.guard);
         }
-        let boundary = first_above(&rs, &bopt);
+        let boundary = match bopt.growth {
+            Some(g) => {
+                let a = growth_boundary(&areas, bopt.t, bopt.first_k, &g);
+                let b = if g.or_ratio {
+                    first_above(&rs, &bopt)
+                } else {
+                    None
+                };
+                match (a, b) {
+                    (Some(a), Some(b)) => Some(a.min(b)),
+                    (a, b) => a.or(b),
+                }
+            }
+            None => first_above(&rs, &bopt),
+        };
         March {
             samples,
             ratios: rs,
