@@ -158,6 +158,14 @@ impl Default for MarchOptions {
 /// earliest: inside it the sections are the growing sections of the tip itself, whose
 /// relative growth exceeds `T_c` at a pointed or dome-shaped end.
 ///
+/// **Where.** By default ([`Self::only_if_skipped`]) only a march that path normals would skip
+/// by the first-area rule is redone with circle normals, so every march that already works is
+/// left as it was. Used on every march, circle normals also change marches from pointed tips,
+/// where the path planes were right: the smaller, correct tip sections grow faster relative
+/// to their mean, and near a thin part's base (a bird's leg) the circle planes sometimes never
+/// hand over to the path and hide the jump; the benchmark error is then a little worse than
+/// with the fallback alone (see the crate docs).
+///
 /// **Measured** (PSB development half, 190 meshes, mean Rand Index error, `cargo xtask
 /// bench-psb`): see the crate docs of `plane-march`.
 #[derive(Copy, Clone, Debug, PartialEq)]
@@ -172,13 +180,20 @@ pub struct CircleNormals {
     ///
     /// Default value: `2`.
     pub guard: usize,
+    /// Use circle normals only where the march with path normals is skipped by the first-area
+    /// rule ([`Skip::FirstAreaTooLarge`]): the feature point is marched again with them. With
+    /// `false`, every march with a distance field uses them from its first sample.
+    ///
+    /// Default value: `true` (measured better, see the crate docs).
+    pub only_if_skipped: bool,
 }
 
 impl CircleNormals {
-    /// The recommended values (`switch_ratio = 1.5`, `guard = 2`).
+    /// The recommended values (`switch_ratio = 1.5`, `guard = 2`, `only_if_skipped`).
     pub const DEFAULT: Self = Self {
         switch_ratio: 1.5,
         guard: 2,
+        only_if_skipped: true,
     };
 
     /// Sets [`Self::switch_ratio`].
@@ -189,6 +204,11 @@ impl CircleNormals {
     /// Sets [`Self::guard`].
     pub const fn with_guard(mut self, g: usize) -> Self {
         self.guard = g;
+        self
+    }
+    /// Sets [`Self::only_if_skipped`].
+    pub const fn with_only_if_skipped(mut self, on: bool) -> Self {
+        self.only_if_skipped = on;
         self
     }
 }
@@ -336,6 +356,25 @@ impl<'a> Marcher<'a> {
         check_first: bool,
         field: Option<&[f64]>,
     ) -> March {
+        let Some(c) = self.options.circle_normals else {
+            return self.march_inner(points, check_first, field, false);
+        };
+        if c.only_if_skipped {
+            let plain = self.march_inner(points, check_first, field, false);
+            if plain.skipped != Some(Skip::FirstAreaTooLarge) {
+                return plain;
+            }
+        }
+        self.march_inner(points, check_first, field, true)
+    }
+
+    fn march_inner(
+        &mut self,
+        points: &[DVec3],
+        check_first: bool,
+        field: Option<&[f64]>,
+        use_circles: bool,
+    ) -> March {
         let mut normals = normals_with(points, self.options.normal_t, self.options.normal_mode);
         let mut located = Vec::with_capacity(points.len());
         let mut hint = None;
@@ -371,6 +410,7 @@ impl<'a> Marcher<'a> {
         let circle = self
             .options
             .circle_normals
+            .filter(|_| use_circles)
             .zip(field.filter(|f| f.len() == self.mesh.num_vertices()));
         // While `tip` holds, the planes follow the geodesic circles (see `CircleNormals`);
         // `tip_end` is the first sample with a path normal.
@@ -454,7 +494,7 @@ impl<'a> Marcher<'a> {
             };
         }
         let mut bopt = self.options.boundary;
-        if let Some(c) = self.options.circle_normals
+        if let Some(c) = self.options.circle_normals.filter(|_| use_circles)
             && tip_end > 0
         {
             bopt.first_k = bopt.first_k.max(tip_end + c.guard);
