@@ -43,6 +43,13 @@
 //! than at the fingers (0.374 to 0.310), but misses the legs of people (a 2.1-fold jump at the
 //! hip; factor 2.5: Human 0.227 to 0.407) and the single-section jump that cuts some chair
 //! backs (Chair 0.118 to 0.172).
+//!
+//! The neck rule ([`plane_march::Neck`]: cut at a local minimum of the area with a section
+//! 1.5 times wider before it and 2.5 times wider within 8 sections after it, whichever
+//! boundary comes first) on top of the whole `DEFAULT`: 0.230 instead of 0.219 (Fish 0.289 to
+//! 0.270 and Armadillo 0.269 to 0.254, but Human 0.214 to 0.266 and Vase 0.311 to 0.371:
+//! knees, elbows and handles have minima too); stricter (2 and 3 times, within 6 sections):
+//! 0.224. Left off.
 //! Tried and left out (switchable, off): a smaller threshold (`T_c = 0.5` with the first two
 //! changes: 0.287; `T_c = 0.7` with all three but the last: 0.271), measuring the jump over 3
 //! sections ([`plane_march::BoundaryOptions::lag`]; on the fixtures the mean RI error went

@@ -45,6 +45,10 @@ pub struct BoundaryOptions {
     ///
     /// Default value: `None` (paper: eq. 3).
     pub growth: Option<Growth>,
+    /// The neck rule ([`Neck`]) beside the others (the earliest boundary wins), if set.
+    ///
+    /// Default value: `None` (paper).
+    pub neck: Option<Neck>,
 }
 
 /// A boundary rule that goes beyond eq. (3): the part ends where the area grows by a large
@@ -97,6 +101,7 @@ impl BoundaryOptions {
         first_k: 1,
         lag: 1,
         growth: None,
+        neck: None,
     };
     /// The default options (the paper's).
     pub const DEFAULT: Self = Self::PAPER;
@@ -119,6 +124,11 @@ impl BoundaryOptions {
     /// Sets [`Self::growth`].
     pub const fn with_growth(mut self, growth: Option<Growth>) -> Self {
         self.growth = growth;
+        self
+    }
+    /// Sets [`Self::neck`].
+    pub const fn with_neck(mut self, neck: Option<Neck>) -> Self {
+        self.neck = neck;
         self
     }
     /// Sets [`Self::first_k`].
@@ -165,10 +175,93 @@ pub fn ratios_lag(areas: &[f64], t: usize, lag: usize) -> Vec<Option<f64>> {
 /// The boundary section: the first index `k >= first_k` with `R_k > T_c` (or, with
 /// [`BoundaryOptions::growth`], the [`Growth`] rule's cut), if any.
 pub fn detect_boundary(areas: &[f64], options: &BoundaryOptions) -> Option<usize> {
-    match options.growth {
-        Some(g) => growth_boundary(areas, options.t, options.first_k, &g),
-        None => first_above(&ratios_lag(areas, options.t, options.lag), options),
+    boundary_of(areas, &ratios_lag(areas, options.t, options.lag), options)
+}
+
+/// The boundary of a march from its areas and eq. (3) ratios (as given by [`ratios_lag`]
+/// with the options' `t` and `lag`): eq. (3)'s first `R_k > T_c`, or with
+/// [`BoundaryOptions::growth`] the [`Growth`] rule's cut (the earlier of the two with
+/// [`Growth::or_ratio`]), or with [`BoundaryOptions::neck`] a [`Neck`] if it comes earlier.
+pub fn boundary_of(
+    areas: &[f64],
+    ratios: &[Option<f64>],
+    options: &BoundaryOptions,
+) -> Option<usize> {
+    let earliest = |a: Option<usize>, b: Option<usize>| match (a, b) {
+        (Some(a), Some(b)) => Some(a.min(b)),
+        (a, b) => a.or(b),
+    };
+    let main = match options.growth {
+        Some(g) => {
+            let a = growth_boundary(areas, options.t, options.first_k, &g);
+            let b = if g.or_ratio {
+                first_above(ratios, options)
+            } else {
+                None
+            };
+            earliest(a, b)
+        }
+        None => first_above(ratios, options),
+    };
+    match options.neck {
+        Some(n) => earliest(main, neck_boundary(areas, options.first_k, &n)),
+        None => main,
     }
+}
+
+/// A neck: a local minimum of the area with a wider section before it (a head, a tail fin,
+/// a hand) and a much wider one within a few sections after it (the body), the minima rule of
+/// part perception. The cut is at the minimum.
+#[derive(Copy, Clone, Debug, PartialEq)]
+pub struct Neck {
+    /// How many sections after the minimum the wider section may come.
+    pub window: usize,
+    /// The widest section between the tip and the minimum must be at least this many times
+    /// the minimum.
+    pub before: f64,
+    /// The widest section within `window` sections after the minimum must be at least this
+    /// many times the minimum (two sections in a row, as in [`Growth`]).
+    pub after: f64,
+}
+
+impl Neck {
+    /// The values measured in `meshseg`'s module docs.
+    pub const DEFAULT: Self = Self {
+        window: 8,
+        before: 1.5,
+        after: 2.5,
+    };
+}
+
+/// The first [`Neck`] at or after `first_k`, if any.
+pub fn neck_boundary(areas: &[f64], first_k: usize, neck: &Neck) -> Option<usize> {
+    let n = areas.len();
+    let ok = |a: f64| a.is_finite() && a > 0.0;
+    let mut widest_before = 0.0f64;
+    for k in 0..n {
+        let a = areas[k];
+        if !ok(a) {
+            continue;
+        }
+        if k >= first_k.max(1)
+            && k + 1 < n
+            && ok(areas[k - 1])
+            && ok(areas[k + 1])
+            && a <= areas[k - 1]
+            && a <= areas[k + 1]
+            && widest_before >= neck.before * a
+        {
+            let after = (k + 1..(k + neck.window).min(n - 1))
+                .filter(|&j| ok(areas[j]) && ok(areas[j + 1]))
+                .map(|j| areas[j].min(areas[j + 1]))
+                .fold(0.0f64, f64::max);
+            if after >= neck.after * a {
+                return Some(k);
+            }
+        }
+        widest_before = widest_before.max(a);
+    }
+    None
 }
 
 /// The [`Growth`] rule's cut section (see there).
@@ -324,5 +417,33 @@ mod tests {
         let b = [1.0, f64::NAN, 1.0, 1.0, 0.0, 9.0, 9.0, 9.0];
         assert_eq!(growth_boundary(&b, 3, 1, &g), None);
         assert_eq!(growth_boundary(&[], 3, 1, &g), None);
+    }
+
+    #[test]
+    fn neck_is_the_minimum_between_a_head_and_the_body() {
+        // A head (areas rising to 4), a neck (1), then the body (6).
+        let a = [
+            0.5, 2.0, 3.5, 4.0, 3.0, 2.0, 1.2, 1.0, 1.1, 2.0, 6.0, 6.0, 6.0,
+        ];
+        assert_eq!(neck_boundary(&a, 1, &Neck::DEFAULT), Some(7));
+        let opts = BoundaryOptions::PAPER
+            .with_first_k(4)
+            .with_neck(Some(Neck::DEFAULT));
+        // Eq. (3) fires later, at the body (k = 9); the neck comes first.
+        assert_eq!(
+            detect_boundary(&a, &BoundaryOptions::PAPER.with_first_k(4)),
+            Some(9)
+        );
+        assert_eq!(detect_boundary(&a, &opts), Some(7));
+        // No wider section before the minimum (a plain part widening into the body): no neck.
+        let b = [1.0, 1.0, 1.0, 1.0, 1.0, 6.0, 6.0, 6.0];
+        assert_eq!(neck_boundary(&b, 1, &Neck::DEFAULT), None);
+        // A body too far past the minimum is not this neck's.
+        let mut c = vec![4.0, 1.0];
+        c.extend((1..12).map(|i| 1.0 + 0.02 * i as f64));
+        c.extend([6.0; 3]);
+        assert_eq!(neck_boundary(&c, 1, &Neck::DEFAULT), None);
+        assert_eq!(neck_boundary(&[], 1, &Neck::DEFAULT), None);
+        assert_eq!(neck_boundary(&[f64::NAN, 1.0], 1, &Neck::DEFAULT), None);
     }
 }

@@ -60,7 +60,10 @@ pub mod section;
 #[cfg(test)]
 mod test_meshes;
 
-pub use boundary::{BoundaryOptions, Growth, detect_boundary, growth_boundary, ratios, ratios_lag};
+pub use boundary::{
+    BoundaryOptions, Growth, Neck, boundary_of, detect_boundary, growth_boundary, neck_boundary,
+    ratios, ratios_lag,
+};
 pub use cut::{Cut, Part, cut_part, flood};
 pub use march::{March, MarchOptions, Marcher, Sample, Skip, locate};
 pub use path::{

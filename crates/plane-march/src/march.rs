@@ -3,7 +3,7 @@
 
 use mesh_core::{DVec3, FaceId, Topology, TriMesh, VertexId};
 
-use crate::boundary::{BoundaryOptions, first_above, growth_boundary, ratios_lag};
+use crate::boundary::{BoundaryOptions, boundary_of, ratios_lag};
 use crate::path::{NormalMode, normals_with, resample};
 use crate::section::{CrossSection, Plane, SectionTracer};
 
@@ -324,26 +324,7 @@ impl<'a> Marcher<'a> {
                 skipped: Some(Skip::FirstAreaTooLarge),
             };
         }
-        let boundary = match self.options.boundary.growth {
-            Some(g) => {
-                let a = growth_boundary(
-                    &areas,
-                    self.options.boundary.t,
-                    self.options.boundary.first_k,
-                    &g,
-                );
-                let b = if g.or_ratio {
-                    first_above(&rs, &self.options.boundary)
-                } else {
-                    None
-                };
-                match (a, b) {
-                    (Some(a), Some(b)) => Some(a.min(b)),
-                    (a, b) => a.or(b),
-                }
-            }
-            None => first_above(&rs, &self.options.boundary),
-        };
+        let boundary = boundary_of(&areas, &rs, &self.options.boundary);
         March {
             samples,
             ratios: rs,
