@@ -56,43 +56,51 @@
 //! geodesic circle through `p_k` instead (Newell's normal of the level set of the feature's
 //! distance field: a ring around the part, perpendicular to its axis), and switches to the
 //! path normals for good at the first sample where the path's section is no more than 1.5
-//! times the circle's; the boundary is searched from two sections after the switch.
+//! times the circle's; the boundary is searched from two sections after the switch. By
+//! default only marches that path normals would skip by the first-area rule are redone this
+//! way ([`CircleNormals::only_if_skipped`]).
 //!
-//! Measured on the PSB development half (190 meshes, mean Rand Index error, `cargo xtask
-//! bench-psb --preset default`, meshseg's `Params::DEFAULT` with and without the option):
+//! Measured on the PSB development half (190 meshes, mean Rand Index error per category,
+//! `cargo xtask bench-psb --preset default --out DIR`, meshseg's `Params::DEFAULT` of
+//! 2026-12-13 as is, then with `.with_circle_normals(Some(CircleNormals::DEFAULT))`, then
+//! with `CircleNormals::DEFAULT.with_only_if_skipped(false)`):
 //!
-//! | category | DEFAULT | + `circle_normals` |
-//! |---|---:|---:|
-//! | Human | 0.227 | 0.213 |
-//! | Cup | 0.125 | 0.140 |
-//! | Glasses | 0.399 | 0.399 |
-//! | Airplane | 0.182 | 0.181 |
-//! | Ant | 0.226 | 0.193 |
-//! | Chair | 0.118 | 0.104 |
-//! | Octopus | 0.090 | 0.090 |
-//! | Table | 0.108 | 0.084 |
-//! | Teddy | 0.196 | 0.202 |
-//! | Hand | 0.139 | 0.142 |
-//! | Plier | 0.044 | 0.044 |
-//! | Fish | 0.289 | 0.297 |
-//! | Bird | 0.208 | 0.210 |
-//! | Armadillo | 0.374 | 0.399 |
-//! | Bust | 0.601 | 0.585 |
-//! | Mech | 0.312 | 0.287 |
-//! | Bearing | 0.343 | 0.346 |
-//! | Vase | 0.319 | 0.339 |
-//! | Fourleg | 0.294 | 0.294 |
-//! | **overall** | **0.242** | **0.239** |
+//! | category | DEFAULT | + circle normals | + circle normals on every march |
+//! |---|---:|---:|---:|
+//! | Human | 0.214 | 0.199 | 0.199 |
+//! | Cup | 0.119 | 0.119 | 0.135 |
+//! | Glasses | 0.199 | 0.199 | 0.199 |
+//! | Airplane | 0.178 | 0.178 | 0.177 |
+//! | Ant | 0.226 | 0.193 | 0.193 |
+//! | Chair | 0.115 | 0.115 | 0.102 |
+//! | Octopus | 0.090 | 0.090 | 0.090 |
+//! | Table | 0.108 | 0.108 | 0.084 |
+//! | Teddy | 0.196 | 0.196 | 0.202 |
+//! | Hand | 0.140 | 0.142 | 0.142 |
+//! | Plier | 0.045 | 0.045 | 0.045 |
+//! | Fish | 0.289 | 0.289 | 0.300 |
+//! | Bird | 0.136 | 0.136 | 0.131 |
+//! | Armadillo | 0.269 | 0.269 | 0.286 |
+//! | Bust | 0.601 | 0.582 | 0.585 |
+//! | Mech | 0.312 | 0.287 | 0.287 |
+//! | Bearing | 0.343 | 0.343 | 0.346 |
+//! | Vase | 0.311 | 0.305 | 0.332 |
+//! | Fourleg | 0.270 | 0.270 | 0.269 |
+//! | **overall** | **0.219** | **0.214** | **0.216** |
 //!
-//! On Bust, Mech and Bearing (first 10 models each) the first marches skipped by the
-//! first-area rule went from 42 of 69 to 4; most of the freed marches then find no jump
-//! (`no-boundary`: a head widens into the neck without one), so the RI gain is small. On the
-//! generated fixtures (`cargo test -p meshseg --release -- --ignored`) the mean RI error went
-//! from 0.085 to 0.062 (the stick figure's flat-ended part is found on 4 of its 5 variants).
-//! With the option the first-area rule no longer needs the minimum over 8 sections
-//! (`first_area_samples = 1` gives the same 0.239).
-//! - [`cut`]: the part on the feature's side of the boundary contours ([`cut_part`]); faces
-//!   crossed by a contour go to the side holding most of their area.
+//! On the first 10 models of Bust, Mech, Bearing and Vase, the first marches skipped by the
+//! first-area rule went from 48 of 94 to 4 (Mech boxes whose true section exceeds 0.03 of the
+//! mesh area) and the separated ones from 38 to 56; most of the other freed marches find no
+//! jump (`no-boundary`: a head widens into the neck and shoulders without one), so the RI gain
+//! is modest. Used on every march the option helps at the corners of slabs (table tops, chair
+//! backs: the sections grow smoothly from the corner instead of jumping where the plane
+//! reaches a leg) but loses elsewhere (see [`CircleNormals`]). On the generated fixtures
+//! (`cargo test -p meshseg --release --test fixtures -- --ignored`) the mean RI error went
+//! from 0.082 to 0.058: the stick figure's round-ended parts are found on 4 of its 5 variants
+//! (from 0.19 to 0.07 each). The switch ratio and guard hardly matter (ratio 1.3 to 2 and
+//! guard 0 to 3: overall 0.2140 to 0.2144, measured with a development harness that computes
+//! the same RI as `bench-psb`); the first-area rule over one section instead of 8 gives
+//! 0.2149.
 //!
 //! ## Dependencies
 //! Only `mesh-core` (mesh, ids, topology), `tracing` and `thiserror`: the stages are plain

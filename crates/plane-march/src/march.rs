@@ -152,7 +152,7 @@ impl Default for MarchOptions {
 /// Past the tip the path normals are kept on purpose: near the part's base the geodesic
 /// circles spread onto the body and lean, and planes following them cut glancing, small
 /// sections that hide the jump (measured: circle normals along the whole path raised the
-/// benchmark error from 0.242 to 0.320).
+/// benchmark error of the `DEFAULT` of the time from 0.242 to 0.320).
 ///
 /// The boundary is searched from [`Self::guard`] sections after the tip region at the
 /// earliest: inside it the sections are the growing sections of the tip itself, whose
