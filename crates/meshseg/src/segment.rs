@@ -33,10 +33,17 @@
 //! | + boundary tested from the 5th section (`first_k = 4`): at a pointed tip the areas start near 0, so the relative jump is large right at the tip | 0.265 |
 //! | + first-area rule on the smallest of the first 8 sections (`first_area_samples = 8`): at a flat or round tip (teddy limbs, heads) the first planes lie along the surface and cut the whole tip lengthwise, so the first section is large although a part is there | 0.235 |
 //! | the same, re-measured with the feature stage's later defaults (prominence filter) | 0.242 |
-//! | + the growth rule ([`plane_march::Growth`], window 4, factor 2.5, cone discount, two sections in a row) where eq. (3) finds no earlier boundary: parts that widen into the body over a few sections (glasses' arms: Glasses 0.399 to 0.215; bird wings: Bird 0.208 to 0.157); no category worse by more than 0.007 (Fourleg 0.294 to 0.300) | 0.230 |
+//! | + the growth rule ([`plane_march::Growth`], at first with window 4, factor 2.5, cone discount, two sections in a row) where eq. (3) finds no earlier boundary: parts that widen into the body over a few sections (glasses' arms: Glasses 0.399 to 0.215; bird wings: Bird 0.208 to 0.157); no category worse by more than 0.007 (Fourleg 0.294 to 0.300) | 0.230 |
 //! | + fragments merged into their neighbours ([`Params::merge_fragments`]): a cut that grazes the surface leaves strips of single faces, each a segment for the benchmark (Cup 25: 180 pieces) | 0.230 |
 //! | + one outer part per march ([`Params::outer_parts`]): the next boundary by the growth rule past the first cut (an arm beyond its hand), a part nested around the first (Armadillo 0.374 to 0.269, Fourleg 0.300 to 0.270, Bird 0.157 to 0.136, Human 0.227 to 0.214; no category worse by more than 0.001) | 0.220 |
-//! | + a feature point alone on its component marches to the farthest vertex ([`Params::lone_target`]; Vase 0.319 to 0.311) | **0.219** |
+//! | + a feature point alone on its component marches to the farthest vertex ([`Params::lone_target`]; Vase 0.319 to 0.311) | 0.219 |
+//! | + growth window 6 and factor 1.75 instead of 4 and 2.5 (for the first cut and the outer parts), with the cone discount taken exactly for the mean base (see [`plane_march::Growth`]): Bird 0.136 to 0.073, Ant 0.226 to 0.210, Vase 0.311 to 0.284, Armadillo 0.269 to 0.240, Fourleg 0.270 to 0.268; Glasses 0.199 to 0.203 | **0.212** |
+//!
+//! Growth rule sweep (window, factor: RI error), first with the earlier, approximate cone
+//! discount `((k + j) / k)^2`: (4, 2.5) 0.219, (6, 2.5) 0.217, (8, 2.5) 0.217, (10, 2.5)
+//! 0.218, (6, 3) 0.220, (6, 2) 0.216, (6, 1.75) 0.212, (6, 1.5) 0.210; then with the exact
+//! one: (6, 2) 0.216, (6, 1.75) 0.212, (6, 1.5) 0.213. Below 2 the gains come and go per
+//! category (1.5: Ant 0.195 but Glasses 0.220), so the middle of the plateau was taken.
 //!
 //! The growth rule alone, replacing eq. (3) (window 4, factor 2.5) gave 0.244 and with factor
 //! 2 0.234: it keeps Glasses' and Birds' gains and cuts Armadillo's limbs at the torso rather

@@ -58,16 +58,19 @@ pub struct BoundaryOptions {
 /// With `b_k` the mean of `a_{k-t} ..= a_k` (as in eq. 3), the growth at `k` is
 ///
 /// ```text
-/// g_k = max over 1 <= j <= window of  min(a_{k+j}, a_{k+j+1}) / b_k / ((k + j) / k)^2
+/// g_k = max over 1 <= j <= window of  min(a_{k+j}, a_{k+j+1}) / b_k / c_{k,j}
 /// ```
+///
+/// where `c_{k,j} = (k + j)^2 / mean(i^2 for i in k-t ..= k)` is the same ratio for a cone
+/// with its apex at section 0 (`a_i` proportional to `i^2`).
 ///
 /// - **Several sections, not one.** Eq. (3) compares neighbours, so a part that widens
 ///   into the body over a few sections (an arm of a pair of glasses into the frame, a wing
 ///   into a bird's body) never shows one step above `T_c` although its area grows fivefold.
 /// - **Persistence.** `min(a_{k+j}, a_{k+j+1})`: a single section that picks up a stray
 ///   loop (one large value between small ones) is not a jump.
-/// - **Cone discount.** `((k + j) / k)^2` is how a cone's section grows from its apex
-///   (`k` counts sections from the tip). It keeps the fast relative growth at a pointed tip
+/// - **Cone discount.** `c_{k,j}` is how a cone's section grows from its apex (`k` counts
+///   sections from the tip). It keeps the fast relative growth at a pointed tip
 ///   from passing for a boundary, which eq. (3) only avoids by skipping sections
 ///   ([`BoundaryOptions::first_k`]).
 ///
@@ -87,8 +90,8 @@ pub struct Growth {
 impl Growth {
     /// The recommended values (see `meshseg`'s module docs for the measured effect).
     pub const DEFAULT: Self = Self {
-        window: 4,
-        factor: 2.5,
+        window: 6,
+        factor: 1.75,
         or_ratio: true,
     };
 }
@@ -283,7 +286,10 @@ pub fn growth_boundary(areas: &[f64], t: usize, first_k: usize, g: &Growth) -> O
             if !ok(a) || !ok(b) {
                 continue;
             }
-            let cone = ((k + j) as f64 / k as f64).powi(2);
+            // What a cone with its apex at section 0 gives for the same base.
+            let lo = k.saturating_sub(t);
+            let cone_base = (lo..=k).map(|i| (i * i) as f64).sum::<f64>() / (k + 1 - lo) as f64;
+            let cone = ((k + j) * (k + j)) as f64 / cone_base;
             if a.min(b) / base / cone > g.factor {
                 // The cut: the start of the largest single-section increase in k..k+j.
                 let mut best = k;
@@ -388,20 +394,28 @@ mod tests {
     fn growth_catches_gradual_widening_and_cuts_at_its_start() {
         // A thin part (area 1) widening fivefold over five sections: no neighbour ratio
         // exceeds T_c = 1, the growth rule cuts at the start of the steepest step.
-        let mut a = vec![1.0; 12];
+        let mut a = vec![1.0; 40];
         a.extend([1.3, 1.8, 2.6, 3.6, 5.0, 5.0, 5.0, 5.0]);
         assert_eq!(detect_boundary(&a, &BoundaryOptions::PAPER), None);
-        let g = BoundaryOptions::PAPER.with_growth(Some(Growth::DEFAULT));
+        let g4 = Growth {
+            window: 4,
+            factor: 2.5,
+            or_ratio: false,
+        };
+        let g = BoundaryOptions::PAPER.with_growth(Some(g4));
         let k = detect_boundary(&a, &g).expect("a boundary");
-        // The steepest step by ratio is 1.8 -> 2.6 (k = 13); the window first exceeds 2.5
-        // from k = 11 on, and the cut is the steepest step's start inside it.
-        assert_eq!(k, 13);
+        // The steepest step by ratio is 1.8 -> 2.6 (k = 41); the cut is the steepest step's
+        // start inside the first window that exceeds the factor.
+        assert_eq!(k, 41);
+        // The default (a longer window, a smaller factor) cuts at the same step.
+        let d = BoundaryOptions::PAPER.with_growth(Some(Growth::DEFAULT));
+        assert_eq!(detect_boundary(&a, &d), Some(41));
     }
 
     #[test]
     fn growth_ignores_cones_and_single_spikes() {
         // A cone from its apex: a_k = k^2 never triggers, even from the first section.
-        let cone: Vec<f64> = (1..60).map(|k| (k * k) as f64).collect();
+        let cone: Vec<f64> = (0..60).map(|k| (k * k) as f64 + 1e-9).collect();
         let g = Growth::DEFAULT;
         assert_eq!(growth_boundary(&cone, 3, 1, &g), None);
         // One stray large section between small ones is not a jump...
