@@ -62,45 +62,47 @@
 //!
 //! Measured on the PSB development half (190 meshes, mean Rand Index error per category,
 //! `cargo xtask bench-psb --preset default --out DIR`, meshseg's `Params::DEFAULT` of
-//! 2026-12-13 as is, then with `.with_circle_normals(Some(CircleNormals::DEFAULT))`, then
-//! with `CircleNormals::DEFAULT.with_only_if_skipped(false)`):
+//! 2026-12-13 04:45 UTC (growth rule with window 6) without the option, then with
+//! `.with_circle_normals(Some(CircleNormals::DEFAULT))` added to its march options, then with
+//! `CircleNormals::DEFAULT.with_only_if_skipped(false)`; on the two earlier `DEFAULT`s of that
+//! day the option gave 0.242 to 0.239 (on every march) and 0.219 to 0.214):
 //!
 //! | category | DEFAULT | + circle normals | + circle normals on every march |
 //! |---|---:|---:|---:|
-//! | Human | 0.214 | 0.199 | 0.199 |
+//! | Human | 0.214 | 0.200 | 0.200 |
 //! | Cup | 0.119 | 0.119 | 0.135 |
-//! | Glasses | 0.199 | 0.199 | 0.199 |
-//! | Airplane | 0.178 | 0.178 | 0.177 |
-//! | Ant | 0.226 | 0.193 | 0.193 |
+//! | Glasses | 0.203 | 0.203 | 0.203 |
+//! | Airplane | 0.175 | 0.175 | 0.175 |
+//! | Ant | 0.210 | 0.173 | 0.173 |
 //! | Chair | 0.115 | 0.115 | 0.102 |
-//! | Octopus | 0.090 | 0.090 | 0.090 |
+//! | Octopus | 0.094 | 0.094 | 0.094 |
 //! | Table | 0.108 | 0.108 | 0.084 |
 //! | Teddy | 0.196 | 0.196 | 0.202 |
-//! | Hand | 0.140 | 0.142 | 0.142 |
-//! | Plier | 0.045 | 0.045 | 0.045 |
-//! | Fish | 0.289 | 0.289 | 0.300 |
-//! | Bird | 0.136 | 0.136 | 0.131 |
-//! | Armadillo | 0.269 | 0.269 | 0.286 |
-//! | Bust | 0.601 | 0.582 | 0.585 |
-//! | Mech | 0.312 | 0.287 | 0.287 |
+//! | Hand | 0.145 | 0.147 | 0.147 |
+//! | Plier | 0.044 | 0.044 | 0.044 |
+//! | Fish | 0.289 | 0.289 | 0.297 |
+//! | Bird | 0.073 | 0.073 | 0.088 |
+//! | Armadillo | 0.239 | 0.239 | 0.242 |
+//! | Bust | 0.601 | 0.559 | 0.562 |
+//! | Mech | 0.312 | 0.269 | 0.269 |
 //! | Bearing | 0.343 | 0.343 | 0.346 |
-//! | Vase | 0.311 | 0.305 | 0.332 |
-//! | Fourleg | 0.270 | 0.270 | 0.269 |
-//! | **overall** | **0.219** | **0.214** | **0.216** |
+//! | Vase | 0.284 | 0.277 | 0.304 |
+//! | Fourleg | 0.268 | 0.268 | 0.267 |
+//! | **overall** | **0.212** | **0.205** | **0.207** |
 //!
 //! On the first 10 models of Bust, Mech, Bearing and Vase, the first marches skipped by the
 //! first-area rule went from 48 of 94 to 4 (Mech boxes whose true section exceeds 0.03 of the
-//! mesh area) and the separated ones from 38 to 56; most of the other freed marches find no
+//! mesh area) and the separated ones from 38 to 58; most of the other freed marches find no
 //! jump (`no-boundary`: a head widens into the neck and shoulders without one), so the RI gain
 //! is modest. Used on every march the option helps at the corners of slabs (table tops, chair
 //! backs: the sections grow smoothly from the corner instead of jumping where the plane
 //! reaches a leg) but loses elsewhere (see [`CircleNormals`]). On the generated fixtures
 //! (`cargo test -p meshseg --release --test fixtures -- --ignored`) the mean RI error went
 //! from 0.082 to 0.058: the stick figure's round-ended parts are found on 4 of its 5 variants
-//! (from 0.19 to 0.07 each). The switch ratio and guard hardly matter (ratio 1.3 to 2 and
-//! guard 0 to 3: overall 0.2140 to 0.2144, measured with a development harness that computes
-//! the same RI as `bench-psb`); the first-area rule over one section instead of 8 gives
-//! 0.2149.
+//! (from 0.19 to 0.07 each). The switch ratio and guard hardly matter (on the 0.219
+//! `DEFAULT`: ratio 1.3 to 2 and guard 0 to 3 give 0.2140 to 0.2144, measured with a
+//! development harness that computes the same RI as `bench-psb`); the first-area rule over
+//! one section instead of 8 gives 0.2149 there.
 //!
 //! ## Dependencies
 //! Only `mesh-core` (mesh, ids, topology), `tracing` and `thiserror`: the stages are plain

@@ -320,7 +320,12 @@ impl<'a> Marcher<'a> {
             tracer: SectionTracer::new(mesh, topo),
             band_stamp: vec![0; mesh.num_faces()],
             band_gen: 0,
-            orientation: if signed_volume(mesh) < 0.0 { -1.0 } else { 1.0 },
+            // Only circle normals need it (an O(F) sum).
+            orientation: if options.circle_normals.is_some() && signed_volume(mesh) < 0.0 {
+                -1.0
+            } else {
+                1.0
+            },
         }
     }
 
@@ -1007,6 +1012,9 @@ mod circle_tests {
                 // ratio.
                 assert!(a[k].is_nan() || a[k] <= 1.5 * polygon, "k {k}: {}", a[k]);
             }
+            if s.point.z > 5.99 {
+                assert!(s.normal.z < -0.999, "k {k}: {:?}", s.normal);
+            }
             if s.point.z < 5.2 && s.point.z > 1.3 {
                 assert!(
                     (a[k] - polygon).abs() / polygon < 0.02,
@@ -1031,6 +1039,19 @@ mod circle_tests {
         let k = res.boundary.expect("a boundary at the post's base");
         let z = res.samples[k].point.z;
         assert!(z > 1.0 && z < 1.5, "cut at z = {z}");
+        // Faces oriented inwards: the normals still point away from the feature point.
+        let (p, f) = m.clone().into_parts();
+        let inward = TriMesh::new(p, f.iter().map(|t| [t[0], t[2], t[1]]).collect()).unwrap();
+        let ti = Topology::new(&inward).unwrap();
+        let mut mi = Marcher::new(&inward, &ti, circ);
+        let res = mi.march_points_in_field(&pts, true, Some(&field));
+        for s in res
+            .samples
+            .iter()
+            .filter(|s| s.point.z < 5.2 && s.point.z > 1.3)
+        {
+            assert!(s.normal.z < -0.999, "{:?}", s.normal);
+        }
         // Without a field the option changes nothing.
         let mut m4 = Marcher::new(&m, &t, circ);
         let mut m5 = Marcher::new(&m, &t, base);
