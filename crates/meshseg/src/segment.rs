@@ -189,7 +189,8 @@ impl Params {
                         .with_first_k(4)
                         .with_growth(Some(Growth::DEFAULT)),
                 )
-                .with_first_area_samples(8),
+                .with_first_area_samples(8)
+                .with_circle_normals(Some(plane_march::CircleNormals::DEFAULT)),
         ),
         max_part_fraction: 0.5,
         min_own_fraction: 0.3,
