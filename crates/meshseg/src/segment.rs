@@ -21,7 +21,7 @@
 //! points' means, eq. 3 with numerator and denominator swapped, `T_c = 1`, first-area limit
 //! 0.03 on the first section, step `0.25 * sqrt(0.005 * area)`).
 //!
-//! [`Params::DEFAULT`] changes seven things where the paper's reading fails on real meshes.
+//! [`Params::DEFAULT`] changes eight things where the paper's reading fails on real meshes.
 //! Effect on the benchmark's development half (190 meshes, Rand Index error averaged over
 //! the meshes, plain face-count RI against every human segmentation; each line adds one
 //! change to the previous):
@@ -37,7 +37,8 @@
 //! | + fragments merged into their neighbours ([`Params::merge_fragments`]): a cut that grazes the surface leaves strips of single faces, each a segment for the benchmark (Cup 25: 180 pieces) | 0.230 |
 //! | + one outer part per march ([`Params::outer_parts`]): the next boundary by the growth rule past the first cut (an arm beyond its hand), a part nested around the first (Armadillo 0.374 to 0.269, Fourleg 0.300 to 0.270, Bird 0.157 to 0.136, Human 0.227 to 0.214; no category worse by more than 0.001) | 0.220 |
 //! | + a feature point alone on its component marches to the farthest vertex ([`Params::lone_target`]; Vase 0.319 to 0.311) | 0.219 |
-//! | + growth window 6 and factor 1.75 instead of 4 and 2.5 (for the first cut and the outer parts), with the cone discount taken exactly for the mean base (see [`plane_march::Growth`]): Bird 0.136 to 0.073, Ant 0.226 to 0.210, Vase 0.311 to 0.284, Armadillo 0.269 to 0.240, Fourleg 0.270 to 0.268; Glasses 0.199 to 0.203 | **0.212** |
+//! | + growth window 6 and factor 1.75 instead of 4 and 2.5 (for the first cut and the outer parts), with the cone discount taken exactly for the mean base (see [`plane_march::Growth`]): Bird 0.136 to 0.073, Ant 0.226 to 0.210, Vase 0.311 to 0.284, Armadillo 0.269 to 0.240, Fourleg 0.270 to 0.268; Glasses 0.199 to 0.203 | 0.212 |
+//! | + circle normals at blunt tips where path normals would be skipped ([`plane_march::CircleNormals`], see `plane-march`): Bust 0.602 to 0.559, Mech 0.312 to 0.269, Ant 0.210 to 0.173, Human 0.214 to 0.200; Hand 0.145 to 0.147 | **0.205** |
 //!
 //! Growth rule sweep (window, factor: RI error), first with the earlier, approximate cone
 //! discount `((k + j) / k)^2`: (4, 2.5) 0.219, (6, 2.5) 0.217, (8, 2.5) 0.217, (10, 2.5)
@@ -86,7 +87,7 @@
 //!   are separate segments.
 
 use mesh_core::{DVec3, FaceId, Topology, TopologyOptions, TriMesh, VertexId};
-use plane_march::{BoundaryOptions, Growth, MarchOptions, NormalMode, select_path};
+use plane_march::{BoundaryOptions, CircleNormals, Growth, MarchOptions, NormalMode, select_path};
 use rayon::prelude::*;
 use ring_parts::{Extraction, Outcome, RingOptions, extract_part_in_field};
 
@@ -176,8 +177,8 @@ impl Params {
 
     /// The recommended parameters: the paper's, with backward normals, the boundary tested
     /// from the 5th section, the first-area rule on the smallest of the first 8 sections,
-    /// the growth rule beside eq. (3), merged fragments, one outer part per march and lone
-    /// feature points marching to the farthest vertex (see the module docs for why and the
+    /// the growth rule beside eq. (3), circle normals at blunt tips, merged fragments, one
+    /// outer part per march and lone feature points marching to the farthest vertex (see the module docs for why and the
     /// measured effect of each).
     pub const DEFAULT: Self = Self {
         features: mds_features::FeatureOptions::DEFAULT,
@@ -189,7 +190,8 @@ impl Params {
                         .with_first_k(4)
                         .with_growth(Some(Growth::DEFAULT)),
                 )
-                .with_first_area_samples(8),
+                .with_first_area_samples(8)
+                .with_circle_normals(Some(CircleNormals::DEFAULT)),
         ),
         max_part_fraction: 0.5,
         min_own_fraction: 0.3,
