@@ -21,7 +21,7 @@
 //! points' means, eq. 3 with numerator and denominator swapped, `T_c = 1`, first-area limit
 //! 0.03 on the first section, step `0.25 * sqrt(0.005 * area)`).
 //!
-//! [`Params::DEFAULT`] changes eight things where the paper's reading fails on real meshes.
+//! [`Params::DEFAULT`] changes these things where the paper's reading fails on real meshes.
 //! Effect on the benchmark's development half (190 meshes, Rand Index error averaged over
 //! the meshes, plain face-count RI against every human segmentation; each line adds one
 //! change to the previous):
@@ -38,7 +38,11 @@
 //! | + one outer part per march ([`Params::outer_parts`]): the next boundary by the growth rule past the first cut (an arm beyond its hand), a part nested around the first (Armadillo 0.374 to 0.269, Fourleg 0.300 to 0.270, Bird 0.157 to 0.136, Human 0.227 to 0.214; no category worse by more than 0.001) | 0.220 |
 //! | + a feature point alone on its component marches to the farthest vertex ([`Params::lone_target`]; Vase 0.319 to 0.311) | 0.219 |
 //! | + growth window 6 and factor 1.75 instead of 4 and 2.5 (for the first cut and the outer parts), with the cone discount taken exactly for the mean base (see [`plane_march::Growth`]): Bird 0.136 to 0.073, Ant 0.226 to 0.210, Vase 0.311 to 0.284, Armadillo 0.269 to 0.240, Fourleg 0.270 to 0.268; Glasses 0.199 to 0.203 | 0.212 |
-//! | + circle normals at blunt tips where path normals would be skipped ([`plane_march::CircleNormals`], see `plane-march`): Bust 0.602 to 0.559, Mech 0.312 to 0.269, Ant 0.210 to 0.173, Human 0.214 to 0.200; Hand 0.145 to 0.147 | **0.205** |
+//! | + circle normals at blunt tips where path normals would be skipped ([`plane_march::CircleNormals`], see `plane-march`): Bust 0.602 to 0.559, Mech 0.312 to 0.269, Ant 0.210 to 0.173, Human 0.214 to 0.200; Hand 0.145 to 0.147 | 0.205 |
+//! | + adaptive growth discount ([`plane_march::Growth::adaptive`]): the exponent the areas have shown so far instead of a cone's 2, so a head whose sections stopped growing is not discounted like a cone (Bust 0.559 to 0.477, Ant 0.173 to 0.110, Fish 0.289 to 0.232, Bearing 0.343 to 0.301; Chair 0.115 to 0.142, Glasses 0.203 to 0.227) | 0.196 |
+//! | + up to 4 outer parts per march instead of 1 (1: 0.196, 2: 0.194, 3: 0.194, 4: 0.193; Human 0.199 to 0.178) | 0.193 |
+//! | + feature prominence at least 0.15 instead of 0.1 (`min_protrusion`; 0.05: 0.213, 0.075: 0.201, 0.15: 0.190, 0.2: 0.190, 0.25: 0.191, 0.3: 0.192): with the cuts above, weak feature points cost more in wrong parts than they bring (Armadillo 0.236 to 0.229, Bust 0.477 to 0.433, Fourleg 0.262 to 0.250) | 0.190 |
+//! | + the growth cut at the steepest step of the whole window rather than of the part of it seen when the factor was first exceeded | **0.189** |
 //!
 //! Growth rule sweep (window, factor: RI error), first with the earlier, approximate cone
 //! discount `((k + j) / k)^2`: (4, 2.5) 0.219, (6, 2.5) 0.217, (8, 2.5) 0.217, (10, 2.5)
@@ -57,7 +61,13 @@
 //! boundary comes first) on top of the whole `DEFAULT`: 0.230 instead of 0.219 (Fish 0.289 to
 //! 0.270 and Armadillo 0.269 to 0.254, but Human 0.214 to 0.266 and Vase 0.311 to 0.371:
 //! knees, elbows and handles have minima too); stricter (2 and 3 times, within 6 sections):
-//! 0.224. Left off.
+//! 0.224. Left off. As a fallback only where no other rule finds a boundary
+//! ([`plane_march::Neck::fallback`]): 0.2034 instead of 0.2048 before the adaptive growth
+//! discount, no change after it; left off.
+//!
+//! The running median of three sections before boundary detection
+//! ([`plane_march::BoundaryOptions::median`]): 0.212 instead of 0.205 (Chair 0.115 to 0.168:
+//! some chair backs are cut at a single odd section). Left off.
 //! Tried and left out (switchable, off): a smaller threshold (`T_c = 0.5` with the first two
 //! changes: 0.287; `T_c = 0.7` with all three but the last: 0.271), measuring the jump over 3
 //! sections ([`plane_march::BoundaryOptions::lag`]; on the fixtures the mean RI error went
@@ -122,7 +132,8 @@ pub enum SegmentError {
 pub struct Params {
     /// The prominent feature points (§3.1, `mds-features`).
     ///
-    /// Default value: [`mds_features::FeatureOptions::DEFAULT`] (in [`Params::PAPER`]:
+    /// Default value: [`mds_features::FeatureOptions::DEFAULT`] with a prominence of at least
+    /// 0.15 (`min_protrusion`; see the module docs) (in [`Params::PAPER`]:
     /// [`mds_features::FeatureOptions::PAPER`]).
     pub features: mds_features::FeatureOptions,
     /// Marching and the ring-like part loop (§3.2–3.6).
@@ -152,7 +163,7 @@ pub struct Params {
     /// obey [`Params::max_part_fraction`] like any part. The paper cuts once per feature
     /// point (`0`); people segment limbs into several pieces.
     ///
-    /// Default value: `1` (in [`Params::PAPER`]: `0`).
+    /// Default value: `4` (in [`Params::PAPER`]: `0`).
     pub outer_parts: usize,
     /// A feature point alone on its connected component marches towards the vertex farthest
     /// from it. The paper marches only towards other feature points, so such a part (a vase
@@ -177,11 +188,12 @@ impl Params {
 
     /// The recommended parameters: the paper's, with backward normals, the boundary tested
     /// from the 5th section, the first-area rule on the smallest of the first 8 sections,
-    /// the growth rule beside eq. (3), circle normals at blunt tips, merged fragments, one
-    /// outer part per march and lone feature points marching to the farthest vertex (see the module docs for why and the
+    /// the growth rule beside eq. (3), circle normals at blunt tips, merged fragments, outer
+    /// parts, lone feature points marching to the farthest vertex and a higher feature
+    /// prominence (see the module docs for why and the
     /// measured effect of each).
     pub const DEFAULT: Self = Self {
-        features: mds_features::FeatureOptions::DEFAULT,
+        features: mds_features::FeatureOptions::DEFAULT.with_min_protrusion(0.15),
         ring: RingOptions::PAPER.with_march(
             MarchOptions::PAPER
                 .with_normal_mode(NormalMode::Backward)
@@ -196,7 +208,7 @@ impl Params {
         max_part_fraction: 0.5,
         min_own_fraction: 0.3,
         merge_fragments: true,
-        outer_parts: 1,
+        outer_parts: 4,
         lone_target: true,
     };
 
@@ -548,8 +560,12 @@ fn outer_parts(
         return out;
     };
     let m = &ex.marches[0].march;
-    let areas = m.areas();
     let bo = &params.ring.march.boundary;
+    let areas = if bo.median {
+        plane_march::boundary::median3(&m.areas())
+    } else {
+        m.areas()
+    };
     let growth = bo.growth.unwrap_or(Growth::DEFAULT);
     let mut prev_area = inner.area;
     while out.len() < params.outer_parts {

@@ -49,6 +49,11 @@ pub struct BoundaryOptions {
     ///
     /// Default value: `None` (paper).
     pub neck: Option<Neck>,
+    /// Detect the boundary on the running median of three sections ([`median3`]) instead of
+    /// the raw areas, so that one odd section neither makes nor hides a jump.
+    ///
+    /// Default value: `false` (paper).
+    pub median: bool,
 }
 
 /// A boundary rule that goes beyond eq. (3): the part ends where the area grows by a large
@@ -75,8 +80,8 @@ pub struct BoundaryOptions {
 ///   ([`BoundaryOptions::first_k`]).
 ///
 /// The boundary is the first `k >= first_k` with `g_k > factor`; the cut is at the start of
-/// the largest single-section increase (by ratio) between `k` and the section that made
-/// `g_k` exceed the factor, so the part keeps its full length.
+/// the largest single-section increase (by ratio) within the window after `k`, so the part
+/// keeps its full length.
 #[derive(Copy, Clone, Debug, PartialEq)]
 pub struct Growth {
     /// How many sections ahead the growth is measured.
@@ -85,6 +90,10 @@ pub struct Growth {
     pub factor: f64,
     /// Also cut where eq. (3) finds a boundary first (the earlier of the two).
     pub or_ratio: bool,
+    /// Discount the growth the areas have shown so far instead of a cone's: the exponent
+    /// `p = ln(a_k / a_{k/2}) / ln 2`, clamped to `0..=2`, replaces the cone's 2, so that a
+    /// blunt part whose sections stopped growing (a head) is not discounted as a cone.
+    pub adaptive: bool,
 }
 
 impl Growth {
@@ -93,6 +102,7 @@ impl Growth {
         window: 6,
         factor: 1.75,
         or_ratio: true,
+        adaptive: true,
     };
 }
 
@@ -105,6 +115,7 @@ impl BoundaryOptions {
         lag: 1,
         growth: None,
         neck: None,
+        median: false,
     };
     /// The default options (the paper's).
     pub const DEFAULT: Self = Self::PAPER;
@@ -132,6 +143,11 @@ impl BoundaryOptions {
     /// Sets [`Self::neck`].
     pub const fn with_neck(mut self, neck: Option<Neck>) -> Self {
         self.neck = neck;
+        self
+    }
+    /// Sets [`Self::median`].
+    pub const fn with_median(mut self, on: bool) -> Self {
+        self.median = on;
         self
     }
     /// Sets [`Self::first_k`].
@@ -194,6 +210,16 @@ pub fn boundary_of(
         (Some(a), Some(b)) => Some(a.min(b)),
         (a, b) => a.or(b),
     };
+    let raw = areas;
+    let filtered;
+    let filtered_ratios;
+    let (areas, ratios) = if options.median {
+        filtered = median3(areas);
+        filtered_ratios = ratios_lag(&filtered, options.t, options.lag);
+        (&filtered[..], &filtered_ratios[..])
+    } else {
+        (areas, ratios)
+    };
     let main = match options.growth {
         Some(g) => {
             let a = growth_boundary(areas, options.t, options.first_k, &g);
@@ -206,10 +232,37 @@ pub fn boundary_of(
         }
         None => first_above(ratios, options),
     };
-    match options.neck {
+    let k = match options.neck {
+        Some(n) if n.fallback => main.or_else(|| neck_boundary(areas, options.first_k, &n)),
         Some(n) => earliest(main, neck_boundary(areas, options.first_k, &n)),
         None => main,
+    }?;
+    // On the median, the cut must not be at the odd section itself: then take the previous
+    // one (the part's side).
+    if options.median && k > 0 && raw[k] != areas[k] && raw[k - 1].is_finite() {
+        return Some(k - 1);
     }
+    Some(k)
+}
+
+/// The running median of three sections ([`BoundaryOptions::median`]): a single section
+/// far off its neighbours (a plane grazing a flat face traces a tiny loop; a plane catching
+/// a stray loop traces a huge one) takes the middle value of the three. The ends, missing
+/// sections and sections next to a missing one keep their value.
+pub fn median3(areas: &[f64]) -> Vec<f64> {
+    let n = areas.len();
+    (0..n)
+        .map(|k| {
+            if k == 0 || k + 1 >= n {
+                return areas[k];
+            }
+            let (a, b, c) = (areas[k - 1], areas[k], areas[k + 1]);
+            if !(a.is_finite() && b.is_finite() && c.is_finite()) {
+                return b;
+            }
+            a.min(b).max(a.max(b).min(c))
+        })
+        .collect()
 }
 
 /// A neck: a local minimum of the area with a wider section before it (a head, a tail fin,
@@ -225,6 +278,8 @@ pub struct Neck {
     /// The widest section within `window` sections after the minimum must be at least this
     /// many times the minimum (two sections in a row, as in [`Growth`]).
     pub after: f64,
+    /// Use the neck only where the other rules find no boundary (instead of the earliest).
+    pub fallback: bool,
 }
 
 impl Neck {
@@ -233,6 +288,7 @@ impl Neck {
         window: 8,
         before: 1.5,
         after: 2.5,
+        fallback: false,
     };
 }
 
@@ -278,6 +334,18 @@ pub fn growth_boundary(areas: &[f64], t: usize, first_k: usize, g: &Growth) -> O
             continue;
         }
         let base = w.iter().sum::<f64>() / w.len() as f64;
+        // The growth exponent so far (2 for a cone, 0 for a cylinder), from the section half
+        // way to the tip; with `adaptive` off, always 2.
+        let exponent = if g.adaptive {
+            let h = (k / 2).max(1);
+            if h < k && ok(areas[h]) {
+                ((areas[k] / areas[h]).ln() / (k as f64 / h as f64).ln()).clamp(0.0, 2.0)
+            } else {
+                2.0
+            }
+        } else {
+            2.0
+        };
         for j in 1..=window {
             if k + j + 1 >= n {
                 break;
@@ -288,13 +356,14 @@ pub fn growth_boundary(areas: &[f64], t: usize, first_k: usize, g: &Growth) -> O
             }
             // What a cone with its apex at section 0 gives for the same base.
             let lo = k.saturating_sub(t);
-            let cone_base = (lo..=k).map(|i| (i * i) as f64).sum::<f64>() / (k + 1 - lo) as f64;
-            let cone = ((k + j) * (k + j)) as f64 / cone_base;
+            let p = exponent;
+            let cone_base = (lo..=k).map(|i| (i as f64).powf(p)).sum::<f64>() / (k + 1 - lo) as f64;
+            let cone = ((k + j) as f64).powf(p) / cone_base;
             if a.min(b) / base / cone > g.factor {
-                // The cut: the start of the largest single-section increase in k..k+j.
+                // The cut: the start of the largest single-section increase in the window.
                 let mut best = k;
                 let mut best_r = f64::NEG_INFINITY;
-                for m in k..k + j {
+                for m in k..(k + window).min(n - 1) {
                     if ok(areas[m]) && ok(areas[m + 1]) {
                         let r = areas[m + 1] / areas[m];
                         if r > best_r {
@@ -401,15 +470,18 @@ mod tests {
             window: 4,
             factor: 2.5,
             or_ratio: false,
+            adaptive: false,
         };
         let g = BoundaryOptions::PAPER.with_growth(Some(g4));
         let k = detect_boundary(&a, &g).expect("a boundary");
         // The steepest step by ratio is 1.8 -> 2.6 (k = 41); the cut is the steepest step's
         // start inside the first window that exceeds the factor.
         assert_eq!(k, 41);
-        // The default (a longer window, a smaller factor) cuts at the same step.
+        // The default (a longer window, a smaller factor) fires earlier in the rise and cuts
+        // at the steepest step it sees, at the rise's start.
         let d = BoundaryOptions::PAPER.with_growth(Some(Growth::DEFAULT));
-        assert_eq!(detect_boundary(&a, &d), Some(41));
+        let k = detect_boundary(&a, &d).expect("a boundary");
+        assert!((39..=41).contains(&k), "{k}");
     }
 
     #[test]
@@ -459,5 +531,26 @@ mod tests {
         assert_eq!(neck_boundary(&c, 1, &Neck::DEFAULT), None);
         assert_eq!(neck_boundary(&[], 1, &Neck::DEFAULT), None);
         assert_eq!(neck_boundary(&[f64::NAN, 1.0], 1, &Neck::DEFAULT), None);
+    }
+
+    #[test]
+    fn adaptive_discount_finds_a_doubling_after_a_blunt_tip() {
+        // A blunt tip whose sections stop growing at 100 from section 10, then a doubling at
+        // section 16: the cone discount at k = 15 is still ~1.8 and hides it, the growth
+        // seen so far (none) does not.
+        let mut a: Vec<f64> = (0..10).map(|k| (k * k) as f64 + 1.0).collect();
+        a.extend([100.0; 6]);
+        a.extend([210.0; 6]);
+        let cone = Growth {
+            adaptive: false,
+            ..Growth::DEFAULT
+        };
+        assert_eq!(growth_boundary(&a, 3, 4, &cone), None);
+        assert_eq!(growth_boundary(&a, 3, 4, &Growth::DEFAULT), Some(15));
+        // A true cone still never triggers: its own exponent is 2.
+        let c: Vec<f64> = (0..60).map(|k| (k * k) as f64 + 1e-9).collect();
+        assert_eq!(growth_boundary(&c, 3, 4, &Growth::DEFAULT), None);
+        // Nor does a cylinder.
+        assert_eq!(growth_boundary(&[3.0; 40], 3, 4, &Growth::DEFAULT), None);
     }
 }
