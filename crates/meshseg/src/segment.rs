@@ -42,7 +42,8 @@
 //! | + adaptive growth discount ([`plane_march::Growth::adaptive`]): the exponent the areas have shown so far instead of a cone's 2, so a head whose sections stopped growing is not discounted like a cone (Bust 0.559 to 0.477, Ant 0.173 to 0.110, Fish 0.289 to 0.232, Bearing 0.343 to 0.301; Chair 0.115 to 0.142, Glasses 0.203 to 0.227) | 0.196 |
 //! | + up to 4 outer parts per march instead of 1 (1: 0.196, 2: 0.194, 3: 0.194, 4: 0.193; Human 0.199 to 0.178) | 0.193 |
 //! | + feature prominence at least 0.15 instead of 0.1 (`min_protrusion`; 0.05: 0.213, 0.075: 0.201, 0.15: 0.190, 0.2: 0.190, 0.25: 0.191, 0.3: 0.192): with the cuts above, weak feature points cost more in wrong parts than they bring (Armadillo 0.236 to 0.229, Bust 0.477 to 0.433, Fourleg 0.262 to 0.250) | 0.190 |
-//! | + the growth cut at the steepest step of the whole window rather than of the part of it seen when the factor was first exceeded | **0.189** |
+//! | + the growth cut at the steepest step of the whole window rather than of the part of it seen when the factor was first exceeded | 0.189 |
+//! | + large parts ([`Params::large_part_fraction`] 0.6, [`Params::large_part_section`] 0.02): a part over half its component is kept when its boundary section is small, since a thin cut between two large pieces is a cut whichever side is called the part (Glasses 0.190 to 0.102, Ant 0.109 to 0.090); (0.6, 0.005) 0.186, (0.6, 0.01) 0.185, (0.6, 0.03) 0.184, (0.6, 0.05) 0.187 (Cup 0.120 to 0.182: cuts through a cup's body), (0.7, 0.02) 0.184; without the section test, 0.6: 0.185, 0.7: 0.187 | **0.183** |
 //!
 //! Growth rule sweep (window, factor: RI error), first with the earlier, approximate cone
 //! discount `((k + j) / k)^2`: (4, 2.5) 0.219, (6, 2.5) 0.217, (8, 2.5) 0.217, (10, 2.5)
@@ -81,7 +82,9 @@
 //! - Outer parts ([`Params::outer_parts`]) are parts like the others, holding the part of the
 //!   same feature point (which, being smaller, keeps its faces and label).
 //! - A part larger than [`Params::max_part_fraction`] of its component's area is not a salient
-//!   part (the cut was on the wrong side of the body) and is dropped.
+//!   part (the cut was on the wrong side of the body) and is dropped, unless it is within
+//!   [`Params::large_part_fraction`] and cut along a section of at most
+//!   [`Params::large_part_section`] of the component's area.
 //! - **Nesting and overlap.** Parts are laid down from the smallest to the largest: a face in
 //!   several parts belongs to the smallest. So a part found from one feature point that holds
 //!   another feature point's smaller part (a hand inside an arm) keeps the rest (the forearm),
@@ -171,6 +174,18 @@ pub struct Params {
     ///
     /// Default value: `true` (in [`Params::PAPER`]: `false`).
     pub lone_target: bool,
+    /// A part larger than [`Params::max_part_fraction`] is kept if it is at most this
+    /// fraction of its component and its boundary section at most
+    /// [`Params::large_part_section`] of the component's area: a thin cut between two large
+    /// pieces (a pair of glasses' arm and lens against the other side) is a cut, whichever
+    /// side is called the part.
+    ///
+    /// Default value: `0.6` (in [`Params::PAPER`]: `0.5`, no large parts).
+    pub large_part_fraction: f64,
+    /// See [`Params::large_part_fraction`].
+    ///
+    /// Default value: `0.02`.
+    pub large_part_section: f64,
 }
 
 impl Params {
@@ -184,6 +199,8 @@ impl Params {
         merge_fragments: false,
         outer_parts: 0,
         lone_target: false,
+        large_part_fraction: 0.5,
+        large_part_section: 0.01,
     };
 
     /// The recommended parameters: the paper's, with backward normals, the boundary tested
@@ -210,6 +227,8 @@ impl Params {
         merge_fragments: true,
         outer_parts: 4,
         lone_target: true,
+        large_part_fraction: 0.6,
+        large_part_section: 0.02,
     };
 
     /// Sets [`Self::features`].
@@ -235,6 +254,12 @@ impl Params {
     /// Sets [`Self::merge_fragments`].
     pub const fn with_merge_fragments(mut self, on: bool) -> Self {
         self.merge_fragments = on;
+        self
+    }
+    /// Sets [`Self::large_part_fraction`] and [`Self::large_part_section`].
+    pub const fn with_large_parts(mut self, fraction: f64, section: f64) -> Self {
+        self.large_part_fraction = fraction;
+        self.large_part_section = section;
         self
     }
     /// Sets [`Self::lone_target`].
@@ -302,6 +327,8 @@ pub struct OuterPart {
     pub boundary: usize,
     /// Everything on the feature point's side of the second boundary.
     pub part: plane_march::Part,
+    /// The area of the boundary's cross-section.
+    pub section_area: f64,
     /// Why it is not in the labelling, if it is not.
     pub dropped: Option<Dropped>,
     /// Its label (of the faces outside the first part), if it has one.
@@ -598,6 +625,7 @@ fn outer_parts(
             prev_area = part.area;
             out.push(OuterPart {
                 boundary: k,
+                section_area: section.area,
                 part,
                 dropped: None,
                 label: None,
@@ -631,13 +659,26 @@ fn assign_labels(
             .faces
             .first()
             .map_or(0, |f| comp[f.to_usize()] as usize);
-        if part.area > params.max_part_fraction * comp_area[c] {
+        let ca = comp_area[c];
+        let fits = |area: f64, section: f64| {
+            area <= params.max_part_fraction * ca
+                || (area <= params.large_part_fraction * ca
+                    && section <= params.large_part_section * ca)
+        };
+        let section = res.extraction.as_ref().map_or(0.0, |e| {
+            e.marches
+                .iter()
+                .filter_map(|m| m.march.boundary_sample()?.section.as_ref())
+                .map(|s| s.area)
+                .fold(0.0, f64::max)
+        });
+        if !fits(part.area, section) {
             res.dropped = Some(Dropped::TooLarge);
             continue;
         }
         parts.push((r, 0, part.area));
         for (i, o) in res.outer.iter_mut().enumerate() {
-            if o.part.area > params.max_part_fraction * comp_area[c] {
+            if !fits(o.part.area, o.section_area) {
                 o.dropped = Some(Dropped::TooLarge);
             } else {
                 parts.push((r, i + 1, o.part.area));

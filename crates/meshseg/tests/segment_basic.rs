@@ -182,3 +182,41 @@ fn outer_part_is_cut_at_the_next_boundary() {
     );
     assert_eq!(label_at(&d, 0.5), finger);
 }
+
+/// Two balls joined by a thin neck, marched from the bigger one's pole only: its part (the
+/// bigger ball) is over half the mesh but cut along a tiny section; the default keeps the
+/// cut, the paper's half-mesh limit drops it.
+#[test]
+fn large_part_behind_a_thin_section_is_kept() {
+    let ball = |z: f64, c: f64, r: f64| (r * r - (z - c) * (z - c)).max(0.0).sqrt();
+    let mut rings = vec![(0.0, 0.0)];
+    for i in 1..88 {
+        let z = i as f64 * 0.05;
+        rings.push((z, ball(z, 1.0, 1.0).max(ball(z, 3.5, 0.9)).max(0.1)));
+    }
+    rings.push((4.4, 0.0));
+    let m = revolution(&rings, 32);
+    let topo = meshseg::segment::topology(&m).unwrap();
+    let lone = [meshseg::segment::Feature {
+        vertex: meshseg::mesh::VertexId::new(0),
+        position: m.positions()[0],
+        score: 1.0,
+    }];
+    let s = meshseg::segment_with_features(&m, &topo, &lone, &Params::DEFAULT).unwrap();
+    assert_eq!(s.num_labels, 2, "{:?}", s.results[0].dropped);
+    let part = s.results[0]
+        .extraction
+        .as_ref()
+        .unwrap()
+        .part
+        .as_ref()
+        .unwrap();
+    assert!(part.area > 0.5 * m.total_area());
+    let strict = Params::DEFAULT.with_large_parts(0.5, 0.0);
+    let s = meshseg::segment_with_features(&m, &topo, &lone, &strict).unwrap();
+    assert_eq!(s.num_labels, 1);
+    assert_eq!(
+        s.results[0].dropped,
+        Some(meshseg::segment::Dropped::TooLarge)
+    );
+}
