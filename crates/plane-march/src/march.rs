@@ -703,44 +703,48 @@ pub fn locate(
         }
         best = Some(cur);
     }
-    let accept = best.is_some_and(|v| {
-        let r = topo
-            .vertex_neighbors(VertexId(v))
-            .iter()
-            .map(|&w| d2(w))
-            .fold(0.0, f64::max);
-        d2(v) <= r
-    });
-    let v = if accept {
-        best.unwrap_or(0)
-    } else {
-        (0..pos.len() as u32)
-            .filter(|&v| !topo.vertex_faces(VertexId(v)).is_empty())
-            .min_by(|&a, &b| d2(a).total_cmp(&d2(b)).then(a.cmp(&b)))
-            .unwrap_or(0)
-    };
-    let v = VertexId(v);
-    let mut face = FaceId::NONE;
-    let mut fd = f64::INFINITY;
-    let mut consider = |g: u32| {
-        let g = FaceId(g);
-        let d = point_triangle_distance(p, mesh.triangle(g));
-        if d < fd || (d == fd && g < face) {
-            fd = d;
-            face = g;
-        }
-    };
-    if v.to_usize() < pos.len() {
-        for &g in topo.vertex_faces(v) {
-            consider(g);
-            for &h in &topo.face_neighbors_raw()[g as usize] {
-                if h != u32::MAX {
-                    consider(h);
+    let nearest_face = |v: VertexId| {
+        let mut face = FaceId::NONE;
+        let mut fd = f64::INFINITY;
+        let mut consider = |g: u32| {
+            let g = FaceId(g);
+            let d = point_triangle_distance(p, mesh.triangle(g));
+            if d < fd || (d == fd && g < face) {
+                fd = d;
+                face = g;
+            }
+        };
+        if v.to_usize() < pos.len() {
+            for &g in topo.vertex_faces(v) {
+                consider(g);
+                for &h in &topo.face_neighbors_raw()[g as usize] {
+                    if h != u32::MAX {
+                        consider(h);
+                    }
                 }
             }
         }
+        (face, fd)
+    };
+    // The walk from the hint can stop in a local minimum of the distance (a fold, a long
+    // sliver): accept it only if the point lies on (within a quarter edge of) a face there.
+    if let Some(v) = best {
+        let edge2 = topo
+            .vertex_neighbors(VertexId(v))
+            .iter()
+            .map(|&w| (pos[w as usize] - pos[v as usize]).length_squared())
+            .fold(0.0, f64::max);
+        let (face, fd) = nearest_face(VertexId(v));
+        if face.is_some() && fd * fd <= 0.0625 * edge2 {
+            return (face, VertexId(v));
+        }
     }
-    (face, v)
+    let v = (0..pos.len() as u32)
+        .filter(|&v| !topo.vertex_faces(VertexId(v)).is_empty())
+        .min_by(|&a, &b| d2(a).total_cmp(&d2(b)).then(a.cmp(&b)))
+        .unwrap_or(0);
+    let v = VertexId(v);
+    (nearest_face(v).0, v)
 }
 
 /// Distance from `p` to the triangle `[a, b, c]` (closest point by Voronoi regions, after
@@ -794,7 +798,33 @@ pub fn point_triangle_distance(p: DVec3, [a, b, c]: [DVec3; 3]) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::test_meshes::cylinder;
+    use crate::test_meshes::{cylinder, grid};
+
+    #[test]
+    fn locate_leaves_a_local_minimum_of_the_walk() {
+        // Two parallel sheets 0.5 apart; the hint is on the lower sheet right under the
+        // point, where every step of the walk moves away from it.
+        let low = grid(10, 10);
+        let n = low.num_vertices() as u32;
+        let mut p: Vec<DVec3> = low.positions().to_vec();
+        p.extend(
+            low.positions()
+                .iter()
+                .map(|q| *q + DVec3::new(0.0, 0.0, 0.5)),
+        );
+        let mut f: Vec<[u32; 3]> = low.faces().to_vec();
+        f.extend(low.faces().iter().map(|t| [t[0] + n, t[1] + n, t[2] + n]));
+        let m = TriMesh::new(p, f).unwrap();
+        let topo = Topology::new(&m).unwrap();
+        let target = DVec3::new(0.45, 0.55, 0.5);
+        let under = VertexId::new(5 * 11 + 5);
+        let (face, v) = locate(&m, &topo, target, Some(under));
+        assert!(v.0 >= n, "stayed on the lower sheet at {v:?}");
+        assert!(point_triangle_distance(target, m.triangle(face)) < 1e-12);
+        // A point on the sheet of the hint is found by the walk.
+        let (face, _) = locate(&m, &topo, DVec3::new(0.12, 0.93, 0.0), Some(under));
+        assert!(point_triangle_distance(DVec3::new(0.12, 0.93, 0.0), m.triangle(face)) < 1e-12);
+    }
 
     /// A "finger" on a "palm": a thin cylinder of radius 0.3 standing on a wide one of radius 2,
     /// joined as one closed surface by an annulus.
