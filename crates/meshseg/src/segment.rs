@@ -44,7 +44,8 @@
 //! | + feature prominence at least 0.15 instead of 0.1 (`min_protrusion`; 0.05: 0.213, 0.075: 0.201, 0.15: 0.190, 0.2: 0.190, 0.25: 0.191, 0.3: 0.192): with the cuts above, weak feature points cost more in wrong parts than they bring (Armadillo 0.236 to 0.229, Bust 0.477 to 0.433, Fourleg 0.262 to 0.250) | 0.190 |
 //! | + the growth cut at the steepest step of the whole window rather than of the part of it seen when the factor was first exceeded | 0.189 |
 //! | + large parts ([`Params::large_part_fraction`] 0.6, [`Params::large_part_section`] 0.02): a part over half its component is kept when its boundary section is small, since a thin cut between two large pieces is a cut whichever side is called the part (Glasses 0.190 to 0.102, Ant 0.109 to 0.090); (0.6, 0.005) 0.186, (0.6, 0.01) 0.185, (0.6, 0.03) 0.184, (0.6, 0.05) 0.187 (Cup 0.120 to 0.182: cuts through a cup's body), (0.7, 0.02) 0.184; without the section test, 0.6: 0.185, 0.7: 0.187 | 0.183 |
-//! | a bug fix in [`plane_march::locate`]: the walk from the previous sample's vertex could stop in a local minimum of the distance and place every later sample on the same face, so no plane crossed it (7 of 202 marches on 40 models had over a quarter of their sections missing; Human 0.182 to 0.154, Armadillo 0.228 to 0.201) | **0.180** |
+//! | a bug fix in [`plane_march::locate`]: the walk from the previous sample's vertex could stop in a local minimum of the distance and place every later sample on the same face, so no plane crossed it (7 of 202 marches on 40 models had over a quarter of their sections missing; Human 0.182 to 0.154, Armadillo 0.228 to 0.201) | 0.180 |
+//! | + first-area limit 0.05 instead of the paper's 0.03: with circle normals the first sections of blunt tips are true cross-sections, and a box's can exceed 0.03 (0.04: 0.1793, 0.05: 0.1785, 0.07: 0.1785; Mech 0.269 to 0.223, Fish 0.240 to 0.253) | **0.179** |
 //!
 //! Growth rule sweep (window, factor: RI error), first with the earlier, approximate cone
 //! discount `((k + j) / k)^2`: (4, 2.5) 0.219, (6, 2.5) 0.217, (8, 2.5) 0.217, (10, 2.5)
@@ -205,7 +206,8 @@ impl Params {
     };
 
     /// The recommended parameters: the paper's, with backward normals, the boundary tested
-    /// from the 5th section, the first-area rule on the smallest of the first 8 sections,
+    /// from the 5th section, the first-area rule (limit 0.05) on the smallest of the first 8
+    /// sections,
     /// the growth rule beside eq. (3), circle normals at blunt tips, merged fragments, outer
     /// parts, lone feature points marching to the farthest vertex and a higher feature
     /// prominence (see the module docs for why and the
@@ -221,6 +223,7 @@ impl Params {
                         .with_growth(Some(Growth::DEFAULT)),
                 )
                 .with_first_area_samples(8)
+                .with_max_first_area(0.05)
                 .with_circle_normals(Some(CircleNormals::DEFAULT)),
         ),
         max_part_fraction: 0.5,
