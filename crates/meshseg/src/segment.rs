@@ -45,7 +45,9 @@
 //! | + the growth cut at the steepest step of the whole window rather than of the part of it seen when the factor was first exceeded | 0.189 |
 //! | + large parts ([`Params::large_part_fraction`] 0.6, [`Params::large_part_section`] 0.02): a part over half its component is kept when its boundary section is small, since a thin cut between two large pieces is a cut whichever side is called the part (Glasses 0.190 to 0.102, Ant 0.109 to 0.090); (0.6, 0.005) 0.186, (0.6, 0.01) 0.185, (0.6, 0.03) 0.184, (0.6, 0.05) 0.187 (Cup 0.120 to 0.182: cuts through a cup's body), (0.7, 0.02) 0.184; without the section test, 0.6: 0.185, 0.7: 0.187 | 0.183 |
 //! | a bug fix in [`plane_march::locate`]: the walk from the previous sample's vertex could stop in a local minimum of the distance and place every later sample on the same face, so no plane crossed it (7 of 202 marches on 40 models had over a quarter of their sections missing; Human 0.182 to 0.154, Armadillo 0.228 to 0.201) | 0.180 |
-//! | + first-area limit 0.05 instead of the paper's 0.03: with circle normals the first sections of blunt tips are true cross-sections, and a box's can exceed 0.03 (0.04: 0.1793, 0.05: 0.1785, 0.07: 0.1785; Mech 0.269 to 0.223, Fish 0.240 to 0.253) | **0.179** |
+//! | + first-area limit 0.05 instead of the paper's 0.03: with circle normals the first sections of blunt tips are true cross-sections, and a box's can exceed 0.03 (0.04: 0.1793, 0.05: 0.1785, 0.07: 0.1785; Mech 0.269 to 0.223, Fish 0.240 to 0.253) | 0.179 |
+//! | + far targets only ([`Params::min_target_fraction`] 0.75): two tips of one part (a fish tail's lobes, two fingers, a teddy's ear and head) marched to each other along a short straight path that never reaches the body (0.3: 0.1782, 0.5: 0.1772, 0.6: 0.1768, 0.7: 0.1736, 0.8: 0.1740, 0.9: 0.1747, 1: 0.1766; at 0.7: Teddy 0.181 to 0.124, Fourleg 0.245 to 0.210, Human 0.154 to 0.135, Mech 0.223 to 0.193, Cup 0.121 to 0.139) | 0.174 |
+//! | + necks as outer boundaries ([`Params::outer_necks`]; alone, before the line above: 0.1778; with the target fraction at 0.7, 0.75 and 0.8: 0.1706, 0.1702, 0.1711; Fish 0.254 to 0.227, Bust 0.435 to 0.413, Ant 0.091 to 0.080) | **0.170** |
 //!
 //! Growth rule sweep (window, factor: RI error), first with the earlier, approximate cone
 //! discount `((k + j) / k)^2`: (4, 2.5) 0.219, (6, 2.5) 0.217, (8, 2.5) 0.217, (10, 2.5)
@@ -170,12 +172,25 @@ pub struct Params {
     ///
     /// Default value: `4` (in [`Params::PAPER`]: `0`).
     pub outer_parts: usize,
+    /// Outer parts are also cut at a neck ([`plane_march::Neck`], its default values) when
+    /// one comes before the next growth boundary: a fish's tail narrows to the peduncle
+    /// before the body widens smoothly, without a jump.
+    ///
+    /// Default value: `true` (in [`Params::PAPER`]: `false`).
+    pub outer_necks: bool,
     /// A feature point alone on its connected component marches towards the vertex farthest
     /// from it. The paper marches only towards other feature points, so such a part (a vase
     /// whose only feature point is on its handle) is never cut.
     ///
     /// Default value: `true` (in [`Params::PAPER`]: `false`).
     pub lone_target: bool,
+    /// Only feature points at least this fraction of the farthest one's geodesic distance
+    /// are marching targets (eq. 1 chooses among them). The paper takes every other feature
+    /// point; the straightest path is then often the short one to a second tip of the same
+    /// part (a fish tail's two lobes), which never reaches the body.
+    ///
+    /// Default value: `0.75` (in [`Params::PAPER`]: `0`).
+    pub min_target_fraction: f64,
     /// A part larger than [`Params::max_part_fraction`] is kept if it is at most this
     /// fraction of its component and its boundary section at most
     /// [`Params::large_part_section`] of the component's area: a thin cut between two large
@@ -200,7 +215,9 @@ impl Params {
         min_own_fraction: 0.3,
         merge_fragments: false,
         outer_parts: 0,
+        outer_necks: false,
         lone_target: false,
+        min_target_fraction: 0.0,
         large_part_fraction: 0.5,
         large_part_section: 0.01,
     };
@@ -209,8 +226,8 @@ impl Params {
     /// from the 5th section, the first-area rule (limit 0.05) on the smallest of the first 8
     /// sections,
     /// the growth rule beside eq. (3), circle normals at blunt tips, merged fragments, outer
-    /// parts, lone feature points marching to the farthest vertex and a higher feature
-    /// prominence (see the module docs for why and the
+    /// parts cut at growth boundaries and necks, far targets only, lone feature points
+    /// marching to the farthest vertex and a higher feature prominence (see the module docs for why and the
     /// measured effect of each).
     pub const DEFAULT: Self = Self {
         features: mds_features::FeatureOptions::DEFAULT.with_min_protrusion(0.15),
@@ -230,7 +247,9 @@ impl Params {
         min_own_fraction: 0.3,
         merge_fragments: true,
         outer_parts: 4,
+        outer_necks: true,
         lone_target: true,
+        min_target_fraction: 0.75,
         large_part_fraction: 0.6,
         large_part_section: 0.02,
     };
@@ -266,9 +285,19 @@ impl Params {
         self.large_part_section = section;
         self
     }
+    /// Sets [`Self::min_target_fraction`].
+    pub const fn with_min_target_fraction(mut self, f: f64) -> Self {
+        self.min_target_fraction = f;
+        self
+    }
     /// Sets [`Self::lone_target`].
     pub const fn with_lone_target(mut self, on: bool) -> Self {
         self.lone_target = on;
+        self
+    }
+    /// Sets [`Self::outer_necks`].
+    pub const fn with_outer_necks(mut self, on: bool) -> Self {
+        self.outer_necks = on;
         self
     }
     /// Sets [`Self::outer_parts`].
@@ -476,6 +505,17 @@ fn feature_part(
             cands.push((j, p));
         }
     }
+    // Near feature points (two tips of one part: a fish tail's lobes, two fingers) are no
+    // targets: the path between them never enters the body.
+    if params.min_target_fraction > 0.0 {
+        let far = cands
+            .iter()
+            .map(|(j, _)| dist[features[*j].vertex.to_usize()])
+            .fold(0.0, f64::max);
+        cands.retain(|(j, _)| {
+            dist[features[*j].vertex.to_usize()] >= params.min_target_fraction * far
+        });
+    }
     let paths: Vec<&[DVec3]> = cands.iter().map(|(_, p)| p.as_slice()).collect();
     let candidates: Vec<(usize, f64)> = cands
         .iter()
@@ -601,7 +641,16 @@ fn outer_parts(
     let mut prev_area = inner.area;
     while out.len() < params.outer_parts {
         // The growth base (the `t + 1` sections before k) must lie past the last jump.
-        let Some(k) = plane_march::growth_boundary(&areas, bo.t, b + bo.t + 2, &growth) else {
+        let g = plane_march::growth_boundary(&areas, bo.t, b + bo.t + 2, &growth);
+        let n = params
+            .outer_necks
+            .then(|| plane_march::neck_boundary(&areas, b + 2, &plane_march::Neck::DEFAULT))
+            .flatten();
+        let k = match (g, n) {
+            (Some(a), Some(b)) => Some(a.min(b)),
+            (a, b) => a.or(b),
+        };
+        let Some(k) = k else {
             break;
         };
         b = k;

@@ -156,7 +156,7 @@ fn outer_part_is_cut_at_the_next_boundary() {
     assert_eq!(arm.len(), 1, "{arm:?}");
     assert_eq!(body, vec![0]);
     assert!(finger[0] != 0 && arm[0] != 0 && finger != arm);
-    assert_eq!(s.results[0].outer.len(), 1);
+    assert!(s.results[0].outer.iter().any(|o| o.label == Some(arm[0])));
     let p = meshseg::segment_with_features(&m, &topo, &features, &Params::PAPER).unwrap();
     assert!(p.results[0].outer.is_empty());
     assert_eq!(
@@ -180,6 +180,17 @@ fn outer_part_is_cut_at_the_next_boundary() {
         d.results[0].target_vertex,
         Some(meshseg::mesh::VertexId::new(m.num_vertices() - 1))
     );
+    assert_eq!(label_at(&d, 0.5), finger);
+
+    // A second feature point on the finger (z = 0.5): the straightest path from the tip is
+    // the short one to it; the default only takes targets at least 0.75 as far as the
+    // farthest, so the tip still marches to the far pole and the finger is cut.
+    let near = [feature(0), feature(m.num_vertices() - 1), feature(1 + 9 * 32)];
+    let all = Params::DEFAULT.with_min_target_fraction(0.0);
+    let a = meshseg::segment_with_features(&m, &topo, &near, &all).unwrap();
+    assert_eq!(a.results[0].target, Some(2));
+    let d = meshseg::segment_with_features(&m, &topo, &near, &Params::DEFAULT).unwrap();
+    assert_eq!(d.results[0].target, Some(1));
     assert_eq!(label_at(&d, 0.5), finger);
 }
 
