@@ -19,11 +19,11 @@ fn ri_error(name: &str, params: &Params) -> (f64, u32) {
 }
 
 /// The target. Not met yet (measured with `Params::DEFAULT` on 2026-12-13: mug
-/// 0.024-0.041 and plier-pose, -noise, -coarse, -fine 0.029-0.047 pass; starfish 0.043-0.097
-/// (the arms are cut a little off the generator's boundary, most in the posed one), stick
-/// 0.066-0.082 (the head is cut with its neck, the arms a little out from the armpits), plier
-/// 0.054); run with `cargo test -p meshseg --release --test fixtures -- --ignored` to see the
-/// current values.
+/// 0.024-0.041 and plier-pose, -noise, -coarse, -fine 0.031-0.048 pass; starfish 0.053-0.130
+/// (the arms are cut a little off the generator's boundary, most in the posed one; with the
+/// growth factor at 1.75 instead of 1.6: 0.043-0.097), stick 0.063-0.082 (the head is cut
+/// with its neck, the arms a little out from the armpits), plier 0.054); run with
+/// `cargo test -p meshseg --release --test fixtures -- --ignored` to see the current values.
 #[test]
 #[ignore = "target not met yet: RI error under 0.05 on every fixture"]
 fn fixtures_match_their_ground_truth() {

@@ -100,7 +100,7 @@ impl Growth {
     /// The recommended values (see `meshseg`'s module docs for the measured effect).
     pub const DEFAULT: Self = Self {
         window: 6,
-        factor: 1.75,
+        factor: 1.6,
         or_ratio: true,
         adaptive: true,
     };
