@@ -185,7 +185,11 @@ fn outer_part_is_cut_at_the_next_boundary() {
     // A second feature point on the finger (z = 0.5): the straightest path from the tip is
     // the short one to it; the default only takes targets at least 0.75 as far as the
     // farthest, so the tip still marches to the far pole and the finger is cut.
-    let near = [feature(0), feature(m.num_vertices() - 1), feature(1 + 9 * 32)];
+    let near = [
+        feature(0),
+        feature(m.num_vertices() - 1),
+        feature(1 + 9 * 32),
+    ];
     let all = Params::DEFAULT.with_min_target_fraction(0.0);
     let a = meshseg::segment_with_features(&m, &topo, &near, &all).unwrap();
     assert_eq!(a.results[0].target, Some(2));
