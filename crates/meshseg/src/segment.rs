@@ -739,13 +739,6 @@ fn assign_labels(
             }
         }
     }
-    let part_of = |results: &[FeatureResult], r: usize, outer: usize| {
-        let res = &results[r];
-        match outer {
-            0 => res.extraction.as_ref().and_then(|e| e.part.clone()),
-            o => res.outer.get(o - 1).map(|o| o.part.clone()),
-        }
-    };
     // Smallest first; ties by feature order.
     parts.sort_by(|a, b| a.2.total_cmp(&b.2).then(a.0.cmp(&b.0)).then(a.1.cmp(&b.1)));
     // owner[f]: index into `parts` of the smallest part holding f.
@@ -762,7 +755,8 @@ fn assign_labels(
             .filter(|f| owner[f.to_usize()] == FREE)
             .map(|f| face_area[f.to_usize()])
             .sum();
-        if own < params.min_own_fraction * area {
+        let merged = own < params.min_own_fraction * area;
+        if merged {
             // Merge: the remaining faces join the part covering most of this one.
             let mut cover: std::collections::BTreeMap<u32, f64> = Default::default();
             for f in &part.faces {
@@ -784,13 +778,15 @@ fn assign_labels(
                     }
                 }
             }
-            set_dropped(&mut results[r], outer, Dropped::Merged);
-            continue;
-        }
-        for f in &part.faces {
-            if owner[f.to_usize()] == FREE {
-                owner[f.to_usize()] = pi as u32;
+        } else {
+            for f in &part.faces {
+                if owner[f.to_usize()] == FREE {
+                    owner[f.to_usize()] = pi as u32;
+                }
             }
+        }
+        if merged {
+            set_dropped(&mut results[r], outer, Dropped::Merged);
         }
     }
     // Labels 1..=n in feature order among the kept parts.
@@ -922,6 +918,15 @@ fn merge_fragments(topo: &Topology, face_area: &[f64], labels: &mut [u32]) {
         for &f in &pieces[i].2 {
             labels[f as usize] = into;
         }
+    }
+}
+
+/// A feature's own part (`outer == 0`) or its outer part `outer - 1`.
+fn part_of(results: &[FeatureResult], r: usize, outer: usize) -> Option<&plane_march::Part> {
+    let res = &results[r];
+    match outer {
+        0 => res.extraction.as_ref().and_then(|e| e.part.as_ref()),
+        o => res.outer.get(o - 1).map(|o| &o.part),
     }
 }
 

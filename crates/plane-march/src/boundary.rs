@@ -329,7 +329,8 @@ pub fn growth_boundary(areas: &[f64], t: usize, first_k: usize, g: &Growth) -> O
     let window = g.window.max(1);
     let ok = |a: f64| a.is_finite() && a > 0.0;
     for k in first_k.max(1)..n {
-        let w = &areas[k.saturating_sub(t)..=k];
+        let lo = k.saturating_sub(t);
+        let w = &areas[lo..=k];
         if !w.iter().all(|&a| ok(a)) {
             continue;
         }
@@ -346,6 +347,10 @@ pub fn growth_boundary(areas: &[f64], t: usize, first_k: usize, g: &Growth) -> O
         } else {
             2.0
         };
+        // What a cone (or the growth seen so far) with its apex at section 0 gives for the
+        // same base.
+        let cone_base =
+            (lo..=k).map(|i| (i as f64).powf(exponent)).sum::<f64>() / (k + 1 - lo) as f64;
         for j in 1..=window {
             if k + j + 1 >= n {
                 break;
@@ -354,11 +359,7 @@ pub fn growth_boundary(areas: &[f64], t: usize, first_k: usize, g: &Growth) -> O
             if !ok(a) || !ok(b) {
                 continue;
             }
-            // What a cone with its apex at section 0 gives for the same base.
-            let lo = k.saturating_sub(t);
-            let p = exponent;
-            let cone_base = (lo..=k).map(|i| (i as f64).powf(p)).sum::<f64>() / (k + 1 - lo) as f64;
-            let cone = ((k + j) as f64).powf(p) / cone_base;
+            let cone = ((k + j) as f64).powf(exponent) / cone_base;
             if a.min(b) / base / cone > g.factor {
                 // The cut: the start of the largest single-section increase in the window.
                 let mut best = k;
