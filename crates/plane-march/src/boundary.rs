@@ -66,22 +66,23 @@ pub struct BoundaryOptions {
 /// g_k = max over 1 <= j <= window of  min(a_{k+j}, a_{k+j+1}) / b_k / c_{k,j}
 /// ```
 ///
-/// where `c_{k,j} = (k + j)^2 / mean(i^2 for i in k-t ..= k)` is the same ratio for a cone
-/// with its apex at section 0 (`a_i` proportional to `i^2`).
+/// where `c_{k,j}` is the growth the part would show by itself (its [`Discount`]): for a cone
+/// with its apex at section 0 (`a_i` proportional to `i^2`), `c_{k,j} = (k + j)^2 / mean(i^2
+/// for i in k-t ..= k)`; for the default [`Discount::Taper`], the radius `sqrt(a)` going on
+/// at the slope it has shown within the base window.
 ///
 /// - **Several sections, not one.** Eq. (3) compares neighbours, so a part that widens
 ///   into the body over a few sections (an arm of a pair of glasses into the frame, a wing
 ///   into a bird's body) never shows one step above `T_c` although its area grows fivefold.
 /// - **Persistence.** `min(a_{k+j}, a_{k+j+1})`: a single section that picks up a stray
 ///   loop (one large value between small ones) is not a jump.
-/// - **Cone discount.** `c_{k,j}` is how a cone's section grows from its apex (`k` counts
-///   sections from the tip). It keeps the fast relative growth at a pointed tip
-///   from passing for a boundary, which eq. (3) only avoids by skipping sections
-///   ([`BoundaryOptions::first_k`]).
+/// - **Discount.** `c_{k,j}` keeps the growth a part shows by itself (a cone widening from
+///   its apex, a tapered arm widening towards its root) from passing for a boundary, which
+///   eq. (3) only avoids at the tip by skipping sections ([`BoundaryOptions::first_k`]).
 ///
 /// The boundary is the first `k >= first_k` with `g_k > factor`; the cut is at the start of
-/// the largest single-section increase (by ratio) within the window after `k`, so the part
-/// keeps its full length.
+/// the largest single-section increase (by ratio) from `k` up to the sections that showed
+/// the growth (`a_{k+j+1}`), so the part keeps its full length.
 #[derive(Copy, Clone, Debug, PartialEq)]
 pub struct Growth {
     /// How many sections ahead the growth is measured.
@@ -90,10 +91,29 @@ pub struct Growth {
     pub factor: f64,
     /// Also cut where eq. (3) finds a boundary first (the earlier of the two).
     pub or_ratio: bool,
-    /// Discount the growth the areas have shown so far instead of a cone's: the exponent
-    /// `p = ln(a_k / a_{k/2}) / ln 2`, clamped to `0..=2`, replaces the cone's 2, so that a
-    /// blunt part whose sections stopped growing (a head) is not discounted as a cone.
-    pub adaptive: bool,
+    /// The growth the part shows by itself, discounted before comparing with `factor`.
+    pub discount: Discount,
+}
+
+/// How [`Growth`] discounts the growth a part shows by itself (`c_{k,j}` there).
+#[derive(Copy, Clone, Debug, PartialEq, Eq)]
+pub enum Discount {
+    /// A cone with its apex at section 0: `a_i` proportional to `i^2`.
+    Cone,
+    /// The growth the areas have shown so far: the exponent `p = ln(a_k / a_{k/2}) /
+    /// ln(k / (k/2))`, clamped to `0..=2`, replaces the cone's 2, so that a blunt part whose
+    /// sections stopped growing (a head) is not discounted as a cone. It is fooled where
+    /// the first sections are too large (the oblique planes over a rounded tip): then the
+    /// exponent is 0 and a tapered arm's own widening passes for a boundary.
+    Adaptive,
+    /// A taper: the radius `r = sqrt(a)` grows linearly at the slope it has shown in the base
+    /// window, from its narrowest section to `k` (0 where it did not grow). The prediction for
+    /// section `k + j` is `(mean r + slope * (k + j - centre))^2`, `centre` the middle of the
+    /// base window. It is exact for cones and truncated cones (tapered limbs), gives no
+    /// discount to a cylinder or a part that narrows (a head before its neck), and only looks
+    /// at the last `t + 1` sections, so oblique sections at a rounded tip do not matter past
+    /// them.
+    Taper,
 }
 
 impl Growth {
@@ -102,7 +122,7 @@ impl Growth {
         window: 6,
         factor: 1.6,
         or_ratio: true,
-        adaptive: true,
+        discount: Discount::Taper,
     };
 }
 
@@ -336,21 +356,35 @@ pub fn growth_boundary(areas: &[f64], t: usize, first_k: usize, g: &Growth) -> O
         }
         let base = w.iter().sum::<f64>() / w.len() as f64;
         // The growth exponent so far (2 for a cone, 0 for a cylinder), from the section half
-        // way to the tip; with `adaptive` off, always 2.
-        let exponent = if g.adaptive {
-            let h = (k / 2).max(1);
-            if h < k && ok(areas[h]) {
-                ((areas[k] / areas[h]).ln() / (k as f64 / h as f64).ln()).clamp(0.0, 2.0)
-            } else {
-                2.0
+        // way to the tip.
+        let exponent = match g.discount {
+            Discount::Adaptive => {
+                let h = (k / 2).max(1);
+                if h < k && ok(areas[h]) {
+                    ((areas[k] / areas[h]).ln() / (k as f64 / h as f64).ln()).clamp(0.0, 2.0)
+                } else {
+                    2.0
+                }
             }
-        } else {
-            2.0
+            Discount::Cone | Discount::Taper => 2.0,
         };
         // What a cone (or the growth seen so far) with its apex at section 0 gives for the
         // same base.
         let cone_base =
             (lo..=k).map(|i| (i as f64).powf(exponent)).sum::<f64>() / (k + 1 - lo) as f64;
+        // The taper: mean radius, slope from the narrowest section of the base window, and
+        // the window's centre.
+        let taper = (g.discount == Discount::Taper).then(|| {
+            let r = |i: usize| areas[i].sqrt();
+            let r_mean = (lo..=k).map(r).sum::<f64>() / (k + 1 - lo) as f64;
+            let narrowest = (lo..=k).fold(k, |m, i| if r(i) < r(m) { i } else { m });
+            let slope = if narrowest < k {
+                ((r(k) - r(narrowest)) / (k - narrowest) as f64).max(0.0)
+            } else {
+                0.0
+            };
+            (r_mean, slope, (lo + k) as f64 / 2.0)
+        });
         for j in 1..=window {
             if k + j + 1 >= n {
                 break;
@@ -359,12 +393,19 @@ pub fn growth_boundary(areas: &[f64], t: usize, first_k: usize, g: &Growth) -> O
             if !ok(a) || !ok(b) {
                 continue;
             }
-            let cone = ((k + j) as f64).powf(exponent) / cone_base;
+            let cone = match taper {
+                Some((r_mean, slope, centre)) => {
+                    let r = r_mean + slope * ((k + j) as f64 - centre);
+                    r * r / base
+                }
+                None => ((k + j) as f64).powf(exponent) / cone_base,
+            };
             if a.min(b) / base / cone > g.factor {
-                // The cut: the start of the largest single-section increase in the window.
+                // The cut: the start of the largest single-section increase up to the
+                // sections that showed the growth.
                 let mut best = k;
                 let mut best_r = f64::NEG_INFINITY;
-                for m in k..(k + window).min(n - 1) {
+                for m in k..=k + j {
                     if ok(areas[m]) && ok(areas[m + 1]) {
                         let r = areas[m + 1] / areas[m];
                         if r > best_r {
@@ -471,7 +512,7 @@ mod tests {
             window: 4,
             factor: 2.5,
             or_ratio: false,
-            adaptive: false,
+            discount: Discount::Cone,
         };
         let g = BoundaryOptions::PAPER.with_growth(Some(g4));
         let k = detect_boundary(&a, &g).expect("a boundary");
@@ -543,15 +584,47 @@ mod tests {
         a.extend([100.0; 6]);
         a.extend([210.0; 6]);
         let cone = Growth {
-            adaptive: false,
+            discount: Discount::Cone,
+            ..Growth::DEFAULT
+        };
+        let adaptive = Growth {
+            discount: Discount::Adaptive,
             ..Growth::DEFAULT
         };
         assert_eq!(growth_boundary(&a, 3, 4, &cone), None);
+        assert_eq!(growth_boundary(&a, 3, 4, &adaptive), Some(15));
+        // The taper sees the radius stop growing too.
         assert_eq!(growth_boundary(&a, 3, 4, &Growth::DEFAULT), Some(15));
         // A true cone still never triggers: its own exponent is 2.
         let c: Vec<f64> = (0..60).map(|k| (k * k) as f64 + 1e-9).collect();
+        assert_eq!(growth_boundary(&c, 3, 4, &adaptive), None);
         assert_eq!(growth_boundary(&c, 3, 4, &Growth::DEFAULT), None);
         // Nor does a cylinder.
+        assert_eq!(growth_boundary(&[3.0; 40], 3, 4, &adaptive), None);
         assert_eq!(growth_boundary(&[3.0; 40], 3, 4, &Growth::DEFAULT), None);
+    }
+
+    #[test]
+    fn taper_discount_follows_a_tapered_arm_past_oblique_tip_sections() {
+        // A rounded tip whose first planes cut obliquely (sections 1-3 too large), then a
+        // tapered arm (radius 0.26 growing by 0.015 a section) and the body from section 25.
+        let mut a = vec![0.03, 0.16, 0.11, 0.09];
+        a.extend((4..25).map(|i| (0.26 + 0.015 * (i - 4) as f64).powi(2)));
+        a.extend([0.85, 1.3, 1.9, 1.6, 1.6, 1.6]);
+        // The adaptive exponent comes from the oblique sections (none), so the arm's own
+        // widening passes for a boundary near the tip.
+        let adaptive = Growth {
+            discount: Discount::Adaptive,
+            ..Growth::DEFAULT
+        };
+        let early = growth_boundary(&a, 3, 4, &adaptive).expect("a boundary");
+        assert!(early < 15, "{early}");
+        // The taper follows the arm and cuts before the body's first section.
+        assert_eq!(growth_boundary(&a, 3, 4, &Growth::DEFAULT), Some(24));
+        // Truncated cones of any slope never trigger.
+        for slope in [0.0, 0.01, 0.05, 0.2] {
+            let t: Vec<f64> = (0..50).map(|i| (0.3 + slope * i as f64).powi(2)).collect();
+            assert_eq!(growth_boundary(&t, 3, 4, &Growth::DEFAULT), None, "{slope}");
+        }
     }
 }

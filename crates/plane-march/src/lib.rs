@@ -119,8 +119,8 @@ pub mod section;
 mod test_meshes;
 
 pub use boundary::{
-    BoundaryOptions, Growth, Neck, boundary_of, detect_boundary, growth_boundary, neck_boundary,
-    ratios, ratios_lag,
+    BoundaryOptions, Discount, Growth, Neck, boundary_of, detect_boundary, growth_boundary,
+    neck_boundary, ratios, ratios_lag,
 };
 pub use cut::{Cut, Part, cut_part, flood};
 pub use march::{CircleNormals, March, MarchOptions, Marcher, Sample, Skip, locate};
