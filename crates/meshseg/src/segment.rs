@@ -50,7 +50,8 @@
 //! | + necks as outer boundaries ([`Params::outer_necks`]; alone, before the line above: 0.1778; with the target fraction at 0.7, 0.75 and 0.8: 0.1706, 0.1702, 0.1711; Fish 0.254 to 0.227, Bust 0.435 to 0.413, Ant 0.091 to 0.080) | 0.170 |
 //! | + growth factor 1.6 instead of 1.75, re-swept with everything above (1.4: 0.1752, 1.5: 0.1683, 1.6: 0.1688, 1.65: 0.1688, 1.75: 0.1702, 2: 0.1781; at 1.6: Bearing 0.301 to 0.211, Fish 0.227 to 0.217; Chair 0.195 to 0.214, Table 0.109 to 0.133, Glasses 0.107 to 0.131; on the fixtures the starfish arms are cut earlier: starfish-pose 0.097 to 0.130) | 0.169 |
 //! | + the growth cut searched among the steps up to the sections that showed the growth (`a_{k+j+1}`) rather than the window's first `window - 1` steps, which could stop one step short of the jump | 0.168 |
-//! | + taper discount ([`plane_march::Discount::Taper`]) instead of the adaptive one: the radius goes on at the slope it showed over the last 4 sections. Over a rounded tip the first planes cut obliquely, so the first sections are too large, the adaptive exponent came out 0, and a tapered arm's own widening was cut near its tip (fixtures: starfish 0.055 to 0.047, starfish-pose 0.130 to 0.095). Chair 0.212 to 0.164, Bearing 0.211 to 0.173, Glasses 0.129 to 0.101, Vase 0.317 to 0.295; Table 0.133 to 0.149, Fish 0.216 to 0.229, Plier 0.051 to 0.059, Human 0.130 to 0.137, Ant 0.084 to 0.093. Factor sweep with it (and the earlier cut search): 1.5: 0.1642, 1.6: 0.1650, 1.75: 0.1733, 2: 0.1802 | **0.164** |
+//! | + taper discount ([`plane_march::Discount::Taper`]) instead of the adaptive one: the radius goes on at the slope it showed over the last 4 sections. Over a rounded tip the first planes cut obliquely, so the first sections are too large, the adaptive exponent came out 0, and a tapered arm's own widening was cut near its tip (fixtures: starfish 0.055 to 0.047, starfish-pose 0.130 to 0.095). Chair 0.212 to 0.164, Bearing 0.211 to 0.173, Glasses 0.129 to 0.101, Vase 0.317 to 0.295; Table 0.133 to 0.149, Fish 0.216 to 0.229, Plier 0.051 to 0.059, Human 0.130 to 0.137, Ant 0.084 to 0.093. Factor sweep with it (and the earlier cut search): 1.5: 0.1642, 1.6: 0.1650, 1.75: 0.1733, 2: 0.1802 | 0.164 |
+//! | + boundary refinement ([`Params::refine`], [`plane_march::refine`]): every boundary between two labels moves, within a band of half the boundary's radius, onto the cheapest cut by a minimum cut where concave edges are cheap. Every category better: Teddy 0.127 to 0.089, Vase 0.295 to 0.250, Bearing 0.173 to 0.148, Hand 0.145 to 0.125, Bird 0.081 to 0.064, Cup 0.126 to 0.114, Table 0.149 to 0.137, Mech 0.191 to 0.179, Bust 0.411 to 0.398. Sweeps (band, convex weight, max change, stay): band 0.75: 0.1515, 1: 0.1529; convex 0.05: 0.1509, 0.2: 0.1531; max change 1: 0.1512; stay 0.05: 0.1561, 0.2: 0.1619. Fixtures: mug 0.023-0.041 to 0.001-0.015, stick 0.063-0.082 to 0.053-0.067, plier 0.029-0.054 to 0.031-0.038, starfish 0.046-0.095 to 0.041-0.077 (starfish-coarse 0.055 to 0.076). The whole run stays at 17 s | **0.151** |
 //!
 //! Growth rule sweep (window, factor: RI error), first with the earlier, approximate cone
 //! discount `((k + j) / k)^2`: (4, 2.5) 0.219, (6, 2.5) 0.217, (8, 2.5) 0.217, (10, 2.5)
@@ -107,7 +108,9 @@
 //!   are separate segments.
 
 use mesh_core::{DVec3, FaceId, Topology, TopologyOptions, TriMesh, VertexId};
-use plane_march::{BoundaryOptions, CircleNormals, Growth, MarchOptions, NormalMode, select_path};
+use plane_march::{
+    BoundaryOptions, CircleNormals, Growth, MarchOptions, NormalMode, Refine, select_path,
+};
 use rayon::prelude::*;
 use ring_parts::{Extraction, Outcome, RingOptions, extract_part_in_field};
 
@@ -206,6 +209,12 @@ pub struct Params {
     ///
     /// Default value: `0.02`.
     pub large_part_section: f64,
+    /// Move every boundary between two labels onto the concave crease next to it
+    /// ([`plane_march::refine`], a minimum cut in a band around the planar cut). The paper
+    /// keeps the planar cut.
+    ///
+    /// Default value: `Some(Refine::DEFAULT)` (in [`Params::PAPER`]: `None`).
+    pub refine: Option<Refine>,
 }
 
 impl Params {
@@ -223,6 +232,7 @@ impl Params {
         min_target_fraction: 0.0,
         large_part_fraction: 0.5,
         large_part_section: 0.01,
+        refine: None,
     };
 
     /// The recommended parameters: the paper's, with backward normals, the boundary tested
@@ -230,8 +240,8 @@ impl Params {
     /// sections,
     /// the growth rule beside eq. (3), circle normals at blunt tips, merged fragments, outer
     /// parts cut at growth boundaries and necks, far targets only, lone feature points
-    /// marching to the farthest vertex and a higher feature prominence (see the module docs for why and the
-    /// measured effect of each).
+    /// marching to the farthest vertex, a higher feature prominence and boundaries refined
+    /// onto concave creases (see the module docs for why and the measured effect of each).
     pub const DEFAULT: Self = Self {
         features: mds_features::FeatureOptions::DEFAULT.with_min_protrusion(0.15),
         ring: RingOptions::PAPER.with_march(
@@ -255,6 +265,7 @@ impl Params {
         min_target_fraction: 0.75,
         large_part_fraction: 0.6,
         large_part_section: 0.02,
+        refine: Some(Refine::DEFAULT),
     };
 
     /// Sets [`Self::features`].
@@ -855,6 +866,12 @@ fn assign_labels(
     }
     if params.merge_fragments {
         merge_fragments(topo, &face_area, &mut labels);
+    }
+    if let Some(r) = &params.refine {
+        plane_march::refine_labels(mesh, topo, &mut labels, r);
+        if params.merge_fragments {
+            merge_fragments(topo, &face_area, &mut labels);
+        }
     }
     (labels, next)
 }

@@ -18,12 +18,13 @@ fn ri_error(name: &str, params: &Params) -> (f64, u32) {
     (ri, seg.num_labels)
 }
 
-/// The target. Not met yet (measured with `Params::DEFAULT` on 2026-12-13: mug
-/// 0.024-0.041 and plier-pose, -noise, -coarse, -fine 0.031-0.048 pass; starfish 0.053-0.130
-/// (the arms are cut a little off the generator's boundary, most in the posed one; with the
-/// growth factor at 1.75 instead of 1.6: 0.043-0.097), stick 0.063-0.082 (the head is cut
-/// with its neck, the arms a little out from the armpits), plier 0.054); run with
-/// `cargo test -p meshseg --release --test fixtures -- --ignored` to see the current values.
+/// The target. Not met yet (measured with `Params::DEFAULT` on 2026-12-13, with the
+/// taper discount and boundary refinement: mug 0.001-0.015 and plier 0.031-0.038 pass on
+/// every variant; starfish 0.041-0.077 (starfish and -fine pass; the posed arms' creases are
+/// slanted further than the refinement band reaches, the coarse one is refined past its
+/// crease), stick 0.053-0.067 (the tops of the legs bulge out of the torso's sides, beyond
+/// the band); run with `cargo test -p meshseg --release --test fixtures -- --ignored` to see
+/// the current values.
 #[test]
 #[ignore = "target not met yet: RI error under 0.05 on every fixture"]
 fn fixtures_match_their_ground_truth() {

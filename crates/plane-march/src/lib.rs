@@ -105,14 +105,16 @@
 //! one section instead of 8 gives 0.2149 there.
 //!
 //! ## Dependencies
-//! Only `mesh-core` (mesh, ids, topology), `tracing` and `thiserror`: the stages are plain
+//! `mesh-core` (mesh, ids, topology), `tracing` and `thiserror`: the stages are plain
 //! geometry on the indexed face set, and geodesics come in as polylines so that this crate does
-//! not depend on how they were computed.
+//! not depend on how they were computed. `petgraph` for the maximum flow of [`refine`] (its
+//! Dinic takes `f64` capacities; a well-kept crate rather than a hand-written flow).
 
 pub mod boundary;
 pub mod cut;
 pub mod march;
 pub mod path;
+pub mod refine;
 pub mod section;
 
 #[cfg(test)]
@@ -127,6 +129,7 @@ pub use march::{CircleNormals, March, MarchOptions, Marcher, Sample, Skip, locat
 pub use path::{
     NormalMode, marching_normals, normals_with, polyline_length, resample, straightness,
 };
+pub use refine::{Refine, refine_labels};
 pub use section::{CrossSection, LevelLoop, Plane, SectionTracer, polygon_area, vector_area};
 
 /// Errors of the marching stages.

@@ -1,0 +1,447 @@
+//! Boundary refinement: a planar cut moved onto the concave crease next to it.
+//!
+//! The marching plane cuts where the section starts to grow, perpendicular to the part's
+//! axis. Where a part meets the body the surface usually folds along a concave crease, and
+//! people cut there (the minima rule of part perception): along a slanted arm the crease is
+//! slanted too, at a hip it climbs the sides, so the plane misses part of it. This is not in
+//! the paper.
+//!
+//! [`refine_labels`] takes every boundary between two labels and lets the faces within a band
+//! around it change sides so that the boundary runs where cutting is cheapest, by a minimum
+//! cut on the faces' dual graph (as in Katz and Tal's fuzzy-cut decomposition, 2003):
+//!
+//! - Every edge between two faces of the pair costs its length times
+//!   `1 / (1 + d / mean(d))`, where `d = eta * (1 - cos(angle between the face normals))` and
+//!   `eta` is 1 on a concave edge and [`Refine::convex`] on a convex one; `mean(d)` is over the
+//!   band. Concave creases are cheap, flat and convex surface dear.
+//! - The band is the faces of the two labels within a geodesic distance (along face
+//!   centroids) of [`Refine::band`] times the boundary's radius (its length over `2 pi`) from
+//!   the boundary. Faces outside the band keep their label: they are the flow's source (the
+//!   part's side) and sink (the other side).
+//! - The maximum flow is petgraph's Dinic ([`petgraph::algo::dinics`]); the faces reachable
+//!   from the source in the residual graph take the part's label.
+//!
+//! Since the old boundary is one of the cuts considered, the new one is never dearer (with
+//! [`Refine::stay`], a cost for every face that changes sides, counted in). A pair
+//! is left as it is when either side has no face outside the band (a part too small for its
+//! band) or the refined part's area differs from the old by more than
+//! [`Refine::max_change`] of it.
+//!
+//! ## Dependencies
+//! `petgraph` for the maximum flow: a well-kept graph crate whose `dinics` takes `f64`
+//! capacities, so edge costs need no rounding.
+
+use mesh_core::{FaceId, Topology, TriMesh};
+use petgraph::graph::{DiGraph, NodeIndex};
+use petgraph::visit::EdgeRef;
+use std::cmp::Ordering;
+use std::collections::{BTreeMap, BTreeSet, BinaryHeap};
+
+/// Options of [`refine_labels`].
+#[derive(Copy, Clone, Debug, PartialEq)]
+pub struct Refine {
+    /// The band's half width, as a fraction of the boundary's radius (its length over
+    /// `2 pi`).
+    ///
+    /// Default value: `0.5`.
+    pub band: f64,
+    /// The weight of a convex edge's angle relative to a concave one's (Katz and Tal's `eta`).
+    ///
+    /// Default value: `0.1`.
+    pub convex: f64,
+    /// A refinement that changes the part's area by more than this fraction of it is not
+    /// taken.
+    ///
+    /// Default value: `0.5`.
+    pub max_change: f64,
+    /// Each face of the band pays `stay * sqrt(2 * its area)` (about its edge length times
+    /// `stay`) for changing sides, so that where all cuts cost the same (along a plain tube)
+    /// the boundary stays where it was instead of moving to the end of the band.
+    ///
+    /// Default value: `0` (measured worse on the benchmark, see `meshseg`'s module docs).
+    pub stay: f64,
+}
+
+impl Refine {
+    /// The recommended values (see `meshseg`'s module docs for the measured effect).
+    pub const DEFAULT: Self = Self {
+        band: 0.5,
+        convex: 0.1,
+        max_change: 0.5,
+        stay: 0.0,
+    };
+
+    /// Sets [`Self::band`].
+    pub const fn with_band(mut self, band: f64) -> Self {
+        self.band = band;
+        self
+    }
+    /// Sets [`Self::convex`].
+    pub const fn with_convex(mut self, convex: f64) -> Self {
+        self.convex = convex;
+        self
+    }
+    /// Sets [`Self::stay`].
+    pub const fn with_stay(mut self, stay: f64) -> Self {
+        self.stay = stay;
+        self
+    }
+    /// Sets [`Self::max_change`].
+    pub const fn with_max_change(mut self, max_change: f64) -> Self {
+        self.max_change = max_change;
+        self
+    }
+}
+
+impl Default for Refine {
+    fn default() -> Self {
+        Self::DEFAULT
+    }
+}
+
+/// Refines every boundary between two labels (see the module docs), pair by pair in
+/// ascending order of the two labels. The lower label is the flow's source; among cuts of
+/// equal cost the one nearest the source is taken, so along a plain tube (with
+/// [`Refine::stay`] 0) the higher label (for the body, label 0, a part) takes the band.
+/// Returns how many boundaries changed.
+pub fn refine_labels(
+    mesh: &TriMesh,
+    topo: &Topology,
+    labels: &mut [u32],
+    options: &Refine,
+) -> usize {
+    let nf = mesh.num_faces().min(labels.len());
+    if nf == 0 {
+        return 0;
+    }
+    let normals = mesh.face_normals();
+    let centroids = mesh.face_centroids();
+    let areas = mesh.face_areas();
+    // The label pairs that touch, with their boundary length.
+    let mut pairs: BTreeSet<(u32, u32)> = BTreeSet::new();
+    for e in 0..topo.num_edges() {
+        let [f, g] = topo.edge_faces_raw()[e];
+        if f == u32::MAX || g == u32::MAX {
+            continue;
+        }
+        let (a, b) = (labels[f as usize], labels[g as usize]);
+        if a != b {
+            pairs.insert((a.min(b), a.max(b)));
+        }
+    }
+    let mut changed = 0;
+    for (l, m) in pairs {
+        if refine_pair(
+            mesh,
+            topo,
+            labels,
+            (l, m),
+            &normals,
+            &centroids,
+            &areas,
+            options,
+        ) {
+            changed += 1;
+        }
+    }
+    changed
+}
+
+/// A face in the Dijkstra queue (smallest distance first, then lowest face).
+#[derive(Copy, Clone, PartialEq)]
+struct Queued(f64, u32);
+impl Eq for Queued {}
+impl Ord for Queued {
+    fn cmp(&self, o: &Self) -> Ordering {
+        o.0.total_cmp(&self.0).then(o.1.cmp(&self.1))
+    }
+}
+impl PartialOrd for Queued {
+    fn partial_cmp(&self, o: &Self) -> Option<Ordering> {
+        Some(self.cmp(o))
+    }
+}
+
+#[allow(clippy::too_many_arguments)]
+fn refine_pair(
+    mesh: &TriMesh,
+    topo: &Topology,
+    labels: &mut [u32],
+    (l, m): (u32, u32),
+    normals: &[mesh_core::DVec3],
+    centroids: &[mesh_core::DVec3],
+    areas: &[f64],
+    options: &Refine,
+) -> bool {
+    let in_pair = |f: u32| f != u32::MAX && (labels[f as usize] == l || labels[f as usize] == m);
+    let edge_len = |e: usize| {
+        let [a, b] = topo.edges()[e];
+        (mesh.position(mesh_core::VertexId(a)) - mesh.position(mesh_core::VertexId(b))).length()
+    };
+    // The boundary: its faces (distance 0) and length.
+    let mut length = 0.0;
+    let mut dist: BTreeMap<u32, f64> = BTreeMap::new();
+    let mut heap = BinaryHeap::new();
+    for e in 0..topo.num_edges() {
+        let [f, g] = topo.edge_faces_raw()[e];
+        if !in_pair(f) || !in_pair(g) || labels[f as usize] == labels[g as usize] {
+            continue;
+        }
+        length += edge_len(e);
+        for x in [f, g] {
+            if dist.insert(x, 0.0).is_none() {
+                heap.push(Queued(0.0, x));
+            }
+        }
+    }
+    if length <= 0.0 {
+        return false;
+    }
+    let width = options.band * length / std::f64::consts::TAU;
+    // The band: faces of the pair within `width` of the boundary.
+    let mut band: BTreeSet<u32> = BTreeSet::new();
+    while let Some(Queued(d, f)) = heap.pop() {
+        if d > dist[&f] || !band.insert(f) {
+            continue;
+        }
+        for g in topo.face_neighbors(FaceId(f)) {
+            if !in_pair(g.0) {
+                continue;
+            }
+            let nd = d + (centroids[f as usize] - centroids[g.to_usize()]).length();
+            if nd <= width && dist.get(&g.0).is_none_or(|&od| nd < od) {
+                dist.insert(g.0, nd);
+                heap.push(Queued(nd, g.0));
+            }
+        }
+    }
+    let band: Vec<u32> = band.into_iter().collect();
+    let index: BTreeMap<u32, usize> = band.iter().enumerate().map(|(i, &f)| (f, i)).collect();
+    // Edge angles: d = eta (1 - cos) per dual edge touching the band.
+    let angular = |f: u32, g: u32| {
+        let (nf, ng) = (normals[f as usize], normals[g as usize]);
+        let cos = nf.dot(ng).clamp(-1.0, 1.0);
+        let concave = (centroids[g as usize] - centroids[f as usize]).dot(nf) > 0.0;
+        let eta = if concave { 1.0 } else { options.convex };
+        eta * (1.0 - cos)
+    };
+    // (from, to, length, d): to is a band index, or `source` / `sink`.
+    let (source, sink) = (band.len(), band.len() + 1);
+    let mut arcs: Vec<(usize, usize, f64, f64)> = Vec::new();
+    let (mut to_source, mut to_sink) = (false, false);
+    for (i, &f) in band.iter().enumerate() {
+        for (k, g) in topo.face_neighbors(FaceId(f)).into_iter().enumerate() {
+            if !in_pair(g.0) {
+                continue;
+            }
+            let e = topo.face_edges(FaceId(f))[k].to_usize();
+            let (len, d) = (edge_len(e), angular(f, g.0));
+            match index.get(&g.0) {
+                Some(&j) if i < j => arcs.push((i, j, len, d)),
+                Some(_) => {}
+                None if labels[g.to_usize()] == l => {
+                    to_source = true;
+                    arcs.push((source, i, len, d));
+                }
+                None => {
+                    to_sink = true;
+                    arcs.push((i, sink, len, d));
+                }
+            }
+        }
+    }
+    if !to_source || !to_sink {
+        return false;
+    }
+    let mean_d = arcs.iter().map(|a| a.3).sum::<f64>() / arcs.len() as f64;
+    let cost = |len: f64, d: f64| {
+        if mean_d > 0.0 {
+            len / (1.0 + d / mean_d)
+        } else {
+            len
+        }
+    };
+    let mut graph: DiGraph<(), f64> = DiGraph::with_capacity(band.len() + 2, 2 * arcs.len());
+    for _ in 0..band.len() + 2 {
+        graph.add_node(());
+    }
+    // Staying costs nothing, changing sides `stay * sqrt(2 area)`.
+    if options.stay > 0.0 {
+        for (i, &f) in band.iter().enumerate() {
+            let c = options.stay * (2.0 * areas[f as usize]).sqrt();
+            if c > 0.0 {
+                if labels[f as usize] == l {
+                    graph.add_edge(NodeIndex::new(source), NodeIndex::new(i), c);
+                } else {
+                    graph.add_edge(NodeIndex::new(i), NodeIndex::new(sink), c);
+                }
+            }
+        }
+    }
+    for &(a, b, len, d) in &arcs {
+        let c = cost(len, d);
+        graph.add_edge(NodeIndex::new(a), NodeIndex::new(b), c);
+        if a != source && b != sink {
+            graph.add_edge(NodeIndex::new(b), NodeIndex::new(a), c);
+        }
+    }
+    let (_, flows) = petgraph::algo::dinics(&graph, NodeIndex::new(source), NodeIndex::new(sink));
+    // The source side: reachable through arcs with capacity left.
+    let max_cap = graph.edge_weights().fold(0.0f64, |a, &c| a.max(c));
+    let eps = 1e-12 * max_cap.max(f64::MIN_POSITIVE);
+    let mut reached = vec![false; band.len() + 2];
+    reached[source] = true;
+    let mut stack = vec![NodeIndex::new(source)];
+    while let Some(u) = stack.pop() {
+        for e in graph.edges_directed(u, petgraph::Direction::Outgoing) {
+            let v = e.target();
+            if !reached[v.index()] && *e.weight() - flows[e.id().index()] > eps {
+                reached[v.index()] = true;
+                stack.push(v);
+            }
+        }
+        for e in graph.edges_directed(u, petgraph::Direction::Incoming) {
+            let v = e.source();
+            if !reached[v.index()] && flows[e.id().index()] > eps {
+                reached[v.index()] = true;
+                stack.push(v);
+            }
+        }
+    }
+    // The part's area before and after.
+    let (mut before, mut after) = (0.0, 0.0);
+    let mut outside = 0.0;
+    for f in 0..labels.len() {
+        if labels[f] == l && !index.contains_key(&(f as u32)) {
+            outside += areas[f];
+        }
+    }
+    for (i, &f) in band.iter().enumerate() {
+        if labels[f as usize] == l {
+            before += areas[f as usize];
+        }
+        if reached[i] {
+            after += areas[f as usize];
+        }
+    }
+    let (before, after) = (before + outside, after + outside);
+    if (after - before).abs() > options.max_change * before {
+        return false;
+    }
+    let mut any = false;
+    for (i, &f) in band.iter().enumerate() {
+        let new = if reached[i] { l } else { m };
+        if labels[f as usize] != new {
+            labels[f as usize] = new;
+            any = true;
+        }
+    }
+    any
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use mesh_core::DVec3;
+    use std::f64::consts::TAU;
+
+    /// A closed surface of revolution of the profile `(r, z)` (first and last point on the
+    /// axis), `seg` segments around.
+    fn revolve(profile: &[(f64, f64)], seg: usize) -> TriMesh {
+        let n = profile.len();
+        let mut p = vec![DVec3::new(0.0, 0.0, profile[0].1)];
+        for &(r, z) in &profile[1..n - 1] {
+            for i in 0..seg {
+                let a = TAU * i as f64 / seg as f64;
+                p.push(DVec3::new(r * a.cos(), r * a.sin(), z));
+            }
+        }
+        let top = p.len() as u32;
+        p.push(DVec3::new(0.0, 0.0, profile[n - 1].1));
+        let id = |k: usize, i: usize| (1 + k * seg + i % seg) as u32;
+        let rings = n - 2;
+        let mut f = Vec::new();
+        for i in 0..seg {
+            f.push([0, id(0, i + 1), id(0, i)]);
+            f.push([top, id(rings - 1, i), id(rings - 1, i + 1)]);
+        }
+        for k in 0..rings - 1 {
+            for i in 0..seg {
+                f.push([id(k, i), id(k, i + 1), id(k + 1, i + 1)]);
+                f.push([id(k, i), id(k + 1, i + 1), id(k + 1, i)]);
+            }
+        }
+        TriMesh::new(p, f).unwrap()
+    }
+
+    #[test]
+    fn a_cut_near_a_crease_moves_onto_it() {
+        // A wide drum (r = 1, z 0..1) with a thin arm (r = 0.3) standing on its top: a
+        // concave crease where the arm meets the drum's top at z = 1.
+        let mut profile = vec![(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.65, 1.0), (0.3, 1.0)];
+        profile.extend((1..=20).map(|k| (0.3, 1.0 + 0.1 * k as f64)));
+        profile.push((0.0, 3.0));
+        let mesh = revolve(&profile, 32);
+        let topo = Topology::new(&mesh).unwrap();
+        let on_arm: Vec<bool> = (0..mesh.num_faces())
+            .map(|f| {
+                let c = mesh.face_centroid(FaceId::new(f));
+                c.z > 1.0 + 1e-9
+            })
+            .collect();
+        // The planar cut one ring (0.1) above the crease; the band reaches 0.15.
+        let mut labels: Vec<u32> = (0..mesh.num_faces())
+            .map(|f| u32::from(mesh.face_centroid(FaceId::new(f)).z > 1.1))
+            .collect();
+        let wrong_before = (0..labels.len())
+            .filter(|&f| (labels[f] == 1) != on_arm[f])
+            .count();
+        assert_eq!(wrong_before, 64, "one ring of the arm on the drum's side");
+        let changed = refine_labels(&mesh, &topo, &mut labels, &Refine::DEFAULT);
+        assert_eq!(changed, 1);
+        for f in 0..labels.len() {
+            assert_eq!(labels[f] == 1, on_arm[f], "face {f}");
+        }
+        // From the other side too: the cut one ring down on the drum's top (r 0.65).
+        let mut labels: Vec<u32> = (0..mesh.num_faces())
+            .map(|f| {
+                let c = mesh.face_centroid(FaceId::new(f));
+                u32::from(c.z > 1.0 + 1e-9 || c.truncate().length() < 0.6)
+            })
+            .collect();
+        refine_labels(&mesh, &topo, &mut labels, &Refine::DEFAULT);
+        for f in 0..labels.len() {
+            assert_eq!(labels[f] == 1, on_arm[f], "face {f}");
+        }
+        // Refining again changes nothing.
+        assert_eq!(
+            refine_labels(&mesh, &topo, &mut labels, &Refine::DEFAULT),
+            0
+        );
+    }
+
+    #[test]
+    fn small_parts_and_single_labels_are_left_alone() {
+        let mut profile = vec![(0.0, 0.0)];
+        profile.extend((0..=10).map(|k| (0.5, 0.2 * k as f64)));
+        profile.push((0.0, 2.0));
+        let mesh = revolve(&profile, 16);
+        let topo = Topology::new(&mesh).unwrap();
+        // One label: nothing to refine.
+        let mut labels = vec![0u32; mesh.num_faces()];
+        assert_eq!(
+            refine_labels(&mesh, &topo, &mut labels, &Refine::DEFAULT),
+            0
+        );
+        assert!(labels.iter().all(|&l| l == 0));
+        // A one-face part: its band covers it, so it stays as it is.
+        labels[5] = 1;
+        let before = labels.clone();
+        assert_eq!(
+            refine_labels(&mesh, &topo, &mut labels, &Refine::DEFAULT),
+            0
+        );
+        assert_eq!(labels, before);
+        assert_eq!(refine_labels(&mesh, &topo, &mut [], &Refine::DEFAULT), 0);
+    }
+}
