@@ -21,8 +21,8 @@ fn ri_error(name: &str, params: &Params) -> (f64, u32) {
 /// The target. Not met yet (measured with `Params::DEFAULT` on 2026-12-13, with the
 /// taper discount and boundary refinement: mug 0.001-0.015 and plier 0.031-0.038 pass on
 /// every variant; starfish 0.041-0.077 (starfish and -fine pass; the posed arms' creases are
-/// slanted further than the refinement band reaches, the coarse one is refined past its
-/// crease), stick 0.053-0.067 (the tops of the legs bulge out of the torso's sides, beyond
+/// slanted further than the refinement band reaches; on the coarse one the refined cuts move
+/// towards the narrower arms, and one arm is split at its tip), stick 0.053-0.067 (the tops of the legs bulge out of the torso's sides, beyond
 /// the band); run with `cargo test -p meshseg --release --test fixtures -- --ignored` to see
 /// the current values.
 #[test]
