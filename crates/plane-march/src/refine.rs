@@ -15,9 +15,11 @@
 //!   `eta` is 1 on a concave edge and [`Refine::convex`] on a convex one; `mean(d)` is over the
 //!   band. Concave creases are cheap, flat and convex surface dear.
 //! - The band is the faces of the two labels within a geodesic distance (along face
-//!   centroids) of [`Refine::band`] times the boundary's radius (its length over `2 pi`) from
-//!   the boundary. Faces outside the band keep their label: they are the flow's source (the
-//!   part's side) and sink (the other side).
+//!   centroids) of the boundary: [`Refine::band`] times the boundary's radius (its length
+//!   over `2 pi`) on the side of smaller area (the part), [`Refine::body_band`] times it on
+//!   the larger side (the body). The marching plane cuts where the sections start to widen,
+//!   so the crease is on the body's side. Faces outside the band keep their label: they are
+//!   the flow's source and sink.
 //! - The maximum flow is petgraph's Dinic ([`petgraph::algo::dinics`]); the faces reachable
 //!   from the source in the residual graph take the part's label.
 //!
@@ -43,8 +45,15 @@ pub struct Refine {
     /// The band's half width, as a fraction of the boundary's radius (its length over
     /// `2 pi`).
     ///
+    /// On the side of the boundary with the smaller area (the part).
+    ///
     /// Default value: `0.5`.
     pub band: f64,
+    /// The band's half width on the side with the larger area (the body), as a fraction of
+    /// the boundary's radius.
+    ///
+    /// Default value: `1.0`.
+    pub body_band: f64,
     /// The weight of a convex edge's angle relative to a concave one's (Katz and Tal's `eta`).
     ///
     /// Default value: `0.1`.
@@ -66,6 +75,7 @@ impl Refine {
     /// The recommended values (see `meshseg`'s module docs for the measured effect).
     pub const DEFAULT: Self = Self {
         band: 0.5,
+        body_band: 1.0,
         convex: 0.1,
         max_change: 0.5,
         stay: 0.0,
@@ -74,6 +84,11 @@ impl Refine {
     /// Sets [`Self::band`].
     pub const fn with_band(mut self, band: f64) -> Self {
         self.band = band;
+        self
+    }
+    /// Sets [`Self::body_band`].
+    pub const fn with_body_band(mut self, body_band: f64) -> Self {
+        self.body_band = body_band;
         self
     }
     /// Sets [`Self::convex`].
@@ -197,8 +212,25 @@ fn refine_pair(
     if length <= 0.0 {
         return false;
     }
-    let width = options.band * length / std::f64::consts::TAU;
-    // The band: faces of the pair within `width` of the boundary.
+    // The band: faces of the pair within the side's width of the boundary.
+    let radius = length / std::f64::consts::TAU;
+    let (mut area_l, mut area_m) = (0.0, 0.0);
+    for f in 0..labels.len() {
+        if labels[f] == l {
+            area_l += areas[f];
+        } else if labels[f] == m {
+            area_m += areas[f];
+        }
+    }
+    let body = if area_l >= area_m { l } else { m };
+    let width = |f: usize| {
+        radius
+            * if labels[f] == body {
+                options.body_band
+            } else {
+                options.band
+            }
+    };
     let mut band: BTreeSet<u32> = BTreeSet::new();
     while let Some(Queued(d, f)) = heap.pop() {
         if d > dist[&f] || !band.insert(f) {
@@ -209,7 +241,7 @@ fn refine_pair(
                 continue;
             }
             let nd = d + (centroids[f as usize] - centroids[g.to_usize()]).length();
-            if nd <= width && dist.get(&g.0).is_none_or(|&od| nd < od) {
+            if nd <= width(g.to_usize()) && dist.get(&g.0).is_none_or(|&od| nd < od) {
                 dist.insert(g.0, nd);
                 heap.push(Queued(nd, g.0));
             }
@@ -389,7 +421,8 @@ mod tests {
                 c.z > 1.0 + 1e-9
             })
             .collect();
-        // The planar cut one ring (0.1) above the crease; the band reaches 0.15.
+        // The planar cut one ring (0.1) above the crease; the band reaches 0.15 up the arm
+        // and 0.3 towards the drum.
         let mut labels: Vec<u32> = (0..mesh.num_faces())
             .map(|f| u32::from(mesh.face_centroid(FaceId::new(f)).z > 1.1))
             .collect();
