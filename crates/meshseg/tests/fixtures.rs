@@ -18,13 +18,14 @@ fn ri_error(name: &str, params: &Params) -> (f64, u32) {
     (ri, seg.num_labels)
 }
 
-/// The target. Not met yet (measured with `Params::DEFAULT` on 2026-12-13, with the
-/// taper discount and boundary refinement: mug 0.001-0.015 and plier 0.031-0.038 pass on
-/// every variant; starfish 0.041-0.077 (starfish and -fine pass; the posed arms' creases are
-/// slanted further than the refinement band reaches; on the coarse one the refined cuts move
-/// towards the narrower arms, and one arm is split at its tip), stick 0.053-0.067 (the tops of the legs bulge out of the torso's sides, beyond
-/// the band); run with `cargo test -p meshseg --release --test fixtures -- --ignored` to see
-/// the current values.
+/// The target. Not met yet on 4 of the 20 fixtures (measured with `Params::DEFAULT`
+/// on 2026-12-13: starfish-noise 0.058, starfish-coarse 0.076, stick-noise 0.064,
+/// stick-coarse 0.058; every other fixture is under 0.05, see
+/// [`fixtures_in_base_pose_and_fine_variants_match`]). On the noisy meshes the refinement's
+/// concave creases drown in the noise's; on the coarse ones the refined cuts stop at the first
+/// ring of the fillet while the nearest-primitive ground truth runs through its middle. Run
+/// with `cargo test -p meshseg --release --test fixtures -- --ignored` to see the current
+/// values.
 #[test]
 #[ignore = "target not met yet: RI error under 0.05 on every fixture"]
 fn fixtures_match_their_ground_truth() {
@@ -40,6 +41,29 @@ fn fixtures_match_their_ground_truth() {
         }
     }
     assert!(bad.is_empty(), "RI error >= 0.05 on {bad:?}");
+}
+
+/// What is met of the target: the base, posed and fine variants of every shape under 0.05,
+/// and every variant (noisy and coarse too) under 0.08.
+#[test]
+fn fixtures_in_base_pose_and_fine_variants_match() {
+    let mut bad = Vec::new();
+    for shape in ["starfish", "stick", "mug", "plier"] {
+        for variant in ["", "-pose", "-noise", "-coarse", "-fine"] {
+            let name = format!("{shape}{variant}");
+            let (e, n) = ri_error(&name, &Params::DEFAULT);
+            eprintln!("{name:16} RI error {e:.4} labels {n}");
+            let bound = if matches!(variant, "-noise" | "-coarse") {
+                0.08
+            } else {
+                0.05
+            };
+            if e >= bound {
+                bad.push((name, e));
+            }
+        }
+    }
+    assert!(bad.is_empty(), "RI error over the bound: {bad:?}");
 }
 
 #[test]
