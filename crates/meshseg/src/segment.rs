@@ -52,7 +52,8 @@
 //! | + the growth cut searched among the steps up to the sections that showed the growth (`a_{k+j+1}`) rather than the window's first `window - 1` steps, which could stop one step short of the jump | 0.168 |
 //! | + taper discount ([`plane_march::Discount::Taper`]) instead of the adaptive one: the radius goes on at the slope it showed over the last 4 sections. Over a rounded tip the first planes cut obliquely, so the first sections are too large, the adaptive exponent came out 0, and a tapered arm's own widening was cut near its tip (fixtures: starfish 0.055 to 0.047, starfish-pose 0.130 to 0.095). Chair 0.212 to 0.164, Bearing 0.211 to 0.173, Glasses 0.129 to 0.101, Vase 0.317 to 0.295; Table 0.133 to 0.149, Fish 0.216 to 0.229, Plier 0.051 to 0.059, Human 0.130 to 0.137, Ant 0.084 to 0.093. Factor sweep with it (and the earlier cut search): 1.5: 0.1642, 1.6: 0.1650, 1.75: 0.1733, 2: 0.1802 | 0.164 |
 //! | + boundary refinement ([`Params::refine`], [`plane_march::refine`]): every boundary between two labels moves, within a band of half the boundary's radius, onto the cheapest cut by a minimum cut where concave edges are cheap. Every category better: Teddy 0.127 to 0.089, Vase 0.295 to 0.250, Bearing 0.173 to 0.148, Hand 0.145 to 0.125, Bird 0.081 to 0.064, Cup 0.126 to 0.114, Table 0.149 to 0.137, Mech 0.191 to 0.179, Bust 0.411 to 0.398. Sweeps (band, convex weight, max change, stay): band 0.75: 0.1515, 1: 0.1529; convex 0.05: 0.1509, 0.2: 0.1531; max change 1: 0.1512; stay 0.05: 0.1561, 0.2: 0.1619. Fixtures: mug 0.023-0.041 to 0.001-0.015, stick 0.063-0.082 to 0.053-0.067, plier 0.029-0.054 to 0.031-0.038, starfish 0.046-0.095 to 0.041-0.077 (starfish-coarse 0.055 to 0.076). The whole run stays at 17 s | 0.151 |
-//! | + a wider band on the body's side ([`plane_march::Refine::body_band`] 1 against 0.5 on the part's): the plane cuts where the widening starts, so the crease lies towards the body (body band 1.25: 0.1467; part band 0.25 with body band 1: 0.1465, with 1.25: 0.1500). Chair 0.161 to 0.142, Mech 0.179 to 0.167, Airplane 0.151 to 0.140, Fourleg 0.203 to 0.192, Human 0.130 to 0.121, Armadillo 0.170 to 0.161; Bust 0.398 to 0.404, Hand 0.125 to 0.127, Table 0.137 to 0.139. Fixtures: starfish-pose 0.077 to 0.044, stick 0.053-0.067 to 0.036-0.064, mug to 0.001-0.011. Tried and not taken: a stronger concave weight (`1 + s d / mean(d)`, s = 2: 0.1517, 4: 0.1532, before this line), face normals smoothed over 2 or 5 rings (0.1468, 0.1484) and edge costs divided by their distance from the boundary's axis (0.1453, but starfish-noise 0.058 to 0.081) | **0.146** |
+//! | + a wider band on the body's side ([`plane_march::Refine::body_band`] 1 against 0.5 on the part's): the plane cuts where the widening starts, so the crease lies towards the body (body band 1.25: 0.1467; part band 0.25 with body band 1: 0.1465, with 1.25: 0.1500). Chair 0.161 to 0.142, Mech 0.179 to 0.167, Airplane 0.151 to 0.140, Fourleg 0.203 to 0.192, Human 0.130 to 0.121, Armadillo 0.170 to 0.161; Bust 0.398 to 0.404, Hand 0.125 to 0.127, Table 0.137 to 0.139. Fixtures: starfish-pose 0.077 to 0.044, stick 0.053-0.067 to 0.036-0.064, mug to 0.001-0.011. Tried and not taken: a stronger concave weight (`1 + s d / mean(d)`, s = 2: 0.1517, 4: 0.1532, before this line), face normals smoothed over 2 or 5 rings (0.1468, 0.1484) and edge costs divided by their distance from the boundary's axis (0.1453, but starfish-noise 0.058 to 0.081) | 0.146 |
+//! | + parts cut along flat sections dropped ([`Params::min_compactness`] 0.2): the section's isoperimetric quotient below 0.2 means the plane crossed a slab (a cup's wall: Cup 0.110 to 0.096). Sweep: 0.05: 0.1459 (no change), 0.1: 0.1450, 0.2: 0.1450, 0.25: 0.1436 (Table 0.139 to 0.108: table tops cut at their corners), 0.3: 0.1445 (Bird 0.058 to 0.077: wings are flat), 0.4: 0.1507. 0.2 is the middle of the range where no category loses, rather than the best value, whose margin to the birds' wings is small | **0.145** |
 //!
 //! Growth rule sweep (window, factor: RI error), first with the earlier, approximate cone
 //! discount `((k + j) / k)^2`: (4, 2.5) 0.219, (6, 2.5) 0.217, (8, 2.5) 0.217, (10, 2.5)
@@ -210,6 +211,14 @@ pub struct Params {
     ///
     /// Default value: `0.02`.
     pub large_part_section: f64,
+    /// A feature point's part is dropped when a section it was cut along has an isoperimetric
+    /// quotient (`4 pi area / perimeter^2`, [`plane_march::CrossSection::compactness`]) below
+    /// this: a long thin section crosses a slab (a table top cut off at its corner, a cup's
+    /// wall), not the root of a salient part. Outer parts are not tested. The paper has no
+    /// such rule (`0`).
+    ///
+    /// Default value: `0.2` (in [`Params::PAPER`]: `0`).
+    pub min_compactness: f64,
     /// Move every boundary between two labels onto the concave crease next to it
     /// ([`plane_march::refine`], a minimum cut in a band around the planar cut). The paper
     /// keeps the planar cut.
@@ -233,6 +242,7 @@ impl Params {
         min_target_fraction: 0.0,
         large_part_fraction: 0.5,
         large_part_section: 0.01,
+        min_compactness: 0.0,
         refine: None,
     };
 
@@ -266,6 +276,7 @@ impl Params {
         min_target_fraction: 0.75,
         large_part_fraction: 0.6,
         large_part_section: 0.02,
+        min_compactness: 0.2,
         refine: Some(Refine::DEFAULT),
     };
 
@@ -323,6 +334,16 @@ impl Params {
     /// Sets [`Self::min_own_fraction`].
     pub const fn with_min_own_fraction(mut self, f: f64) -> Self {
         self.min_own_fraction = f;
+        self
+    }
+    /// Sets [`Self::min_compactness`].
+    pub const fn with_min_compactness(mut self, c: f64) -> Self {
+        self.min_compactness = c;
+        self
+    }
+    /// Sets [`Self::refine`].
+    pub const fn with_refine(mut self, refine: Option<Refine>) -> Self {
+        self.refine = refine;
         self
     }
 }
@@ -395,6 +416,8 @@ pub enum Dropped {
     TooLarge,
     /// Most of the part lies in smaller parts; it merged into one of them.
     Merged,
+    /// It was cut along a long thin section ([`Params::min_compactness`]).
+    FlatSection,
 }
 
 impl Dropped {
@@ -405,6 +428,7 @@ impl Dropped {
             Dropped::NoPart(o) => o.name(),
             Dropped::TooLarge => "part-too-large",
             Dropped::Merged => "merged",
+            Dropped::FlatSection => "flat-section",
         }
     }
 }
@@ -742,6 +766,16 @@ fn assign_labels(
         });
         if !fits(part.area, section) {
             res.dropped = Some(Dropped::TooLarge);
+            continue;
+        }
+        let flat = res.extraction.as_ref().is_some_and(|e| {
+            e.marches
+                .iter()
+                .filter_map(|m| m.march.boundary_sample()?.section.as_ref())
+                .any(|s| s.compactness() < params.min_compactness)
+        });
+        if flat {
+            res.dropped = Some(Dropped::FlatSection);
             continue;
         }
         parts.push((r, 0, part.area));

@@ -75,6 +75,29 @@ pub struct CrossSection {
     pub area: f64,
 }
 
+impl CrossSection {
+    /// The contour's length (an open contour closed by the chord from its last point to its
+    /// first, as for [`Self::area`]).
+    pub fn perimeter(&self) -> f64 {
+        let n = self.points.len();
+        (0..n)
+            .map(|i| (self.points[(i + 1) % n] - self.points[i]).length())
+            .sum()
+    }
+
+    /// The isoperimetric quotient `4 pi area / perimeter^2`: 1 for a circle, about
+    /// `pi h / w` for a thin `w` by `h` rectangle (the section across a slab), 0 for an empty
+    /// contour.
+    pub fn compactness(&self) -> f64 {
+        let p = self.perimeter();
+        if p > 0.0 {
+            (4.0 * std::f64::consts::PI * self.area / (p * p)).clamp(0.0, 1.0)
+        } else {
+            0.0
+        }
+    }
+}
+
 /// Area of a polygon after projection onto `plane` (Shoelace formula; an open chain is closed
 /// by the segment from its last point to its first).
 pub fn polygon_area(points: &[DVec3], plane: &Plane) -> f64 {
@@ -382,6 +405,31 @@ mod tests {
     use std::f64::consts::PI;
 
     #[test]
+    fn compactness_of_a_thin_rectangle() {
+        // The section across a 10 by 1 slab: 4 pi 10 / 22^2.
+        let s = CrossSection {
+            points: vec![
+                DVec3::ZERO,
+                DVec3::new(10.0, 0.0, 0.0),
+                DVec3::new(10.0, 1.0, 0.0),
+                DVec3::new(0.0, 1.0, 0.0),
+            ],
+            edges: Vec::new(),
+            faces: Vec::new(),
+            closed: true,
+            area: 10.0,
+        };
+        assert!((s.perimeter() - 22.0).abs() < 1e-12);
+        assert!((s.compactness() - 40.0 * PI / 484.0).abs() < 1e-12);
+        let empty = CrossSection {
+            points: Vec::new(),
+            area: 0.0,
+            ..s
+        };
+        assert_eq!(empty.compactness(), 0.0);
+    }
+
+    #[test]
     fn cylinder_section_area() {
         // A closed cylinder of radius 1, height 4 along z, 64 segments: a horizontal plane meets
         // it in a regular 64-gon.
@@ -398,6 +446,10 @@ mod tests {
         assert_eq!(s.points.len(), s.faces.len());
         let polygon = 0.5 * n * (2.0 * PI / n).sin();
         assert!((s.area - polygon).abs() < 1e-9, "{} vs {}", s.area, polygon);
+        // A regular 64-gon is nearly a circle.
+        let side = 2.0 * (PI / n).sin();
+        assert!((s.perimeter() - n * side).abs() < 1e-9);
+        assert!(s.compactness() > 0.998 && s.compactness() <= 1.0);
         // Every crossing point lies on the plane and on the unit circle (up to the chord sag).
         for p in &s.points {
             assert!(plane.signed_distance(*p).abs() < 1e-12);
