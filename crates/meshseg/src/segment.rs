@@ -54,7 +54,8 @@
 //! | + boundary refinement ([`Params::refine`], [`plane_march::refine`]): every boundary between two labels moves, within a band of half the boundary's radius, onto the cheapest cut by a minimum cut where concave edges are cheap. Every category better: Teddy 0.127 to 0.089, Vase 0.295 to 0.250, Bearing 0.173 to 0.148, Hand 0.145 to 0.125, Bird 0.081 to 0.064, Cup 0.126 to 0.114, Table 0.149 to 0.137, Mech 0.191 to 0.179, Bust 0.411 to 0.398. Sweeps (band, convex weight, max change, stay): band 0.75: 0.1515, 1: 0.1529; convex 0.05: 0.1509, 0.2: 0.1531; max change 1: 0.1512; stay 0.05: 0.1561, 0.2: 0.1619. Fixtures: mug 0.023-0.041 to 0.001-0.015, stick 0.063-0.082 to 0.053-0.067, plier 0.029-0.054 to 0.031-0.038, starfish 0.046-0.095 to 0.041-0.077 (starfish-coarse 0.055 to 0.076). The whole run stays at 17 s | 0.151 |
 //! | + a wider band on the body's side ([`plane_march::Refine::body_band`] 1 against 0.5 on the part's): the plane cuts where the widening starts, so the crease lies towards the body (body band 1.25: 0.1467; part band 0.25 with body band 1: 0.1465, with 1.25: 0.1500). Chair 0.161 to 0.142, Mech 0.179 to 0.167, Airplane 0.151 to 0.140, Fourleg 0.203 to 0.192, Human 0.130 to 0.121, Armadillo 0.170 to 0.161; Bust 0.398 to 0.404, Hand 0.125 to 0.127, Table 0.137 to 0.139. Fixtures: starfish-pose 0.077 to 0.044, stick 0.053-0.067 to 0.036-0.064, mug to 0.001-0.011. Tried and not taken: a stronger concave weight (`1 + s d / mean(d)`, s = 2: 0.1517, 4: 0.1532, before this line), face normals smoothed over 2 or 5 rings (0.1468, 0.1484) and edge costs divided by their distance from the boundary's axis (0.1453, but starfish-noise 0.058 to 0.081) | 0.146 |
 //! | + parts cut along flat sections dropped ([`Params::min_compactness`] 0.2): the section's isoperimetric quotient below 0.2 means the plane crossed a slab (a cup's wall: Cup 0.110 to 0.096). Sweep: 0.05: 0.1459 (no change), 0.1: 0.1450, 0.2: 0.1450, 0.25: 0.1436 (Table 0.139 to 0.108: table tops cut at their corners), 0.3: 0.1445 (Bird 0.058 to 0.077: wings are flat), 0.4: 0.1507. 0.2 is the middle of the range where no category loses, rather than the best value, whose margin to the birds' wings is small | 0.145 |
-//! | + feature prominence 0.025 instead of 0.15, re-swept with the refinement and the flat-section rule, which make the parts of weaker feature points good ones (0: 0.1334, but 658 feature points on a vase and a 2-minute run; 0.01: 0.1372, 0.025: 0.1372, 0.05: 0.1392, 0.075: 0.1410, 0.1: 0.1438, 0.125: 0.1438, 0.15: 0.1450). Bust 0.404 to 0.348, Teddy 0.085 to 0.059, Cup 0.096 to 0.073, Mech 0.167 to 0.145, Human 0.121 to 0.108, Fish 0.218 to 0.208; Chair 0.142 to 0.165. The whole run goes from 18 s to 26 s | **0.137** |
+//! | + feature prominence 0.025 instead of 0.15, re-swept with the refinement and the flat-section rule, which make the parts of weaker feature points good ones (0: 0.1334, but 658 feature points on a vase and a 2-minute run; 0.01: 0.1372, 0.025: 0.1372, 0.05: 0.1392, 0.075: 0.1410, 0.1: 0.1438, 0.125: 0.1438, 0.15: 0.1450). Bust 0.404 to 0.348, Teddy 0.085 to 0.059, Cup 0.096 to 0.073, Mech 0.167 to 0.145, Human 0.121 to 0.108, Fish 0.218 to 0.208; Chair 0.142 to 0.165. The whole run goes from 18 s to 26 s | 0.137 |
+//! | + the flat-section rule for outer parts too, on their own boundary section (a leg's outer part took a slice of the table top: Table 0.136 to 0.092, no other category changed). Re-swept: 0.15: 0.1373, 0.25: 0.1341, 0.3: 0.1357 (Bird 0.059 to 0.099) | **0.135** |
 //!
 //! Growth rule sweep (window, factor: RI error), first with the earlier, approximate cone
 //! discount `((k + j) / k)^2`: (4, 2.5) 0.219, (6, 2.5) 0.217, (8, 2.5) 0.217, (10, 2.5)
@@ -215,8 +216,8 @@ pub struct Params {
     /// A feature point's part is dropped when a section it was cut along has an isoperimetric
     /// quotient (`4 pi area / perimeter^2`, [`plane_march::CrossSection::compactness`]) below
     /// this: a long thin section crosses a slab (a table top cut off at its corner, a cup's
-    /// wall), not the root of a salient part. Outer parts are not tested. The paper has no
-    /// such rule (`0`).
+    /// wall), not the root of a salient part. Outer parts are tested on their own boundary
+    /// section. The paper has no such rule (`0`).
     ///
     /// Default value: `0.2` (in [`Params::PAPER`]: `0`).
     pub min_compactness: f64,
@@ -399,6 +400,9 @@ pub struct OuterPart {
     pub part: plane_march::Part,
     /// The area of the boundary's cross-section.
     pub section_area: f64,
+    /// The isoperimetric quotient of the boundary's cross-section
+    /// ([`plane_march::CrossSection::compactness`]).
+    pub section_compactness: f64,
     /// Why it is not in the labelling, if it is not.
     pub dropped: Option<Dropped>,
     /// Its label (of the faces outside the first part), if it has one.
@@ -719,6 +723,7 @@ fn outer_parts(
             out.push(OuterPart {
                 boundary: k,
                 section_area: section.area,
+                section_compactness: section.compactness(),
                 part,
                 dropped: None,
                 label: None,
@@ -783,6 +788,8 @@ fn assign_labels(
         for (i, o) in res.outer.iter_mut().enumerate() {
             if !fits(o.part.area, o.section_area) {
                 o.dropped = Some(Dropped::TooLarge);
+            } else if o.section_compactness < params.min_compactness {
+                o.dropped = Some(Dropped::FlatSection);
             } else {
                 parts.push((r, i + 1, o.part.area));
             }
