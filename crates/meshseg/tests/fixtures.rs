@@ -21,25 +21,34 @@ fn ri_error(name: &str, params: &Params) -> (f64, u32) {
 /// The target. Not met yet on 4 of the 20 fixtures (measured with `Params::DEFAULT`
 /// on 2026-12-13: starfish-noise 0.058, starfish-coarse 0.076, stick-noise 0.064,
 /// stick-coarse 0.058; every other fixture is under 0.05, see
-/// [`fixtures_in_base_pose_and_fine_variants_match`]). On the noisy meshes the refinement's
-/// concave creases drown in the noise's; on the coarse ones the refined cuts stop at the first
-/// ring of the fillet while the nearest-primitive ground truth runs through its middle. Run
+/// [`fixtures_in_base_pose_and_fine_variants_match`]). The errors are strips one or two
+/// faces wide along the cuts (armpits, shoulders, the tops of the legs, the arms' roots): on
+/// the noisy meshes the boundary refinement hardly moves the cuts (the noise's concave edges
+/// are as cheap as the crease's; on stick-noise it moves 8 faces into the legs, on stick
+/// 65), and on the coarse ones a face ring is a large share of a part. Run
 /// with `cargo test -p meshseg --release --test fixtures -- --ignored` to see the current
 /// values.
-#[test]
-#[ignore = "target not met yet: RI error under 0.05 on every fixture"]
-fn fixtures_match_their_ground_truth() {
+/// The fixtures (every shape in every variant) whose RI error is at least `bound(variant)`,
+/// with their errors; every error is printed.
+fn over_bound(bound: impl Fn(&str) -> f64) -> Vec<(String, f64)> {
     let mut bad = Vec::new();
     for shape in ["starfish", "stick", "mug", "plier"] {
         for variant in ["", "-pose", "-noise", "-coarse", "-fine"] {
             let name = format!("{shape}{variant}");
             let (e, n) = ri_error(&name, &Params::DEFAULT);
             eprintln!("{name:16} RI error {e:.4} labels {n}");
-            if e >= 0.05 {
-                bad.push(name);
+            if e >= bound(variant) {
+                bad.push((name, e));
             }
         }
     }
+    bad
+}
+
+#[test]
+#[ignore = "target not met yet: RI error under 0.05 on every fixture"]
+fn fixtures_match_their_ground_truth() {
+    let bad = over_bound(|_| 0.05);
     assert!(bad.is_empty(), "RI error >= 0.05 on {bad:?}");
 }
 
@@ -47,22 +56,13 @@ fn fixtures_match_their_ground_truth() {
 /// and every variant (noisy and coarse too) under 0.08.
 #[test]
 fn fixtures_in_base_pose_and_fine_variants_match() {
-    let mut bad = Vec::new();
-    for shape in ["starfish", "stick", "mug", "plier"] {
-        for variant in ["", "-pose", "-noise", "-coarse", "-fine"] {
-            let name = format!("{shape}{variant}");
-            let (e, n) = ri_error(&name, &Params::DEFAULT);
-            eprintln!("{name:16} RI error {e:.4} labels {n}");
-            let bound = if matches!(variant, "-noise" | "-coarse") {
-                0.08
-            } else {
-                0.05
-            };
-            if e >= bound {
-                bad.push((name, e));
-            }
+    let bad = over_bound(|variant| {
+        if matches!(variant, "-noise" | "-coarse") {
+            0.08
+        } else {
+            0.05
         }
-    }
+    });
     assert!(bad.is_empty(), "RI error over the bound: {bad:?}");
 }
 
