@@ -24,8 +24,8 @@ fn ri_error(name: &str, params: &Params) -> (f64, u32) {
 /// [`fixtures_in_base_pose_and_fine_variants_match`]). The errors are strips one or two
 /// faces wide along the cuts (armpits, shoulders, the tops of the legs, the arms' roots): on
 /// the noisy meshes the boundary refinement hardly moves the cuts (the noise's concave edges
-/// are as cheap as the crease's; on stick-noise it moves 8 faces into the legs, on stick
-/// 65), and on the coarse ones a face ring is a large share of a part. Run
+/// are as cheap as the crease's; on stick-noise it moves 15 faces into the legs, on stick
+/// 123), and on the coarse ones a face ring is a large share of a part. Run
 /// with `cargo test -p meshseg --release --test fixtures -- --ignored` to see the current
 /// values.
 /// The fixtures (every shape in every variant) whose RI error is at least `bound(variant)`,
