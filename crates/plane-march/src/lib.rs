@@ -43,6 +43,9 @@
 //!   growth from its tip.
 //! - [`march`]: the whole march along one path ([`Marcher`]), with the §4 rule that skips a
 //!   feature point whose first section exceeds 0.03 of the mesh area.
+//! - [`refine`]: beyond the paper, switchable (off in the paper's preset): every boundary
+//!   between two labels moved onto the concave crease next to it by a minimum cut in a band
+//!   around the planar cut ([`refine_labels`]).
 //! - [`section::SectionTracer::trace_level`]: the same edge-to-edge walk on a level set of a
 //!   per-vertex field (a geodesic circle), used by [`CircleNormals`].
 //!
