@@ -123,3 +123,24 @@ fn boundaries_components_and_partless_meshes_segment() {
     let e = benchmark_eval::rand_index(&seg.labels, &truth).unwrap();
     assert!(e < 0.1, "two-starfish RI error {e:.3}");
 }
+
+#[test]
+fn same_labels_whatever_the_thread_count() {
+    let dir = fixtures();
+    for name in ["starfish-pose", "stick-noise", "mug"] {
+        let mesh = read_mesh(dir.join(format!("{name}.off"))).unwrap();
+        let run = |threads: usize| {
+            rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .unwrap()
+                .install(|| segment(&mesh, &Params::DEFAULT).unwrap())
+        };
+        let one = run(1);
+        for threads in [2, 4] {
+            let other = run(threads);
+            assert_eq!(one.labels, other.labels, "{name}: {threads} threads");
+            assert_eq!(one.num_labels, other.num_labels, "{name}");
+        }
+    }
+}
