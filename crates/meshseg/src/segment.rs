@@ -55,7 +55,8 @@
 //! | + a wider band on the body's side ([`plane_march::Refine::body_band`] 1 against 0.5 on the part's): the plane cuts where the widening starts, so the crease lies towards the body (body band 1.25: 0.1467; part band 0.25 with body band 1: 0.1465, with 1.25: 0.1500). Chair 0.161 to 0.142, Mech 0.179 to 0.167, Airplane 0.151 to 0.140, Fourleg 0.203 to 0.192, Human 0.130 to 0.121, Armadillo 0.170 to 0.161; Bust 0.398 to 0.404, Hand 0.125 to 0.127, Table 0.137 to 0.139. Fixtures: starfish-pose 0.077 to 0.044, stick 0.053-0.067 to 0.036-0.064, mug to 0.001-0.011. Tried and not taken: a stronger concave weight (`1 + s d / mean(d)`, s = 2: 0.1517, 4: 0.1532, before this line), face normals smoothed over 2 or 5 rings (0.1468, 0.1484) and edge costs divided by their distance from the boundary's axis (0.1453, but starfish-noise 0.058 to 0.081) | 0.146 |
 //! | + parts cut along flat sections dropped ([`Params::min_compactness`] 0.2): the section's isoperimetric quotient below 0.2 means the plane crossed a slab (a cup's wall: Cup 0.110 to 0.096). Sweep: 0.05: 0.1459 (no change), 0.1: 0.1450, 0.2: 0.1450, 0.25: 0.1436 (Table 0.139 to 0.108: table tops cut at their corners), 0.3: 0.1445 (Bird 0.058 to 0.077: wings are flat), 0.4: 0.1507. 0.2 is the middle of the range where no category loses, rather than the best value, whose margin to the birds' wings is small | 0.145 |
 //! | + feature prominence 0.025 instead of 0.15, re-swept with the refinement and the flat-section rule, which make the parts of weaker feature points good ones (0: 0.1334, but 658 feature points on a vase and a 2-minute run; 0.01: 0.1372, 0.025: 0.1372, 0.05: 0.1392, 0.075: 0.1410, 0.1: 0.1438, 0.125: 0.1438, 0.15: 0.1450). Bust 0.404 to 0.348, Teddy 0.085 to 0.059, Cup 0.096 to 0.073, Mech 0.167 to 0.145, Human 0.121 to 0.108, Fish 0.218 to 0.208; Chair 0.142 to 0.165. The whole run goes from 18 s to 26 s | 0.137 |
-//! | + the flat-section rule for outer parts too, on their own boundary section (a leg's outer part took a slice of the table top: Table 0.136 to 0.092, no other category changed). Re-swept: 0.15: 0.1373, 0.25: 0.1341, 0.3: 0.1357 (Bird 0.059 to 0.099) | **0.135** |
+//! | + the flat-section rule for outer parts too, on their own boundary section (a leg's outer part took a slice of the table top: Table 0.136 to 0.092, no other category changed). Re-swept: 0.15: 0.1373, 0.25: 0.1341, 0.3: 0.1357 (Bird 0.059 to 0.099) | 0.135 |
+//! | + a neck as the first boundary where no other rule finds one ([`plane_march::Neck::fallback`], with a window of 12 sections instead of 8): a fish's tail fin narrows to the peduncle before the body widens smoothly, a vase's handle narrows before it meets the vase. Fish 0.208 to 0.192, Vase 0.240 to 0.210, Ant 0.078 to 0.075; no category worse. Window 8: 0.1333, 16: 0.1323, 24: 0.1323; before 1.25: 0.1333 (window 8), after 2: 0.1333 (window 8); the neck as the earliest boundary instead of a fallback: 0.1395 (Bearing 0.146 to 0.195) | **0.132** |
 //!
 //! Growth rule sweep (window, factor: RI error), first with the earlier, approximate cone
 //! discount `((k + j) / k)^2`: (4, 2.5) 0.219, (6, 2.5) 0.217, (8, 2.5) 0.217, (10, 2.5)
@@ -76,7 +77,8 @@
 //! knees, elbows and handles have minima too); stricter (2 and 3 times, within 6 sections):
 //! 0.224. Left off. As a fallback only where no other rule finds a boundary
 //! ([`plane_march::Neck::fallback`]): 0.2034 instead of 0.2048 before the adaptive growth
-//! discount, no change after it; left off.
+//! discount, no change after it; left off then, and taken later with a longer window (see the
+//! table).
 //!
 //! The running median of three sections before boundary detection
 //! ([`plane_march::BoundaryOptions::median`]): 0.212 instead of 0.205 (Chair 0.115 to 0.168:
@@ -113,7 +115,7 @@
 
 use mesh_core::{DVec3, FaceId, Topology, TopologyOptions, TriMesh, VertexId};
 use plane_march::{
-    BoundaryOptions, CircleNormals, Growth, MarchOptions, NormalMode, Refine, select_path,
+    BoundaryOptions, CircleNormals, Growth, MarchOptions, Neck, NormalMode, Refine, select_path,
 };
 use rayon::prelude::*;
 use ring_parts::{Extraction, Outcome, RingOptions, extract_part_in_field};
@@ -253,8 +255,9 @@ impl Params {
     /// sections,
     /// the growth rule beside eq. (3), circle normals at blunt tips, merged fragments, outer
     /// parts cut at growth boundaries and necks, far targets only, lone feature points
-    /// marching to the farthest vertex, a lower feature prominence (0.025), parts cut along
-    /// flat sections dropped and boundaries refined onto concave creases (see the module docs for why and the measured effect of each).
+    /// marching to the farthest vertex, a lower feature prominence (0.025), a neck where no
+    /// other rule finds a boundary, parts cut along flat sections dropped and boundaries
+    /// refined onto concave creases (see the module docs for why and the measured effect of each).
     pub const DEFAULT: Self = Self {
         features: mds_features::FeatureOptions::DEFAULT.with_min_protrusion(0.025),
         ring: RingOptions::PAPER.with_march(
@@ -263,7 +266,8 @@ impl Params {
                 .with_boundary(
                     BoundaryOptions::PAPER
                         .with_first_k(4)
-                        .with_growth(Some(Growth::DEFAULT)),
+                        .with_growth(Some(Growth::DEFAULT))
+                        .with_neck(Some(Neck::DEFAULT.with_window(12).with_fallback(true))),
                 )
                 .with_first_area_samples(8)
                 .with_max_first_area(0.05)

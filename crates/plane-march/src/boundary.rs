@@ -310,6 +310,27 @@ impl Neck {
         after: 2.5,
         fallback: false,
     };
+
+    /// Sets [`Self::window`].
+    pub const fn with_window(mut self, window: usize) -> Self {
+        self.window = window;
+        self
+    }
+    /// Sets [`Self::before`].
+    pub const fn with_before(mut self, before: f64) -> Self {
+        self.before = before;
+        self
+    }
+    /// Sets [`Self::after`].
+    pub const fn with_after(mut self, after: f64) -> Self {
+        self.after = after;
+        self
+    }
+    /// Sets [`Self::fallback`].
+    pub const fn with_fallback(mut self, fallback: bool) -> Self {
+        self.fallback = fallback;
+        self
+    }
 }
 
 /// The first [`Neck`] at or after `first_k`, if any.
