@@ -597,6 +597,26 @@ mod tests {
     }
 
     #[test]
+    fn neck_fallback_only_where_nothing_else_cuts() {
+        // A tail fin widening to 4, a peduncle (1.2), then a body that widens smoothly (never
+        // more than 1.6 times over the growth window, no step above T_c = 1) to 5.
+        let mut a = vec![0.5, 1.5, 2.5, 3.5, 4.0, 3.0, 2.0, 1.4, 1.2, 1.3];
+        a.extend((1..=14).map(|i| 1.3 * 1.1f64.powi(i)));
+        let growth = BoundaryOptions::PAPER
+            .with_first_k(4)
+            .with_growth(Some(Growth::DEFAULT));
+        assert_eq!(detect_boundary(&a, &growth), None);
+        let fallback = growth.with_neck(Some(Neck::DEFAULT.with_window(12).with_fallback(true)));
+        assert_eq!(detect_boundary(&a, &fallback), Some(8));
+        // Where the growth rule cuts, the fallback changes nothing, even with a neck before.
+        let mut b = a[..10].to_vec();
+        b.extend([1.3, 1.35, 1.4, 4.0, 4.2, 4.4, 4.6, 4.8, 5.0]);
+        let g = detect_boundary(&b, &growth).expect("a growth boundary");
+        assert!(g > 8, "{g}");
+        assert_eq!(detect_boundary(&b, &fallback), Some(g));
+    }
+
+    #[test]
     fn adaptive_discount_finds_a_doubling_after_a_blunt_tip() {
         // A blunt tip whose sections stop growing at 100 from section 10, then a doubling at
         // section 16: the cone discount at k = 15 is still ~1.8 and hides it, the growth
