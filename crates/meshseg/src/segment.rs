@@ -56,7 +56,8 @@
 //! | + parts cut along flat sections dropped ([`Params::min_compactness`] 0.2): the section's isoperimetric quotient below 0.2 means the plane crossed a slab (a cup's wall: Cup 0.110 to 0.096). Sweep: 0.05: 0.1459 (no change), 0.1: 0.1450, 0.2: 0.1450, 0.25: 0.1436 (Table 0.139 to 0.108: table tops cut at their corners), 0.3: 0.1445 (Bird 0.058 to 0.077: wings are flat), 0.4: 0.1507. 0.2 is the middle of the range where no category loses, rather than the best value, whose margin to the birds' wings is small | 0.145 |
 //! | + feature prominence 0.025 instead of 0.15, re-swept with the refinement and the flat-section rule, which make the parts of weaker feature points good ones (0: 0.1334, but 658 feature points on a vase and a 2-minute run; 0.01: 0.1372, 0.025: 0.1372, 0.05: 0.1392, 0.075: 0.1410, 0.1: 0.1438, 0.125: 0.1438, 0.15: 0.1450). Bust 0.404 to 0.348, Teddy 0.085 to 0.059, Cup 0.096 to 0.073, Mech 0.167 to 0.145, Human 0.121 to 0.108, Fish 0.218 to 0.208; Chair 0.142 to 0.165. The whole run goes from 18 s to 26 s | 0.137 |
 //! | + the flat-section rule for outer parts too, on their own boundary section (a leg's outer part took a slice of the table top: Table 0.136 to 0.092, no other category changed). Re-swept: 0.15: 0.1373, 0.25: 0.1341, 0.3: 0.1357 (Bird 0.059 to 0.099) | 0.135 |
-//! | + a neck as the first boundary where no other rule finds one ([`plane_march::Neck::fallback`], with a window of 12 sections instead of 8): a fish's tail fin narrows to the peduncle before the body widens smoothly, a vase's handle narrows before it meets the vase. Fish 0.208 to 0.192, Vase 0.240 to 0.210, Ant 0.078 to 0.075; no category worse. Window 8: 0.1333, 16: 0.1323, 24: 0.1323; before 1.25: 0.1333 (window 8), after 2: 0.1333 (window 8); the neck as the earliest boundary instead of a fallback: 0.1395 (Bearing 0.146 to 0.195) | **0.132** |
+//! | + a neck as the first boundary where no other rule finds one ([`plane_march::Neck::fallback`], with a window of 12 sections instead of 8): a fish's tail fin narrows to the peduncle before the body widens smoothly, a vase's handle narrows before it meets the vase. Fish 0.208 to 0.192, Vase 0.240 to 0.210, Ant 0.078 to 0.075; no category worse. Window 8: 0.1333, 16: 0.1323, 24: 0.1323; before 1.25: 0.1333 (window 8), after 2: 0.1333 (window 8); the neck as the earliest boundary instead of a fallback: 0.1395 (Bearing 0.146 to 0.195) | 0.132 |
+//! | + parts kept with 0.15 of their area their own instead of 0.3 ([`Params::min_own_fraction`]; 0.1: 0.1304, 0.2: 0.1308, 0.4: 0.1328; Armadillo 0.153 to 0.134: an outer part mostly covered by its hand and fingers is still the forearm) and large parts up to 0.7 instead of 0.6 with thin sections (Ant 0.074 to 0.064; 0.6: 0.1306). Not taken: parts up to 0.6 of their component instead of 0.5 ([`Params::max_part_fraction`]; 0.1277 with these two, Bust 0.348 to 0.300, since a bust's head is more than half of it; 0.4: 0.1456, 0.7: 0.1295), because on the fixtures it keeps a leg's outer part that holds most of the stick figure's torso (stick 0.036 to 0.066, stick-fine 0.038 to 0.063) | **0.130** |
 //!
 //! Growth rule sweep (window, factor: RI error), first with the earlier, approximate cone
 //! discount `((k + j) / k)^2`: (4, 2.5) 0.219, (6, 2.5) 0.217, (8, 2.5) 0.217, (10, 2.5)
@@ -166,7 +167,7 @@ pub struct Params {
     /// A part keeps its own label only if at least this fraction of its area is not inside a
     /// smaller part; otherwise it merges into the part that covers most of it.
     ///
-    /// Default value: `0.3`.
+    /// Default value: `0.15` (in [`Params::PAPER`]: `0.3`).
     pub min_own_fraction: f64,
     /// Merge fragments: every edge-connected piece of a label other than the label's largest
     /// piece joins the neighbouring label it shares most edges with (smallest pieces first).
@@ -209,7 +210,7 @@ pub struct Params {
     /// pieces (a pair of glasses' arm and lens against the other side) is a cut, whichever
     /// side is called the part.
     ///
-    /// Default value: `0.6` (in [`Params::PAPER`]: `0.5`, no large parts).
+    /// Default value: `0.7` (in [`Params::PAPER`]: `0.5`, no large parts).
     pub large_part_fraction: f64,
     /// See [`Params::large_part_fraction`].
     ///
@@ -274,13 +275,13 @@ impl Params {
                 .with_circle_normals(Some(CircleNormals::DEFAULT)),
         ),
         max_part_fraction: 0.5,
-        min_own_fraction: 0.3,
+        min_own_fraction: 0.15,
         merge_fragments: true,
         outer_parts: 4,
         outer_necks: true,
         lone_target: true,
         min_target_fraction: 0.75,
-        large_part_fraction: 0.6,
+        large_part_fraction: 0.7,
         large_part_section: 0.02,
         min_compactness: 0.2,
         refine: Some(Refine::DEFAULT),
