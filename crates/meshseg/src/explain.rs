@@ -34,10 +34,12 @@
 //!     rule's cut when that comes first), or `null`;
 //!     `skipped`: why there is no boundary (`"first-area-too-large"`, `"no-boundary"`,
 //!     `"path-too-short"`), or `null`; `contour`: the boundary cross-section's points (empty
-//!     without a boundary).
+//!     without a boundary). This is the planar cut; with [`crate::Params::refine`] the
+//!     labels' boundary is then moved onto the crease next to it, so it may run a little
+//!     off the contour.
 //!   - `outcome`: how the feature point's extraction ended (`"separated"`, `"not-separated"`,
 //!     `"empty-part"`, or a `skipped` reason), then `dropped`: why its part is not in the
-//!     labels (`"part-too-large"`, `"merged"`, ...) or `null`; `label`: its part's label in
+//!     labels (`"part-too-large"`, `"merged"`, `"flat-section"`, ...) or `null`; `label`: its part's label in
 //!     the output, or `null`. These three are the same on every round of a feature point.
 //!   - `candidates`: `[feature index, D]` for every path considered, eq. (1).
 //!   - `outer` (round 0 only): the outer parts cut further along the march (`boundary`: its
