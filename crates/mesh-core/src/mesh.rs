@@ -31,7 +31,7 @@ impl Aabb {
 /// The indexed face set is the source of truth; adjacency is derived from it once by
 /// [`crate::Topology::new`]. A `TriMesh` always has finite coordinates and in-range indices
 /// (checked by [`TriMesh::new`]); it may have degenerate, duplicate or non-manifold faces, which
-/// [`crate::validate`] reports.
+/// [`crate::validate()`] reports.
 #[derive(Clone, Debug, PartialEq, Default)]
 pub struct TriMesh {
     positions: Vec<DVec3>,

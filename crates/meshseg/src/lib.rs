@@ -2,7 +2,7 @@
 //!
 //! The facade of the meshseg workspace: it re-exports the stage crates so that a library user
 //! needs one dependency, and composes them into the marching-plane segmentation
-//! ([`segment()`], module [`segment`]).
+//! ([`segment()`], module [`segment`](mod@segment)).
 //!
 //! - [`mesh`] ([`mesh_core`]): the mesh type, topology, file formats and `.seg` labels.
 //! - [`geodesic`]: distances along the surface.

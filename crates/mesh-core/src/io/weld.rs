@@ -32,7 +32,7 @@ fn key(p: DVec3) -> [u64; 3] {
 /// Face order and corner order are kept; each group of coincident vertices becomes the one with
 /// the smallest index, and the surviving vertices keep their relative order (so a mesh without
 /// coincident vertices comes back unchanged). Unused vertices are kept. Faces whose corners
-/// collapse onto one vertex are kept too (they are degenerate and [`crate::validate`] reports
+/// collapse onto one vertex are kept too (they are degenerate and [`crate::validate()`] reports
 /// them). Deterministic: it sorts, it does not hash.
 pub fn weld_exact(mesh: &TriMesh) -> (TriMesh, WeldReport) {
     let pos = mesh.positions();
