@@ -364,6 +364,40 @@ pub fn neck_boundary(areas: &[f64], first_k: usize, neck: &Neck) -> Option<usize
     None
 }
 
+/// The growth a part shows by itself in [`growth_boundary`] (its [`Discount`]), fitted at one
+/// section.
+enum OwnGrowth {
+    /// Areas proportional to `i^exponent` (a cone for 2); `cone_base` is the mean of `i^exponent`
+    /// over the base window.
+    Power { exponent: f64, cone_base: f64 },
+    /// The radius `sqrt(a)` growing linearly from `r_mean` at the window's `centre`.
+    Taper {
+        r_mean: f64,
+        slope: f64,
+        centre: f64,
+    },
+}
+
+impl OwnGrowth {
+    /// The growth at section `i` relative to the base window's mean area `base`.
+    fn at(&self, i: usize, base: f64) -> f64 {
+        match *self {
+            OwnGrowth::Power {
+                exponent,
+                cone_base,
+            } => (i as f64).powf(exponent) / cone_base,
+            OwnGrowth::Taper {
+                r_mean,
+                slope,
+                centre,
+            } => {
+                let r = r_mean + slope * (i as f64 - centre);
+                r * r / base
+            }
+        }
+    }
+}
+
 /// The [`Growth`] rule's cut section (see there).
 pub fn growth_boundary(areas: &[f64], t: usize, first_k: usize, g: &Growth) -> Option<usize> {
     let n = areas.len();
@@ -376,36 +410,44 @@ pub fn growth_boundary(areas: &[f64], t: usize, first_k: usize, g: &Growth) -> O
             continue;
         }
         let base = w.iter().sum::<f64>() / w.len() as f64;
-        // The growth exponent so far (2 for a cone, 0 for a cylinder), from the section half
-        // way to the tip.
-        let exponent = match g.discount {
-            Discount::Adaptive => {
+        // The growth the part shows by itself, relative to `base`, at section `k + j`.
+        let own = match g.discount {
+            Discount::Taper => {
+                // Mean radius, slope from the narrowest section of the base window, and the
+                // window's centre.
+                let r = |i: usize| areas[i].sqrt();
+                let r_mean = (lo..=k).map(r).sum::<f64>() / (k + 1 - lo) as f64;
+                let narrowest = (lo..=k).fold(k, |m, i| if r(i) < r(m) { i } else { m });
+                let slope = if narrowest < k {
+                    ((r(k) - r(narrowest)) / (k - narrowest) as f64).max(0.0)
+                } else {
+                    0.0
+                };
+                OwnGrowth::Taper {
+                    r_mean,
+                    slope,
+                    centre: (lo + k) as f64 / 2.0,
+                }
+            }
+            Discount::Cone | Discount::Adaptive => {
+                // The exponent: 2 for a cone; with `Adaptive` the growth so far (0 for a
+                // cylinder), from the section half way to the tip.
                 let h = (k / 2).max(1);
-                if h < k && ok(areas[h]) {
+                let exponent = if g.discount == Discount::Adaptive && h < k && ok(areas[h]) {
                     ((areas[k] / areas[h]).ln() / (k as f64 / h as f64).ln()).clamp(0.0, 2.0)
                 } else {
                     2.0
+                };
+                // A cone (or the growth seen so far) with its apex at section 0, for the
+                // same base.
+                let cone_base =
+                    (lo..=k).map(|i| (i as f64).powf(exponent)).sum::<f64>() / (k + 1 - lo) as f64;
+                OwnGrowth::Power {
+                    exponent,
+                    cone_base,
                 }
             }
-            Discount::Cone | Discount::Taper => 2.0,
         };
-        // What a cone (or the growth seen so far) with its apex at section 0 gives for the
-        // same base.
-        let cone_base =
-            (lo..=k).map(|i| (i as f64).powf(exponent)).sum::<f64>() / (k + 1 - lo) as f64;
-        // The taper: mean radius, slope from the narrowest section of the base window, and
-        // the window's centre.
-        let taper = (g.discount == Discount::Taper).then(|| {
-            let r = |i: usize| areas[i].sqrt();
-            let r_mean = (lo..=k).map(r).sum::<f64>() / (k + 1 - lo) as f64;
-            let narrowest = (lo..=k).fold(k, |m, i| if r(i) < r(m) { i } else { m });
-            let slope = if narrowest < k {
-                ((r(k) - r(narrowest)) / (k - narrowest) as f64).max(0.0)
-            } else {
-                0.0
-            };
-            (r_mean, slope, (lo + k) as f64 / 2.0)
-        });
         for j in 1..=window {
             if k + j + 1 >= n {
                 break;
@@ -414,13 +456,7 @@ pub fn growth_boundary(areas: &[f64], t: usize, first_k: usize, g: &Growth) -> O
             if !ok(a) || !ok(b) {
                 continue;
             }
-            let cone = match taper {
-                Some((r_mean, slope, centre)) => {
-                    let r = r_mean + slope * ((k + j) as f64 - centre);
-                    r * r / base
-                }
-                None => ((k + j) as f64).powf(exponent) / cone_base,
-            };
+            let cone = own.at(k + j, base);
             if a.min(b) / base / cone > g.factor {
                 // The cut: the start of the largest single-section increase up to the
                 // sections that showed the growth.
