@@ -26,8 +26,10 @@
 //! Since the old boundary is one of the cuts considered, the new one is never dearer (with
 //! [`Refine::stay`], a cost for every face that changes sides, counted in). A pair
 //! is left as it is when either side has no face outside the band (a part too small for its
-//! band) or the refined part's area differs from the old by more than
-//! [`Refine::max_change`] of it.
+//! band) or the area changing sides is more than [`Refine::max_change`] of the lower label's
+//! area (the flow's source; against the body, label 0, that is the body). Measured against
+//! the part's area instead, the guard cost the benchmark (0.1332 against 0.1300 on the
+//! development half).
 //!
 //! ## Dependencies
 //! `petgraph` for the maximum flow: a well-kept graph crate whose `dinics` takes `f64`
@@ -58,8 +60,8 @@ pub struct Refine {
     ///
     /// Default value: `0.1`.
     pub convex: f64,
-    /// A refinement that changes the part's area by more than this fraction of it is not
-    /// taken.
+    /// A refinement that moves more than this fraction of the lower label's area to the
+    /// other side is not taken (see the module docs).
     ///
     /// Default value: `0.5`.
     pub max_change: f64,
@@ -118,21 +120,21 @@ impl Default for Refine {
 /// ascending order of the two labels. The lower label is the flow's source; among cuts of
 /// equal cost the one nearest the source is taken, so along a plain tube (with
 /// [`Refine::stay`] 0) the higher label (for the body, label 0, a part) takes the band.
-/// Returns how many boundaries changed.
+/// Returns how many boundaries changed; labels that are not one per face are left alone
+/// (0).
 pub fn refine_labels(
     mesh: &TriMesh,
     topo: &Topology,
     labels: &mut [u32],
     options: &Refine,
 ) -> usize {
-    let nf = mesh.num_faces().min(labels.len());
-    if nf == 0 {
+    if labels.is_empty() || labels.len() != mesh.num_faces() {
         return 0;
     }
     let normals = mesh.face_normals();
     let centroids = mesh.face_centroids();
     let areas = mesh.face_areas();
-    // The label pairs that touch, with their boundary length.
+    // The label pairs that touch.
     let mut pairs: BTreeSet<(u32, u32)> = BTreeSet::new();
     for e in 0..topo.num_edges() {
         let [f, g] = topo.edge_faces_raw()[e];
@@ -340,24 +342,20 @@ fn refine_pair(
             }
         }
     }
-    // The part's area before and after.
-    let (mut before, mut after) = (0.0, 0.0);
-    let mut outside = 0.0;
-    for f in 0..labels.len() {
-        if labels[f] == l && !index.contains_key(&(f as u32)) {
-            outside += areas[f];
-        }
-    }
-    for (i, &f) in band.iter().enumerate() {
-        if labels[f as usize] == l {
-            before += areas[f as usize];
-        }
-        if reached[i] {
-            after += areas[f as usize];
-        }
-    }
-    let (before, after) = (before + outside, after + outside);
-    if (after - before).abs() > options.max_change * before {
+    // How much area changes sides: what label `l` gains (the other label loses as much).
+    let gained: f64 = band
+        .iter()
+        .enumerate()
+        .map(|(i, &f)| {
+            let a = areas[f as usize];
+            match (reached[i], labels[f as usize] == l) {
+                (true, false) => a,
+                (false, true) => -a,
+                _ => 0.0,
+            }
+        })
+        .sum();
+    if gained.abs() > options.max_change * area_l {
         return false;
     }
     let mut any = false;
@@ -374,37 +372,7 @@ fn refine_pair(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use mesh_core::DVec3;
-    use std::f64::consts::TAU;
-
-    /// A closed surface of revolution of the profile `(r, z)` (first and last point on the
-    /// axis), `seg` segments around.
-    fn revolve(profile: &[(f64, f64)], seg: usize) -> TriMesh {
-        let n = profile.len();
-        let mut p = vec![DVec3::new(0.0, 0.0, profile[0].1)];
-        for &(r, z) in &profile[1..n - 1] {
-            for i in 0..seg {
-                let a = TAU * i as f64 / seg as f64;
-                p.push(DVec3::new(r * a.cos(), r * a.sin(), z));
-            }
-        }
-        let top = p.len() as u32;
-        p.push(DVec3::new(0.0, 0.0, profile[n - 1].1));
-        let id = |k: usize, i: usize| (1 + k * seg + i % seg) as u32;
-        let rings = n - 2;
-        let mut f = Vec::new();
-        for i in 0..seg {
-            f.push([0, id(0, i + 1), id(0, i)]);
-            f.push([top, id(rings - 1, i), id(rings - 1, i + 1)]);
-        }
-        for k in 0..rings - 1 {
-            for i in 0..seg {
-                f.push([id(k, i), id(k, i + 1), id(k + 1, i + 1)]);
-                f.push([id(k, i), id(k + 1, i + 1), id(k + 1, i)]);
-            }
-        }
-        TriMesh::new(p, f).unwrap()
-    }
+    use crate::test_meshes::revolve;
 
     #[test]
     fn a_cut_near_a_crease_moves_onto_it() {
