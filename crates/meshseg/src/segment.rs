@@ -153,7 +153,7 @@ pub struct Params {
     /// The prominent feature points (§3.1, `mds-features`).
     ///
     /// Default value: [`mds_features::FeatureOptions::DEFAULT`] with a prominence of at least
-    /// 0.15 (`min_protrusion`; see the module docs) (in [`Params::PAPER`]:
+    /// 0.025 (`min_protrusion`; see the module docs) (in [`Params::PAPER`]:
     /// [`mds_features::FeatureOptions::PAPER`]).
     pub features: mds_features::FeatureOptions,
     /// Marching and the ring-like part loop (§3.2–3.6).
@@ -695,11 +695,7 @@ fn outer_parts(
             .outer_necks
             .then(|| plane_march::neck_boundary(&areas, b + 2, &plane_march::Neck::DEFAULT))
             .flatten();
-        let k = match (g, n) {
-            (Some(a), Some(b)) => Some(a.min(b)),
-            (a, b) => a.or(b),
-        };
-        let Some(k) = k else {
+        let Some(k) = g.into_iter().chain(n).min() else {
             break;
         };
         b = k;
@@ -768,24 +764,23 @@ fn assign_labels(
                 || (area <= params.large_part_fraction * ca
                     && section <= params.large_part_section * ca)
         };
-        let section = res.extraction.as_ref().map_or(0.0, |e| {
-            e.marches
-                .iter()
-                .filter_map(|m| m.march.boundary_sample()?.section.as_ref())
-                .map(|s| s.area)
-                .fold(0.0, f64::max)
-        });
+        // The sections the part was cut along (one per march of a ring-like part).
+        let sections: Vec<&plane_march::CrossSection> =
+            res.extraction.as_ref().map_or_else(Vec::new, |e| {
+                e.marches
+                    .iter()
+                    .filter_map(|m| m.march.boundary_sample()?.section.as_ref())
+                    .collect()
+            });
+        let section = sections.iter().map(|s| s.area).fold(0.0, f64::max);
         if !fits(part.area, section) {
             res.dropped = Some(Dropped::TooLarge);
             continue;
         }
-        let flat = res.extraction.as_ref().is_some_and(|e| {
-            e.marches
-                .iter()
-                .filter_map(|m| m.march.boundary_sample()?.section.as_ref())
-                .any(|s| s.compactness() < params.min_compactness)
-        });
-        if flat {
+        if sections
+            .iter()
+            .any(|s| s.compactness() < params.min_compactness)
+        {
             res.dropped = Some(Dropped::FlatSection);
             continue;
         }
