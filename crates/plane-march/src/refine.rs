@@ -444,5 +444,9 @@ mod tests {
         );
         assert_eq!(labels, before);
         assert_eq!(refine_labels(&mesh, &topo, &mut [], &Refine::DEFAULT), 0);
+        // Labels that are not one per face: left alone, no panic.
+        let mut short = vec![0u32, 1, 1];
+        assert_eq!(refine_labels(&mesh, &topo, &mut short, &Refine::DEFAULT), 0);
+        assert_eq!(short, [0, 1, 1]);
     }
 }
