@@ -73,6 +73,10 @@ fn bench(c: &mut Criterion) {
         g.bench_function("dijkstra single source", |b| {
             b.iter(|| geodesic::dijkstra(&mesh, &topo, &[src]))
         });
+        let dijkstra = geodesic::DijkstraSolver::new(&mesh, &topo);
+        g.bench_function("dijkstra single source, solver built once", |b| {
+            b.iter(|| dijkstra.solve(&[src]))
+        });
         g.bench_function("fmm single source", |b| {
             b.iter(|| solver.solve(&[Source::Vertex(src)], &FmmOptions::DEFAULT))
         });

@@ -33,11 +33,25 @@ impl PartialOrd for Entry {
 /// shortest edge path to the nearest source. Unreachable vertices get `f64::INFINITY`.
 ///
 /// Ties are broken by vertex id, so the result is deterministic. Source ids out of range are
-/// ignored.
+/// ignored. For many fields on one mesh, build a [`DijkstraSolver`] once instead: it keeps
+/// the edge lengths, and gives the same distances to the bit.
 pub fn dijkstra(mesh: &TriMesh, topo: &Topology, sources: &[VertexId]) -> Vec<f64> {
     let pos = mesh.positions();
     let (off, nbr, _) = topo.vertex_graph();
-    let n = mesh.num_vertices();
+    run(off, mesh.num_vertices(), sources, |u, k| {
+        let w = nbr[k];
+        (w, (pos[w as usize] - pos[u]).length())
+    })
+}
+
+/// Dijkstra over the vertex graph `off` (CSR offsets of `n` vertices); `entry(u, k)` is the
+/// `k`-th entry's neighbour of `u` and the edge's length.
+fn run(
+    off: &[u32],
+    n: usize,
+    sources: &[VertexId],
+    entry: impl Fn(usize, usize) -> (u32, f64),
+) -> Vec<f64> {
     let mut dist = vec![f64::INFINITY; n];
     let mut heap = BinaryHeap::with_capacity(sources.len() + 64);
     for &s in sources {
@@ -54,10 +68,10 @@ pub fn dijkstra(mesh: &TriMesh, topo: &Topology, sources: &[VertexId]) -> Vec<f6
         if d > dist[u] {
             continue;
         }
-        let pu = pos[u];
-        for &w in &nbr[off[u] as usize..off[u + 1] as usize] {
+        for k in off[u] as usize..off[u + 1] as usize {
+            let (w, len) = entry(u, k);
             let w = w as usize;
-            let nd = d + (pos[w] - pu).length();
+            let nd = d + len;
             if nd < dist[w] {
                 dist[w] = nd;
                 heap.push(Entry {
@@ -68,6 +82,60 @@ pub fn dijkstra(mesh: &TriMesh, topo: &Topology, sources: &[VertexId]) -> Vec<f6
         }
     }
     dist
+}
+
+/// [`dijkstra`] for many fields on one mesh: the vertex graph with its edge lengths, built
+/// once.
+///
+/// ```
+/// use geodesic::DijkstraSolver;
+/// use mesh_core::{Topology, TriMesh, VertexId};
+///
+/// let mesh = TriMesh::from_arrays(
+///     &[[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]],
+///     &[[0, 1, 2]],
+/// )
+/// .unwrap();
+/// let topo = Topology::new(&mesh).unwrap();
+/// let solver = DijkstraSolver::new(&mesh, &topo);
+/// let d = solver.solve(&[VertexId(0)]);
+/// assert_eq!(d, vec![0.0, 1.0, 1.0]);
+/// assert_eq!(d, geodesic::dijkstra(&mesh, &topo, &[VertexId(0)]));
+/// ```
+#[derive(Clone, Debug)]
+pub struct DijkstraSolver<'a> {
+    offsets: &'a [u32],
+    /// Per entry of the vertex graph: the neighbour and the edge's length.
+    adjacency: Vec<(u32, f64)>,
+}
+
+impl<'a> DijkstraSolver<'a> {
+    /// The vertex graph of `topo` (which must belong to `mesh`) with `mesh`'s edge lengths.
+    pub fn new(mesh: &TriMesh, topo: &'a Topology) -> Self {
+        let pos = mesh.positions();
+        let (offsets, nbr, _) = topo.vertex_graph();
+        let n = offsets.len().saturating_sub(1);
+        let mut adjacency = Vec::with_capacity(nbr.len());
+        for u in 0..n {
+            let pu = pos[u];
+            for &w in &nbr[offsets[u] as usize..offsets[u + 1] as usize] {
+                adjacency.push((w, (pos[w as usize] - pu).length()));
+            }
+        }
+        Self { offsets, adjacency }
+    }
+
+    /// The number of vertices.
+    pub fn num_vertices(&self) -> usize {
+        self.offsets.len().saturating_sub(1)
+    }
+
+    /// Distances from the nearest of `sources` (see [`dijkstra`]).
+    pub fn solve(&self, sources: &[VertexId]) -> Vec<f64> {
+        run(self.offsets, self.num_vertices(), sources, |_, k| {
+            self.adjacency[k]
+        })
+    }
 }
 
 #[cfg(test)]
@@ -94,5 +162,18 @@ mod tests {
         assert_eq!(d[1], 1.0);
         assert!((d[3] - 2f64.sqrt()).abs() < 1e-15);
         assert_eq!(d[4], f64::INFINITY);
+        // The solver gives the same bits, from any sources.
+        let solver = DijkstraSolver::new(&m, &t);
+        assert_eq!(solver.num_vertices(), 5);
+        for s in [
+            vec![VertexId(0)],
+            vec![VertexId(3), VertexId(1)],
+            vec![VertexId(9)],
+        ] {
+            let a = solver.solve(&s);
+            let b = dijkstra(&m, &t, &s);
+            assert_eq!(a.len(), b.len());
+            assert!(a.iter().zip(&b).all(|(x, y)| x.to_bits() == y.to_bits()));
+        }
     }
 }

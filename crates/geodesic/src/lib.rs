@@ -91,7 +91,7 @@ mod error;
 pub mod fmm;
 mod path;
 
-pub use dijkstra::dijkstra;
+pub use dijkstra::{DijkstraSolver, dijkstra};
 pub use error::GeodesicError;
 pub use fmm::{FmmOptions, FmmSolver, Source, Update, check_sources, fmm, fmm_many, fmm_with};
 pub use path::{GeodesicPath, Location, SurfacePoint, resample, trace_path};

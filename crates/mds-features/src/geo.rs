@@ -1,6 +1,6 @@
 //! The geodesic distance functions this crate calls, in one place (see [`Metric`]).
 
-use geodesic::{FmmOptions, FmmSolver, Source};
+use geodesic::{DijkstraSolver, FmmOptions, FmmSolver, Source};
 use mesh_core::{Topology, TriMesh, VertexId};
 
 use crate::Metric;
@@ -10,7 +10,7 @@ pub(crate) enum Geo<'a> {
     /// Fast marching (surface distances).
     Fmm(FmmSolver<'a>),
     /// Shortest edge paths.
-    Dijkstra(&'a TriMesh, &'a Topology),
+    Dijkstra(DijkstraSolver<'a>),
 }
 
 impl<'a> Geo<'a> {
@@ -19,7 +19,7 @@ impl<'a> Geo<'a> {
     pub(crate) fn new(mesh: &'a TriMesh, topo: &'a Topology, metric: Metric) -> Self {
         match metric {
             Metric::FastMarching => Geo::Fmm(FmmSolver::new(mesh, topo)),
-            Metric::EdgeDijkstra => Geo::Dijkstra(mesh, topo),
+            Metric::EdgeDijkstra => Geo::Dijkstra(DijkstraSolver::new(mesh, topo)),
         }
     }
 
@@ -27,7 +27,7 @@ impl<'a> Geo<'a> {
     pub(crate) fn field(&self, source: VertexId) -> Vec<f64> {
         match self {
             Geo::Fmm(s) => s.solve(&[Source::Vertex(source)], &FmmOptions::DEFAULT),
-            Geo::Dijkstra(m, t) => geodesic::dijkstra(m, t, &[source]),
+            Geo::Dijkstra(s) => s.solve(&[source]),
         }
     }
 
@@ -39,8 +39,8 @@ impl<'a> Geo<'a> {
                 &[Source::Vertex(source)],
                 &FmmOptions::DEFAULT.with_max_distance(radius),
             ),
-            Geo::Dijkstra(m, t) => {
-                let mut d = geodesic::dijkstra(m, t, &[source]);
+            Geo::Dijkstra(s) => {
+                let mut d = s.solve(&[source]);
                 d.iter_mut()
                     .filter(|x| **x > radius)
                     .for_each(|x| *x = f64::INFINITY);
