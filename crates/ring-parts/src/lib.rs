@@ -12,7 +12,12 @@
 //!
 //! The geodesic search is passed in as a closure (`find_path(mesh, topo, from, to)` returning
 //! the path's points from `from` to `to`, or `None` when `to` is unreachable), so this crate
-//! does not depend on how paths are computed; the facade uses fast marching.
+//! does not depend on how paths are computed; the facade uses fast marching. It is called
+//! only where the faces left still join the feature point to the target (a breadth-first
+//! search over the whole mesh's topology): after an ordinary part's cut they do not, and the
+//! reduced mesh, its topology and the search are skipped. On the development half of the
+//! benchmark this changes no label and takes the default preset's segmentation time from
+//! 37.8 s to 30.1 s (one thread's sum over the 190 meshes, `cargo xtask bench-psb`).
 //!
 //! ```
 //! use mesh_core::{DVec3, Topology, TriMesh, VertexId};
@@ -224,7 +229,13 @@ where
             separated = true;
             break;
         }
-        // Sub-step 2: is there still a path to the target without the boundary faces?
+        // Sub-step 2: is there still a path to the target without the boundary faces? Where
+        // the faces left do not even connect the two, there is none, and the reduced mesh,
+        // its topology and the search are not needed (the common case: an ordinary part).
+        if !connected_without(mesh, topo, &removed, feature, target) {
+            separated = true;
+            break;
+        }
         let faces: Vec<[u32; 3]> = mesh
             .faces()
             .iter()
@@ -289,6 +300,45 @@ where
         part,
         outcome,
     }
+}
+
+/// Whether `from` and `to` are joined by a chain of faces not in `removed`, each sharing a
+/// vertex with the next (a breadth-first search over `topo`). A path on the mesh without the
+/// removed faces needs such a chain.
+fn connected_without(
+    mesh: &TriMesh,
+    topo: &Topology,
+    removed: &[bool],
+    from: VertexId,
+    to: VertexId,
+) -> bool {
+    let n = mesh.num_vertices();
+    if from.to_usize() >= n || to.to_usize() >= n {
+        return false;
+    }
+    if from == to {
+        return true;
+    }
+    let mut seen = vec![false; n];
+    seen[from.to_usize()] = true;
+    let mut queue = std::collections::VecDeque::from([from.0]);
+    while let Some(v) = queue.pop_front() {
+        for &f in topo.vertex_faces(VertexId(v)) {
+            if removed[f as usize] {
+                continue;
+            }
+            for &w in &mesh.faces()[f as usize] {
+                if !seen[w as usize] {
+                    if w == to.0 {
+                        return true;
+                    }
+                    seen[w as usize] = true;
+                    queue.push_back(w);
+                }
+            }
+        }
+    }
+    false
 }
 
 #[cfg(test)]

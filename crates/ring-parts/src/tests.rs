@@ -123,3 +123,29 @@ fn without_the_loop_a_handle_is_not_separated() {
     assert_eq!(ex.outcome, Outcome::NotSeparated);
     assert_eq!(ex.marches.len(), 1);
 }
+
+#[test]
+fn connectivity_without_removed_faces() {
+    // A torus of 12 rings: removing one ring of faces leaves it connected the other way
+    // round; removing two rings apart splits it.
+    let (rings, seg) = (12, 8);
+    let mesh = handle_torus(rings, seg);
+    let topo = Topology::new(&mesh).unwrap();
+    let ring_faces = |i: usize| (2 * seg * i)..(2 * seg * (i + 1));
+    let (a, b) = (VertexId(0), VertexId((6 * seg) as u32));
+    let mut removed = vec![false; mesh.num_faces()];
+    assert!(connected_without(&mesh, &topo, &removed, a, b));
+    ring_faces(2).for_each(|f| removed[f] = true);
+    assert!(connected_without(&mesh, &topo, &removed, a, b));
+    ring_faces(9).for_each(|f| removed[f] = true);
+    assert!(!connected_without(&mesh, &topo, &removed, a, b));
+    assert!(connected_without(&mesh, &topo, &removed, a, a));
+    // Vertices out of range are not connected to anything.
+    assert!(!connected_without(
+        &mesh,
+        &topo,
+        &removed,
+        a,
+        VertexId(u32::MAX)
+    ));
+}
