@@ -13,7 +13,10 @@
 //! - Every edge between two faces of the pair costs its length times
 //!   `1 / (1 + d / mean(d))`, where `d = eta * (1 - cos(angle between the face normals))` and
 //!   `eta` is 1 on a concave edge and [`Refine::convex`] on a convex one; `mean(d)` is over the
-//!   band. Concave creases are cheap, flat and convex surface dear.
+//!   band. Concave creases are cheap, flat and convex surface dear. The normals are those of
+//!   the mesh smoothed at [`Refine::smoothing`] (Taubin's lambda|mu smoothing of the vertex
+//!   positions, at a scale of a fixed fraction of the model's size): on a noisy mesh the raw
+//!   normals make the noise's edges as concave as the crease's.
 //! - The band is the faces of the two labels within a geodesic distance (along face
 //!   centroids) of the boundary: [`Refine::band`] times the boundary's radius (its length
 //!   over `2 pi`) on the side of smaller area (the part), [`Refine::body_band`] times it on
@@ -71,6 +74,14 @@ pub struct Refine {
     ///
     /// Default value: `0` (measured worse on the benchmark, see `meshseg`'s module docs).
     pub stay: f64,
+    /// The scale, as a fraction of the square root of the mesh's area, at which the vertex
+    /// positions are smoothed before the face normals (and so the edge angles) are taken:
+    /// Taubin's lambda|mu smoothing, `(smoothing * sqrt(area) / mean edge length)^2` passes
+    /// (rounded, at most 64). Noise of the size of an edge otherwise makes every edge look
+    /// like a crease. `0` takes the mesh's own normals.
+    ///
+    /// Default value: `0.03`.
+    pub smoothing: f64,
 }
 
 impl Refine {
@@ -81,6 +92,7 @@ impl Refine {
         convex: 0.1,
         max_change: 0.5,
         stay: 0.0,
+        smoothing: 0.03,
     };
 
     /// Sets [`Self::band`].
@@ -101,6 +113,11 @@ impl Refine {
     /// Sets [`Self::stay`].
     pub const fn with_stay(mut self, stay: f64) -> Self {
         self.stay = stay;
+        self
+    }
+    /// Sets [`Self::smoothing`].
+    pub const fn with_smoothing(mut self, smoothing: f64) -> Self {
+        self.smoothing = smoothing;
         self
     }
     /// Sets [`Self::max_change`].
@@ -131,7 +148,7 @@ pub fn refine_labels(
     if labels.is_empty() || labels.len() != mesh.num_faces() {
         return 0;
     }
-    let normals = mesh.face_normals();
+    let normals = smoothed_normals(mesh, topo, options.smoothing);
     let centroids = mesh.face_centroids();
     let areas = mesh.face_areas();
     // The label pairs that touch.
@@ -369,6 +386,59 @@ fn refine_pair(
     any
 }
 
+/// The face normals after Taubin smoothing at `smoothing` times the square root of the
+/// mesh's area (see [`Refine::smoothing`]).
+fn smoothed_normals(mesh: &TriMesh, topo: &Topology, smoothing: f64) -> Vec<mesh_core::DVec3> {
+    const LAMBDA: f64 = 0.5;
+    const MU: f64 = -0.53;
+    const MAX_PASSES: usize = 64;
+    let edges = topo.edges();
+    if smoothing <= 0.0 || edges.is_empty() {
+        return mesh.face_normals();
+    }
+    let mut pos = mesh.positions().to_vec();
+    let mean_edge = edges
+        .iter()
+        .map(|&[a, b]| (pos[a as usize] - pos[b as usize]).length())
+        .sum::<f64>()
+        / edges.len() as f64;
+    let scale = smoothing * mesh.total_area().sqrt();
+    let passes = if mean_edge > 0.0 {
+        ((scale / mean_edge).powi(2).round() as usize).min(MAX_PASSES)
+    } else {
+        0
+    };
+    if passes == 0 {
+        return mesh.face_normals();
+    }
+    let (off, nbr, _) = topo.vertex_graph();
+    let mut next = pos.clone();
+    for _ in 0..passes {
+        for factor in [LAMBDA, MU] {
+            for (u, out) in next.iter_mut().enumerate() {
+                let ring = &nbr[off[u] as usize..off[u + 1] as usize];
+                *out = if ring.is_empty() {
+                    pos[u]
+                } else {
+                    let mean = ring
+                        .iter()
+                        .fold(mesh_core::DVec3::ZERO, |a, &w| a + pos[w as usize])
+                        / ring.len() as f64;
+                    pos[u] + factor * (mean - pos[u])
+                };
+            }
+            std::mem::swap(&mut pos, &mut next);
+        }
+    }
+    mesh.faces()
+        .iter()
+        .map(|&[a, b, c]| {
+            let (a, b, c) = (pos[a as usize], pos[b as usize], pos[c as usize]);
+            (b - a).cross(c - a).normalize_or_zero()
+        })
+        .collect()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -448,5 +518,58 @@ mod tests {
         let mut short = vec![0u32, 1, 1];
         assert_eq!(refine_labels(&mesh, &topo, &mut short, &Refine::DEFAULT), 0);
         assert_eq!(short, [0, 1, 1]);
+    }
+
+    #[test]
+    fn smoothing_finds_a_crease_under_noise() {
+        // A drum with an arm on its top, joined by a fillet, every vertex moved along its
+        // normal by up to a fifth of the edge length (a fixed sequence). The crease is the
+        // fillet's middle (z = 1.06); the cut starts two rings up the arm.
+        let mut profile = vec![(0.0, 0.0), (1.0, 0.0)];
+        profile.extend((1..=10).map(|k| (1.0, 0.1 * k as f64)));
+        profile.extend((1..=5).map(|k| (1.0 - 0.1 * k as f64, 1.0)));
+        // A fillet of radius 0.2 (centre (0.5, 1.2)) from the drum's top to the arm.
+        profile.extend((1..=6).map(|k| {
+            let a = std::f64::consts::FRAC_PI_2 * k as f64 / 6.0;
+            (0.5 - 0.2 * a.sin(), 1.2 - 0.2 * a.cos())
+        }));
+        profile.extend((1..=28).map(|k| (0.3, 1.2 + 0.05 * k as f64)));
+        profile.push((0.0, 2.6));
+        const NOISE: f64 = 0.01; // edges are about 0.05 long
+        let clean = revolve(&profile, 48);
+        let topo = Topology::new(&clean).unwrap();
+        let normals = clean.vertex_normals();
+        let mut state = 12345u64;
+        let mut positions = clean.positions().to_vec();
+        for (p, n) in positions.iter_mut().zip(&normals) {
+            state = state
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            let u = (state >> 11) as f64 / (1u64 << 53) as f64;
+            *p += n.normalize_or_zero() * (2.0 * u - 1.0) * NOISE;
+        }
+        let mesh = TriMesh::new(positions, clean.faces().to_vec()).unwrap();
+        let on_arm: Vec<bool> = (0..mesh.num_faces())
+            .map(|f| clean.face_centroid(FaceId::new(f)).z > 1.06)
+            .collect();
+        let wrong = |smoothing: f64| {
+            let mut labels: Vec<u32> = (0..mesh.num_faces())
+                .map(|f| u32::from(clean.face_centroid(FaceId::new(f)).z > 1.3))
+                .collect();
+            refine_labels(
+                &mesh,
+                &topo,
+                &mut labels,
+                &Refine::DEFAULT.with_smoothing(smoothing),
+            );
+            (0..labels.len())
+                .filter(|&f| (labels[f] == 1) != on_arm[f])
+                .count()
+        };
+        // With the mesh's own normals the noise's edges look as concave as the crease's; with
+        // the smoothed ones the cut lands within half a ring (48 of 96 faces) of the crease.
+        let (raw, smoothed) = (wrong(0.0), wrong(Refine::DEFAULT.smoothing));
+        assert!(smoothed <= 48, "{smoothed} faces on the wrong side");
+        assert!(smoothed < raw, "smoothed {smoothed}, raw {raw}");
     }
 }
