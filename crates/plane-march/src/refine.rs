@@ -23,8 +23,8 @@
 //!   the larger side (the body). The marching plane cuts where the sections start to widen,
 //!   so the crease is on the body's side. Faces outside the band keep their label: they are
 //!   the flow's source and sink.
-//! - The maximum flow is petgraph's Dinic ([`petgraph::algo::dinics`]); the faces reachable
-//!   from the source in the residual graph take the part's label.
+//! - The maximum flow is Dinic's algorithm (this crate's own, see the crate docs); the faces
+//!   reachable from the source in the residual graph take the part's label.
 //!
 //! Since the old boundary is one of the cuts considered, the new one is never dearer (with
 //! [`Refine::stay`], a cost for every face that changes sides, counted in). A pair
@@ -33,14 +33,9 @@
 //! area (the flow's source; against the body, label 0, that is the body). Measured against
 //! the part's area instead, the guard cost the benchmark (0.1332 against 0.1300 on the
 //! development half).
-//!
-//! ## Dependencies
-//! `petgraph` for the maximum flow: a well-kept graph crate whose `dinics` takes `f64`
-//! capacities, so edge costs need no rounding.
 
+use crate::maxflow::Network;
 use mesh_core::{FaceId, Topology, TriMesh};
-use petgraph::graph::{DiGraph, NodeIndex};
-use petgraph::visit::EdgeRef;
 use std::cmp::Ordering;
 use std::collections::{BTreeMap, BTreeSet, BinaryHeap};
 
@@ -312,53 +307,26 @@ fn refine_pair(
             len
         }
     };
-    let mut graph: DiGraph<(), f64> = DiGraph::with_capacity(band.len() + 2, 2 * arcs.len());
-    for _ in 0..band.len() + 2 {
-        graph.add_node(());
-    }
+    let mut network = Network::new(band.len() + 2);
     // Staying costs nothing, changing sides `stay * sqrt(2 area)`.
     if options.stay > 0.0 {
         for (i, &f) in band.iter().enumerate() {
             let c = options.stay * (2.0 * areas[f as usize]).sqrt();
             if c > 0.0 {
                 if labels[f as usize] == l {
-                    graph.add_edge(NodeIndex::new(source), NodeIndex::new(i), c);
+                    network.add(source, i, c, 0.0);
                 } else {
-                    graph.add_edge(NodeIndex::new(i), NodeIndex::new(sink), c);
+                    network.add(i, sink, c, 0.0);
                 }
             }
         }
     }
     for &(a, b, len, d) in &arcs {
         let c = cost(len, d);
-        graph.add_edge(NodeIndex::new(a), NodeIndex::new(b), c);
-        if a != source && b != sink {
-            graph.add_edge(NodeIndex::new(b), NodeIndex::new(a), c);
-        }
+        let back = if a != source && b != sink { c } else { 0.0 };
+        network.add(a, b, c, back);
     }
-    let (_, flows) = petgraph::algo::dinics(&graph, NodeIndex::new(source), NodeIndex::new(sink));
-    // The source side: reachable through arcs with capacity left.
-    let max_cap = graph.edge_weights().fold(0.0f64, |a, &c| a.max(c));
-    let eps = 1e-12 * max_cap.max(f64::MIN_POSITIVE);
-    let mut reached = vec![false; band.len() + 2];
-    reached[source] = true;
-    let mut stack = vec![NodeIndex::new(source)];
-    while let Some(u) = stack.pop() {
-        for e in graph.edges_directed(u, petgraph::Direction::Outgoing) {
-            let v = e.target();
-            if !reached[v.index()] && *e.weight() - flows[e.id().index()] > eps {
-                reached[v.index()] = true;
-                stack.push(v);
-            }
-        }
-        for e in graph.edges_directed(u, petgraph::Direction::Incoming) {
-            let v = e.source();
-            if !reached[v.index()] && flows[e.id().index()] > eps {
-                reached[v.index()] = true;
-                stack.push(v);
-            }
-        }
-    }
+    let reached = network.min_cut_source_side(source, sink);
     // How much area changes sides: what label `l` gains (the other label loses as much).
     let gained: f64 = band
         .iter()
