@@ -12,6 +12,7 @@ mod eval;
 mod features;
 mod info;
 mod plot;
+mod refine;
 mod render;
 mod segment;
 
@@ -34,6 +35,9 @@ enum Command {
     Convert(convert::Args),
     /// Segment a mesh into its body (label 0) and salient parts (marching-plane method).
     Segment(segment::Args),
+    /// Move every boundary of a segmentation onto the cheapest cut near it (concave creases),
+    /// as the default preset's last step does.
+    Refine(refine::Args),
     /// Score a segmentation against reference segmentations with the Princeton Segmentation
     /// Benchmark's metrics (CD, HD, Rm, Rf, RI, GCE, LCE, GCEf, LCEf).
     Eval(eval::Args),
@@ -69,6 +73,7 @@ fn main() -> ExitCode {
         Command::Convert(a) => convert::run(a),
         Command::Segment(a) => segment::run(a),
         Command::Eval(a) => eval::run(a),
+        Command::Refine(a) => refine::run(a),
         Command::Render(a) => render::run(a),
         Command::Plot(a) => plot::run(a),
     };
