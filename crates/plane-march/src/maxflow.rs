@@ -15,21 +15,18 @@ use std::collections::VecDeque;
 #[derive(Clone, Debug)]
 pub(crate) struct Network {
     n: usize,
-    /// Per arc: its head and its residual capacity. Arc `2k` and `2k + 1` are each other's
-    /// reverse.
-    head: Vec<u32>,
-    residual: Vec<f64>,
-    /// The tail of every arc, to build the adjacency lists.
+    /// Per arc: its tail and its residual capacity. Arcs `2k` and `2k + 1` are each other's
+    /// reverse, so the head of arc `e` is the tail of `e ^ 1`.
     tail: Vec<u32>,
+    residual: Vec<f64>,
 }
 
 impl Network {
     pub(crate) fn new(n: usize) -> Self {
         Self {
             n,
-            head: Vec::new(),
-            residual: Vec::new(),
             tail: Vec::new(),
+            residual: Vec::new(),
         }
     }
 
@@ -37,7 +34,6 @@ impl Network {
     /// (0 for a one-way arc, the same for an undirected edge).
     pub(crate) fn add(&mut self, a: usize, b: usize, forward: f64, backward: f64) {
         self.tail.extend([a as u32, b as u32]);
-        self.head.extend([b as u32, a as u32]);
         self.residual.extend([forward.max(0.0), backward.max(0.0)]);
     }
 
@@ -47,6 +43,9 @@ impl Network {
     /// from it; with `source` out of range, none.)
     pub(crate) fn min_cut_source_side(mut self, source: usize, sink: usize) -> Vec<bool> {
         let n = self.n;
+        if source >= n {
+            return vec![false; n];
+        }
         // Adjacency (CSR) of arc ids by tail.
         let mut start = vec![0u32; n + 1];
         for &t in &self.tail {
@@ -67,9 +66,8 @@ impl Network {
         let mut current = vec![0u32; n];
         let mut queue = VecDeque::with_capacity(n);
         let mut stack: Vec<u32> = Vec::new();
-        if source >= n {
-            return vec![false; n];
-        }
+        let tail = &self.tail;
+        let head = |e: usize| tail[e ^ 1] as usize;
         // Levels by breadth-first search from the source over arcs with capacity left
         // (`u32::MAX`: not reached).
         let bfs = |residual: &[f64], level: &mut Vec<u32>, queue: &mut VecDeque<u32>| {
@@ -80,7 +78,7 @@ impl Network {
             while let Some(u) = queue.pop_front() {
                 let u = u as usize;
                 for &e in &arcs[start[u] as usize..start[u + 1] as usize] {
-                    let v = self.head[e as usize] as usize;
+                    let v = head(e as usize);
                     if level[v] == u32::MAX && residual[e as usize] > eps {
                         level[v] = level[u] + 1;
                         queue.push_back(v as u32);
@@ -108,7 +106,7 @@ impl Network {
                     let mut advanced = false;
                     while current[u] < end {
                         let e = arcs[current[u] as usize] as usize;
-                        let v = self.head[e] as usize;
+                        let v = head(e);
                         if self.residual[e] > eps && level[v] == level[u] + 1 {
                             stack.push(e as u32);
                             u = v;
@@ -124,7 +122,7 @@ impl Network {
                     level[u] = u32::MAX;
                     match stack.pop() {
                         Some(e) => {
-                            u = self.tail[e as usize] as usize;
+                            u = tail[e as usize] as usize;
                             current[u] += 1;
                         }
                         None => break false,
