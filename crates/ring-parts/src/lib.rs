@@ -304,7 +304,8 @@ where
 
 /// Whether `from` and `to` are joined by a chain of faces not in `removed`, each sharing a
 /// vertex with the next (a breadth-first search over `topo`). A path on the mesh without the
-/// removed faces needs such a chain.
+/// removed faces needs such a chain. Not `plane_march::cut::flood`: that follows shared edges
+/// only, and fast marching also passes a vertex where two remaining fans meet.
 fn connected_without(
     mesh: &TriMesh,
     topo: &Topology,
