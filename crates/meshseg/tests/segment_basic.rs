@@ -154,6 +154,11 @@ fn outer_part_is_cut_at_the_next_boundary() {
     let (finger, arm, body) = (label_at(&s, 0.5), label_at(&s, 1.5), label_at(&s, 3.0));
     assert_eq!(finger.len(), 1, "{finger:?}");
     assert_eq!(arm.len(), 1, "{arm:?}");
+    // The whole arm, not the arm and a sliver of it: every section of the arm's cylinder has
+    // the same area, and none of them is a neck (`plane_march::Neck::flat`).
+    for z in [1.1, 1.3, 1.7, 1.9] {
+        assert_eq!(label_at(&s, z), arm, "z = {z}");
+    }
     assert_eq!(body, vec![0]);
     assert!(finger[0] != 0 && arm[0] != 0 && finger != arm);
     assert!(s.results[0].outer.iter().any(|o| o.label == Some(arm[0])));

@@ -300,6 +300,11 @@ pub struct Neck {
     pub after: f64,
     /// Use the neck only where the other rules find no boundary (instead of the earliest).
     pub fallback: bool,
+    /// A minimum on a plateau is no neck of its own: the cut moves on along the sections
+    /// within `1 + flat` times the minimum, to the last before the area rises. Without it
+    /// every section of a cylinder (equal areas) is a local minimum, and the first one within
+    /// `window` of the body is cut, leaving a sliver of the cylinder to the next part.
+    pub flat: f64,
 }
 
 impl Neck {
@@ -309,6 +314,7 @@ impl Neck {
         before: 1.5,
         after: 2.5,
         fallback: false,
+        flat: 0.01,
     };
 
     /// Sets [`Self::window`].
@@ -331,6 +337,11 @@ impl Neck {
         self.fallback = fallback;
         self
     }
+    /// Sets [`Self::flat`].
+    pub const fn with_flat(mut self, flat: f64) -> Self {
+        self.flat = flat;
+        self
+    }
 }
 
 /// The first [`Neck`] at or after `first_k`, if any.
@@ -351,6 +362,10 @@ pub fn neck_boundary(areas: &[f64], first_k: usize, neck: &Neck) -> Option<usize
             && a <= areas[k + 1]
             && widest_before >= neck.before * a
         {
+            let mut k = k;
+            while k + 2 < n && ok(areas[k + 1]) && areas[k + 1] <= a * (1.0 + neck.flat) {
+                k += 1;
+            }
             let after = (k + 1..(k + neck.window).min(n - 1))
                 .filter(|&j| ok(areas[j]) && ok(areas[j + 1]))
                 .map(|j| areas[j].min(areas[j + 1]))
@@ -630,6 +645,31 @@ mod tests {
         assert_eq!(neck_boundary(&c, 1, &Neck::DEFAULT), None);
         assert_eq!(neck_boundary(&[], 1, &Neck::DEFAULT), None);
         assert_eq!(neck_boundary(&[f64::NAN, 1.0], 1, &Neck::DEFAULT), None);
+    }
+
+    #[test]
+    fn a_plateau_is_one_minimum_cut_at_its_end() {
+        // A spike (a plane lying in a flat step), then a cylinder of equal sections (within
+        // half a percent), then the body.
+        let mut a = vec![1.0, 1.0, 5.0, 5.0];
+        a.extend((0..10).map(|i| 1.0 + 0.005 * (i % 2) as f64));
+        a.extend([6.0, 6.0, 6.0]);
+        // Without `flat`, the first cylinder section within the window of the body, and the
+        // next search cuts again two sections on: slivers of the cylinder.
+        let plain = Neck::DEFAULT.with_flat(0.0);
+        assert_eq!(neck_boundary(&a, 1, &plain), Some(8));
+        assert_eq!(neck_boundary(&a, 10, &plain), Some(10));
+        // With it, the plateau's last section before the body.
+        assert_eq!(neck_boundary(&a, 1, &Neck::DEFAULT), Some(13));
+        // A true neck is not moved past its minimum's neighbours outside the tolerance.
+        let n = [
+            0.5, 2.0, 3.5, 4.0, 3.0, 2.0, 1.2, 1.0, 1.1, 2.0, 6.0, 6.0, 6.0,
+        ];
+        assert_eq!(neck_boundary(&n, 1, &Neck::DEFAULT), Some(7));
+        // A plateau running to the end of the march has no body after it.
+        let mut e = vec![0.5, 4.0, 4.0];
+        e.extend([1.0; 12]);
+        assert_eq!(neck_boundary(&e, 1, &Neck::DEFAULT), None);
     }
 
     #[test]

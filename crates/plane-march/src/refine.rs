@@ -52,7 +52,7 @@ pub struct Refine {
     /// The band's half width on the side with the larger area (the body), as a fraction of
     /// the boundary's radius.
     ///
-    /// Default value: `1.0`.
+    /// Default value: `1.25`.
     pub body_band: f64,
     /// The weight of a convex edge's angle relative to a concave one's (Katz and Tal's `eta`).
     ///
@@ -83,7 +83,7 @@ impl Refine {
     /// The recommended values (see `meshseg`'s module docs for the measured effect).
     pub const DEFAULT: Self = Self {
         band: 0.5,
-        body_band: 1.0,
+        body_band: 1.25,
         convex: 0.1,
         max_change: 0.5,
         stay: 0.0,
