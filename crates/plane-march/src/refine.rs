@@ -534,10 +534,12 @@ mod tests {
                 .filter(|&f| (labels[f] == 1) != on_arm[f])
                 .count()
         };
-        // With the mesh's own normals the noise's edges look as concave as the crease's; with
-        // the smoothed ones the cut lands within half a ring (48 of 96 faces) of the crease.
+        // With the mesh's own normals the noise's edges look as concave as the crease's (129
+        // faces on the wrong side); with the smoothed ones the cut lands in
+        // the rings next to the crease (96 faces to a ring): none with the body band 1, 54
+        // with the default 1.25, which lets the part take faces of the fillet's lower half.
         let (raw, smoothed) = (wrong(0.0), wrong(Refine::DEFAULT.smoothing));
-        assert!(smoothed <= 48, "{smoothed} faces on the wrong side");
-        assert!(smoothed < raw, "smoothed {smoothed}, raw {raw}");
+        assert!(smoothed <= 64, "{smoothed} faces on the wrong side");
+        assert!(2 * smoothed < raw, "smoothed {smoothed}, raw {raw}");
     }
 }
