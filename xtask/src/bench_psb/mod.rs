@@ -20,7 +20,11 @@
 //!   go; default `target/bench-psb` in the workspace.
 //! - `--models IDS`: only these models (`1,2,5-9`).
 //!
-//! The per-category and overall table is printed on stdout, progress on stderr. Models run in
+//! The per-category and overall table is printed on stdout, progress on stderr. Below the
+//! overall row come two halves of the run ([`runner::halves`]): the first half of every
+//! category's models by id, and the rest. Whoever tunes a parameter on the run can check
+//! that its gain holds on both, since the benchmark's other half is kept back to measure how
+//! well the method generalises. Models run in
 //! parallel with rayon; results are collected and aggregated in ascending id order, so the
 //! scores do not depend on the thread count.
 //!
@@ -32,7 +36,8 @@
 //!   [`runner::run_human_baseline`] are the built-in methods.
 //! - They return a [`runner::BenchResults`]: per model ([`runner::ModelResult`]: id,
 //!   category, faces, references, segments, mean scores, per-reference scores, load /
-//!   segment / eval seconds), per category, overall, wall seconds, threads. Nothing is
+//!   segment / eval seconds), per category, overall, the two halves, wall seconds,
+//!   threads. Nothing is
 //!   printed or written by the runner except the progress bar passed in.
 //! - [`output`] turns it into text ([`output::table`]), CSV, Markdown and `summary.json`
 //!   ([`output::summary_json`], [`output::write_outputs`]); [`crate::report::PUBLISHED_RI`]

@@ -73,7 +73,9 @@ fn sorted(v: Value) -> Value {
 
 /// The `summary.json` object: `method`, `data`, `models`, `seconds`, `overall` (metric →
 /// mean), `categories` (name → `{"models": n, metric: mean}`), `per_model` (id → metric →
-/// mean), plus `host`, `git_revision` and `threads`; keys sorted, CD `null` where undefined.
+/// mean), `halves` (two `{"models": n, metric: mean}`, see [`super::runner::halves`]; left
+/// out when a category has fewer than 2 models), plus `host`, `git_revision` and `threads`;
+/// keys sorted, CD `null` where undefined.
 pub fn summary_json(r: &BenchResults, info: &RunInfo) -> Value {
     let mut categories = Map::new();
     for c in &r.categories {
@@ -92,6 +94,20 @@ pub fn summary_json(r: &BenchResults, info: &RunInfo) -> Value {
     top.insert("models".into(), Value::from(r.models.len()));
     top.insert("seconds".into(), Value::from(r.seconds));
     top.insert("overall".into(), Value::Object(metric_map(&r.overall)));
+    if let Some(h) = &r.halves {
+        top.insert(
+            "halves".into(),
+            Value::Array(
+                h.iter()
+                    .map(|(n, s)| {
+                        let mut o = metric_map(s);
+                        o.insert("models".into(), Value::from(*n));
+                        Value::Object(o)
+                    })
+                    .collect(),
+            ),
+        );
+    }
     top.insert("categories".into(), Value::Object(categories));
     top.insert("per_model".into(), Value::Object(per_model));
     top.insert("host".into(), Value::from(info.host.clone()));
@@ -140,6 +156,11 @@ pub fn table(r: &BenchResults) -> String {
         row(c.name, c.models, &c.mean);
     }
     row("overall", r.models.len(), &r.overall);
+    if let Some([(na, a), (nb, b)]) = &r.halves {
+        row("half 1", *na, a);
+        row("half 2", *nb, b);
+        s.push_str("(half 1: the first half of each category's models by id; half 2: the rest)\n");
+    }
     let anchors: Vec<String> = PUBLISHED_RI
         .iter()
         .map(|(n, v)| format!("{n} {v:.3}"))
@@ -238,6 +259,14 @@ pub fn markdown(r: &BenchResults, info: &RunInfo) -> String {
         row(c.name, c.models, &c.mean);
     }
     row("**overall**", r.models.len(), &r.overall);
+    if let Some([(na, a), (nb, b)]) = &r.halves {
+        row("half 1", *na, a);
+        row("half 2", *nb, b);
+        s.push_str(
+            "\nHalf 1 is the first half of each category's models by id, half 2 the rest: a \
+             change tuned on the run should help both.\n",
+        );
+    }
     s.push_str(
         "\nPublished Rand Index over all 380 meshes (Chen, Golovinskiy & Funkhouser 2009):\n\n",
     );

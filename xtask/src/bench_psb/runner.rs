@@ -56,10 +56,41 @@ pub struct BenchResults {
     pub categories: Vec<CategoryScores>,
     /// The mean over all models.
     pub overall: Scores,
+    /// The number of models and the mean over each half of them (see [`halves`]), `None` when a category has
+    /// fewer than 2 models.
+    pub halves: Option<[(usize, Scores); 2]>,
     /// Wall-clock seconds of the whole run.
     pub seconds: f64,
     /// Number of rayon threads used.
     pub threads: usize,
+}
+
+/// Splits the models in two halves, the first half (rounded up) of every category's models
+/// by id and the rest, and returns the number of models and the mean over each. A parameter tuned on one half of the
+/// benchmark should hold on the other; a change that helps only one half of the run is
+/// likely fitted to its models. `None` when a category (or the models outside them) has
+/// fewer than 2 models.
+pub fn halves(per_model: &[(u32, Scores)]) -> Option<[(usize, Scores); 2]> {
+    let mut by_category: std::collections::BTreeMap<Option<&str>, Vec<(u32, Scores)>> =
+        std::collections::BTreeMap::new();
+    for &(id, s) in per_model {
+        by_category.entry(category(id)).or_default().push((id, s));
+    }
+    let mut half: [Vec<Scores>; 2] = [Vec::new(), Vec::new()];
+    for models in by_category.values_mut() {
+        if models.len() < 2 {
+            return None;
+        }
+        models.sort_by_key(|&(id, _)| id);
+        let first = models.len().div_ceil(2);
+        for (i, &(_, s)) in models.iter().enumerate() {
+            half[usize::from(i >= first)].push(s);
+        }
+    }
+    Some([
+        (half[0].len(), Scores::mean(&half[0])?),
+        (half[1].len(), Scores::mean(&half[1])?),
+    ])
 }
 
 fn timed<T>(f: impl FnOnce() -> T) -> (T, f64) {
@@ -103,6 +134,7 @@ where
         models: results,
         categories: agg.categories,
         overall: agg.overall.context("no models")?,
+        halves: halves(&per),
         seconds: start.elapsed().as_secs_f64(),
         threads: rayon::current_num_threads(),
     })

@@ -217,3 +217,35 @@ fn model_lists() {
     assert!(parse_ids("5-2").is_err());
     assert!(parse_ids("a").is_err());
 }
+
+#[test]
+fn halves_split_every_category_by_id() {
+    let s = |ri: f64| benchmark_eval::Scores {
+        cd: None,
+        hd: 0.0,
+        rm: 0.0,
+        rf: 0.0,
+        ri,
+        gce: 0.0,
+        lce: 0.0,
+        gcef: 0.0,
+        lcef: 0.0,
+    };
+    // Human 1, 2, 3 and Cup 21, 22, in no particular order: half 1 holds 1, 2 and 21.
+    let per = [
+        (22, s(0.5)),
+        (3, s(0.4)),
+        (1, s(0.1)),
+        (21, s(0.3)),
+        (2, s(0.2)),
+    ];
+    let [(na, a), (nb, b)] = runner::halves(&per).unwrap();
+    assert_eq!((na, nb), (3, 2));
+    assert!((a.ri - 0.2).abs() < 1e-12, "{}", a.ri);
+    assert!((b.ri - 0.45).abs() < 1e-12, "{}", b.ri);
+    // A category with one model cannot be split.
+    assert_eq!(
+        runner::halves(&[(1, s(0.1)), (2, s(0.2)), (21, s(0.3))]),
+        None
+    );
+}
