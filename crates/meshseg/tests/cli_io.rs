@@ -1,37 +1,21 @@
 //! `meshseg info` and `meshseg convert` end to end: exit status, messages that name the file,
 //! and no output file left behind on error.
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+mod common;
 
+use std::path::PathBuf;
+
+use common::{assert_fails_with, run, run_ok, stderr, write};
 use meshseg::mesh::{FaceId, read_mesh};
 
-fn meshseg(args: &[&Path]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_meshseg"))
-        .args(args)
-        .output()
-        .unwrap()
-}
-
 fn malformed(name: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../../fixtures/malformed")
-        .join(name)
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
-
-fn p(s: &str) -> &Path {
-    Path::new(s)
+    common::fixture("malformed").join(name)
 }
 
 #[test]
 fn info_text_and_json() {
     let tetra = malformed("tetra.off");
-    let o = meshseg(&[p("info"), &tetra]);
-    assert!(o.status.success(), "{}", stderr(&o));
+    let o = run_ok("info", &[&tetra]);
     let text = String::from_utf8(o.stdout).unwrap();
     assert!(text.contains("faces:         4"), "{text}");
     assert!(
@@ -39,8 +23,7 @@ fn info_text_and_json() {
         "{text}"
     );
 
-    let o = meshseg(&[p("info"), &malformed("non_manifold.off"), p("--json")]);
-    assert!(o.status.success(), "{}", stderr(&o));
+    let o = run_ok("info", &[&malformed("non_manifold.off"), &"--json"]);
     let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
     assert_eq!(v["faces"], 3);
     assert_eq!(v["edge_manifold"], false);
@@ -64,25 +47,22 @@ fn info_errors_name_the_file() {
         ("truncated_binary.stl", "byte 80"),
         ("index_out_of_range.gltf", "meshes[0].primitives[0]"),
     ] {
-        let o = meshseg(&[p("info"), &malformed(name)]);
-        assert!(!o.status.success(), "{name}");
-        let e = stderr(&o);
-        assert!(e.contains(name) && e.contains(fragment), "{name}: {e}");
+        assert_fails_with(&run("info", &[&malformed(name)]), &[name, fragment]);
     }
-    let o = meshseg(&[p("info"), p("/no/such/file.off")]);
-    assert!(!o.status.success());
-    assert!(stderr(&o).contains("/no/such/file.off"));
+    assert_fails_with(
+        &run("info", &[&"/no/such/file.off"]),
+        &["/no/such/file.off"],
+    );
 }
 
 #[test]
 fn convert_with_seg_and_errors() {
     let dir = tempfile::tempdir().unwrap();
     let tetra = malformed("tetra.off");
-    let seg = dir.path().join("t.seg");
-    std::fs::write(&seg, "0\n1\n1\n2\n").unwrap();
+    let seg = write(dir.path(), "t.seg", "0\n1\n1\n2\n");
     for ext in ["ply", "glb", "obj", "gltf", "off", "stl"] {
         let out = dir.path().join(format!("t.{ext}"));
-        let o = meshseg(&[p("convert"), &tetra, &out, p("--seg"), &seg]);
+        let o = run("convert", &[&tetra, &out, &"--seg", &seg]);
         assert!(o.status.success(), "{ext}: {}", stderr(&o));
         let m = read_mesh(&out).unwrap();
         assert_eq!(m.num_faces(), 4, "{ext}");
@@ -97,33 +77,22 @@ fn convert_with_seg_and_errors() {
 
     // A .seg with the wrong line count: both counts and the file named, no output file.
     let out = dir.path().join("bad.ply");
-    let o = meshseg(&[
-        p("convert"),
-        &tetra,
-        &out,
-        p("--seg"),
-        &malformed("wrong_count.seg"),
-    ]);
-    assert!(!o.status.success());
-    let e = stderr(&o);
-    assert!(
-        e.contains("wrong_count.seg") && e.contains("3 labels") && e.contains("4 faces"),
-        "{e}"
+    let o = run(
+        "convert",
+        &[&tetra, &out, &"--seg", &malformed("wrong_count.seg")],
     );
+    assert_fails_with(&o, &["wrong_count.seg", "3 labels", "4 faces"]);
     assert!(!out.exists());
 
     // A malformed input: named, no output file.
     let out = dir.path().join("bad2.glb");
-    let o = meshseg(&[p("convert"), &malformed("out_of_range.ply"), &out]);
-    assert!(!o.status.success());
-    assert!(stderr(&o).contains("out_of_range.ply"), "{}", stderr(&o));
+    let o = run("convert", &[&malformed("out_of_range.ply"), &out]);
+    assert_fails_with(&o, &["out_of_range.ply"]);
     assert!(!out.exists());
 
     // An unknown output extension.
     let out = dir.path().join("bad3.xyz");
-    let o = meshseg(&[p("convert"), &tetra, &out]);
-    assert!(!o.status.success());
-    assert!(stderr(&o).contains("bad3.xyz"), "{}", stderr(&o));
+    assert_fails_with(&run("convert", &[&tetra, &out]), &["bad3.xyz"]);
     let left: Vec<_> = std::fs::read_dir(dir.path())
         .unwrap()
         .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
@@ -135,7 +104,6 @@ fn convert_with_seg_and_errors() {
     let misnamed = dir.path().join("ply_really.dat");
     std::fs::copy(dir.path().join("t.ply"), &misnamed).unwrap();
     let out = dir.path().join("from.off");
-    let o = meshseg(&[p("convert"), &misnamed, &out, p("--from"), p("ply")]);
-    assert!(o.status.success(), "{}", stderr(&o));
+    run_ok("convert", &[&misnamed, &out, &"--from", &"ply"]);
     assert_eq!(read_mesh(&out).unwrap(), orig);
 }

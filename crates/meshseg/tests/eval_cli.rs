@@ -1,8 +1,8 @@
 //! `meshseg eval` end to end: JSON shape, values, normalisation, errors.
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+mod common;
 
+use common::{Arg, assert_fails_with, run, run_ok, write};
 use serde_json::Value;
 
 /// The raised octahedron of benchmark-eval's hand-computed tests: top faces f0..f3, bottom
@@ -10,33 +10,14 @@ use serde_json::Value;
 const OFF: &str = "OFF\n6 8 0\n1 0 0\n0 1 0\n-1 0 0\n0 -1 0\n0 0 2\n0 0 -1\n\
 3 0 1 4\n3 1 2 4\n3 2 3 4\n3 3 0 4\n3 1 0 5\n3 2 1 5\n3 3 2 5\n3 0 3 5\n";
 
-fn write(dir: &Path, name: &str, text: &str) -> PathBuf {
-    let p = dir.join(name);
-    std::fs::write(&p, text).unwrap();
-    p
-}
-
 fn seg(labels: &[u32]) -> String {
     labels.iter().map(|l| format!("{l}\n")).collect()
 }
 
-fn meshseg(args: &[&Path]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_meshseg"))
-        .arg("eval")
-        .args(args)
-        .output()
-        .unwrap()
-}
-
-fn json(args: &[&Path]) -> Value {
-    let mut a: Vec<&Path> = args.to_vec();
-    a.push(Path::new("--json"));
-    let out = meshseg(&a);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+fn json(args: &[Arg]) -> Value {
+    let mut a: Vec<Arg> = args.to_vec();
+    a.push(&"--json");
+    let out = run_ok("eval", &a);
     serde_json::from_slice(&out.stdout).unwrap()
 }
 
@@ -87,7 +68,7 @@ fn normalisation_unless_raw() {
     let v = json(&[&mesh, &alt, &alt]);
     // Normalised (4 segments) against the raw reference (2 segments): 8 pairs of 24 differ.
     assert_eq!(v["mean"]["ri"].as_f64().unwrap(), 8.0 / 24.0);
-    let raw = json(&[&mesh, &alt, &alt, Path::new("--raw")]);
+    let raw = json(&[&mesh, &alt, &alt, &"--raw"]);
     assert_eq!(raw["mean"]["ri"].as_f64().unwrap(), 0.0);
     // Folders of references are expanded.
     std::fs::create_dir(d.path().join("refs")).unwrap();
@@ -103,22 +84,18 @@ fn text_output_has_ten_digits() {
     let mesh = write(d.path(), "m.off", OFF);
     let s1 = write(d.path(), "s1.seg", &seg(&[0, 0, 0, 0, 1, 1, 1, 1]));
     let s2 = write(d.path(), "s2.seg", &seg(&[0, 0, 1, 1, 0, 2, 2, 2]));
-    let out = meshseg(&[&mesh, &s1, &s2]);
-    assert!(out.status.success());
+    let out = run_ok("eval", &[&mesh, &s1, &s2]);
     let text = String::from_utf8(out.stdout).unwrap();
     // RI = 0.375 printed with 10 significant digits.
     assert!(text.contains("0.3750000000"), "{text}");
     assert!(text.lines().any(|l| l.starts_with("mean")), "{text}");
 }
 
-fn fails_with(args: &[&Path], needles: &[&str]) {
-    let out = meshseg(args);
-    assert!(!out.status.success());
+/// `meshseg eval` fails, prints nothing on stdout, and names every one of `needles`.
+fn fails_with(args: &[Arg], needles: &[&str]) {
+    let out = run("eval", args);
+    assert_fails_with(&out, needles);
     assert!(out.stdout.is_empty());
-    let err = String::from_utf8_lossy(&out.stderr);
-    for n in needles {
-        assert!(err.contains(n), "{n:?} not in {err:?}");
-    }
 }
 
 #[test]

@@ -1,25 +1,9 @@
 //! `meshseg refine` end to end: a boundary moved off the crease comes back; bad input.
 
-use std::path::Path;
-use std::process::{Command, Output};
+mod common;
 
+use common::{assert_fails_with, fixture, run, run_ok};
 use meshseg::mesh::{FaceId, read_mesh, read_seg, write_seg};
-
-fn meshseg(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_meshseg"))
-        .arg("refine")
-        .args(args)
-        .output()
-        .unwrap()
-}
-
-fn fixture(name: &str) -> String {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../../fixtures")
-        .join(name)
-        .display()
-        .to_string()
-}
 
 #[test]
 fn a_boundary_moved_off_the_crease_comes_back() {
@@ -47,16 +31,14 @@ fn a_boundary_moved_off_the_crease_comes_back() {
         let input = d.path().join(format!("{name}.seg"));
         let output = d.path().join(format!("{name}-refined.seg"));
         write_seg(&input, labels).unwrap();
-        let out = meshseg(&[
-            &mesh_path,
-            &input.display().to_string(),
-            "-o",
-            &output.display().to_string(),
-        ]);
-        assert!(
-            out.status.success(),
-            "{}",
-            String::from_utf8_lossy(&out.stderr)
+        run_ok(
+            "refine",
+            &[
+                &mesh_path,
+                &input.display().to_string(),
+                &"-o",
+                &output.display().to_string(),
+            ],
         );
         read_seg(&output, Some(mesh.num_faces())).unwrap()
     };
@@ -77,17 +59,15 @@ fn a_boundary_moved_off_the_crease_comes_back() {
 fn a_segmentation_of_another_mesh_is_an_error_and_writes_nothing() {
     let d = tempfile::tempdir().unwrap();
     let output = d.path().join("out.seg");
-    let out = meshseg(&[
-        &fixture("starfish.off"),
-        &fixture("mug.seg"),
-        "-o",
-        &output.display().to_string(),
-    ]);
-    assert!(!out.status.success());
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert!(
-        err.contains("mug.seg") && err.contains("starfish.off"),
-        "{err}"
+    let out = run(
+        "refine",
+        &[
+            &fixture("starfish.off"),
+            &fixture("mug.seg"),
+            &"-o",
+            &output.display().to_string(),
+        ],
     );
+    assert_fails_with(&out, &["mug.seg", "starfish.off"]);
     assert!(!output.exists());
 }

@@ -1,13 +1,11 @@
 //! `meshseg render` and `meshseg plot` end to end, on a box written in the test.
 
+mod common;
+
 use std::path::Path;
-use std::process::Command;
 
+use common::{Arg, assert_fails_with, run, run_ok, write};
 use meshseg::render::RgbImage;
-
-fn meshseg() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_meshseg"))
-}
 
 /// A 2 x 1 x 4 box as OFF (12 faces); faces 0..6 get label 0, the rest label 1.
 fn write_box(dir: &Path) -> (std::path::PathBuf, std::path::PathBuf) {
@@ -34,10 +32,8 @@ fn write_box(dir: &Path) -> (std::path::PathBuf, std::path::PathBuf) {
     ] {
         off.push_str(&format!("3 {} {} {}\n", f[0], f[1], f[2]));
     }
-    let mesh = dir.join("box.off");
-    std::fs::write(&mesh, off).unwrap();
-    let seg = dir.join("box.seg");
-    std::fs::write(&seg, "0\n0\n0\n0\n0\n0\n1\n1\n1\n1\n1\n1\n").unwrap();
+    let mesh = write(dir, "box.off", &off);
+    let seg = write(dir, "box.seg", "0\n0\n0\n0\n0\n0\n1\n1\n1\n1\n1\n1\n");
     (mesh, seg)
 }
 
@@ -72,19 +68,9 @@ fn render_writes_a_png_and_names_bad_files() {
     let dir = tempfile::tempdir().unwrap();
     let (mesh, seg) = write_box(dir.path());
     let out = dir.path().join("box.png");
-    let st = meshseg()
-        .arg("render")
-        .arg(&mesh)
-        .arg("--seg")
-        .arg(&seg)
-        .args(["--size", "120x80", "-o"])
-        .arg(&out)
-        .output()
-        .unwrap();
-    assert!(
-        st.status.success(),
-        "{}",
-        String::from_utf8_lossy(&st.stderr)
+    run_ok(
+        "render",
+        &[&mesh, &"--seg", &seg, &"--size", &"120x80", &"-o", &out],
     );
     let img = RgbImage::from_png(&std::fs::read(&out).unwrap()).unwrap();
     assert_eq!((img.width(), img.height()), (120, 80));
@@ -98,60 +84,31 @@ fn render_writes_a_png_and_names_bad_files() {
     assert!(has_blue, "label 1 is drawn in the palette's blue");
 
     // Wrong label count: the error names the .seg file and nothing is written.
-    let bad = dir.path().join("bad.seg");
-    std::fs::write(&bad, "0\n1\n").unwrap();
+    let bad = write(dir.path(), "bad.seg", "0\n1\n");
     let out2 = dir.path().join("bad.png");
-    let st = meshseg()
-        .arg("render")
-        .arg(&mesh)
-        .arg("--seg")
-        .arg(&bad)
-        .arg("-o")
-        .arg(&out2)
-        .output()
-        .unwrap();
-    assert!(!st.status.success());
-    let err = String::from_utf8_lossy(&st.stderr);
-    assert!(
-        err.contains("bad.seg") && err.contains("2 labels") && err.contains("12 faces"),
-        "{err}"
-    );
+    let st = run("render", &[&mesh, &"--seg", &bad, &"-o", &out2]);
+    assert_fails_with(&st, &["bad.seg", "2 labels", "12 faces"]);
     assert!(!out2.exists());
 
     // Bad size.
-    let st = meshseg()
-        .arg("render")
-        .arg(&mesh)
-        .args(["--size", "0x5"])
-        .output()
-        .unwrap();
-    assert!(!st.status.success());
-    assert!(String::from_utf8_lossy(&st.stderr).contains("bad size"));
+    let st = run("render", &[&mesh, &"--size", &"0x5"]);
+    assert_fails_with(&st, &["bad size"]);
 }
 
 #[test]
 fn render_draws_explain_overlays() {
     let dir = tempfile::tempdir().unwrap();
     let (mesh, _) = write_box(dir.path());
-    let explain = dir.path().join("box.json");
-    std::fs::write(&explain, EXPLAIN).unwrap();
+    let explain = write(dir.path(), "box.json", EXPLAIN);
     let plain = dir.path().join("plain.png");
     let over = dir.path().join("over.png");
     for (out, with) in [(&plain, false), (&over, true)] {
-        let mut cmd = meshseg();
-        cmd.arg("render")
-            .arg(&mesh)
-            .args(["--size", "200x100", "--views", "1", "-o"])
-            .arg(out);
+        let mut args: Vec<Arg> = vec![&mesh, &"--size", &"200x100", &"--views", &"1", &"-o", out];
         if with {
-            cmd.arg("--explain").arg(&explain);
+            args.push(&"--explain");
+            args.push(&explain);
         }
-        let st = cmd.output().unwrap();
-        assert!(
-            st.status.success(),
-            "{}",
-            String::from_utf8_lossy(&st.stderr)
-        );
+        run_ok("render", &args);
     }
     let a = RgbImage::from_png(&std::fs::read(&plain).unwrap()).unwrap();
     let b = RgbImage::from_png(&std::fs::read(&over).unwrap()).unwrap();
@@ -168,37 +125,17 @@ fn render_draws_explain_overlays() {
     assert!(count(&b, &black) > 20, "the contour is drawn");
 
     // A broken explain file: the error names it.
-    let broken = dir.path().join("broken.json");
-    std::fs::write(&broken, "{\"paths\": [").unwrap();
-    let st = meshseg()
-        .arg("render")
-        .arg(&mesh)
-        .arg("--explain")
-        .arg(&broken)
-        .output()
-        .unwrap();
-    assert!(!st.status.success());
-    assert!(String::from_utf8_lossy(&st.stderr).contains("broken.json"));
+    let broken = write(dir.path(), "broken.json", "{\"paths\": [");
+    let st = run("render", &[&mesh, &"--explain", &broken]);
+    assert_fails_with(&st, &["broken.json"]);
 }
 
 #[test]
 fn plot_marks_threshold_and_boundary() {
     let dir = tempfile::tempdir().unwrap();
-    let explain = dir.path().join("e.json");
-    std::fs::write(&explain, EXPLAIN).unwrap();
+    let explain = write(dir.path(), "e.json", EXPLAIN);
     let svg = dir.path().join("e.svg");
-    let st = meshseg()
-        .arg("plot")
-        .arg(&explain)
-        .arg("-o")
-        .arg(&svg)
-        .output()
-        .unwrap();
-    assert!(
-        st.status.success(),
-        "{}",
-        String::from_utf8_lossy(&st.stderr)
-    );
+    run_ok("plot", &[&explain, &"-o", &svg]);
     let text = std::fs::read_to_string(&svg).unwrap();
     assert!(text.starts_with("<svg"));
     assert!(text.contains("boundary k = 4"));
@@ -211,14 +148,7 @@ fn plot_marks_threshold_and_boundary() {
     assert_eq!(dots, 5 + 4 + 1);
 
     let png = dir.path().join("e.png");
-    let st = meshseg()
-        .arg("plot")
-        .arg(&explain)
-        .arg("-o")
-        .arg(&png)
-        .output()
-        .unwrap();
-    assert!(st.status.success());
+    run_ok("plot", &[&explain, &"-o", &png]);
     let img = RgbImage::from_png(&std::fs::read(&png).unwrap()).unwrap();
     assert_eq!(img.width(), 960);
     let green = meshseg::mesh::palette::label_color(3);
@@ -226,21 +156,15 @@ fn plot_marks_threshold_and_boundary() {
         (0..img.height()).any(|y| (0..img.width()).any(|x| img.get(x, y) == Some(green)));
     assert!(has_green, "the boundary line is drawn");
 
-    let st = meshseg()
-        .arg("plot")
-        .arg(&explain)
-        .arg("-o")
-        .arg(dir.path().join("e.txt"))
-        .output()
-        .unwrap();
-    assert!(!st.status.success());
+    let st = run("plot", &[&explain, &"-o", &dir.path().join("e.txt")]);
+    assert_fails_with(&st, &[]);
 }
 
 /// The real `meshseg segment --explain` output plots and overlays, and `--png` writes the
 /// preview (on the stick-figure fixture).
 #[test]
 fn segment_explain_plots_and_png() {
-    let fixture = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../fixtures/stick.off");
+    let fixture = common::fixture("stick.off");
     if !fixture.is_file() {
         eprintln!("skipping: no fixtures/stick.off (generated by `cargo xtask fixtures`)");
         return;
@@ -251,21 +175,9 @@ fn segment_explain_plots_and_png() {
         dir.path().join("s.json"),
         dir.path().join("s.png"),
     );
-    let st = meshseg()
-        .arg("segment")
-        .arg(&fixture)
-        .arg("-o")
-        .arg(&seg)
-        .arg("--explain")
-        .arg(&ex)
-        .arg("--png")
-        .arg(&png)
-        .output()
-        .unwrap();
-    assert!(
-        st.status.success(),
-        "{}",
-        String::from_utf8_lossy(&st.stderr)
+    run_ok(
+        "segment",
+        &[&fixture, &"-o", &seg, &"--explain", &ex, &"--png", &png],
     );
     let img = RgbImage::from_png(&std::fs::read(&png).unwrap()).unwrap();
     assert_eq!((img.width(), img.height()), (512, 512));
@@ -276,21 +188,9 @@ fn segment_explain_plots_and_png() {
     assert!(red > 20, "feature points are drawn");
     // The same picture from `meshseg render --seg --explain`.
     let png2 = dir.path().join("r.png");
-    let st = meshseg()
-        .arg("render")
-        .arg(&fixture)
-        .arg("--seg")
-        .arg(&seg)
-        .arg("--explain")
-        .arg(&ex)
-        .arg("-o")
-        .arg(&png2)
-        .output()
-        .unwrap();
-    assert!(
-        st.status.success(),
-        "{}",
-        String::from_utf8_lossy(&st.stderr)
+    run_ok(
+        "render",
+        &[&fixture, &"--seg", &seg, &"--explain", &ex, &"-o", &png2],
     );
     // (Equal up to overlay pixels moved by the JSON round trip of the positions.)
     let img2 = RgbImage::from_png(&std::fs::read(&png2).unwrap()).unwrap();
@@ -302,18 +202,7 @@ fn segment_explain_plots_and_png() {
         .count();
     assert!(differ < 512 * 512 / 200, "{differ} pixels differ");
     let svg = dir.path().join("s.svg");
-    let st = meshseg()
-        .arg("plot")
-        .arg(&ex)
-        .arg("-o")
-        .arg(&svg)
-        .output()
-        .unwrap();
-    assert!(
-        st.status.success(),
-        "{}",
-        String::from_utf8_lossy(&st.stderr)
-    );
+    run_ok("plot", &[&ex, &"-o", &svg]);
     let text = std::fs::read_to_string(&svg).unwrap();
     let explain: meshseg::explain::Explain =
         serde_json::from_str(&std::fs::read_to_string(&ex).unwrap()).unwrap();
