@@ -6,6 +6,7 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
 
+mod batch;
 mod convert;
 mod distance;
 mod eval;
@@ -35,6 +36,9 @@ enum Command {
     Convert(convert::Args),
     /// Segment a mesh into its body (label 0) and salient parts (marching-plane method).
     Segment(segment::Args),
+    /// Segment many meshes (files or folders) into one output folder, in parallel; a mesh that
+    /// fails is reported and the others go on.
+    Batch(batch::Args),
     /// Move every boundary of a segmentation onto the cheapest cut near it (concave creases),
     /// as the default preset's last step does.
     Refine(refine::Args),
@@ -72,6 +76,7 @@ fn main() -> ExitCode {
         Command::Distance(a) => distance::run(a),
         Command::Convert(a) => convert::run(a),
         Command::Segment(a) => segment::run(a),
+        Command::Batch(a) => batch::run(a),
         Command::Eval(a) => eval::run(a),
         Command::Refine(a) => refine::run(a),
         Command::Render(a) => render::run(a),

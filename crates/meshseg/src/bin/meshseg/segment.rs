@@ -144,16 +144,8 @@ pub fn run(args: Args) -> Result<()> {
             dir.display()
         );
     }
-    let step = params.ring.march.step_factor * (0.005 * seg.area).sqrt();
-    let threshold = params.ring.march.boundary.threshold;
     if let Some(path) = &args.explain {
-        let ex = Explain::new(
-            &seg,
-            &args.mesh.display().to_string(),
-            args.preset.name(),
-            threshold,
-            step,
-        );
+        let ex = explain_of(&seg, &args.mesh.display().to_string(), args.preset);
         let text = serde_json::to_string_pretty(&ex)?;
         meshseg::mesh::io::write_atomic(path, |w| w.write_all(text.as_bytes()))?;
         eprintln!(
@@ -163,8 +155,7 @@ pub fn run(args: Args) -> Result<()> {
         );
     }
     if let Some(png) = &args.png {
-        let mesh_name = args.mesh.display().to_string();
-        let ex = Explain::new(&seg, &mesh_name, args.preset.name(), threshold, step);
+        let ex = explain_of(&seg, &args.mesh.display().to_string(), args.preset);
         crate::render::write_png(
             &mesh,
             Some(&seg.labels),
@@ -210,6 +201,14 @@ pub fn run(args: Args) -> Result<()> {
         }
     }
     Ok(())
+}
+
+/// The `--explain` report of a segmentation made with `preset`.
+pub fn explain_of(seg: &meshseg::Segmentation, mesh_name: &str, preset: Preset) -> Explain {
+    let params = preset.params();
+    let step = params.ring.march.step_factor * (0.005 * seg.area).sqrt();
+    let threshold = params.ring.march.boundary.threshold;
+    Explain::new(seg, mesh_name, preset.name(), threshold, step)
 }
 
 /// The faces with `label`, with only the vertices they use (renumbered in order of first use).

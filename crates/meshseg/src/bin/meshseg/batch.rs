@@ -1,0 +1,260 @@
+//! `meshseg batch`: segment many meshes into one output folder, in parallel.
+//!
+//! Each mesh is segmented exactly as `meshseg segment` does (same labels, bit for bit, at any
+//! thread count). A mesh that cannot be read or segmented is reported and skipped; the others
+//! go on, and the exit status is non-zero when any failed. A failed mesh leaves no output
+//! file, since every file is written atomically and only after its mesh was segmented.
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::time::Instant;
+
+use anyhow::{Context, Result, bail};
+use meshseg::mesh::io::{Format, write_mesh_with_labels};
+use meshseg::mesh::{read_mesh, write_seg};
+use meshseg::segment;
+use rayon::prelude::*;
+
+use crate::segment::{Preset, explain_of};
+
+/// Arguments of `meshseg batch`.
+#[derive(clap::Args)]
+pub struct Args {
+    /// Mesh files, or folders whose mesh files (off, obj, ply, stl, gltf, glb; not in
+    /// subfolders) are all taken, in name order.
+    #[arg(required = true, value_name = "MESH|DIR")]
+    inputs: Vec<PathBuf>,
+    /// The output folder (created if missing): `<stem>.seg` per mesh, and the files asked
+    /// for below beside it.
+    #[arg(long, value_name = "DIR")]
+    out_dir: PathBuf,
+    /// Parameter preset.
+    #[arg(long, value_enum, default_value = "default")]
+    preset: Preset,
+    /// Also write `<stem>.ply`, the mesh coloured by segment.
+    #[arg(long)]
+    ply: bool,
+    /// Also write `<stem>.glb`, one node per segment.
+    #[arg(long)]
+    glb: bool,
+    /// Also write `<stem>.png`, the preview of `meshseg segment --png`.
+    #[arg(long)]
+    png: bool,
+    /// Also write `<stem>.json`, the report of `meshseg segment --explain`.
+    #[arg(long)]
+    explain: bool,
+    /// Leave out meshes whose `<stem>.seg` is already in the output folder (to resume an
+    /// interrupted batch).
+    #[arg(long)]
+    skip_existing: bool,
+    /// Number of meshes segmented at once (default: one per core).
+    #[arg(short = 'j', long, value_name = "N")]
+    jobs: Option<usize>,
+    /// Print a JSON list of the results on stdout (in input order) instead of text.
+    #[arg(long)]
+    json: bool,
+}
+
+/// What became of one mesh.
+struct Outcome {
+    mesh: PathBuf,
+    seg: PathBuf,
+    result: Result<Done, String>,
+}
+
+/// A mesh segmented (or skipped because its labels were already there).
+struct Done {
+    faces: usize,
+    labels: u32,
+    seconds: f64,
+    skipped: bool,
+}
+
+/// The mesh files of `inputs`: files as given, folders expanded to their mesh files in name
+/// order.
+fn mesh_files(inputs: &[PathBuf]) -> Result<Vec<PathBuf>> {
+    let mut files = Vec::new();
+    for input in inputs {
+        if input.is_dir() {
+            let mut found: Vec<PathBuf> = std::fs::read_dir(input)
+                .with_context(|| format!("reading folder {}", input.display()))?
+                .filter_map(|e| e.ok().map(|e| e.path()))
+                .filter(|p| {
+                    p.is_file()
+                        && p.extension()
+                            .and_then(|e| e.to_str())
+                            .and_then(Format::from_extension)
+                            .is_some()
+                })
+                .collect();
+            found.sort();
+            if found.is_empty() {
+                bail!("folder {} holds no mesh file", input.display());
+            }
+            files.extend(found);
+        } else {
+            files.push(input.clone());
+        }
+    }
+    Ok(files)
+}
+
+pub fn run(args: Args) -> Result<()> {
+    let t0 = Instant::now();
+    let files = mesh_files(&args.inputs)?;
+    // One output name per mesh: two meshes with one stem would overwrite each other.
+    let mut stems: BTreeMap<String, &Path> = BTreeMap::new();
+    for f in &files {
+        let stem = f
+            .file_stem()
+            .map(|s| s.to_string_lossy().into_owned())
+            .with_context(|| format!("{} has no file name", f.display()))?;
+        if let Some(other) = stems.insert(stem.clone(), f) {
+            bail!(
+                "{} and {} would both write {stem}.seg into {}",
+                other.display(),
+                f.display(),
+                args.out_dir.display()
+            );
+        }
+    }
+    std::fs::create_dir_all(&args.out_dir)
+        .with_context(|| format!("creating {}", args.out_dir.display()))?;
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(args.jobs.unwrap_or(0))
+        .build()
+        .context("starting the worker threads")?;
+    let total = files.len();
+    let finished = AtomicUsize::new(0);
+    let outcomes: Vec<Outcome> = pool.install(|| {
+        files
+            .par_iter()
+            .map(|mesh| {
+                let stem = mesh.file_stem().unwrap_or_default().to_string_lossy();
+                let seg = args.out_dir.join(format!("{stem}.seg"));
+                let result = one(&args, mesh, &seg).map_err(|e| format!("{e:#}"));
+                let n = finished.fetch_add(1, Ordering::Relaxed) + 1;
+                let at = t0.elapsed().as_secs_f64();
+                match &result {
+                    Ok(d) if d.skipped => eprintln!(
+                        "[{n:>5}/{total}] [{at:8.2}s] {} skipped: {} exists",
+                        mesh.display(),
+                        seg.display()
+                    ),
+                    Ok(d) => eprintln!(
+                        "[{n:>5}/{total}] [{at:8.2}s] {}: {} labels, {} faces, {:.2} s",
+                        mesh.display(),
+                        d.labels,
+                        d.faces,
+                        d.seconds
+                    ),
+                    Err(e) => eprintln!("[{n:>5}/{total}] [{at:8.2}s] error: {e}"),
+                }
+                Outcome {
+                    mesh: mesh.clone(),
+                    seg,
+                    result,
+                }
+            })
+            .collect()
+    });
+    let failed = outcomes.iter().filter(|o| o.result.is_err()).count();
+    let skipped = outcomes
+        .iter()
+        .filter(|o| o.result.as_ref().is_ok_and(|d| d.skipped))
+        .count();
+    if args.json {
+        let list: Vec<serde_json::Value> = outcomes
+            .iter()
+            .map(|o| match &o.result {
+                Ok(d) if d.skipped => serde_json::json!({
+                    "mesh": o.mesh.display().to_string(),
+                    "seg": o.seg.display().to_string(),
+                    "skipped": true,
+                }),
+                Ok(d) => serde_json::json!({
+                    "mesh": o.mesh.display().to_string(),
+                    "seg": o.seg.display().to_string(),
+                    "skipped": d.skipped,
+                    "faces": d.faces,
+                    "labels_count": d.labels,
+                    "seconds": d.seconds,
+                }),
+                Err(e) => serde_json::json!({
+                    "mesh": o.mesh.display().to_string(),
+                    "error": e,
+                }),
+            })
+            .collect();
+        println!("{}", serde_json::to_string_pretty(&list)?);
+    } else {
+        println!(
+            "{total} meshes: {} segmented, {skipped} skipped, {failed} failed, in {:.2} s; \
+             labels in {}",
+            total - skipped - failed,
+            t0.elapsed().as_secs_f64(),
+            args.out_dir.display()
+        );
+        for o in &outcomes {
+            if let Err(e) = &o.result {
+                println!("failed: {e}");
+            }
+        }
+    }
+    if failed > 0 {
+        bail!("{failed} of {total} meshes failed (listed above)");
+    }
+    Ok(())
+}
+
+/// Segments one mesh and writes its files.
+fn one(args: &Args, mesh_path: &Path, seg_path: &Path) -> Result<Done> {
+    if args.skip_existing && seg_path.is_file() {
+        return Ok(Done {
+            faces: 0,
+            labels: 0,
+            seconds: 0.0,
+            skipped: true,
+        });
+    }
+    let t = Instant::now();
+    let mesh = read_mesh(mesh_path)?;
+    let seg = segment(&mesh, &args.preset.params())
+        .with_context(|| format!("segmenting {}", mesh_path.display()))?;
+    let seconds = t.elapsed().as_secs_f64();
+    let out = |ext: &str| seg_path.with_extension(ext);
+    let name = mesh_path.display().to_string();
+    if args.explain {
+        let ex = explain_of(&seg, &name, args.preset);
+        let text = serde_json::to_string_pretty(&ex)?;
+        meshseg::mesh::io::write_atomic(&out("json"), |w| w.write_all(text.as_bytes()))?;
+    }
+    if args.png {
+        let ex = explain_of(&seg, &name, args.preset);
+        crate::render::write_png(
+            &mesh,
+            Some(&seg.labels),
+            Some(&ex),
+            3,
+            (512, 512),
+            false,
+            false,
+            &out("png"),
+        )?;
+    }
+    if args.ply {
+        write_mesh_with_labels(out("ply"), &mesh, Some(&seg.labels))?;
+    }
+    if args.glb {
+        write_mesh_with_labels(out("glb"), &mesh, Some(&seg.labels))?;
+    }
+    // The labels last: with `--skip-existing`, a mesh whose `.seg` exists has all its files.
+    write_seg(seg_path, &seg.labels)?;
+    Ok(Done {
+        faces: mesh.num_faces(),
+        labels: seg.num_labels,
+        seconds,
+        skipped: false,
+    })
+}
