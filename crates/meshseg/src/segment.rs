@@ -59,7 +59,8 @@
 //! | + a neck as the first boundary where no other rule finds one ([`plane_march::Neck::fallback`], with a window of 12 sections instead of 8): a fish's tail fin narrows to the peduncle before the body widens smoothly, a vase's handle narrows before it meets the vase. Fish 0.208 to 0.192, Vase 0.240 to 0.210, Ant 0.078 to 0.075; no category worse. Window 8: 0.1333, 16: 0.1323, 24: 0.1323; before 1.25: 0.1333 (window 8), after 2: 0.1333 (window 8); the neck as the earliest boundary instead of a fallback: 0.1395 (Bearing 0.146 to 0.195) | 0.132 |
 //! | + parts kept with 0.15 of their area their own instead of 0.3 ([`Params::min_own_fraction`]; 0.1: 0.1304, 0.2: 0.1308, 0.4: 0.1328; Armadillo 0.153 to 0.134: an outer part mostly covered by its hand and fingers is still the forearm) and large parts up to 0.7 instead of 0.6 with thin sections (Ant 0.074 to 0.064; 0.6: 0.1306). Not taken: parts up to 0.6 of their component instead of 0.5 ([`Params::max_part_fraction`]; 0.1277 with these two, Bust 0.348 to 0.300, since a bust's head is more than half of it; 0.4: 0.1456, 0.7: 0.1295), because on the fixtures it keeps a leg's outer part that holds most of the stick figure's torso (stick 0.036 to 0.066, stick-fine 0.038 to 0.063) | 0.130 |
 //! | + the refinement's edge angles taken on the mesh smoothed at 0.03 of `sqrt(area)` ([`plane_march::Refine::smoothing`]; Taubin's lambda|mu smoothing, about 2 passes on the 4,658-face starfish): noise of the size of an edge made every edge look like a crease. Overall 0.1300 to 0.1298 (0.02: 0.1301, 0.04: 0.1297 but starfish-pose 0.044 to 0.053); Mech 0.145 to 0.143, Armadillo 0.134 to 0.131, Human 0.107 to 0.110. Fixtures: starfish-noise 0.058 to 0.039, stick-noise 0.064 to 0.055, the others within 0.005. A fixed 2 passes measured 0.1301 but starfish-coarse 0.082; bilateral normal filtering (2 to 10 passes) blurred the fillets: starfish 0.041 to 0.051-0.080 | 0.1298 |
-//! | + a neck on a plateau moves to the plateau's end ([`plane_march::Neck::flat`] 0.01: sections within 1.01 times the minimum are one minimum), and then the body band 1.25 instead of 1. Every section of a cylinder was a local minimum, so an outer part was cut at the first of them within the neck's window of the body, leaving a sliver of the arm to a part of its own (`outer_part_is_cut_at_the_next_boundary` sees it at z = 1.1). The flat rule alone: 0 (off): 0.1298, 0.02: 0.1298, 0.05: 0.1303 (Ant 0.064 to 0.070), 0.1: 0.1304; with the band 1.25: off 0.1282 (but the sliver), 1e-6: 0.1282, 0.01: 0.1283, 0.05: 0.1288. With 0.01 and 1.25: Bust 0.344 to 0.326, Human 0.110 to 0.105, Fourleg 0.182 to 0.179, Airplane 0.139 to 0.137; Mech 0.143 to 0.150. Fixtures: stick 0.037 to 0.033, stick-noise 0.055 to 0.053, plier-fine 0.030 to 0.022, starfish 0.040 to 0.042 | **0.1283** |
+//! | + a neck on a plateau moves to the plateau's end ([`plane_march::Neck::flat`] 0.01: sections within 1.01 times the minimum are one minimum), and then the body band 1.25 instead of 1. Every section of a cylinder was a local minimum, so an outer part was cut at the first of them within the neck's window of the body, leaving a sliver of the arm to a part of its own (`outer_part_is_cut_at_the_next_boundary` sees it at z = 1.1). The flat rule alone: 0 (off): 0.1298, 0.02: 0.1298, 0.05: 0.1303 (Ant 0.064 to 0.070), 0.1: 0.1304; with the band 1.25: off 0.1282 (but the sliver), 1e-6: 0.1282, 0.01: 0.1283, 0.05: 0.1288. With 0.01 and 1.25: Bust 0.344 to 0.326, Human 0.110 to 0.105, Fourleg 0.182 to 0.179, Airplane 0.139 to 0.137; Mech 0.143 to 0.150. Fixtures: stick 0.037 to 0.033, stick-noise 0.055 to 0.053, plier-fine 0.030 to 0.022, starfish 0.040 to 0.042 | 0.1283 |
+//! | + a feature point's own part kept up to 0.7 of its component ([`Params::max_first_part_fraction`]), outer parts still up to 0.5: a bust's head cut at the neck is more than half the bust (PSB 306: 0.589 to 0.180), as is a bearing's ring (341: 0.287 to 0.114); 301, 303 and 307 move by at most 0.016, no other model changes. Bust 0.326 to 0.288, Bearing 0.147 to 0.130. Sweep: 0.6: 0.1262, 0.65: 0.1253, 0.7: 0.1253, 0.75: 0.1257, 0.8: 0.1261, 0.9: 0.1276 (Mech 0.150 to 0.179). Halves of the run (`bench-psb`): 0.1292 / 0.1273 to 0.1275 / 0.1231. The same limit for outer parts too (`max_part_fraction` 0.6, measured in session 3 and again here: 0.1262) keeps a leg's outer part holding most of the stick figure's torso (stick 0.033 to 0.063); this one leaves every fixture as it was | **0.1253** |
 //!
 //! Growth rule sweep (window, factor: RI error), first with the earlier, approximate cone
 //! discount `((k + j) / k)^2`: (4, 2.5) 0.219, (6, 2.5) 0.217, (8, 2.5) 0.217, (10, 2.5)
@@ -101,7 +102,8 @@
 //! - A part larger than [`Params::max_part_fraction`] of its component's area is not a salient
 //!   part (the cut was on the wrong side of the body) and is dropped, unless it is within
 //!   [`Params::large_part_fraction`] and cut along a section of at most
-//!   [`Params::large_part_section`] of the component's area.
+//!   [`Params::large_part_section`] of the component's area, or it is a feature point's own
+//!   part (not an outer part) within [`Params::max_first_part_fraction`].
 //! - **Nesting and overlap.** Parts are laid down from the smallest to the largest: a face in
 //!   several parts belongs to the smallest. So a part found from one feature point that holds
 //!   another feature point's smaller part (a hand inside an arm) keeps the rest (the forearm),
@@ -162,10 +164,19 @@ pub struct Params {
     ///
     /// Default value: [`Params::DEFAULT`]'s (see there).
     pub ring: RingOptions,
-    /// A part larger than this fraction of its connected component's area is dropped.
+    /// A part larger than this fraction of its connected component's area is dropped (but
+    /// see [`Params::max_first_part_fraction`] and [`Params::large_part_fraction`]).
     ///
     /// Default value: `0.5`.
     pub max_part_fraction: f64,
+    /// A feature point's own part (cut at the first boundary of its march, not an outer
+    /// part) is kept up to this fraction of its component, whatever its section. Cut right
+    /// behind the tip, it is a part on its own side even when it is the larger one (a bust's
+    /// head, a bearing's ring); an outer part that large is cut where the march has crossed
+    /// the body (a leg's outer part holding the stick figure's torso).
+    ///
+    /// Default value: `0.7` (in [`Params::PAPER`]: `0.5`, as [`Params::max_part_fraction`]).
+    pub max_first_part_fraction: f64,
     /// A part keeps its own label only if at least this fraction of its area is not inside a
     /// smaller part; otherwise it merges into the part that covers most of it.
     ///
@@ -241,6 +252,7 @@ impl Params {
         features: mds_features::FeatureOptions::PAPER,
         ring: RingOptions::PAPER,
         max_part_fraction: 0.5,
+        max_first_part_fraction: 0.5,
         min_own_fraction: 0.3,
         merge_fragments: false,
         outer_parts: 0,
@@ -277,6 +289,7 @@ impl Params {
                 .with_circle_normals(Some(CircleNormals::DEFAULT)),
         ),
         max_part_fraction: 0.5,
+        max_first_part_fraction: 0.7,
         min_own_fraction: 0.15,
         merge_fragments: true,
         outer_parts: 4,
@@ -307,6 +320,11 @@ impl Params {
     /// Sets [`Self::max_part_fraction`].
     pub const fn with_max_part_fraction(mut self, f: f64) -> Self {
         self.max_part_fraction = f;
+        self
+    }
+    /// Sets [`Self::max_first_part_fraction`].
+    pub const fn with_max_first_part_fraction(mut self, f: f64) -> Self {
+        self.max_first_part_fraction = f;
         self
     }
     /// Sets [`Self::merge_fragments`].
@@ -775,7 +793,7 @@ fn assign_labels(
                     .collect()
             });
         let section = sections.iter().map(|s| s.area).fold(0.0, f64::max);
-        if !fits(part.area, section) {
+        if !(fits(part.area, section) || part.area <= params.max_first_part_fraction * ca) {
             res.dropped = Some(Dropped::TooLarge);
             continue;
         }

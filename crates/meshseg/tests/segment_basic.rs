@@ -240,3 +240,56 @@ fn large_part_behind_a_thin_section_is_kept() {
         Some(meshseg::segment::Dropped::TooLarge)
     );
 }
+
+/// A big head on a neck on a squat body: the head, cut at the neck, is more than half
+/// of the mesh. The default keeps it as the head's feature point's own part
+/// (`Params::max_first_part_fraction`); with that limit at `max_part_fraction` it is dropped.
+#[test]
+fn a_head_larger_than_the_body_is_still_a_part() {
+    let mut rings = vec![(0.0, 0.0)];
+    // A flat bottom, a drum (r = 1) up to z = 0.6, its flat top in to the neck.
+    rings.extend((1..=4).map(|i| (0.0, 0.25 * i as f64)));
+    rings.extend((1..=6).map(|i| (0.1 * i as f64, 1.0)));
+    rings.extend((1..=3).map(|i| (0.6, 1.0 - 0.5 * i as f64 / 4.0)));
+    // The neck (r = 0.5, a section too wide for `Params::large_part_section`) up to the
+    // head, a unit sphere around z = 2.
+    let z0 = 2.0 - (1.0f64 - 0.25).sqrt();
+    rings.extend((0..=8).map(|i| (0.6 + (z0 - 0.6) * i as f64 / 8.0, 0.5)));
+    let a0 = (0.5f64).asin();
+    for i in 1..40 {
+        let a = a0 + (std::f64::consts::PI - a0) * i as f64 / 40.0;
+        rings.push((2.0 - a.cos(), a.sin()));
+    }
+    rings.push((3.0, 0.0));
+    let m = revolution(&rings, 32);
+    let topo = meshseg::segment::topology(&m).unwrap();
+    let top = m.num_vertices() - 1;
+    let feature = |v: usize| meshseg::segment::Feature {
+        vertex: meshseg::mesh::VertexId::new(v),
+        position: m.positions()[v],
+        score: 1.0,
+    };
+    // The head's tip alone (it marches to the farthest vertex, the bottom's centre): nothing
+    // cuts the body from its own side.
+    let features = [feature(top)];
+    let areas = m.face_areas();
+    let total: f64 = areas.iter().sum();
+    let head_area = |s: &meshseg::Segmentation| -> f64 {
+        let l = s.labels[topo.vertex_faces(meshseg::mesh::VertexId::new(top))[0] as usize];
+        (0..m.num_faces())
+            .filter(|&f| s.labels[f] == l)
+            .map(|f| areas[f])
+            .sum()
+    };
+    let s = meshseg::segment_with_features(&m, &topo, &features, &Params::DEFAULT).unwrap();
+    let frac = head_area(&s) / total;
+    assert_eq!(s.num_labels, 2);
+    assert!(frac > 0.5 && frac < 0.7, "{frac}");
+    let strict = Params::DEFAULT.with_max_first_part_fraction(Params::DEFAULT.max_part_fraction);
+    let p = meshseg::segment_with_features(&m, &topo, &features, &strict).unwrap();
+    assert_eq!(p.num_labels, 1);
+    assert_eq!(
+        p.results[0].dropped,
+        Some(meshseg::segment::Dropped::TooLarge)
+    );
+}
