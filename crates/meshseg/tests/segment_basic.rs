@@ -204,8 +204,8 @@ fn outer_part_is_cut_at_the_next_boundary() {
 }
 
 /// Two balls joined by a thin neck, marched from the bigger one's pole only: its part (the
-/// bigger ball) is over half the mesh but cut along a tiny section; the default keeps the
-/// cut, the paper's half-mesh limit drops it.
+/// bigger ball) is over half the mesh but cut along a tiny section; the large-part rule keeps
+/// the cut (as does, here, `max_first_part_fraction`), the paper's half-mesh limit drops it.
 #[test]
 fn large_part_behind_a_thin_section_is_kept() {
     let ball = |z: f64, c: f64, r: f64| (r * r - (z - c) * (z - c)).max(0.0).sqrt();
@@ -222,7 +222,15 @@ fn large_part_behind_a_thin_section_is_kept() {
         position: m.positions()[0],
         score: 1.0,
     }];
-    let s = meshseg::segment_with_features(&m, &topo, &lone, &Params::DEFAULT).unwrap();
+    assert_eq!(
+        meshseg::segment_with_features(&m, &topo, &lone, &Params::DEFAULT)
+            .unwrap()
+            .num_labels,
+        2
+    );
+    // The large-part rule alone.
+    let large = Params::DEFAULT.with_max_first_part_fraction(0.5);
+    let s = meshseg::segment_with_features(&m, &topo, &lone, &large).unwrap();
     assert_eq!(s.num_labels, 2, "{:?}", s.results[0].dropped);
     let part = s.results[0]
         .extraction
@@ -232,7 +240,7 @@ fn large_part_behind_a_thin_section_is_kept() {
         .as_ref()
         .unwrap();
     assert!(part.area > 0.5 * m.total_area());
-    let strict = Params::DEFAULT.with_large_parts(0.5, 0.0);
+    let strict = large.with_large_parts(0.5, 0.0);
     let s = meshseg::segment_with_features(&m, &topo, &lone, &strict).unwrap();
     assert_eq!(s.num_labels, 1);
     assert_eq!(
