@@ -28,6 +28,45 @@ impl CoarsePoints {
     }
 }
 
+/// Per component, every vertex whose mean geodesic distance
+/// ([`crate::ComponentFields::mean_distance`]) is larger than that of each of its edge
+/// neighbours (ties go to the smaller vertex id), ascending: the candidates
+/// [`crate::Candidates::HullAndMaxima`] adds to the hull's corners.
+pub fn score_maxima(topo: &mesh_core::Topology, fields: &LandmarkFields) -> CoarsePoints {
+    let (off, nbr, _) = topo.vertex_graph();
+    let mut local = vec![u32::MAX; topo.num_vertices()];
+    let components = fields
+        .components
+        .iter()
+        .map(|comp| {
+            for (i, v) in comp.vertices.iter().enumerate() {
+                local[v.to_usize()] = i as u32;
+            }
+            let s = &comp.mean_distance;
+            let maxima: Vec<VertexId> = comp
+                .vertices
+                .iter()
+                .enumerate()
+                .filter(|&(i, v)| {
+                    let u = v.to_usize();
+                    nbr[off[u] as usize..off[u + 1] as usize].iter().all(|&w| {
+                        let j = local[w as usize];
+                        j == u32::MAX
+                            || s[j as usize] < s[i]
+                            || (s[j as usize] == s[i] && w as usize > u)
+                    })
+                })
+                .map(|(_, &v)| v)
+                .collect();
+            for v in &comp.vertices {
+                local[v.to_usize()] = u32::MAX;
+            }
+            maxima
+        })
+        .collect();
+    CoarsePoints { components }
+}
+
 /// Local indices of the hull corners of one embedding, ascending.
 ///
 /// The points are centred and scaled to a unit box first (parry normalises again inside; doing

@@ -27,7 +27,9 @@
 //!    vertex's mean geodesic distance to the component.
 //! 2. [`embed`]: landmark MDS of the geodesic distances into 3 dimensions ([`Embedding`]).
 //! 3. [`coarse_points`]: the vertices whose embedded points are corners of the embedding's
-//!    convex hull ([`CoarsePoints`]): the paper's *coarse feature points*.
+//!    convex hull ([`CoarsePoints`]): the paper's *coarse feature points*. With
+//!    [`Candidates::HullAndMaxima`] (the default) every local maximum of the mean geodesic
+//!    distance joins them ([`score_maxima`]).
 //! 4. [`filter`]: the paper keeps a coarse point when its sum of geodesic distances to all
 //!    vertices is the maximum within the geodesic radius `radius_factor * sqrt(0.005 * area)`
 //!    (the paper's `sqrt(0.005 × area(mesh)) × 4`; [`Selection::RadiusMaximum`]); the default
@@ -76,6 +78,16 @@
 //! misses short parts next to long ones (a human's head next to the arms: the arm's vertices
 //! within the radius score higher than the head's tip) and keeps noise maxima on round or
 //! flat shapes (a sphere, a vase, a bust). The default therefore:
+//! - [`Candidates::HullAndMaxima`]: the candidates are the hull's corners and every local
+//!   maximum of the mean geodesic distance. In 3 dimensions the embedding of a shape with many
+//!   parts need not hold all their tips on its hull: on the octopus PSB 121 the hull has 11
+//!   corners, and 3 of the 8 arms' tips are more than 2 filter radii (geodesic) from any of
+//!   them, so those arms were never cut. Every tip is a
+//!   maximum of the score whatever the embedding, and the prominence test below removes the
+//!   maxima of noise. Measured with `meshseg`'s default preset (`cargo xtask bench-psb`): RI
+//!   error 0.1253 to 0.1197 on the development half (Octopus 0.081 to 0.030, Armadillo 0.130
+//!   to 0.101, Vase 0.212 to 0.186); the hull alone remains the paper's
+//!   ([`Candidates::Hull`]).
 //! - [`FeatureOptions::snap_to_maximum`]: each coarse point first climbs the score along mesh
 //!   edges, so a part whose hull corners sit a ring away from its score maximum is not lost;
 //! - [`Selection::Prominence`] with [`FeatureOptions::min_protrusion`] `= 0.1`: a maximum
@@ -128,9 +140,9 @@ mod options;
 pub use error::FeatureError;
 pub use fields::{ComponentFields, LandmarkFields, exact_mean_distance, landmark_fields};
 pub use filter::{FeaturePoint, filter, filter_radius};
-pub use hull::{CoarsePoints, coarse_points, hull_corners};
+pub use hull::{CoarsePoints, coarse_points, hull_corners, score_maxima};
 pub use mds::{ComponentEmbedding, Embedding, embed, embed_component};
-pub use options::{FeatureOptions, Metric, Selection};
+pub use options::{Candidates, FeatureOptions, Metric, Selection};
 
 use mesh_core::{Topology, TriMesh, VertexId};
 
@@ -141,7 +153,8 @@ pub struct Features {
     pub fields: LandmarkFields,
     /// Stage 2: the MDS embedding.
     pub embedding: Embedding,
-    /// Stage 3: the coarse feature points (hull corners).
+    /// Stage 3: the coarse feature points (hull corners, and with
+    /// [`Candidates::HullAndMaxima`] the score's local maxima).
     pub coarse: CoarsePoints,
     /// Stage 4: the prominent feature points, by descending score then vertex id.
     pub points: Vec<FeaturePoint>,
@@ -186,7 +199,15 @@ pub fn feature_points(
     check_inputs(mesh, topo, options)?;
     let fields = landmark_fields(mesh, topo, options);
     let embedding = embed(&fields, options.mds_dimension);
-    let coarse = coarse_points(&fields, &embedding);
+    let mut coarse = coarse_points(&fields, &embedding);
+    if options.candidates == Candidates::HullAndMaxima {
+        let maxima = score_maxima(topo, &fields);
+        for (pts, more) in coarse.components.iter_mut().zip(maxima.components) {
+            pts.extend(more);
+            pts.sort();
+            pts.dedup();
+        }
+    }
     let points = filter(mesh, topo, &fields, &coarse, options);
     tracing::debug!(
         landmarks = fields

@@ -64,6 +64,12 @@ pub struct FeatureOptions {
     ///
     /// Default value: `0.1`; [`FeatureOptions::PAPER`]: `0.0`.
     pub min_protrusion: f64,
+
+    /// Which vertices are candidates for the filter (see [`Candidates`]).
+    ///
+    /// Default value: [`Candidates::HullAndMaxima`]; [`FeatureOptions::PAPER`]:
+    /// [`Candidates::Hull`].
+    pub candidates: Candidates,
 }
 
 impl FeatureOptions {
@@ -77,6 +83,7 @@ impl FeatureOptions {
         metric: Metric::FastMarching,
         selection: Selection::RadiusMaximum,
         min_protrusion: 0.0,
+        candidates: Candidates::Hull,
     };
 
     /// The default: the paper's values plus snapping and a protrusion threshold.
@@ -85,6 +92,7 @@ impl FeatureOptions {
         metric: Metric::EdgeDijkstra,
         selection: Selection::Prominence,
         min_protrusion: 0.1,
+        candidates: Candidates::HullAndMaxima,
         ..Self::PAPER
     };
 
@@ -127,6 +135,12 @@ impl FeatureOptions {
     /// Sets [`Self::min_protrusion`].
     pub const fn with_min_protrusion(mut self, min: f64) -> Self {
         self.min_protrusion = min;
+        self
+    }
+
+    /// Sets [`Self::candidates`].
+    pub const fn with_candidates(mut self, candidates: Candidates) -> Self {
+        self.candidates = candidates;
         self
     }
 
@@ -198,6 +212,21 @@ pub enum Selection {
     /// part, as with the radius, because two maxima on one part are separated by a shallow
     /// dip; but a short part keeps its point because the dip to the next part is deep.
     Prominence,
+}
+
+/// The candidates of the filter (stage 3's output, [`crate::CoarsePoints`]).
+#[derive(Copy, Clone, Debug, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum Candidates {
+    /// The paper: the corners of the embedding's convex hull ([`crate::hull_corners`]).
+    Hull,
+    /// The hull's corners and every vertex whose score (the mean geodesic distance) is
+    /// larger than each of its edge neighbours' ([`crate::score_maxima`]). An embedding in 3
+    /// dimensions need not put the tips of many parts all on its hull (3 of an octopus' 8 arm
+    /// tips lie far from every corner, see the crate docs), and a part without a candidate is
+    /// never cut. Every tip is a maximum of the score whatever the embedding; the filter's
+    /// prominence test removes the maxima of noise.
+    HullAndMaxima,
 }
 
 impl Default for FeatureOptions {

@@ -5,7 +5,7 @@ mod common;
 
 use common::{concat, icosphere, starfish};
 use mds_features::{
-    FeatureError, FeatureOptions, exact_mean_distance, feature_fields, feature_points,
+    Candidates, FeatureError, FeatureOptions, exact_mean_distance, feature_fields, feature_points,
 };
 use mesh_core::{DVec3, Topology, TriMesh, VertexId};
 
@@ -239,4 +239,63 @@ fn two_dimensional_embedding_also_finds_a_planar_star() {
         &tips,
         0.05 * mesh.total_area().sqrt(),
     );
+}
+
+/// Nine long thin arms of different lengths, a little in and out of the xy-plane (a fixed
+/// pseudo-random sequence): an octopus. The embedding's hull misses one arm's tip, whose arm
+/// then gets no feature point; the score's local maxima do not.
+#[test]
+fn every_arm_of_an_octopus_gets_its_point() {
+    let (p, f) = icosphere(5);
+    let mut state = 2u64;
+    let mut rnd = || {
+        state = state
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (state >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let arms: Vec<(DVec3, f64)> = (0..9)
+        .map(|i| {
+            let a = i as f64 * std::f64::consts::TAU / 9.0 + 0.2 * rnd();
+            let d = DVec3::new(a.cos(), a.sin(), 0.3 * (rnd() - 0.5)).normalize();
+            (d, 3.0 + 2.0 * rnd())
+        })
+        .collect();
+    let q: Vec<DVec3> = p
+        .iter()
+        .map(|&v| {
+            let push: f64 = arms
+                .iter()
+                .map(|(d, l)| l * v.dot(*d).max(0.0).powi(80))
+                .sum();
+            v * (1.0 + push)
+        })
+        .collect();
+    let tips: Vec<u32> = arms
+        .iter()
+        .map(|(d, _)| {
+            (0..q.len())
+                .max_by(|&i, &j| q[i].dot(*d).total_cmp(&q[j].dot(*d)))
+                .unwrap() as u32
+        })
+        .collect();
+    let mesh = TriMesh::new(q, f).unwrap();
+    let topo = Topology::new(&mesh).unwrap();
+    let options = FeatureOptions::DEFAULT;
+    assert_eq!(options.candidates, Candidates::HullAndMaxima);
+    let all = feature_points(&mesh, &topo, &options).unwrap();
+    assert_tips(
+        &mesh,
+        &topo,
+        &all.vertices(),
+        &tips,
+        0.05 * mesh.total_area().sqrt(),
+    );
+    let hull = feature_points(&mesh, &topo, &options.with_candidates(Candidates::Hull)).unwrap();
+    assert_eq!(hull.points.len(), 8, "the hull alone misses an arm");
+    // The hull's corners are among the candidates of the default.
+    for (h, a) in hull.coarse.components.iter().zip(&all.coarse.components) {
+        assert!(h.iter().all(|v| a.binary_search(v).is_ok()));
+        assert!(a.len() > h.len());
+    }
 }
