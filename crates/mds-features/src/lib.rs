@@ -53,7 +53,7 @@
 //!   `SymmetricEigen` took 0.18 s for `m = 500` and 6.8 s for `m = 1500` on the development
 //!   machine, against 0.3 ms for the 64 × 64 landmark matrix, so the cost of landmark MDS is
 //!   its `L` geodesic fields (86 % of the stage on PSB model 390; `cargo bench -p mds-features`).
-//! - **Landmark count.** With the default filter, on the 190 development meshes of the benchmark, 96, 64 and 48
+//! - **Landmark count.** With the default filter (and hull candidates only), on the 190 development meshes of the benchmark, 96, 64 and 48
 //!   landmarks gave the same per-category feature counts to within 0.3; the count differed
 //!   from the 96-landmark run on 11 models with 64 landmarks and on 17 with 48. 64 is the
 //!   default: the fields are two thirds of the 96-landmark cost.
@@ -114,8 +114,8 @@
 //! maxima of the mean distance much, and a field costs less than half as much (measured on
 //! PSB model 390 in one run: 3.9 ms against 8.9 ms per field, `cargo run --release -p
 //! mds-features --example fmm_vs_dijkstra -- 390.off`); the landmark fields are most of the
-//! stage's time. On the development meshes the per-category feature counts of the two
-//! metrics agree to within 0.5 (all categories: 4.8 features per model with either; 29 of 190
+//! stage's time. On the development meshes (hull candidates only) the per-category feature
+//! counts of the two metrics agree to within 0.5 (all categories: 4.8 features per model with either; 29 of 190
 //! models get a different count). [`feature_fields`] is always fast marching.
 //!
 //! ## Dependencies
