@@ -1,5 +1,7 @@
 //! The whole segmentation on one thread: `Params::DEFAULT`, the same without the boundary
-//! refinement (the baseline that shows what the refinement costs), and `Params::PAPER`.
+//! refinement and the same with the MDS hull's corners as the only feature candidates
+//! (the baselines that show what the refinement and the extra candidates cost), and
+//! `Params::PAPER`.
 //!
 //! `cargo bench -p meshseg --bench segment`. Runs on the generated fixture `starfish-pose`
 //! and, when the benchmark data is in `$PSB_DIR` or `../shared/psb`, on PSB model 390 (a
@@ -42,6 +44,14 @@ fn bench(c: &mut Criterion) {
         for (label, params) in [
             ("default", Params::DEFAULT),
             ("default-without-refine", Params::DEFAULT.with_refine(None)),
+            (
+                "default-hull-candidates",
+                Params::DEFAULT.with_features(
+                    Params::DEFAULT
+                        .features
+                        .with_candidates(meshseg::mds_features::Candidates::Hull),
+                ),
+            ),
             ("paper", Params::PAPER),
         ] {
             g.bench_function(label, |b| {
