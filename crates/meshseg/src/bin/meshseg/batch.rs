@@ -16,7 +16,7 @@ use meshseg::mesh::{read_mesh, write_seg};
 use meshseg::segment;
 use rayon::prelude::*;
 
-use crate::segment::{Preset, explain_of};
+use crate::segment::{Preset, explain_of, write_explain, write_preview};
 
 /// Arguments of `meshseg batch`.
 #[derive(clap::Args)]
@@ -225,23 +225,14 @@ fn one(args: &Args, mesh_path: &Path, seg_path: &Path) -> Result<Done> {
     let seconds = t.elapsed().as_secs_f64();
     let out = |ext: &str| seg_path.with_extension(ext);
     let name = mesh_path.display().to_string();
-    if args.explain {
+    if args.explain || args.png {
         let ex = explain_of(&seg, &name, args.preset);
-        let text = serde_json::to_string_pretty(&ex)?;
-        meshseg::mesh::io::write_atomic(&out("json"), |w| w.write_all(text.as_bytes()))?;
-    }
-    if args.png {
-        let ex = explain_of(&seg, &name, args.preset);
-        crate::render::write_png(
-            &mesh,
-            Some(&seg.labels),
-            Some(&ex),
-            3,
-            (512, 512),
-            false,
-            false,
-            &out("png"),
-        )?;
+        if args.explain {
+            write_explain(&out("json"), &ex)?;
+        }
+        if args.png {
+            write_preview(&mesh, &seg.labels, &ex, &out("png"))?;
+        }
     }
     if args.ply {
         write_mesh_with_labels(out("ply"), &mesh, Some(&seg.labels))?;

@@ -146,8 +146,7 @@ pub fn run(args: Args) -> Result<()> {
     }
     if let Some(path) = &args.explain {
         let ex = explain_of(&seg, &args.mesh.display().to_string(), args.preset);
-        let text = serde_json::to_string_pretty(&ex)?;
-        meshseg::mesh::io::write_atomic(path, |w| w.write_all(text.as_bytes()))?;
+        write_explain(path, &ex)?;
         eprintln!(
             "[{:6.2}s] wrote {}",
             t0.elapsed().as_secs_f64(),
@@ -156,16 +155,7 @@ pub fn run(args: Args) -> Result<()> {
     }
     if let Some(png) = &args.png {
         let ex = explain_of(&seg, &args.mesh.display().to_string(), args.preset);
-        crate::render::write_png(
-            &mesh,
-            Some(&seg.labels),
-            Some(&ex),
-            3,
-            (512, 512),
-            false,
-            false,
-            png,
-        )?;
+        write_preview(&mesh, &seg.labels, &ex, png)?;
         eprintln!(
             "[{:6.2}s] wrote {}",
             t0.elapsed().as_secs_f64(),
@@ -209,6 +199,32 @@ pub fn explain_of(seg: &meshseg::Segmentation, mesh_name: &str, preset: Preset) 
     let step = params.ring.march.step_factor * (0.005 * seg.area).sqrt();
     let threshold = params.ring.march.boundary.threshold;
     Explain::new(seg, mesh_name, preset.name(), threshold, step)
+}
+
+/// Writes the `--explain` report as JSON (atomically).
+pub fn write_explain(path: &std::path::Path, ex: &Explain) -> Result<()> {
+    let text = serde_json::to_string_pretty(ex)?;
+    meshseg::mesh::io::write_atomic(path, |w| w.write_all(text.as_bytes()))?;
+    Ok(())
+}
+
+/// Writes the `--png` preview: three views, 512x512, feature points and cut contours drawn.
+pub fn write_preview(
+    mesh: &TriMesh,
+    labels: &[u32],
+    ex: &Explain,
+    path: &std::path::Path,
+) -> Result<()> {
+    crate::render::write_png(
+        mesh,
+        Some(labels),
+        Some(ex),
+        3,
+        (512, 512),
+        false,
+        false,
+        path,
+    )
 }
 
 /// The faces with `label`, with only the vertices they use (renumbered in order of first use).
