@@ -1,6 +1,7 @@
 //! The feature stage on a median-size benchmark mesh (PSB model 390, a four-legged animal,
 //! 18,474 faces; the benchmark's median is 18,020), on one thread: the whole stage and its
-//! split into geodesic fields, MDS, hull and filtering.
+//! split into geodesic fields, MDS, hull, candidates (the hull and, in the default, the
+//! score's local maxima) and filtering.
 //!
 //! `cargo bench -p mds-features --bench features`. Needs the benchmark data in `$PSB_DIR` or
 //! `../shared/psb`; prints that it skipped otherwise.
@@ -8,7 +9,9 @@
 use std::path::PathBuf;
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use mds_features::{FeatureOptions, coarse_points, embed, feature_points, filter, landmark_fields};
+use mds_features::{
+    FeatureOptions, candidates, coarse_points, embed, feature_points, filter, landmark_fields,
+};
 use mesh_core::{Topology, read_mesh};
 
 fn psb_dir() -> Option<PathBuf> {
@@ -35,7 +38,7 @@ fn bench(c: &mut Criterion) {
     ] {
         let fields = landmark_fields(&mesh, &topo, &o);
         let emb = embed(&fields, o.mds_dimension);
-        let coarse = coarse_points(&fields, &emb);
+        let coarse = candidates(&topo, &fields, &emb, &o);
         let mut g = c.benchmark_group(format!("features-390/{name}"));
         g.sample_size(10);
         g.bench_function("whole", |b| {
@@ -46,6 +49,9 @@ fn bench(c: &mut Criterion) {
         });
         g.bench_function("mds", |b| b.iter(|| embed(&fields, o.mds_dimension)));
         g.bench_function("hull", |b| b.iter(|| coarse_points(&fields, &emb)));
+        g.bench_function("candidates", |b| {
+            b.iter(|| candidates(&topo, &fields, &emb, &o))
+        });
         g.bench_function("filter", |b| {
             b.iter(|| pool.install(|| filter(&mesh, &topo, &fields, &coarse, &o)))
         });

@@ -29,7 +29,7 @@
 //! 3. [`coarse_points`]: the vertices whose embedded points are corners of the embedding's
 //!    convex hull ([`CoarsePoints`]): the paper's *coarse feature points*. With
 //!    [`Candidates::HullAndMaxima`] (the default) every local maximum of the mean geodesic
-//!    distance joins them ([`score_maxima`]).
+//!    distance joins them ([`score_maxima`]; both in [`candidates`]).
 //! 4. [`filter`]: the paper keeps a coarse point when its sum of geodesic distances to all
 //!    vertices is the maximum within the geodesic radius `radius_factor * sqrt(0.005 * area)`
 //!    (the paper's `sqrt(0.005 × area(mesh)) × 4`; [`Selection::RadiusMaximum`]); the default
@@ -100,8 +100,9 @@
 //!
 //! ## Speed
 //! `cargo bench -p mds-features --bench features` on PSB model 390 (18,474 faces, one thread):
-//! the default preset takes 152 ms (fields 131 ms, MDS 4.2 ms, hull 1.0 ms, filter 5.2 ms);
-//! the paper preset 269 ms (fast-marching fields 242 ms). The paper's radius test runs one
+//! the default preset takes 115 ms (fields 94 ms, MDS 3.5 ms, candidates 1.4 ms of which the
+//! hull 1.0 ms, filter 8.2 ms); the paper preset 331 ms (fast-marching fields 338 ms measured
+//! alone; the machine's noise is about 10 %). The paper's radius test runs one
 //! truncated fast-marching search per uncovered candidate, each allocating a full-length
 //! field: on round meshes with thousands of hull corners (busts, vases, mechanical parts) it
 //! takes seconds to tens of seconds per mesh; the default's prominence floods do not.
@@ -199,15 +200,7 @@ pub fn feature_points(
     check_inputs(mesh, topo, options)?;
     let fields = landmark_fields(mesh, topo, options);
     let embedding = embed(&fields, options.mds_dimension);
-    let mut coarse = coarse_points(&fields, &embedding);
-    if options.candidates == Candidates::HullAndMaxima {
-        let maxima = score_maxima(topo, &fields);
-        for (pts, more) in coarse.components.iter_mut().zip(maxima.components) {
-            pts.extend(more);
-            pts.sort();
-            pts.dedup();
-        }
-    }
+    let coarse = candidates(topo, &fields, &embedding, options);
     let points = filter(mesh, topo, &fields, &coarse, options);
     tracing::debug!(
         landmarks = fields
@@ -225,6 +218,27 @@ pub fn feature_points(
         coarse,
         points,
     })
+}
+
+/// Stage 3 as [`FeatureOptions::candidates`] asks: the hull's corners ([`coarse_points`]),
+/// and with [`Candidates::HullAndMaxima`] the score's local maxima ([`score_maxima`]), per
+/// component, ascending and without repeats.
+pub fn candidates(
+    topo: &Topology,
+    fields: &LandmarkFields,
+    embedding: &Embedding,
+    options: &FeatureOptions,
+) -> CoarsePoints {
+    let mut coarse = coarse_points(fields, embedding);
+    if options.candidates == Candidates::HullAndMaxima {
+        let maxima = score_maxima(topo, fields);
+        for (pts, more) in coarse.components.iter_mut().zip(maxima.components) {
+            pts.extend(more);
+            pts.sort();
+            pts.dedup();
+        }
+    }
+    coarse
 }
 
 /// One full fast-marching distance field (length `mesh.num_vertices()`, `f64::INFINITY` off
