@@ -106,6 +106,16 @@ fn skip_existing_resumes_and_clashing_names_are_refused() {
     );
     assert_fails_with(&r, &["would both write mug-coarse.seg"]);
     assert!(!clash.exists());
+    // `--ply` into the folder of a PLY mesh would overwrite it: refused, the mesh unchanged.
+    let ply_dir = dir.path().join("ply");
+    std::fs::create_dir(&ply_dir).unwrap();
+    let ply = ply_dir.join("mug.ply");
+    run_ok("convert", &[&fixture(MESHES[1]), &ply]);
+    let before = std::fs::read(&ply).unwrap();
+    let r = run("batch", &[&ply, &"--out-dir", &ply_dir, &"--ply"]);
+    assert_fails_with(&r, &["would overwrite the input mesh", "mug.ply"]);
+    assert_eq!(std::fs::read(&ply).unwrap(), before);
+    assert!(!ply_dir.join("mug.seg").exists());
     // A folder without meshes is an error naming it.
     let empty = dir.path().join("empty");
     std::fs::create_dir(&empty).unwrap();

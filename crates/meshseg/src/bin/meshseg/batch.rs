@@ -119,6 +119,22 @@ pub fn run(args: Args) -> Result<()> {
             );
         }
     }
+    // A mesh file among the outputs (`--ply` or `--glb` into the meshes' own folder) would be
+    // overwritten: refused before anything is written.
+    let out_dir = std::fs::canonicalize(&args.out_dir).ok();
+    for (stem, mesh) in &stems {
+        let (Some(dir), Ok(mesh_abs)) = (&out_dir, std::fs::canonicalize(mesh)) else {
+            continue;
+        };
+        for (on, ext) in [(args.ply, "ply"), (args.glb, "glb")] {
+            if on && dir.join(format!("{stem}.{ext}")) == mesh_abs {
+                bail!(
+                    "--{ext} would overwrite the input mesh {}: choose another --out-dir",
+                    mesh.display()
+                );
+            }
+        }
+    }
     std::fs::create_dir_all(&args.out_dir)
         .with_context(|| format!("creating {}", args.out_dir.display()))?;
     let pool = rayon::ThreadPoolBuilder::new()
