@@ -48,7 +48,7 @@ pub struct Args {
     /// interrupted batch).
     #[arg(long)]
     skip_existing: bool,
-    /// Number of meshes segmented at once (default: one per core).
+    /// Number of worker threads (default: one per core). The labels do not depend on it.
     #[arg(short = 'j', long, value_name = "N")]
     jobs: Option<usize>,
     /// Print a JSON list of the results on stdout (in input order) instead of text.
@@ -206,8 +206,9 @@ pub fn run(args: Args) -> Result<()> {
         println!("{}", serde_json::to_string_pretty(&list)?);
     } else {
         println!(
-            "{total} meshes: {} segmented, {skipped} skipped, {failed} failed, in {:.2} s; \
+            "{total} mesh{}: {} segmented, {skipped} skipped, {failed} failed, in {:.2} s; \
              labels in {}",
+            if total == 1 { "" } else { "es" },
             total - skipped - failed,
             t0.elapsed().as_secs_f64(),
             args.out_dir.display()
@@ -219,7 +220,10 @@ pub fn run(args: Args) -> Result<()> {
         }
     }
     if failed > 0 {
-        bail!("{failed} of {total} meshes failed (listed above)");
+        bail!(
+            "{failed} of {total} mesh{} failed (listed above)",
+            if total == 1 { "" } else { "es" }
+        );
     }
     Ok(())
 }
