@@ -97,7 +97,12 @@
 //! onto the body and smear the jump). None of these was tuned on single meshes.
 //!
 //! ## Labels (the paper is silent here; these are this crate's rules)
-//! - The body (every face in no part) is label 0.
+//! - The body (every face in no part) is label 0. Where the parts cover the whole mesh (on
+//!   15 of the benchmark's 190 development meshes: a pair of glasses cut in two halves, an
+//!   ant whose antenna's outer part takes the head and the thorax), the largest segment
+//!   becomes label 0 and the labels above it move down by one, so labels are always `0..n`
+//!   with 0 the body; the part that became the body has label 0 in
+//!   [`FeatureResult::label`].
 //! - Outer parts ([`Params::outer_parts`]) are parts like the others, holding the part of the
 //!   same feature point (which, being smaller, keeps its faces and label).
 //! - A part larger than [`Params::max_part_fraction`] of its component's area is not a salient
@@ -937,7 +942,48 @@ fn assign_labels(
             merge_fragments(topo, &face_area, &mut labels);
         }
     }
+    if nf > 0 && !labels.contains(&0) {
+        next = largest_segment_is_zero(&mut labels, &face_area, results, next);
+    }
     (labels, next)
+}
+
+/// Where the parts cover the whole mesh (no face is left in label 0), the largest segment by
+/// area (ties: the lowest label) becomes label 0 and the labels above it move down by one, so
+/// that labels stay `0..n` with 0 the body. Updates the labels recorded in `results`; returns
+/// the new label count.
+fn largest_segment_is_zero(
+    labels: &mut [u32],
+    face_area: &[f64],
+    results: &mut [FeatureResult],
+    num_labels: u32,
+) -> u32 {
+    let mut area = vec![0.0; num_labels as usize];
+    for (f, &l) in labels.iter().enumerate() {
+        area[l as usize] += face_area[f];
+    }
+    let Some(big) = (0..num_labels).max_by(|&a, &b| {
+        area[a as usize]
+            .total_cmp(&area[b as usize])
+            .then(b.cmp(&a))
+    }) else {
+        return num_labels;
+    };
+    let map = |l: u32| match l.cmp(&big) {
+        std::cmp::Ordering::Equal => 0,
+        std::cmp::Ordering::Greater => l - 1,
+        std::cmp::Ordering::Less => l,
+    };
+    for l in labels.iter_mut() {
+        *l = map(*l);
+    }
+    for r in results.iter_mut() {
+        r.label = r.label.map(map);
+        for o in &mut r.outer {
+            o.label = o.label.map(map);
+        }
+    }
+    num_labels - 1
 }
 
 /// [`Params::merge_fragments`]: every edge-connected piece of a label but the label's largest
@@ -1037,4 +1083,25 @@ pub fn faces_with_label(labels: &[u32], label: u32) -> Vec<FaceId> {
         .filter(|&(_, &l)| l == label)
         .map(|(f, _)| FaceId::new(f))
         .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::largest_segment_is_zero;
+
+    #[test]
+    fn without_a_body_the_largest_segment_becomes_zero() {
+        // Labels 1..=3 cover four faces; label 2 has the most area.
+        let mut labels = vec![1, 2, 2, 3];
+        let area = [1.0, 1.0, 1.5, 0.5];
+        assert_eq!(largest_segment_is_zero(&mut labels, &area, &mut [], 4), 3);
+        assert_eq!(labels, [1, 0, 0, 2]);
+        // Equal areas: the lowest label.
+        let mut labels = vec![2, 1];
+        assert_eq!(
+            largest_segment_is_zero(&mut labels, &[1.0, 1.0], &mut [], 3),
+            2
+        );
+        assert_eq!(labels, [1, 0]);
+    }
 }
