@@ -63,12 +63,14 @@ struct Outcome {
     result: Result<Done, String>,
 }
 
-/// A mesh segmented (or skipped because its labels were already there).
-struct Done {
-    faces: usize,
-    labels: u32,
-    seconds: f64,
-    skipped: bool,
+/// A mesh segmented, or skipped because its labels were already there.
+enum Done {
+    Skipped,
+    Segmented {
+        faces: usize,
+        labels: u32,
+        seconds: f64,
+    },
 }
 
 /// The mesh files of `inputs`: files as given, folders expanded to their mesh files in name
@@ -105,11 +107,13 @@ pub fn run(args: Args) -> Result<()> {
     let files = mesh_files(&args.inputs)?;
     // One output name per mesh: two meshes with one stem would overwrite each other.
     let mut stems: BTreeMap<String, &Path> = BTreeMap::new();
+    let mut jobs: Vec<(&Path, PathBuf)> = Vec::with_capacity(files.len());
     for f in &files {
         let stem = f
             .file_stem()
             .map(|s| s.to_string_lossy().into_owned())
             .with_context(|| format!("{} has no file name", f.display()))?;
+        jobs.push((f, args.out_dir.join(format!("{stem}.seg"))));
         if let Some(other) = stems.insert(stem.clone(), f) {
             bail!(
                 "{} and {} would both write {stem}.seg into {}",
@@ -144,31 +148,30 @@ pub fn run(args: Args) -> Result<()> {
     let total = files.len();
     let finished = AtomicUsize::new(0);
     let outcomes: Vec<Outcome> = pool.install(|| {
-        files
-            .par_iter()
-            .map(|mesh| {
-                let stem = mesh.file_stem().unwrap_or_default().to_string_lossy();
-                let seg = args.out_dir.join(format!("{stem}.seg"));
+        jobs.into_par_iter()
+            .map(|(mesh, seg)| {
                 let result = one(&args, mesh, &seg).map_err(|e| format!("{e:#}"));
                 let n = finished.fetch_add(1, Ordering::Relaxed) + 1;
                 let at = t0.elapsed().as_secs_f64();
                 match &result {
-                    Ok(d) if d.skipped => eprintln!(
+                    Ok(Done::Skipped) => eprintln!(
                         "[{n:>5}/{total}] [{at:8.2}s] {} skipped: {} exists",
                         mesh.display(),
                         seg.display()
                     ),
-                    Ok(d) => eprintln!(
-                        "[{n:>5}/{total}] [{at:8.2}s] {}: {} labels, {} faces, {:.2} s",
+                    Ok(Done::Segmented {
+                        faces,
+                        labels,
+                        seconds,
+                    }) => eprintln!(
+                        "[{n:>5}/{total}] [{at:8.2}s] {}: {labels} labels, {faces} faces, \
+                         {seconds:.2} s",
                         mesh.display(),
-                        d.labels,
-                        d.faces,
-                        d.seconds
                     ),
                     Err(e) => eprintln!("[{n:>5}/{total}] [{at:8.2}s] error: {e}"),
                 }
                 Outcome {
-                    mesh: mesh.clone(),
+                    mesh: mesh.to_path_buf(),
                     seg,
                     result,
                 }
@@ -178,24 +181,28 @@ pub fn run(args: Args) -> Result<()> {
     let failed = outcomes.iter().filter(|o| o.result.is_err()).count();
     let skipped = outcomes
         .iter()
-        .filter(|o| o.result.as_ref().is_ok_and(|d| d.skipped))
+        .filter(|o| matches!(o.result, Ok(Done::Skipped)))
         .count();
     if args.json {
         let list: Vec<serde_json::Value> = outcomes
             .iter()
             .map(|o| match &o.result {
-                Ok(d) if d.skipped => serde_json::json!({
+                Ok(Done::Skipped) => serde_json::json!({
                     "mesh": o.mesh.display().to_string(),
                     "seg": o.seg.display().to_string(),
                     "skipped": true,
                 }),
-                Ok(d) => serde_json::json!({
+                Ok(Done::Segmented {
+                    faces,
+                    labels,
+                    seconds,
+                }) => serde_json::json!({
                     "mesh": o.mesh.display().to_string(),
                     "seg": o.seg.display().to_string(),
-                    "skipped": d.skipped,
-                    "faces": d.faces,
-                    "labels_count": d.labels,
-                    "seconds": d.seconds,
+                    "skipped": false,
+                    "faces": faces,
+                    "labels_count": labels,
+                    "seconds": seconds,
                 }),
                 Err(e) => serde_json::json!({
                     "mesh": o.mesh.display().to_string(),
@@ -231,12 +238,7 @@ pub fn run(args: Args) -> Result<()> {
 /// Segments one mesh and writes its files.
 fn one(args: &Args, mesh_path: &Path, seg_path: &Path) -> Result<Done> {
     if args.skip_existing && seg_path.is_file() {
-        return Ok(Done {
-            faces: 0,
-            labels: 0,
-            seconds: 0.0,
-            skipped: true,
-        });
+        return Ok(Done::Skipped);
     }
     let t = Instant::now();
     let mesh = read_mesh(mesh_path)?;
@@ -262,10 +264,9 @@ fn one(args: &Args, mesh_path: &Path, seg_path: &Path) -> Result<Done> {
     }
     // The labels last: with `--skip-existing`, a mesh whose `.seg` exists has all its files.
     write_seg(seg_path, &seg.labels)?;
-    Ok(Done {
+    Ok(Done::Segmented {
         faces: mesh.num_faces(),
         labels: seg.num_labels,
         seconds,
-        skipped: false,
     })
 }
