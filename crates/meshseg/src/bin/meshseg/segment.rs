@@ -144,18 +144,19 @@ pub fn run(args: Args) -> Result<()> {
             dir.display()
         );
     }
-    if let Some(path) = &args.explain {
-        let ex = explain_of(&seg, &args.mesh.display().to_string(), args.preset);
-        write_explain(path, &ex)?;
+    // The report, for `--explain` and for the preview's overlays.
+    let ex = (args.explain.is_some() || args.png.is_some())
+        .then(|| explain_of(&seg, &args.mesh.display().to_string(), args.preset));
+    if let (Some(path), Some(ex)) = (&args.explain, &ex) {
+        write_explain(path, ex)?;
         eprintln!(
             "[{:6.2}s] wrote {}",
             t0.elapsed().as_secs_f64(),
             path.display()
         );
     }
-    if let Some(png) = &args.png {
-        let ex = explain_of(&seg, &args.mesh.display().to_string(), args.preset);
-        write_preview(&mesh, &seg.labels, &ex, png)?;
+    if let (Some(png), Some(ex)) = (&args.png, &ex) {
+        write_preview(&mesh, &seg.labels, ex, png)?;
         eprintln!(
             "[{:6.2}s] wrote {}",
             t0.elapsed().as_secs_f64(),
