@@ -398,13 +398,9 @@ fn smoothed_normals(mesh: &TriMesh, topo: &Topology, smoothing: f64) -> Vec<mesh
             std::mem::swap(&mut pos, &mut next);
         }
     }
-    mesh.faces()
-        .iter()
-        .map(|&[a, b, c]| {
-            let (a, b, c) = (pos[a as usize], pos[b as usize], pos[c as usize]);
-            (b - a).cross(c - a).normalize_or_zero()
-        })
-        .collect()
+    let mut smooth = mesh.clone();
+    smooth.positions_mut().copy_from_slice(&pos);
+    smooth.face_normals()
 }
 
 #[cfg(test)]
