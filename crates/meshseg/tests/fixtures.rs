@@ -18,16 +18,6 @@ fn ri_error(name: &str, params: &Params) -> (f64, u32) {
     (ri, seg.num_labels)
 }
 
-/// The target. Not met yet on 4 of the 20 fixtures (measured with `Params::DEFAULT`
-/// on 2026-12-13: starfish-noise 0.058, starfish-coarse 0.076, stick-noise 0.064,
-/// stick-coarse 0.058; every other fixture is under 0.05, see
-/// [`fixtures_in_base_pose_and_fine_variants_match`]). The errors are strips one or two
-/// faces wide along the cuts (armpits, shoulders, the tops of the legs, the arms' roots): on
-/// the noisy meshes the boundary refinement hardly moves the cuts (the noise's concave edges
-/// are as cheap as the crease's; on stick-noise it moves 15 faces into the legs, on stick
-/// 123), and on the coarse ones a face ring is a large share of a part. Run
-/// with `cargo test -p meshseg --release --test fixtures -- --ignored` to see the current
-/// values.
 /// The fixtures (every shape in every variant) whose RI error is at least `bound(variant)`,
 /// with their errors; every error is printed.
 fn over_bound(bound: impl Fn(&str) -> f64) -> Vec<(String, f64)> {
@@ -45,6 +35,23 @@ fn over_bound(bound: impl Fn(&str) -> f64) -> Vec<(String, f64)> {
     bad
 }
 
+/// The target. Not met yet on 3 of the 20 fixtures (measured with `Params::DEFAULT`:
+/// starfish-coarse 0.076, stick-noise 0.053, stick-coarse 0.058; every other fixture is under
+/// 0.05, see [`fixtures_in_base_pose_and_fine_variants_match`]). Run with
+/// `cargo test -p meshseg --release --test fixtures -- --ignored` to see the current values.
+///
+/// - On all three, every wrong face is a part face labelled body: the cuts lie a face ring or
+///   two too far out on the parts.
+/// - One plane per part, chosen with the ground truth, would meet the target: the best such
+///   planes score 0.030 on starfish-coarse and 0.025 to 0.028 on the stick variants
+///   (`python3 xtask/scripts/fixture_oracle.py`, which prints this bound for every fixture).
+/// - On starfish-coarse the plane's cut scores 0.055 without the boundary refinement. The
+///   refinement then moves it out along the arms, by up to two face rings, to the edge of its
+///   band on the part's side: on the tops of the arms the coarse mesh shows no concave crease,
+///   and the shortest cut lies furthest out.
+/// - On the sticks the ground truth's leg climbs the outside of the hip, along no crease. Only
+///   planes tilted far from the leg's axis follow it (the bound tries tilts up to 45 degrees);
+///   the best planes perpendicular to the parts' axes score 0.064.
 #[test]
 #[ignore = "target not met yet: RI error under 0.05 on every fixture"]
 fn fixtures_match_their_ground_truth() {
