@@ -14,7 +14,7 @@
 //!     "points": [[x, y, z], ...], "normals": [[x, y, z], ...],
 //!     "areas": [0.01, ...], "ratios": [null, 0.2, ..., null],
 //!     "threshold": 1.0, "boundary": 8, "skipped": null,
-//!     "contour": [[x, y, z], ...], "contour_closed": true,
+//!     "contour": [[x, y, z], ...], "contour_closed": true, "tilt": null,
 //!     "outcome": "separated", "label": 1,
 //!     "outer": [{"boundary": 30, "label": 2, "dropped": null}]
 //!   }],
@@ -34,9 +34,11 @@
 //!     rule's cut when that comes first), or `null`;
 //!     `skipped`: why there is no boundary (`"first-area-too-large"`, `"no-boundary"`,
 //!     `"path-too-short"`), or `null`; `contour`: the boundary cross-section's points (empty
-//!     without a boundary). This is the planar cut; with [`crate::Params::refine`] the
-//!     labels' boundary is then moved onto the crease next to it, so it may run a little
-//!     off the contour.
+//!     without a boundary). This is the planar cut, turned by `tilt` degrees about a point
+//!     of the marching plane's contour when [`ring_parts::RingOptions::tilt`] tilted it
+//!     (`tilt` is `null` otherwise; the areas are the untilted planes'). With
+//!     [`crate::Params::refine`] the labels' boundary is then moved onto the crease next to
+//!     it, so it may run a little off the contour.
 //!   - `outcome`: how the feature point's extraction ended (`"separated"`, `"not-separated"`,
 //!     `"empty-part"`, or a `skipped` reason), then `dropped`: why its part is not in the
 //!     labels (`"part-too-large"`, `"merged"`, `"flat-section"`, ...) or `null`; `label`: its part's label in
@@ -117,6 +119,9 @@ pub struct ExplainPath {
     pub contour: Vec<[f64; 3]>,
     /// Whether the boundary contour is closed.
     pub contour_closed: Option<bool>,
+    /// The cut's tilt from the marching plane in degrees (round 0 only), or `null`.
+    #[serde(default)]
+    pub tilt: Option<f64>,
     /// How the feature point's extraction ended.
     pub outcome: String,
     /// Why its part is not in the labelling, if it is not.
@@ -173,7 +178,11 @@ impl Explain {
             };
             for (round, pm) in ex.marches.iter().enumerate() {
                 let m = &pm.march;
-                let bs = m.boundary_sample().and_then(|s| s.section.as_ref());
+                // The cut actually made: the tilted one on the first round, if tilted.
+                let tilt = ex.tilt.as_ref().filter(|_| round == 0);
+                let bs = tilt
+                    .map(|t| &t.section)
+                    .or_else(|| m.boundary_sample().and_then(|s| s.section.as_ref()));
                 paths.push(ExplainPath {
                     feature: r.feature,
                     vertex: seg.features[r.feature].vertex.0,
@@ -199,6 +208,7 @@ impl Explain {
                         s.points.iter().map(|p| p.to_array()).collect()
                     }),
                     contour_closed: bs.map(|s| s.closed),
+                    tilt: tilt.map(|t| t.degrees),
                     outcome: ex.outcome.name().to_string(),
                     dropped: r.dropped.map(|d| d.name().to_string()),
                     label: r.label,

@@ -61,7 +61,8 @@
 //! | + the refinement's edge angles taken on the mesh smoothed at 0.03 of `sqrt(area)` ([`plane_march::Refine::smoothing`]; Taubin's lambda|mu smoothing, about 2 passes on the 4,658-face starfish): noise of the size of an edge made every edge look like a crease. Overall 0.1300 to 0.1298 (0.02: 0.1301, 0.04: 0.1297 but starfish-pose 0.044 to 0.053); Mech 0.145 to 0.143, Armadillo 0.134 to 0.131, Human 0.107 to 0.110. Fixtures: starfish-noise 0.058 to 0.039, stick-noise 0.064 to 0.055, the others within 0.005. A fixed 2 passes measured 0.1301 but starfish-coarse 0.082; bilateral normal filtering (2 to 10 passes) blurred the fillets: starfish 0.041 to 0.051-0.080 | 0.1298 |
 //! | + a neck on a plateau moves to the plateau's end ([`plane_march::Neck::flat`] 0.01: sections within 1.01 times the minimum are one minimum), and then the body band 1.25 instead of 1. Every section of a cylinder was a local minimum, so an outer part was cut at the first of them within the neck's window of the body, leaving a sliver of the arm to a part of its own (`outer_part_is_cut_at_the_next_boundary` sees it at z = 1.1). The flat rule alone: 0 (off): 0.1298, 0.02: 0.1298, 0.05: 0.1303 (Ant 0.064 to 0.070), 0.1: 0.1304; with the band 1.25: off 0.1282 (but the sliver), 1e-6: 0.1282, 0.01: 0.1283, 0.05: 0.1288. With 0.01 and 1.25: Bust 0.344 to 0.326, Human 0.110 to 0.105, Fourleg 0.182 to 0.179, Airplane 0.139 to 0.137; Mech 0.143 to 0.150. Fixtures: stick 0.037 to 0.033, stick-noise 0.055 to 0.053, plier-fine 0.030 to 0.022, starfish 0.040 to 0.042 | 0.1283 |
 //! | + a feature point's own part kept up to 0.7 of its component ([`Params::max_first_part_fraction`]), outer parts still up to 0.5: a bust's head cut at the neck is more than half the bust (PSB 306: 0.589 to 0.180), as is a bearing's ring (341: 0.287 to 0.114); 301, 303 and 307 move by at most 0.016, no other model changes. Bust 0.326 to 0.288, Bearing 0.147 to 0.130. Sweep: 0.6: 0.1262, 0.65: 0.1253, 0.7: 0.1253, 0.75: 0.1257, 0.8: 0.1261, 0.9: 0.1276 (Mech 0.150 to 0.179). Halves of the run (`bench-psb`): 0.1292 / 0.1273 to 0.1275 / 0.1231. The same limit for outer parts too (`max_part_fraction` 0.6, measured in session 3 and again here: 0.1262) keeps a leg's outer part holding most of the stick figure's torso (stick 0.033 to 0.063); this one leaves every fixture as it was | 0.1253 |
-//! | + feature candidates: every local maximum of the mean geodesic distance beside the MDS hull's corners ([`mds_features::Candidates::HullAndMaxima`]). The hull of the 3-dimensional embedding left 3 of the octopus PSB 121's 8 arm tips more than 2 filter radii from any of its 11 corners, and those arms were never cut. Octopus 0.081 to 0.030 (121: 0.195 to 0.022), Armadillo 0.130 to 0.101, Vase 0.212 to 0.186 (361: 0.374 to 0.122), Fish 0.192 to 0.189; Ant 0.062 to 0.065, Bust 0.288 to 0.290. 44 models change, none by more than 0.025 for the worse (Airplane 65). Halves: 0.1275 / 0.1231 to 0.1198 / 0.1196. Fixtures: no change | **0.1197** |
+//! | + feature candidates: every local maximum of the mean geodesic distance beside the MDS hull's corners ([`mds_features::Candidates::HullAndMaxima`]). The hull of the 3-dimensional embedding left 3 of the octopus PSB 121's 8 arm tips more than 2 filter radii from any of its 11 corners, and those arms were never cut. Octopus 0.081 to 0.030 (121: 0.195 to 0.022), Armadillo 0.130 to 0.101, Vase 0.212 to 0.186 (361: 0.374 to 0.122), Fish 0.192 to 0.189; Ant 0.062 to 0.065, Bust 0.288 to 0.290. 44 models change, none by more than 0.025 for the worse (Airplane 65). Halves: 0.1275 / 0.1231 to 0.1198 / 0.1196. Fixtures: no change | 0.1197 |
+//! | + cuts tilted along slanted boundaries ([`ring_parts::Tilt`], [`ring_parts::tilt_cut`]): a part cut by one march has its plane turned about the contour's extreme point on one side, by up to 35 degrees towards the body on the other, as long as the section stays that of the same limb cut at a slant; a leg's boundary climbs the outside of the hip, a wing's and a chair leg's run along the body at a slant. Airplane 0.137 to 0.117 (66: 0.117 better), Chair 0.162 to 0.151, Fourleg 0.179 to 0.172, Bust 0.290 to 0.281, Fish 0.189 to 0.183; Teddy 0.060 to 0.070 (164: 0.100 worse, where tilted arms close round the neck and the head's outer part can no longer be refined against the body), Bearing 0.130 to 0.135, Table 0.089 to 0.093, Plier 0.049 to 0.052, Human 0.104 to 0.106. Halves: 0.1198 / 0.1196 to 0.1204 / 0.1153. Sweep (one value changed at a time): largest tilt 25: 0.1183, 30: 0.1182, 40: 0.1180, 45: 0.1182; area slack 0.1: 0.1181, 0.3: 0.1182; width slack 0.1: 0.1184, 0.3: 0.1184; growth 0.2: 0.1189, 0.5: 0.1175; largest part 0.15: 0.1191, 0.5: 0.1180; without the width and part-size tests (45 degrees, growth without limit): 0.1199 (Bearing 0.130 to 0.171: a tilted plane through the wider ring below). Fixtures: stick-noise 0.053 to 0.035, stick-coarse 0.058 to 0.048, plier-coarse 0.044 to 0.036, starfish-coarse 0.076 to 0.078 | **0.1179** |
 //!
 //! Growth rule sweep (window, factor: RI error), first with the earlier, approximate cone
 //! discount `((k + j) / k)^2`: (4, 2.5) 0.219, (6, 2.5) 0.217, (8, 2.5) 0.217, (10, 2.5)
@@ -277,23 +278,26 @@ impl Params {
     /// the growth rule beside eq. (3), circle normals at blunt tips, merged fragments, outer
     /// parts cut at growth boundaries and necks, far targets only, lone feature points
     /// marching to the farthest vertex, a lower feature prominence (0.025), a neck where no
-    /// other rule finds a boundary, parts cut along flat sections dropped and boundaries
-    /// refined onto concave creases (see the module docs for why and the measured effect of each).
+    /// other rule finds a boundary, parts cut along flat sections dropped, cuts tilted along
+    /// slanted boundaries and boundaries refined onto concave creases (see the module docs
+    /// for why and the measured effect of each).
     pub const DEFAULT: Self = Self {
         features: mds_features::FeatureOptions::DEFAULT.with_min_protrusion(0.025),
-        ring: RingOptions::PAPER.with_march(
-            MarchOptions::PAPER
-                .with_normal_mode(NormalMode::Backward)
-                .with_boundary(
-                    BoundaryOptions::PAPER
-                        .with_first_k(4)
-                        .with_growth(Some(Growth::DEFAULT))
-                        .with_neck(Some(Neck::DEFAULT.with_window(12).with_fallback(true))),
-                )
-                .with_first_area_samples(8)
-                .with_max_first_area(0.05)
-                .with_circle_normals(Some(CircleNormals::DEFAULT)),
-        ),
+        ring: RingOptions::PAPER
+            .with_march(
+                MarchOptions::PAPER
+                    .with_normal_mode(NormalMode::Backward)
+                    .with_boundary(
+                        BoundaryOptions::PAPER
+                            .with_first_k(4)
+                            .with_growth(Some(Growth::DEFAULT))
+                            .with_neck(Some(Neck::DEFAULT.with_window(12).with_fallback(true))),
+                    )
+                    .with_first_area_samples(8)
+                    .with_max_first_area(0.05)
+                    .with_circle_normals(Some(CircleNormals::DEFAULT)),
+            )
+            .with_tilt(Some(ring_parts::Tilt::DEFAULT)),
         max_part_fraction: 0.5,
         max_first_part_fraction: 0.7,
         min_own_fraction: 0.15,

@@ -18,8 +18,8 @@ fn ri_error(name: &str, params: &Params) -> (f64, u32) {
     (ri, seg.num_labels)
 }
 
-/// The fixtures (every shape in every variant) whose RI error is at least `bound(variant)`,
-/// with their errors; every error is printed.
+/// The fixtures (every shape in every variant) whose RI error is at least `bound(name)`, with
+/// their errors; every error is printed.
 fn over_bound(bound: impl Fn(&str) -> f64) -> Vec<(String, f64)> {
     let mut bad = Vec::new();
     for shape in ["starfish", "stick", "mug", "plier"] {
@@ -27,7 +27,7 @@ fn over_bound(bound: impl Fn(&str) -> f64) -> Vec<(String, f64)> {
             let name = format!("{shape}{variant}");
             let (e, n) = ri_error(&name, &Params::DEFAULT);
             eprintln!("{name:16} RI error {e:.4} labels {n}");
-            if e >= bound(variant) {
+            if e >= bound(&name) {
                 bad.push((name, e));
             }
         }
@@ -35,23 +35,21 @@ fn over_bound(bound: impl Fn(&str) -> f64) -> Vec<(String, f64)> {
     bad
 }
 
-/// The target. Not met yet on 3 of the 20 fixtures (measured with `Params::DEFAULT`:
-/// starfish-coarse 0.076, stick-noise 0.053, stick-coarse 0.058; every other fixture is under
-/// 0.05, see [`fixtures_in_base_pose_and_fine_variants_match`]). Run with
+/// The target. Not met yet on 1 of the 20 fixtures (measured with `Params::DEFAULT`:
+/// starfish-coarse 0.078; every other fixture is under 0.05, see
+/// [`every_fixture_but_the_coarse_starfish_matches`]). Run with
 /// `cargo test -p meshseg --release --test fixtures -- --ignored` to see the current values.
 ///
-/// - On all three, every wrong face is a part face labelled body: the cuts lie a face ring or
-///   two too far out on the parts.
+/// - 121 arm faces are labelled body and 6 body faces part, and 22 faces at one arm's tip are
+///   cut off as a part of their own (a dip in the section areas, 0.068, 0.061, 0.078, makes
+///   the growth rule's taper flat there).
 /// - One plane per part, chosen with the ground truth, would meet the target: the best such
-///   planes score 0.030 on starfish-coarse and 0.025 to 0.028 on the stick variants
-///   (`python3 xtask/scripts/fixture_oracle.py`, which prints this bound for every fixture).
-/// - On starfish-coarse the plane's cut scores 0.055 without the boundary refinement. The
-///   refinement then moves it out along the arms, by up to two face rings, to the edge of its
-///   band on the part's side: on the tops of the arms the coarse mesh shows no concave crease,
-///   and the shortest cut lies furthest out.
-/// - On the sticks the ground truth's leg climbs the outside of the hip, along no crease. Only
-///   planes tilted far from the leg's axis follow it (the bound tries tilts up to 45 degrees);
-///   the best planes perpendicular to the parts' axes score 0.064.
+///   planes score 0.030 (`python3 xtask/scripts/fixture_oracle.py`, which prints this bound
+///   for every fixture).
+/// - The planes' cuts score 0.059 without the boundary refinement. The refinement then moves
+///   them out along the arms, by up to two face rings, to the edge of its band on the part's
+///   side: on the tops of the arms the coarse mesh shows no concave crease, and the shortest
+///   cut lies furthest out.
 #[test]
 #[ignore = "target not met yet: RI error under 0.05 on every fixture"]
 fn fixtures_match_their_ground_truth() {
@@ -59,12 +57,12 @@ fn fixtures_match_their_ground_truth() {
     assert!(bad.is_empty(), "RI error >= 0.05 on {bad:?}");
 }
 
-/// What is met of the target: the base, posed and fine variants of every shape under 0.05,
-/// and every variant (noisy and coarse too) under 0.08.
+/// What is met of the target: every fixture under 0.05 except starfish-coarse, which is
+/// under 0.08.
 #[test]
-fn fixtures_in_base_pose_and_fine_variants_match() {
-    let bad = over_bound(|variant| {
-        if matches!(variant, "-noise" | "-coarse") {
+fn every_fixture_but_the_coarse_starfish_matches() {
+    let bad = over_bound(|name| {
+        if name == "starfish-coarse" {
             0.08
         } else {
             0.05

@@ -51,11 +51,19 @@
 //!   contours, plus the crossed faces with most of their area on its side
 //!   ([`plane_march::cut_part`]).
 //!
+//! ## Beyond the paper
+//! - [`RingOptions::tilt`]: a part cut by one march may have its cut tilted about a point of
+//!   its contour, where the part's boundary runs at a slant (see [`tilt_cut`]). Off in
+//!   [`RingOptions::PAPER`].
+//!
 //! ## Dependencies
 //! `mesh-core` and `plane-march` (marching and cutting); nothing else.
 
 use mesh_core::{DVec3, Topology, TopologyOptions, TriMesh, VertexId};
 use plane_march::{Cut, March, MarchOptions, Marcher, Part, Skip, cut_part};
+
+mod tilt;
+pub use tilt::{Tilt, TiltedCut, tilt_cut};
 
 /// Options of [`extract_part`].
 #[derive(Copy, Clone, Debug, PartialEq)]
@@ -75,6 +83,11 @@ pub struct RingOptions {
     ///
     /// Default value: `true` (paper §3.6).
     pub rings: bool,
+    /// Tilt a part's cut about a point of its contour where that gives a larger part along a
+    /// slanted boundary ([`tilt_cut`]; not in the paper), for parts cut by one march.
+    ///
+    /// Default value: `None` (paper).
+    pub tilt: Option<Tilt>,
 }
 
 impl RingOptions {
@@ -83,6 +96,7 @@ impl RingOptions {
         march: MarchOptions::PAPER,
         max_cuts: 6,
         rings: true,
+        tilt: None,
     };
     /// The default options (the paper's).
     pub const DEFAULT: Self = Self::PAPER;
@@ -100,6 +114,11 @@ impl RingOptions {
     /// Sets [`Self::rings`].
     pub const fn with_rings(mut self, rings: bool) -> Self {
         self.rings = rings;
+        self
+    }
+    /// Sets [`Self::tilt`].
+    pub const fn with_tilt(mut self, tilt: Option<Tilt>) -> Self {
+        self.tilt = tilt;
         self
     }
 }
@@ -156,6 +175,9 @@ pub struct Extraction {
     pub part: Option<Part>,
     /// How the loop ended.
     pub outcome: Outcome,
+    /// The tilted cut that gave [`Self::part`], when [`RingOptions::tilt`] turned the first
+    /// march's cut (the march's own boundary section is then the cut before the tilt).
+    pub tilt: Option<TiltedCut>,
 }
 
 /// Cuts the part of feature point `feature` (§3.5 with the §3.6 loop).
@@ -216,6 +238,7 @@ where
                     marches,
                     part: None,
                     outcome: Outcome::Skipped(skipped.unwrap_or(Skip::NoBoundary)),
+                    tilt: None,
                 };
             }
             break;
@@ -269,6 +292,7 @@ where
             marches,
             part: None,
             outcome: Outcome::NotSeparated,
+            tilt: None,
         };
     }
     let cuts: Vec<Cut<'_>> = marches
@@ -295,10 +319,20 @@ where
     } else {
         (Some(part), Outcome::Separated)
     };
+    // A part cut by one march may be cut at a slant instead.
+    let tilt = match (&part, options.tilt, &cuts[..]) {
+        (Some(p), Some(t), [cut]) => tilt_cut(mesh, topo, feature, target, cut, p, &t),
+        _ => None,
+    };
+    let part = match &tilt {
+        Some(t) => Some(t.part.clone()),
+        None => part,
+    };
     Extraction {
         marches,
         part,
         outcome,
+        tilt,
     }
 }
 
