@@ -1,7 +1,7 @@
 //! The whole segmentation on one thread: `Params::DEFAULT`, the same without the boundary
-//! refinement and the same with the MDS hull's corners as the only feature candidates
-//! (the baselines that show what the refinement and the extra candidates cost), and
-//! `Params::PAPER`.
+//! refinement, with the MDS hull's corners as the only feature candidates and without tilted
+//! cuts (the baselines that show what the refinement, the extra candidates and the tilts
+//! cost), and `Params::PAPER`.
 //!
 //! `cargo bench -p meshseg --bench segment`. Runs on the generated fixture `starfish-pose`
 //! and, when the benchmark data is in `$PSB_DIR` or `../shared/psb`, on PSB model 390 (a
@@ -51,6 +51,10 @@ fn bench(c: &mut Criterion) {
                         .features
                         .with_candidates(meshseg::mds_features::Candidates::Hull),
                 ),
+            ),
+            (
+                "default-without-tilt",
+                Params::DEFAULT.with_ring(Params::DEFAULT.ring.with_tilt(None)),
             ),
             ("paper", Params::PAPER),
         ] {
