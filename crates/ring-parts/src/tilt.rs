@@ -25,7 +25,7 @@ use plane_march::{CrossSection, Cut, Part, Plane, SectionTracer, cut_part};
 #[derive(Copy, Clone, Debug, PartialEq)]
 #[non_exhaustive]
 pub struct Tilt {
-    /// The largest tilt tried, in degrees.
+    /// The largest tilt tried, in degrees (at most 85 are tried).
     ///
     /// Default value: `35`.
     pub max_degrees: f64,
@@ -170,9 +170,9 @@ pub fn tilt_cut(
             }
         });
         let q = sec.points[j];
-        let faces = topo.edge_faces_raw()[sec.edges[j].to_usize()];
+        let faces = topo.edge_faces_raw()[sec.edges.get(j)?.to_usize()];
         let mut k = 1;
-        while k as f64 * step <= options.max_degrees + 1e-9 {
+        while k as f64 * step <= options.max_degrees.min(85.0) + 1e-9 {
             let degrees = k as f64 * step;
             k += 1;
             let t = degrees.to_radians();
@@ -344,6 +344,14 @@ mod tests {
             leg.tilt(leg.head, &Tilt::DEFAULT.with_max_degrees(1.0))
                 .is_none()
         );
+        // Tilts past a right angle are not tried.
+        let steep = Tilt::DEFAULT
+            .with_max_degrees(180.0)
+            .with_area_slack(f64::INFINITY)
+            .with_width_slack(f64::INFINITY)
+            .with_max_growth(f64::INFINITY)
+            .with_max_part_fraction(1.0);
+        assert!(leg.tilt(leg.head, &steep).is_none_or(|t| t.degrees <= 85.0));
         // The target inside every tilted part: nothing to tilt to.
         assert!(leg.tilt(leg.foot, &Tilt::DEFAULT).is_none());
     }
