@@ -32,7 +32,9 @@
 //! band) or the area changing sides is more than [`Refine::max_change`] of the lower label's
 //! area (the flow's source; against the body, label 0, that is the body). Measured against
 //! the part's area instead, the guard cost the benchmark (0.1332 against 0.1300 on the
-//! development half).
+//! development half). At the default 1 it only stops a refinement that would move more area
+//! than the whole lower label holds; 0.5 had stopped a head whose cut ran diagonally through
+//! a teddy's chest from being pulled back up to the neck (see `meshseg`'s module docs).
 
 use crate::maxflow::Network;
 use mesh_core::{FaceId, Topology, TriMesh};
@@ -61,7 +63,7 @@ pub struct Refine {
     /// A refinement that moves more than this fraction of the lower label's area to the
     /// other side is not taken (see the module docs).
     ///
-    /// Default value: `0.5`.
+    /// Default value: `1.0`.
     pub max_change: f64,
     /// Each face of the band pays `stay * sqrt(2 * its area)` (about its edge length times
     /// `stay`) for changing sides, so that where all cuts cost the same (along a plain tube)
@@ -85,7 +87,7 @@ impl Refine {
         band: 0.5,
         body_band: 1.25,
         convex: 0.1,
-        max_change: 0.5,
+        max_change: 1.0,
         stay: 0.0,
         smoothing: 0.03,
     };
