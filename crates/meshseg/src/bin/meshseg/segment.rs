@@ -182,10 +182,11 @@ pub fn run(args: Args) -> Result<()> {
         println!("mesh:      {}", args.mesh.display());
         println!("preset:    {}", args.preset.name());
         println!("features:  {}", seg.features.len());
+        let parts = seg.num_labels.saturating_sub(1);
         println!(
-            "labels:    {} (body + {} parts)",
+            "labels:    {} (body + {parts} part{})",
             seg.num_labels,
-            seg.num_labels - 1
+            if parts == 1 { "" } else { "s" }
         );
         for (l, n) in sizes.iter().enumerate() {
             println!("  label {l:3}: {n} faces");
