@@ -47,9 +47,9 @@ fn over_bound(bound: impl Fn(&str) -> f64) -> Vec<(String, f64)> {
 ///   planes score 0.030 (`python3 xtask/scripts/fixture_oracle.py`, which prints this bound
 ///   for every fixture).
 /// - The planes' cuts score 0.059 without the boundary refinement. The refinement then moves
-///   them out along the arms, by up to two face rings, to the edge of its band on the part's
-///   side: on the tops of the arms the coarse mesh shows no concave crease, and the shortest
-///   cut lies furthest out.
+///   them out along the arms, by up to two face rings: on this mesh the concave edges lie
+///   0.90 to 1.15 from the centre (0.90 to 1.00 on the base mesh), since the coarse facets
+///   smear the crease, and the minimum cut takes the outer end of them.
 #[test]
 #[ignore = "target not met yet: RI error under 0.05 on every fixture"]
 fn fixtures_match_their_ground_truth() {

@@ -175,8 +175,9 @@ pub struct Extraction {
     pub part: Option<Part>,
     /// How the loop ended.
     pub outcome: Outcome,
-    /// The tilted cut that gave [`Self::part`], when [`RingOptions::tilt`] turned the first
-    /// march's cut (the march's own boundary section is then the cut before the tilt).
+    /// The tilted cut along which [`Self::part`] was cut, when [`RingOptions::tilt`] turned
+    /// the first march's cut (the march's own boundary section is then the cut before the
+    /// tilt).
     pub tilt: Option<TiltedCut>,
 }
 
@@ -320,13 +321,13 @@ where
         (Some(part), Outcome::Separated)
     };
     // A part cut by one march may be cut at a slant instead.
-    let tilt = match (&part, options.tilt, &cuts[..]) {
+    let tilted = match (&part, options.tilt, &cuts[..]) {
         (Some(p), Some(t), [cut]) => tilt_cut(mesh, topo, feature, target, cut, p, &t),
         _ => None,
     };
-    let part = match &tilt {
-        Some(t) => Some(t.part.clone()),
-        None => part,
+    let (tilt, part) = match tilted {
+        Some((t, p)) => (Some(t), Some(p)),
+        None => (None, part),
     };
     Extraction {
         marches,

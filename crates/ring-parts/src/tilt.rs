@@ -109,8 +109,6 @@ pub struct TiltedCut {
     pub plane: Plane,
     /// Its section: the contour the part is cut along.
     pub section: CrossSection,
-    /// The part cut along it.
-    pub part: Part,
 }
 
 /// The contour's extent along `axis`.
@@ -124,8 +122,9 @@ fn width(points: &[DVec3], axis: DVec3) -> f64 {
     hi - lo
 }
 
-/// Tilts `cut`, whose part (cut from `feature`) is `part`, as the module docs describe.
-/// `None` when no tilt passes the tests (the cut stays as it is).
+/// Tilts `cut`, whose part (cut from `feature`) is `part`, as the module docs describe: the
+/// tilted cut and the part cut along it, or `None` when no tilt passes the tests (the cut
+/// stays as it is).
 pub fn tilt_cut(
     mesh: &TriMesh,
     topo: &Topology,
@@ -134,7 +133,7 @@ pub fn tilt_cut(
     cut: &Cut<'_>,
     part: &Part,
     options: &Tilt,
-) -> Option<TiltedCut> {
+) -> Option<(TiltedCut, Part)> {
     let sec = cut.section;
     let step = options.step_degrees;
     if !sec.closed
@@ -155,7 +154,7 @@ pub fn tilt_cut(
                 .any(|&f| p.mask[f as usize])
     };
     let mut tracer = SectionTracer::new(mesh, topo);
-    let mut best: Option<TiltedCut> = None;
+    let mut best: Option<(TiltedCut, Part)> = None;
     for i in 0..8 {
         let phi = i as f64 * std::f64::consts::TAU / 8.0;
         let w = e1 * phi.cos() + e2 * phi.sin();
@@ -210,13 +209,15 @@ pub fn tilt_cut(
             {
                 break;
             }
-            if best.as_ref().is_none_or(|b| tilted.area > b.part.area) {
-                best = Some(TiltedCut {
-                    degrees,
-                    plane,
-                    section,
-                    part: tilted,
-                });
+            if best.as_ref().is_none_or(|(_, b)| tilted.area > b.area) {
+                best = Some((
+                    TiltedCut {
+                        degrees,
+                        plane,
+                        section,
+                    },
+                    tilted,
+                ));
             }
         }
     }
@@ -292,7 +293,7 @@ mod tests {
             cut_part(&self.mesh, &self.topo, self.foot, &[self.cut()])
         }
 
-        fn tilt(&self, target: VertexId, options: &Tilt) -> Option<TiltedCut> {
+        fn tilt(&self, target: VertexId, options: &Tilt) -> Option<(TiltedCut, Part)> {
             let part = self.part();
             tilt_cut(
                 &self.mesh,
@@ -320,13 +321,13 @@ mod tests {
     fn a_leg_cut_is_tilted_up_the_outside_of_the_hip() {
         let leg = Leg::new();
         let part = leg.part();
-        let tilted = leg.tilt(leg.head, &Tilt::DEFAULT).unwrap();
+        let (tilted, tilted_part) = leg.tilt(leg.head, &Tilt::DEFAULT).unwrap();
         assert!(tilted.degrees >= 10.0, "tilted by {}", tilted.degrees);
-        assert!(tilted.part.area > part.area);
-        assert!(tilted.part.area <= part.area * (1.0 + Tilt::DEFAULT.max_growth));
+        assert!(tilted_part.area > part.area);
+        assert!(tilted_part.area <= part.area * (1.0 + Tilt::DEFAULT.max_growth));
         // The leg is label 4 of the ground truth, whose boundary climbs the outside of the
         // hip: the tilted cut is nearer to it.
-        let (before, after) = (iou(&part, &leg.truth, 4), iou(&tilted.part, &leg.truth, 4));
+        let (before, after) = (iou(&part, &leg.truth, 4), iou(&tilted_part, &leg.truth, 4));
         assert!(after > before + 0.05, "IoU {before:.3} to {after:.3}");
         // The section is the leg's, cut at a slant (the tests of the module docs).
         assert!(tilted.section.closed);
@@ -351,7 +352,10 @@ mod tests {
             .with_width_slack(f64::INFINITY)
             .with_max_growth(f64::INFINITY)
             .with_max_part_fraction(1.0);
-        assert!(leg.tilt(leg.head, &steep).is_none_or(|t| t.degrees <= 85.0));
+        assert!(
+            leg.tilt(leg.head, &steep)
+                .is_none_or(|(t, _)| t.degrees <= 85.0)
+        );
         // The target inside every tilted part: nothing to tilt to.
         assert!(leg.tilt(leg.foot, &Tilt::DEFAULT).is_none());
     }
