@@ -461,6 +461,47 @@ impl<'a> FmmSolver<'a> {
 
     /// Distances from `sources` with the stop rules of `options` (see [`fmm_with`]).
     pub fn solve(&self, sources: &[Source], options: &FmmOptions) -> Vec<f64> {
+        self.solve_visit(sources, options, |_, _| true)
+    }
+
+    /// [`Self::solve`], calling `visit(vertex, distance)` for each vertex as it is frozen (in
+    /// ascending order of distance, within the stop rules of `options`). Marching stops as
+    /// soon as `visit` returns `false`; the vertices frozen up to then (that one included)
+    /// keep their distances and all others get `f64::INFINITY`, as beyond
+    /// [`FmmOptions::max_distance`].
+    ///
+    /// This is for searches that can stop early: "is there a vertex within `r` with a larger
+    /// score?" usually meets one within a few vertices, and the solve then costs that much
+    /// instead of the whole ball.
+    ///
+    /// ```
+    /// use geodesic::{FmmOptions, FmmSolver, Source};
+    /// use mesh_core::{DVec3, Topology, TriMesh, VertexId};
+    ///
+    /// // A strip of four triangles along x.
+    /// let positions: Vec<DVec3> = (0..6)
+    ///     .map(|i| DVec3::new((i / 2) as f64, (i % 2) as f64, 0.0))
+    ///     .collect();
+    /// let mesh = TriMesh::new(positions, vec![[0, 2, 1], [1, 2, 3], [2, 4, 3], [3, 4, 5]])?;
+    /// let topo = Topology::new(&mesh)?;
+    /// let solver = FmmSolver::new(&mesh, &topo);
+    /// // Stop at the first vertex with x >= 1.
+    /// let mut seen = Vec::new();
+    /// let d = solver.solve_visit(&[Source::Vertex(VertexId(0))], &FmmOptions::DEFAULT, |v, _| {
+    ///     seen.push(v);
+    ///     mesh.position(v).x < 1.0
+    /// });
+    /// assert_eq!(seen[0], VertexId(0));
+    /// assert_eq!(mesh.position(*seen.last().unwrap()).x, 1.0);
+    /// assert!(d[4].is_infinite() && d[5].is_infinite()); // never reached
+    /// # Ok::<(), mesh_core::MeshError>(())
+    /// ```
+    pub fn solve_visit(
+        &self,
+        sources: &[Source],
+        options: &FmmOptions,
+        mut visit: impl FnMut(VertexId, f64) -> bool,
+    ) -> Vec<f64> {
         let n = self.mesh.num_vertices();
         // Frozen vertices hold their distance negated (sign bit set, also for 0 as -0.0), so
         // one load tells both the value and the state.
@@ -529,9 +570,9 @@ impl<'a> FmmSolver<'a> {
             planar: options.update == Update::Planar,
         };
         if labelled {
-            self.march::<true>(&mut march);
+            self.march::<true>(&mut march, &mut visit);
         } else {
-            self.march::<false>(&mut march);
+            self.march::<false>(&mut march, &mut visit);
         }
         for d in &mut dist {
             *d = if d.is_sign_negative() {
@@ -545,7 +586,11 @@ impl<'a> FmmSolver<'a> {
 
     /// The marching loop; `LABELS` enables the same-front rule of several sources.
     #[inline(never)]
-    fn march<const LABELS: bool>(&self, m: &mut March<'_>) {
+    fn march<const LABELS: bool>(
+        &self,
+        m: &mut March<'_>,
+        visit: &mut impl FnMut(VertexId, f64) -> bool,
+    ) {
         let dist = &mut *m.dist;
         let label = &mut *m.label;
         let heap = &mut *m.heap;
@@ -565,6 +610,9 @@ impl<'a> FmmSolver<'a> {
                 break;
             }
             dist[ui] = -d;
+            if !visit(VertexId(u), d) {
+                break;
+            }
             if stop_on_targets && m.is_target[ui] {
                 targets_left -= 1;
                 if targets_left == 0 {

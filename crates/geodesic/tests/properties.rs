@@ -161,6 +161,45 @@ fn stop_rules() {
 }
 
 #[test]
+fn visiting_solve_freezes_in_distance_order_and_stops_when_asked() {
+    let m = jittered_sphere(3, 0.3, 5);
+    let t = topo(&m);
+    let solver = geodesic::FmmSolver::new(&m, &t);
+    let s = [Source::Vertex(VertexId(0))];
+    let options = FmmOptions::DEFAULT.with_max_distance(1.5);
+    let full = solver.solve(&s, &options);
+    // Visiting to the end: the same field, every reached vertex visited once, in ascending
+    // order of its final distance.
+    let mut order = Vec::new();
+    let same = solver.solve_visit(&s, &options, |v, d| {
+        order.push((v, d));
+        true
+    });
+    assert_eq!(same, full);
+    assert_eq!(order.len(), full.iter().filter(|d| d.is_finite()).count());
+    for w in order.windows(2) {
+        assert!(w[0].1 <= w[1].1);
+    }
+    for &(v, d) in &order {
+        assert_eq!(d, full[v.to_usize()]);
+    }
+    // Stopping at the 20th vertex: those 20 keep their distances, nothing else is reached.
+    let mut n = 0;
+    let early = solver.solve_visit(&s, &options, |_, _| {
+        n += 1;
+        n < 20
+    });
+    assert_eq!(n, 20);
+    let reached: Vec<usize> = (0..early.len()).filter(|&v| early[v].is_finite()).collect();
+    let mut first: Vec<usize> = order[..20].iter().map(|(v, _)| v.to_usize()).collect();
+    first.sort_unstable();
+    assert_eq!(reached, first);
+    for v in reached {
+        assert_eq!(early[v], full[v]);
+    }
+}
+
+#[test]
 fn invalid_sources_are_ignored_or_reported() {
     let m = icosphere(1);
     let t = topo(&m);

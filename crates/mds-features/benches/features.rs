@@ -1,7 +1,8 @@
 //! The feature stage on a median-size benchmark mesh (PSB model 390, a four-legged animal,
 //! 18,474 faces; the benchmark's median is 18,020), on one thread: the whole stage and its
 //! split into geodesic fields, MDS, hull, candidates (the hull and, in the default, the
-//! score's local maxima) and filtering.
+//! score's local maxima) and filtering; and the paper's filter on PSB 308, a bust where it
+//! is dearest, beside that mesh's geodesic fields as the baseline.
 //!
 //! `cargo bench -p mds-features --bench features`. Needs the benchmark data in `$PSB_DIR` or
 //! `../shared/psb`; prints that it skipped otherwise.
@@ -57,6 +58,28 @@ fn bench(c: &mut Criterion) {
         });
         g.finish();
     }
+    // The paper's radius filter where it is dearest: a smooth bust (PSB 308, 47,948 faces)
+    // whose MDS hull has about 10,000 corners, each a candidate for the radius test.
+    let path = dir.join("off/308.off");
+    if !path.exists() {
+        eprintln!("skipped features-308: {} is missing", path.display());
+        return;
+    }
+    let mesh = read_mesh(path).expect("mesh");
+    let topo = Topology::new(&mesh).expect("topology");
+    let o = FeatureOptions::PAPER;
+    let fields = landmark_fields(&mesh, &topo, &o);
+    let emb = embed(&fields, o.mds_dimension);
+    let coarse = candidates(&topo, &fields, &emb, &o);
+    let mut g = c.benchmark_group("features-308/paper");
+    g.sample_size(10);
+    g.bench_function("fields", |b| {
+        b.iter(|| pool.install(|| landmark_fields(&mesh, &topo, &o)))
+    });
+    g.bench_function("filter", |b| {
+        b.iter(|| pool.install(|| filter(&mesh, &topo, &fields, &coarse, &o)))
+    });
+    g.finish();
 }
 
 criterion_group!(benches, bench);

@@ -164,18 +164,24 @@ fn filter_component(
                 let Some(geo) = geo else {
                     continue; // not reached: the solver exists for this selection
                 };
-                let d = geo.ball(vc, r);
-                for (i, &v) in comp.vertices.iter().enumerate() {
-                    if !d[v.to_usize()].is_finite() {
-                        continue;
+                // Every vertex the search reaches is within `r` of this candidate, which
+                // outscores every later one, so any later candidate there is no maximum:
+                // marking only the vertices reached before the search stops (at the first
+                // higher score) is still exact.
+                geo.ball_visit(vc, r, |v| {
+                    let i = local_of[v.to_usize()];
+                    if i == u32::MAX {
+                        return true;
                     }
+                    let i = i as usize;
                     covered[i] = true;
                     if v != vc && beats(s[i], v.0, sc, vc.0) {
                         is_max = false;
-                        break;
+                        return false;
                     }
                     min_s = min_s.min(s[i]);
-                }
+                    true
+                });
                 if !is_max {
                     continue;
                 }

@@ -31,20 +31,31 @@ impl<'a> Geo<'a> {
         }
     }
 
-    /// Distances from `source`, only up to `radius` (`f64::INFINITY` beyond it): the
-    /// geodesic ball of the filter.
-    pub(crate) fn ball(&self, source: VertexId, radius: f64) -> Vec<f64> {
+    /// Visits the vertices of the geodesic ball of `radius` around `source` (the filter's
+    /// neighbourhood) until `visit` returns `false`: with fast marching in order of distance,
+    /// so a search that can stop early (a higher score nearby) costs only the vertices up to
+    /// that one; with Dijkstra in vertex order, after the whole field.
+    pub(crate) fn ball_visit(
+        &self,
+        source: VertexId,
+        radius: f64,
+        mut visit: impl FnMut(VertexId) -> bool,
+    ) {
         match self {
-            Geo::Fmm(s) => s.solve(
-                &[Source::Vertex(source)],
-                &FmmOptions::DEFAULT.with_max_distance(radius),
-            ),
+            Geo::Fmm(s) => {
+                s.solve_visit(
+                    &[Source::Vertex(source)],
+                    &FmmOptions::DEFAULT.with_max_distance(radius),
+                    |v, _| visit(v),
+                );
+            }
             Geo::Dijkstra(s) => {
-                let mut d = s.solve(&[source]);
-                d.iter_mut()
-                    .filter(|x| **x > radius)
-                    .for_each(|x| *x = f64::INFINITY);
-                d
+                let d = s.solve(&[source]);
+                for (v, &x) in d.iter().enumerate() {
+                    if x <= radius && !visit(VertexId::new(v)) {
+                        break;
+                    }
+                }
             }
         }
     }

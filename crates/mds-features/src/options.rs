@@ -205,6 +205,15 @@ pub enum Selection {
     /// geodesic distance `r`. Its protrusion is `(s(p) - min s(q)) / r` over those vertices
     /// `q`, in `[0, 1]` by the triangle inequality. A short part next to a longer one (a head
     /// between two arms) is lost: the longer part's vertices within `r` score higher.
+    ///
+    /// Cost: the candidates are tested from the highest score down, each by fast marching
+    /// that stops at the first vertex scoring higher
+    /// (`geodesic::FmmSolver::solve_visit`), which on a candidate that is no maximum is
+    /// usually a neighbour; vertices a test reached are within `r` of a higher candidate and
+    /// are not tested again. Marching each whole ball instead (as before) gave the same
+    /// points on all 190 development meshes of the benchmark and took 159 times as long
+    /// on the bust PSB 308, with about 10,000 hull corners (6.67 s against 42 ms,
+    /// `cargo bench -p mds-features --bench features -- features-308`).
     RadiusMaximum,
     /// A candidate survives when it is a local maximum whose *topographic prominence* (the drop
     /// below `s(p)` that every path to a higher-scoring vertex must go through; for the
