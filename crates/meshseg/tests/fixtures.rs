@@ -50,6 +50,14 @@ fn over_bound(bound: impl Fn(&str) -> f64) -> Vec<(String, f64)> {
 ///   them out along the arms, by up to two face rings: on this mesh the concave edges lie
 ///   0.90 to 1.15 from the centre (0.90 to 1.00 on the base mesh), since the coarse facets
 ///   smear the crease, and the minimum cut takes the outer end of them.
+/// - The refinement mostly ends there whatever it starts from.
+///   `python3 xtask/scripts/fixture_cut_offsets.py starfish-coarse s.seg r.seg`, with `s.seg`
+///   from `meshseg segment` and `r.seg` the ground truth itself refined
+///   (`meshseg refine fixtures/starfish-coarse.off fixtures/starfish-coarse.seg -o r.seg`),
+///   puts the best perpendicular plane through each arm's boundary 0.91 to 0.94 from the
+///   body's centroid in the ground truth and 1.01 to 1.07 in `s.seg` (half a face of this
+///   mesh further out; 0.90 to 1.00 on the base mesh). In `r.seg` three arms end at the
+///   same offsets as in `s.seg` (1.01, 1.07, 1.01), the other two at 0.93 and 0.96.
 #[test]
 #[ignore = "target not met yet: RI error under 0.05 on every fixture"]
 fn fixtures_match_their_ground_truth() {
