@@ -57,7 +57,8 @@ use crate::segment::Segmentation;
 pub struct Explain {
     /// The mesh file (as given by the user).
     pub mesh: String,
-    /// The parameter preset (`"paper"`, `"default"`).
+    /// The parameter preset (`"paper"`, `"default"`), followed by the extensions switched
+    /// off with `--without` (`"default without refine,tilt"`).
     pub preset: String,
     /// The mesh's total area.
     pub area: f64,

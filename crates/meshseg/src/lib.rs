@@ -35,4 +35,6 @@ mod paths;
 pub mod segment;
 
 pub use mesh_render as render;
-pub use segment::{Params, SegmentError, Segmentation, segment, segment_with_features};
+pub use segment::{
+    Extension, Params, SegmentError, Segmentation, UnknownExtension, segment, segment_with_features,
+};

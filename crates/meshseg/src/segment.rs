@@ -98,6 +98,41 @@
 //! ([`plane_march::MarchOptions::level_set_normals`]; fixtures 0.12 to 0.42: the bands lean
 //! onto the body and smear the jump). None of these was tuned on single meshes.
 //!
+//! ## Each extension on its own: what switching it off costs
+//! Every way [`Params::DEFAULT`] goes beyond the paper is an [`Extension`], and
+//! [`Params::without`] switches one off (its fields take their [`Params::PAPER`] values; with
+//! all of them off the parameters are the paper's). The table above adds them one after the
+//! other, in the order they were found; this one takes one at a time out of the final
+//! default, on the development half (`cargo xtask bench-psb --without NAME`; the default
+//! scores 0.1169, halves 0.1192 / 0.1147):
+//!
+//! | without | RI error | against the default | halves |
+//! |---|---:|---:|---|
+//! | `feature-filter` | 0.1245 | +0.0076 | 0.1278 / 0.1212 |
+//! | `maxima-candidates` | 0.1228 | +0.0059 | 0.1272 / 0.1185 |
+//! | `backward-normals` | 0.1296 | +0.0127 | 0.1324 / 0.1269 |
+//! | `first-k` | 0.1189 | +0.0020 | 0.1228 / 0.1150 |
+//! | `first-area` | 0.1238 | +0.0069 | 0.1252 / 0.1224 |
+//! | `growth` | 0.1508 | +0.0339 | 0.1490 / 0.1526 |
+//! | `neck` | 0.1194 | +0.0025 | 0.1210 / 0.1179 |
+//! | `circle-normals` | 0.1358 | +0.0189 | 0.1371 / 0.1344 |
+//! | `tilt` | 0.1194 | +0.0025 | 0.1197 / 0.1191 |
+//! | `merge-fragments` | 0.1198 | +0.0029 | 0.1223 / 0.1173 |
+//! | `outer-parts` | 0.1473 | +0.0304 | 0.1555 / 0.1391 |
+//! | `outer-necks` | 0.1180 | +0.0011 | 0.1196 / 0.1165 |
+//! | `lone-target` | 0.1169 | +0.0000 | 0.1192 / 0.1147 |
+//! | `far-targets` | 0.1854 | +0.0685 | 0.1978 / 0.1731 |
+//! | `large-parts` | 0.1177 | +0.0008 | 0.1204 / 0.1151 |
+//! | `first-part-fraction` | 0.1198 | +0.0029 | 0.1206 / 0.1189 |
+//! | `own-fraction` | 0.1189 | +0.0020 | 0.1216 / 0.1162 |
+//! | `flat-sections` | 0.1343 | +0.0174 | 0.1366 / 0.1319 |
+//! | `refine` | 0.1345 | +0.0176 | 0.1362 / 0.1328 |
+//!
+//! Every one but `lone-target` costs on both halves. `lone-target` changes no model of the
+//! development half any more: since the score's local maxima are candidates too
+//! (`maxima-candidates`), no vase is left with a single feature point on its component. It
+//! stays on for meshes that have one.
+//!
 //! ## Labels (the paper is silent here; these are this crate's rules)
 //! - The body (every face in no part) is label 0. Where the parts cover the whole mesh (on
 //!   15 of the benchmark's 190 development meshes: a pair of glasses cut in two halves, an
@@ -389,6 +424,193 @@ impl Params {
 impl Default for Params {
     fn default() -> Self {
         Self::DEFAULT
+    }
+}
+
+/// One of the ways [`Params::DEFAULT`] goes beyond the paper, to switch off with
+/// [`Params::without`] (an ablation: what each one brings, as the module docs' table
+/// measures). Switching one off sets the fields it concerns to their [`Params::PAPER`]
+/// values and leaves everything else as it is.
+///
+/// ```
+/// use meshseg::{Extension, Params};
+///
+/// let p = Params::DEFAULT.without(Extension::Refine).without(Extension::Tilt);
+/// assert!(p.refine.is_none() && p.ring.tilt.is_none());
+/// assert_eq!(p.outer_parts, Params::DEFAULT.outer_parts);
+/// assert_eq!("tilt".parse::<Extension>().unwrap(), Extension::Tilt);
+/// // Every extension off: the paper's method with the default's other values.
+/// let all = Extension::ALL.iter().fold(Params::DEFAULT, |p, &e| p.without(e));
+/// assert_eq!(all.refine, Params::PAPER.refine);
+/// ```
+#[derive(Copy, Clone, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+#[non_exhaustive]
+pub enum Extension {
+    /// The feature stage's filter: snapping to the score's maximum, edge-path distances and
+    /// topographic prominence at least 0.025 instead of the paper's radius maximum
+    /// ([`mds_features::FeatureOptions`]'s `snap_to_maximum`, `metric`, `selection`,
+    /// `min_protrusion`).
+    FeatureFilter,
+    /// The score's local maxima as feature candidates beside the MDS hull's corners
+    /// ([`mds_features::Candidates::HullAndMaxima`]).
+    MaximaCandidates,
+    /// Backward plane normals ([`NormalMode::Backward`]).
+    BackwardNormals,
+    /// The boundary tested from the 5th section (`first_k = 4`).
+    FirstK,
+    /// The first-area rule on the smallest of the first 8 sections, with the limit 0.05
+    /// instead of 0.03 (`first_area_samples`, `max_first_area`).
+    FirstArea,
+    /// The growth rule beside eq. (3) ([`Growth`]).
+    Growth,
+    /// A neck where no other rule finds a boundary ([`Neck`]).
+    Neck,
+    /// Circle normals at blunt tips ([`CircleNormals`]).
+    CircleNormals,
+    /// Cuts tilted along slanted boundaries ([`ring_parts::Tilt`]).
+    Tilt,
+    /// Fragments merged into their neighbours ([`Params::merge_fragments`]).
+    MergeFragments,
+    /// Outer parts ([`Params::outer_parts`]).
+    OuterParts,
+    /// Outer parts cut at necks too ([`Params::outer_necks`]).
+    OuterNecks,
+    /// A lone feature point marching to the farthest vertex ([`Params::lone_target`]).
+    LoneTarget,
+    /// Far targets only ([`Params::min_target_fraction`]).
+    FarTargets,
+    /// Large parts with thin sections kept ([`Params::large_part_fraction`],
+    /// [`Params::large_part_section`]).
+    LargeParts,
+    /// A feature point's own part kept up to 0.7 of its component
+    /// ([`Params::max_first_part_fraction`]).
+    FirstPartFraction,
+    /// Parts kept with 0.15 of their area their own instead of 0.3
+    /// ([`Params::min_own_fraction`]).
+    OwnFraction,
+    /// Parts cut along flat sections dropped ([`Params::min_compactness`]).
+    FlatSections,
+    /// Boundaries refined onto concave creases ([`Params::refine`]).
+    Refine,
+}
+
+impl Extension {
+    /// Every extension, in the order of the pipeline.
+    pub const ALL: &'static [Extension] = &[
+        Extension::FeatureFilter,
+        Extension::MaximaCandidates,
+        Extension::BackwardNormals,
+        Extension::FirstK,
+        Extension::FirstArea,
+        Extension::Growth,
+        Extension::Neck,
+        Extension::CircleNormals,
+        Extension::Tilt,
+        Extension::MergeFragments,
+        Extension::OuterParts,
+        Extension::OuterNecks,
+        Extension::LoneTarget,
+        Extension::FarTargets,
+        Extension::LargeParts,
+        Extension::FirstPartFraction,
+        Extension::OwnFraction,
+        Extension::FlatSections,
+        Extension::Refine,
+    ];
+
+    /// The name used on the command line (`--without NAME`) and in reports.
+    pub const fn name(self) -> &'static str {
+        match self {
+            Extension::FeatureFilter => "feature-filter",
+            Extension::MaximaCandidates => "maxima-candidates",
+            Extension::BackwardNormals => "backward-normals",
+            Extension::FirstK => "first-k",
+            Extension::FirstArea => "first-area",
+            Extension::Growth => "growth",
+            Extension::Neck => "neck",
+            Extension::CircleNormals => "circle-normals",
+            Extension::Tilt => "tilt",
+            Extension::MergeFragments => "merge-fragments",
+            Extension::OuterParts => "outer-parts",
+            Extension::OuterNecks => "outer-necks",
+            Extension::LoneTarget => "lone-target",
+            Extension::FarTargets => "far-targets",
+            Extension::LargeParts => "large-parts",
+            Extension::FirstPartFraction => "first-part-fraction",
+            Extension::OwnFraction => "own-fraction",
+            Extension::FlatSections => "flat-sections",
+            Extension::Refine => "refine",
+        }
+    }
+}
+
+impl std::fmt::Display for Extension {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+/// A name that is no [`Extension`]'s.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+#[error("unknown extension `{name}` (known: {})", Extension::ALL.iter().map(|e| e.name()).collect::<Vec<_>>().join(", "))]
+pub struct UnknownExtension {
+    /// The name given.
+    pub name: String,
+}
+
+impl std::str::FromStr for Extension {
+    type Err = UnknownExtension;
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        Extension::ALL
+            .iter()
+            .copied()
+            .find(|e| e.name() == s)
+            .ok_or_else(|| UnknownExtension { name: s.to_owned() })
+    }
+}
+
+impl Params {
+    /// These parameters with `extension` switched off: the fields it concerns take their
+    /// [`Params::PAPER`] values (see [`Extension`]).
+    pub fn without(mut self, extension: Extension) -> Self {
+        let paper = Params::PAPER;
+        let march = &mut self.ring.march;
+        match extension {
+            Extension::FeatureFilter => {
+                let f = &mut self.features;
+                f.snap_to_maximum = paper.features.snap_to_maximum;
+                f.metric = paper.features.metric;
+                f.selection = paper.features.selection;
+                f.min_protrusion = paper.features.min_protrusion;
+            }
+            Extension::MaximaCandidates => self.features.candidates = paper.features.candidates,
+            Extension::BackwardNormals => march.normal_mode = paper.ring.march.normal_mode,
+            Extension::FirstK => march.boundary.first_k = paper.ring.march.boundary.first_k,
+            Extension::FirstArea => {
+                march.first_area_samples = paper.ring.march.first_area_samples;
+                march.max_first_area = paper.ring.march.max_first_area;
+            }
+            Extension::Growth => march.boundary.growth = paper.ring.march.boundary.growth,
+            Extension::Neck => march.boundary.neck = paper.ring.march.boundary.neck,
+            Extension::CircleNormals => march.circle_normals = paper.ring.march.circle_normals,
+            Extension::Tilt => self.ring.tilt = paper.ring.tilt,
+            Extension::MergeFragments => self.merge_fragments = paper.merge_fragments,
+            Extension::OuterParts => self.outer_parts = paper.outer_parts,
+            Extension::OuterNecks => self.outer_necks = paper.outer_necks,
+            Extension::LoneTarget => self.lone_target = paper.lone_target,
+            Extension::FarTargets => self.min_target_fraction = paper.min_target_fraction,
+            Extension::LargeParts => {
+                self.large_part_fraction = paper.large_part_fraction;
+                self.large_part_section = paper.large_part_section;
+            }
+            Extension::FirstPartFraction => {
+                self.max_first_part_fraction = paper.max_first_part_fraction;
+            }
+            Extension::OwnFraction => self.min_own_fraction = paper.min_own_fraction,
+            Extension::FlatSections => self.min_compactness = paper.min_compactness,
+            Extension::Refine => self.refine = paper.refine,
+        }
+        self
     }
 }
 
@@ -1092,7 +1314,32 @@ pub fn faces_with_label(labels: &[u32], label: u32) -> Vec<FaceId> {
 
 #[cfg(test)]
 mod tests {
-    use super::largest_segment_is_zero;
+    use super::{Extension, Params, largest_segment_is_zero};
+
+    #[test]
+    fn every_extension_changes_the_default_and_all_of_them_make_the_paper() {
+        for &e in Extension::ALL {
+            let p = Params::DEFAULT.without(e);
+            assert_ne!(p, Params::DEFAULT, "{e}: the default does not use it");
+            // Off twice is off once; off with the paper's values changes nothing.
+            assert_eq!(p.clone().without(e), p, "{e}");
+            assert_eq!(Params::PAPER.without(e), Params::PAPER, "{e}");
+            assert_eq!(e.name().parse::<Extension>(), Ok(e));
+            assert_eq!(e.to_string(), e.name());
+        }
+        // Every way the default goes beyond the paper is an extension: switching them all
+        // off leaves the paper's parameters.
+        let all = Extension::ALL
+            .iter()
+            .fold(Params::DEFAULT, |p, &e| p.without(e));
+        assert_eq!(all, Params::PAPER);
+        let err = "refined".parse::<Extension>().unwrap_err();
+        assert!(
+            err.to_string().contains("unknown extension `refined`"),
+            "{err}"
+        );
+        assert!(err.to_string().contains("refine"), "{err}");
+    }
 
     #[test]
     fn without_a_body_the_largest_segment_becomes_zero() {

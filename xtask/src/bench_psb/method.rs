@@ -38,15 +38,34 @@ impl Preset {
     }
 }
 
-/// Segments and scores every model with the preset.
+/// Parses a `meshseg::Extension` by name for `--without`, listing the names in `--help`.
+pub fn extension_parser() -> impl clap::builder::TypedValueParser<Value = meshseg::Extension> {
+    use clap::builder::TypedValueParser as _;
+    clap::builder::PossibleValuesParser::new(meshseg::Extension::ALL.iter().map(|e| e.name()))
+        .try_map(|s| s.parse::<meshseg::Extension>())
+}
+
+/// Segments and scores every model with the preset, with the extensions of `without`
+/// switched off (the method is then named `marching-plane-default without a,b`).
 pub fn run_preset(
     data: &PsbDataset,
     models: &[u32],
     preset: Preset,
+    without: &[meshseg::Extension],
     progress: &ProgressBar,
 ) -> Result<BenchResults> {
-    let params = preset.params();
-    runner::run_segmenter_with_id(data, models, preset.method_name(), progress, |id, mesh| {
+    if preset == Preset::Paper && !without.is_empty() {
+        anyhow::bail!(
+            "--without switches off extensions of the default preset; the paper preset has none"
+        );
+    }
+    let params = without.iter().fold(preset.params(), |p, &e| p.without(e));
+    let mut name = preset.method_name().to_owned();
+    if !without.is_empty() {
+        let names: Vec<&str> = without.iter().map(|e| e.name()).collect();
+        name = format!("{name} without {}", names.join(","));
+    }
+    runner::run_segmenter_with_id(data, models, &name, progress, |id, mesh| {
         let seg =
             meshseg::segment(mesh, &params).map_err(|e| anyhow::anyhow!("model {id}: {e}"))?;
         Ok(seg.labels)

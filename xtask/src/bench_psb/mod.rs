@@ -2,14 +2,17 @@
 //! Segmentation Benchmark and report its scores per model, per category and overall.
 //!
 //! ```text
-//! cargo xtask bench-psb [--data DIR] [--preset paper|default | --baseline human|none |
-//!                       --segs SEGDIR] [--out DIR] [--models IDS] [--name NAME]
+//! cargo xtask bench-psb [--data DIR] [--preset paper|default [--without NAME,...] |
+//!                       --baseline human|none | --segs SEGDIR] [--out DIR] [--models IDS]
+//!                       [--name NAME]
 //! ```
 //!
 //! - `--preset paper|default` (the default mode, `default` when nothing else is given):
 //!   segment every model with `meshseg::segment` and the preset's parameters; the None
 //!   baseline is measured in the same run and printed beside the method's RI, with the
 //!   segmentation time per mesh against its face count ([`method`]).
+//! - `--without NAME,...`: the default preset with these extensions switched off
+//!   (`meshseg::Extension`; `--without refine` measures what the boundary refinement brings).
 //! - `--data DIR`: the benchmark folder (`off/<id>.off`, `seg/<id>/<id>_<k>.seg`); default
 //!   `../shared/psb` beside the workspace when it exists.
 //! - `--baseline human`: every human segmentation against every other one of its model;
@@ -91,6 +94,16 @@ pub struct Args {
     /// neither --segs nor --baseline is given: `--preset default`).
     #[arg(long, value_enum, conflicts_with_all = ["segs", "baseline"])]
     pub preset: Option<method::Preset>,
+    /// Switch off these extensions of the default preset, comma-separated (an ablation;
+    /// see `meshseg::Extension`).
+    #[arg(
+        long,
+        value_name = "NAME,...",
+        value_delimiter = ',',
+        value_parser = method::extension_parser(),
+        conflicts_with_all = ["segs", "baseline"]
+    )]
+    pub without: Vec<meshseg::Extension>,
     /// Output folder (default: target/bench-psb in the workspace).
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
@@ -189,7 +202,7 @@ pub fn run(args: Args) -> Result<()> {
         (None, Some(Baseline::None)) => runner::run_none_baseline(&data, &models, &pb)?,
         (None, None) => {
             let preset = args.preset.unwrap_or(method::Preset::Default);
-            method::run_preset(&data, &models, preset, &pb)?
+            method::run_preset(&data, &models, preset, &args.without, &pb)?
         }
     };
     // The method mode also measures the None baseline in the same run, for comparison.

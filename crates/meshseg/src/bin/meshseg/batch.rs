@@ -16,7 +16,7 @@ use meshseg::mesh::{read_mesh, write_seg};
 use meshseg::segment;
 use rayon::prelude::*;
 
-use crate::segment::{Preset, explain_of, write_explain, write_preview};
+use crate::segment::{Method, explain_of, write_explain, write_preview};
 
 /// Arguments of `meshseg batch`.
 #[derive(clap::Args)]
@@ -29,9 +29,8 @@ pub struct Args {
     /// for below beside it.
     #[arg(long, value_name = "DIR")]
     out_dir: PathBuf,
-    /// Parameter preset.
-    #[arg(long, value_enum, default_value = "default")]
-    preset: Preset,
+    #[command(flatten)]
+    method: Method,
     /// Also write `<stem>.ply`, the mesh coloured by segment.
     #[arg(long)]
     ply: bool,
@@ -104,6 +103,8 @@ fn mesh_files(inputs: &[PathBuf]) -> Result<Vec<PathBuf>> {
 
 pub fn run(args: Args) -> Result<()> {
     let t0 = Instant::now();
+    // A bad `--without` is refused before any mesh is read.
+    args.method.params()?;
     let files = mesh_files(&args.inputs)?;
     // One output name per mesh: two meshes with one stem would overwrite each other.
     let mut stems: BTreeMap<String, &Path> = BTreeMap::new();
@@ -242,13 +243,14 @@ fn one(args: &Args, mesh_path: &Path, seg_path: &Path) -> Result<Done> {
     }
     let t = Instant::now();
     let mesh = read_mesh(mesh_path)?;
-    let seg = segment(&mesh, &args.preset.params())
-        .with_context(|| format!("segmenting {}", mesh_path.display()))?;
+    let params = args.method.params()?;
+    let seg =
+        segment(&mesh, &params).with_context(|| format!("segmenting {}", mesh_path.display()))?;
     let seconds = t.elapsed().as_secs_f64();
     let out = |ext: &str| seg_path.with_extension(ext);
     let name = mesh_path.display().to_string();
     if args.explain || args.png {
-        let ex = explain_of(&seg, &name, args.preset);
+        let ex = explain_of(&seg, &name, &args.method, &params);
         if args.explain {
             write_explain(&out("json"), &ex)?;
         }

@@ -7,7 +7,7 @@ use anyhow::{Context, Result, bail};
 use meshseg::explain::Explain;
 use meshseg::mesh::io::write_mesh_with_labels;
 use meshseg::mesh::{TriMesh, read_mesh, write_mesh, write_seg};
-use meshseg::{Params, segment};
+use meshseg::{Extension, Params, segment};
 
 /// A parameter preset.
 #[derive(Copy, Clone, Debug, PartialEq, Eq, clap::ValueEnum)]
@@ -36,6 +36,57 @@ impl Preset {
     }
 }
 
+/// `--preset` and `--without`: the parameters a command segments with.
+#[derive(clap::Args, Clone, Debug)]
+pub struct Method {
+    /// Parameter preset.
+    #[arg(long, value_enum, default_value = "default")]
+    pub preset: Preset,
+    /// Switch off these extensions of the default preset, comma-separated (an ablation; each
+    /// is described in `meshseg::Extension`, and its measured effect in the `meshseg::segment`
+    /// module docs).
+    #[arg(
+        long,
+        value_name = "NAME,...",
+        value_delimiter = ',',
+        value_parser = extension_parser()
+    )]
+    pub without: Vec<Extension>,
+}
+
+/// Parses an [`Extension`] by name, listing the names in `--help` and in errors.
+fn extension_parser() -> impl clap::builder::TypedValueParser<Value = Extension> {
+    use clap::builder::TypedValueParser as _;
+    clap::builder::PossibleValuesParser::new(Extension::ALL.iter().map(|e| e.name()))
+        .try_map(|s| s.parse::<Extension>())
+}
+
+impl Method {
+    /// The preset's parameters with the extensions of `--without` switched off. The paper
+    /// preset has none to switch off, so `--without` is refused with it.
+    pub fn params(&self) -> Result<Params> {
+        if self.preset == Preset::Paper && !self.without.is_empty() {
+            bail!(
+                "--without switches off extensions of the default preset; the paper preset has none"
+            );
+        }
+        Ok(self
+            .without
+            .iter()
+            .fold(self.preset.params(), |p, &e| p.without(e)))
+    }
+
+    /// The name in reports: the preset's, then `without` and the extensions switched off
+    /// (`default without refine,tilt`).
+    pub fn name(&self) -> String {
+        if self.without.is_empty() {
+            return self.preset.name().to_owned();
+        }
+        let names: Vec<&str> = self.without.iter().map(|e| e.name()).collect();
+        format!("{} without {}", self.preset.name(), names.join(","))
+    }
+}
+
 /// Arguments of `meshseg segment`.
 #[derive(clap::Args)]
 pub struct Args {
@@ -54,9 +105,8 @@ pub struct Args {
     /// `<mesh stem>_<label>.off`, vertices renumbered, faces in their original order.
     #[arg(long, value_name = "DIR")]
     split_dir: Option<PathBuf>,
-    /// Parameter preset.
-    #[arg(long, value_enum, default_value = "default")]
-    preset: Preset,
+    #[command(flatten)]
+    method: Method,
     /// Write a JSON report of the feature points, marching paths, section areas, R_k and
     /// chosen boundaries (see `meshseg::explain` for the fields).
     #[arg(long, value_name = "FILE.json")]
@@ -90,6 +140,7 @@ pub fn run(args: Args) -> Result<()> {
             bail!("{} must end in .{ext}", p.display());
         }
     }
+    let params = args.method.params()?;
     let mesh = read_mesh(&args.mesh)?;
     eprintln!(
         "[{:6.2}s] read {} ({} vertices, {} faces)",
@@ -98,7 +149,6 @@ pub fn run(args: Args) -> Result<()> {
         mesh.num_vertices(),
         mesh.num_faces()
     );
-    let params = args.preset.params();
     let seg =
         segment(&mesh, &params).with_context(|| format!("segmenting {}", args.mesh.display()))?;
     eprintln!(
@@ -145,8 +195,14 @@ pub fn run(args: Args) -> Result<()> {
         );
     }
     // The report, for `--explain` and for the preview's overlays.
-    let ex = (args.explain.is_some() || args.png.is_some())
-        .then(|| explain_of(&seg, &args.mesh.display().to_string(), args.preset));
+    let ex = (args.explain.is_some() || args.png.is_some()).then(|| {
+        explain_of(
+            &seg,
+            &args.mesh.display().to_string(),
+            &args.method,
+            &params,
+        )
+    });
     if let (Some(path), Some(ex)) = (&args.explain, &ex) {
         write_explain(path, ex)?;
         eprintln!(
@@ -170,7 +226,7 @@ pub fn run(args: Args) -> Result<()> {
     if args.json {
         let v = serde_json::json!({
             "mesh": args.mesh.display().to_string(),
-            "preset": args.preset.name(),
+            "preset": args.method.name(),
             "faces": mesh.num_faces(),
             "features": seg.features.len(),
             "labels_count": seg.num_labels,
@@ -180,7 +236,7 @@ pub fn run(args: Args) -> Result<()> {
         println!("{}", serde_json::to_string_pretty(&v)?);
     } else {
         println!("mesh:      {}", args.mesh.display());
-        println!("preset:    {}", args.preset.name());
+        println!("preset:    {}", args.method.name());
         println!("features:  {}", seg.features.len());
         let parts = seg.num_labels.saturating_sub(1);
         println!(
@@ -195,12 +251,16 @@ pub fn run(args: Args) -> Result<()> {
     Ok(())
 }
 
-/// The `--explain` report of a segmentation made with `preset`.
-pub fn explain_of(seg: &meshseg::Segmentation, mesh_name: &str, preset: Preset) -> Explain {
-    let params = preset.params();
+/// The `--explain` report of a segmentation made by `method` (with its `params`).
+pub fn explain_of(
+    seg: &meshseg::Segmentation,
+    mesh_name: &str,
+    method: &Method,
+    params: &Params,
+) -> Explain {
     let step = params.ring.march.step_factor * (0.005 * seg.area).sqrt();
     let threshold = params.ring.march.boundary.threshold;
-    Explain::new(seg, mesh_name, preset.name(), threshold, step)
+    Explain::new(seg, mesh_name, &method.name(), threshold, step)
 }
 
 /// Writes the `--explain` report as JSON (atomically).
