@@ -3,6 +3,7 @@
 use anyhow::Result;
 use clap::{Parser, Subcommand};
 
+mod ablate;
 mod bench_psb;
 mod features;
 mod fixtures;
@@ -19,6 +20,9 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
+    /// The default preset with each of its extensions switched off in turn, on the benchmark:
+    /// a table, a CSV and a heat map (SVG) of what each one brings per category.
+    Ablate(ablate::Args),
     /// Feature points of every benchmark mesh, files to view them, and a per-category table.
     Features(features::Args),
     /// Score a method or a baseline on the Princeton Segmentation Benchmark (per category and
@@ -33,6 +37,7 @@ enum Command {
 
 fn main() -> Result<()> {
     match Cli::parse().command {
+        Command::Ablate(a) => ablate::run(a),
         Command::Features(a) => features::run(a),
         Command::BenchPsb(a) => bench_psb::run(a),
         Command::Fixtures(a) => fixtures::run(a),

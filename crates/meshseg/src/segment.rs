@@ -103,8 +103,9 @@
 //! [`Params::without`] switches one off (its fields take their [`Params::PAPER`] values; with
 //! all of them off the parameters are the paper's). The table above adds them one after the
 //! other, in the order they were found; this one takes one at a time out of the final
-//! default, on the development half (`cargo xtask bench-psb --without NAME`; the default
-//! scores 0.1169, halves 0.1192 / 0.1147):
+//! default, on the development half (`cargo xtask ablate`, which also draws the change per
+//! category as a heat map, or `cargo xtask bench-psb --without NAME` for one line; the
+//! default scores 0.1169, halves 0.1192 / 0.1147):
 //!
 //! | without | RI error | against the default | halves |
 //! |---|---:|---:|---|

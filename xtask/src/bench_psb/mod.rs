@@ -146,6 +146,28 @@ pub fn parse_ids(s: &str) -> Result<Vec<u32>> {
     Ok(ids)
 }
 
+/// The models of `--models IDS` (all of the dataset's without it); an id the dataset does not
+/// have is an error.
+pub fn select_models(
+    data: &PsbDataset,
+    data_dir: &std::path::Path,
+    ids: Option<&str>,
+) -> Result<Vec<u32>> {
+    let Some(s) = ids else {
+        return Ok(data.models().to_vec());
+    };
+    let want = parse_ids(s)?;
+    let missing: Vec<u32> = want
+        .iter()
+        .copied()
+        .filter(|id| !data.models().contains(id))
+        .collect();
+    if !missing.is_empty() {
+        bail!("models {missing:?} are not in {}", data_dir.display());
+    }
+    Ok(want)
+}
+
 /// The default benchmark folder, `../shared/psb` beside the workspace, if it exists.
 pub fn default_data_dir() -> Option<PathBuf> {
     let d = workspace_root().join("../shared/psb");
@@ -174,21 +196,7 @@ pub fn run(args: Args) -> Result<()> {
             .context("no --data DIR given and ../shared/psb does not exist beside the workspace")?,
     };
     let data = PsbDataset::open(&data_dir)?;
-    let models = match &args.models {
-        Some(s) => {
-            let want = parse_ids(s)?;
-            let missing: Vec<u32> = want
-                .iter()
-                .copied()
-                .filter(|id| !data.models().contains(id))
-                .collect();
-            if !missing.is_empty() {
-                bail!("models {missing:?} are not in {}", data_dir.display());
-            }
-            want
-        }
-        None => data.models().to_vec(),
-    };
+    let models = select_models(&data, &data_dir, args.models.as_deref())?;
     let pb = progress_bar(args.quiet);
     let results = match (&args.segs, args.baseline) {
         (Some(dir), _) => {

@@ -1,0 +1,390 @@
+//! `cargo xtask ablate`: the default preset with each of its extensions switched off in turn
+//! (`meshseg::Params::without`), on the Princeton Segmentation Benchmark. It shows what each
+//! extension brings: overall, in both halves of the run, and per category.
+//!
+//! ```text
+//! cargo xtask ablate [--data DIR] [--models IDS] [--only NAME,...] [--out DIR]
+//! ```
+//!
+//! One `bench-psb` run of the default preset, then one per extension (all of
+//! `meshseg::Extension::ALL`, or those of `--only`), each on every model. Progress goes to
+//! stderr, and the table (markdown) to stdout. Into `--out` (default `target/ablate` in the
+//! workspace) go:
+//! - `ablation.md`, the table;
+//! - `ablation.csv`, one row per run and category (and `overall`) with its RI error;
+//! - `ablation.svg`, a heat map of the change in RI error per category when an extension is
+//!   switched off (red: worse without it, so the extension helps there; blue: better without
+//!   it).
+//!
+//! The whole development half takes about 20 runs of `bench-psb` (6 minutes on 2 cores).
+
+use std::fmt::Write as _;
+use std::path::PathBuf;
+
+use anyhow::{Context, Result};
+use benchmark_eval::PsbDataset;
+use meshseg::Extension;
+
+use crate::bench_psb::{self, method, runner::BenchResults};
+
+/// Arguments of `cargo xtask ablate`.
+#[derive(clap::Args)]
+pub struct Args {
+    /// The benchmark folder (default: ../shared/psb beside the workspace, when it exists).
+    #[arg(long, value_name = "DIR")]
+    pub data: Option<PathBuf>,
+    /// Only these model ids, e.g. `1,2,21-30`.
+    #[arg(long, value_name = "IDS")]
+    pub models: Option<String>,
+    /// Only these extensions (comma-separated; default: all of them).
+    #[arg(
+        long,
+        value_name = "NAME,...",
+        value_delimiter = ',',
+        value_parser = method::extension_parser()
+    )]
+    pub only: Vec<Extension>,
+    /// Output folder (default: target/ablate in the workspace).
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+    /// No progress bars.
+    #[arg(long)]
+    pub quiet: bool,
+}
+
+/// One run's scores: the default (`without` empty) or the default without one extension.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Run {
+    /// The extension switched off (`None`: the default itself).
+    pub without: Option<Extension>,
+    /// RI error overall.
+    pub overall: f64,
+    /// RI error of the two halves of the run, if there are two.
+    pub halves: Option<(f64, f64)>,
+    /// RI error per category, in the benchmark's order.
+    pub categories: Vec<(&'static str, f64)>,
+    /// Wall time of the run, in seconds.
+    pub seconds: f64,
+}
+
+impl Run {
+    fn of(without: Option<Extension>, r: &BenchResults) -> Self {
+        Self {
+            without,
+            overall: r.overall.ri,
+            halves: r.halves.map(|[(_, a), (_, b)]| (a.ri, b.ri)),
+            categories: r.categories.iter().map(|c| (c.name, c.mean.ri)).collect(),
+            seconds: r.seconds,
+        }
+    }
+
+    fn name(&self) -> &'static str {
+        self.without.map_or("(none: the default)", |e| e.name())
+    }
+
+    fn category(&self, name: &str) -> Option<f64> {
+        self.categories
+            .iter()
+            .find(|(c, _)| *c == name)
+            .map(|&(_, v)| v)
+    }
+}
+
+/// `cargo xtask ablate`.
+pub fn run(args: Args) -> Result<()> {
+    let data_dir = match &args.data {
+        Some(d) => d.clone(),
+        None => bench_psb::default_data_dir()
+            .context("no --data DIR given and ../shared/psb does not exist beside the workspace")?,
+    };
+    let data = PsbDataset::open(&data_dir)?;
+    let models = bench_psb::select_models(&data, &data_dir, args.models.as_deref())?;
+    let out = args
+        .out
+        .clone()
+        .unwrap_or_else(|| bench_psb::workspace_root().join("target/ablate"));
+    let runs = ablate(&data, &models, &args.only, args.quiet)?;
+    let table = markdown(&runs);
+    print!("{table}");
+    std::fs::create_dir_all(&out).with_context(|| format!("creating {}", out.display()))?;
+    for (name, text) in [
+        ("ablation.md", table),
+        ("ablation.csv", csv(&runs)),
+        ("ablation.svg", svg(&runs)),
+    ] {
+        let path = out.join(name);
+        mesh_core::io::write_atomic(&path, |w| w.write_all(text.as_bytes()))
+            .with_context(|| format!("writing {}", path.display()))?;
+        eprintln!("wrote {}", path.display());
+    }
+    Ok(())
+}
+
+/// The default's run, then one per extension of `only` (all when empty).
+pub fn ablate(
+    data: &PsbDataset,
+    models: &[u32],
+    only: &[Extension],
+    quiet: bool,
+) -> Result<Vec<Run>> {
+    let extensions = if only.is_empty() {
+        Extension::ALL
+    } else {
+        only
+    };
+    let plan: Vec<Option<Extension>> = std::iter::once(None)
+        .chain(extensions.iter().copied().map(Some))
+        .collect();
+    let mut runs = Vec::with_capacity(plan.len());
+    for (i, &without) in plan.iter().enumerate() {
+        if !quiet {
+            eprintln!(
+                "ablate: run {}/{}: without {}",
+                i + 1,
+                plan.len(),
+                without.map_or("nothing", |e| e.name())
+            );
+        }
+        let pb = bench_psb::progress_bar(quiet);
+        let off: Vec<Extension> = without.into_iter().collect();
+        let r = method::run_preset(data, models, method::Preset::Default, &off, &pb)?;
+        pb.finish_and_clear();
+        runs.push(Run::of(without, &r));
+    }
+    Ok(runs)
+}
+
+/// The table: every run's RI error, its change against the default, its halves, and the
+/// categories that change most.
+pub fn markdown(runs: &[Run]) -> String {
+    let mut s = String::new();
+    let Some(base) = runs.iter().find(|r| r.without.is_none()) else {
+        return s;
+    };
+    let _ = writeln!(
+        s,
+        "| without | RI error | against the default | halves | most worse without it | most better without it |"
+    );
+    let _ = writeln!(s, "|---|---:|---:|---|---|---|");
+    for r in runs {
+        let halves = r
+            .halves
+            .map_or("".into(), |(a, b)| format!("{a:.4} / {b:.4}"));
+        let mut changes: Vec<(&str, f64)> = r
+            .categories
+            .iter()
+            .filter_map(|&(c, v)| base.category(c).map(|b| (c, v - b)))
+            .collect();
+        changes.sort_by(|a, b| b.1.total_cmp(&a.1).then(a.0.cmp(b.0)));
+        let worst = changes
+            .first()
+            .filter(|c| c.1 > 0.0)
+            .map_or("".into(), |c| format!("{} {:+.4}", c.0, c.1));
+        let best = changes
+            .last()
+            .filter(|c| c.1 < 0.0)
+            .map_or("".into(), |c| format!("{} {:+.4}", c.0, c.1));
+        let _ = writeln!(
+            s,
+            "| {} | {:.4} | {:+.4} | {halves} | {worst} | {best} |",
+            r.name(),
+            r.overall,
+            r.overall - base.overall,
+        );
+    }
+    s
+}
+
+/// One row per run and category, then `overall`: `without,category,ri`.
+pub fn csv(runs: &[Run]) -> String {
+    let mut s = String::from("without,category,ri\n");
+    for r in runs {
+        let name = r.without.map_or("", |e| e.name());
+        for (c, v) in &r.categories {
+            let _ = writeln!(s, "{name},{c},{v}");
+        }
+        let _ = writeln!(s, "{name},overall,{}", r.overall);
+    }
+    s
+}
+
+/// A heat map of `RI(without) - RI(default)` per extension (rows) and category (columns, then
+/// overall), in thousandths; red where switching the extension off is worse.
+pub fn svg(runs: &[Run]) -> String {
+    let Some(base) = runs.iter().find(|r| r.without.is_none()) else {
+        return String::from("<svg xmlns=\"http://www.w3.org/2000/svg\"/>\n");
+    };
+    let rows: Vec<&Run> = runs.iter().filter(|r| r.without.is_some()).collect();
+    let mut cols: Vec<&str> = base.categories.iter().map(|(c, _)| *c).collect();
+    cols.push("overall");
+    let value = |r: &Run, c: &str| {
+        let (v, b) = if c == "overall" {
+            (Some(r.overall), Some(base.overall))
+        } else {
+            (r.category(c), base.category(c))
+        };
+        v.zip(b).map(|(v, b)| v - b)
+    };
+    let (left, top, w, h) = (150.0, 90.0, 46.0, 20.0);
+    let width = left + w * cols.len() as f64 + 10.0;
+    let height = top + h * rows.len() as f64 + 40.0;
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
+        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{width}\" height=\"{height}\" \
+         font-family=\"sans-serif\" font-size=\"11\">"
+    );
+    let _ = writeln!(
+        s,
+        "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n<text x=\"8\" y=\"18\" \
+         font-size=\"13\">RI error without each extension minus the default's ({:.4}), in \
+         thousandths: red, the extension helps; blue, it hurts</text>",
+        base.overall
+    );
+    for (j, c) in cols.iter().enumerate() {
+        let x = left + w * j as f64 + w / 2.0;
+        let _ = writeln!(
+            s,
+            "<text x=\"{x}\" y=\"{}\" transform=\"rotate(-45 {x} {})\">{}</text>",
+            top - 6.0,
+            top - 6.0,
+            esc(c)
+        );
+    }
+    for (i, r) in rows.iter().enumerate() {
+        let y = top + h * i as f64;
+        let _ = writeln!(
+            s,
+            "<text x=\"{}\" y=\"{}\" text-anchor=\"end\">{}</text>",
+            left - 6.0,
+            y + h * 0.7,
+            esc(r.name())
+        );
+        for (j, c) in cols.iter().enumerate() {
+            let x = left + w * j as f64;
+            let Some(d) = value(r, c) else {
+                continue;
+            };
+            // Full colour at a change of 0.05.
+            let t = (d.abs() / 0.05).min(1.0);
+            let fade = (255.0 * (1.0 - t)).round() as u8;
+            let fill = if d > 0.0 {
+                format!("rgb(255,{fade},{fade})")
+            } else {
+                format!("rgb({fade},{fade},255)")
+            };
+            let _ = writeln!(
+                s,
+                "<rect x=\"{x}\" y=\"{y}\" width=\"{w}\" height=\"{h}\" fill=\"{fill}\" \
+                 stroke=\"#ddd\"/><text x=\"{}\" y=\"{}\" text-anchor=\"middle\">{:+.0}</text>",
+                x + w / 2.0,
+                y + h * 0.7,
+                d * 1000.0
+            );
+        }
+    }
+    s.push_str("</svg>\n");
+    s
+}
+
+fn esc(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn run(without: Option<Extension>, overall: f64, cup: f64) -> Run {
+        Run {
+            without,
+            overall,
+            halves: Some((overall, overall)),
+            categories: vec![("Human", overall), ("Cup", cup)],
+            seconds: 1.0,
+        }
+    }
+
+    #[test]
+    fn table_csv_and_heat_map_show_each_change() {
+        let runs = [
+            run(None, 0.10, 0.10),
+            run(Some(Extension::Refine), 0.13, 0.05),
+            run(Some(Extension::Tilt), 0.10, 0.10),
+        ];
+        let t = markdown(&runs);
+        assert!(
+            t.contains(
+                "| refine | 0.1300 | +0.0300 | 0.1300 / 0.1300 | Human +0.0300 | Cup -0.0500 |"
+            ),
+            "{t}"
+        );
+        assert!(
+            t.contains("| tilt | 0.1000 | +0.0000 | 0.1000 / 0.1000 |  |  |"),
+            "{t}"
+        );
+        let c = csv(&runs);
+        assert_eq!(c.lines().count(), 1 + 3 * 3);
+        assert!(
+            c.contains("refine,Cup,0.05\n") && c.contains(",overall,0.1\n"),
+            "{c}"
+        );
+        let s = svg(&runs);
+        // Two rows of three cells (two categories and overall).
+        assert_eq!(s.matches("<rect x=").count(), 6);
+        // Refine: Human and overall 30 thousandths worse (red), Cup 50 better (full blue).
+        assert!(s.contains("fill=\"rgb(0,0,255)\""), "{s}");
+        assert!(
+            s.contains(">+30</text>") && s.contains(">-50</text>"),
+            "{s}"
+        );
+        assert!(s.contains("rgb(255,102,102)"), "{s}");
+        assert_eq!(markdown(&runs[1..]), "");
+    }
+
+    #[test]
+    fn ablating_the_refinement_on_two_fixtures() {
+        // The stick figure as a Human (model 1) and the mug as a Cup (model 21), each with its
+        // ground truth as the one human segmentation.
+        let dir = tempfile::tempdir().unwrap();
+        let fixtures = bench_psb::workspace_root().join("fixtures");
+        for (id, name) in [(1, "stick"), (21, "mug")] {
+            let seg = dir.path().join(format!("seg/{id}"));
+            std::fs::create_dir_all(&seg).unwrap();
+            std::fs::create_dir_all(dir.path().join("off")).unwrap();
+            std::fs::copy(
+                fixtures.join(format!("{name}.off")),
+                dir.path().join(format!("off/{id}.off")),
+            )
+            .unwrap();
+            std::fs::copy(
+                fixtures.join(format!("{name}.seg")),
+                seg.join(format!("{id}_0.seg")),
+            )
+            .unwrap();
+        }
+        let data = PsbDataset::open(dir.path()).unwrap();
+        let runs = ablate(&data, &[1, 21], &[Extension::Refine], true).unwrap();
+        assert_eq!(runs.len(), 2);
+        assert_eq!(
+            (runs[0].without, runs[1].without),
+            (None, Some(Extension::Refine))
+        );
+        // The same scores as bench-psb's runs of the two parameter sets.
+        for r in &runs {
+            let off: Vec<Extension> = r.without.into_iter().collect();
+            let pb = bench_psb::progress_bar(true);
+            let b =
+                method::run_preset(&data, &[1, 21], method::Preset::Default, &off, &pb).unwrap();
+            assert_eq!(r.overall, b.overall.ri);
+        }
+        // The refinement moves the mug's handle cuts onto its creases (see the fixture test).
+        let (with, without) = (runs[0].category("Cup"), runs[1].category("Cup"));
+        assert!(
+            without.unwrap() > with.unwrap() + 0.01,
+            "{with:?} {without:?}"
+        );
+    }
+}
