@@ -273,13 +273,21 @@ pub fn svg(runs: &[Run]) -> String {
             } else {
                 format!("rgb({fade},{fade},255)")
             };
+            // Thousandths, `0` for less than half of one; white text on the darkest cells.
+            let milli = (d * 1000.0).round();
+            let label = if milli == 0.0 {
+                "0".to_owned()
+            } else {
+                format!("{milli:+}")
+            };
+            let ink = if t > 0.6 { "white" } else { "black" };
             let _ = writeln!(
                 s,
                 "<rect x=\"{x}\" y=\"{y}\" width=\"{w}\" height=\"{h}\" fill=\"{fill}\" \
-                 stroke=\"#ddd\"/><text x=\"{}\" y=\"{}\" text-anchor=\"middle\">{:+.0}</text>",
+                 stroke=\"#ddd\"/><text x=\"{}\" y=\"{}\" text-anchor=\"middle\" \
+                 fill=\"{ink}\">{label}</text>",
                 x + w / 2.0,
                 y + h * 0.7,
-                d * 1000.0
             );
         }
     }

@@ -107,32 +107,37 @@
 //! category as a heat map, or `cargo xtask bench-psb --without NAME` for one line; the
 //! default scores 0.1169, halves 0.1192 / 0.1147):
 //!
-//! | without | RI error | against the default | halves |
-//! |---|---:|---:|---|
-//! | `feature-filter` | 0.1245 | +0.0076 | 0.1278 / 0.1212 |
-//! | `maxima-candidates` | 0.1228 | +0.0059 | 0.1272 / 0.1185 |
-//! | `backward-normals` | 0.1296 | +0.0127 | 0.1324 / 0.1269 |
-//! | `first-k` | 0.1189 | +0.0020 | 0.1228 / 0.1150 |
-//! | `first-area` | 0.1238 | +0.0069 | 0.1252 / 0.1224 |
-//! | `growth` | 0.1508 | +0.0339 | 0.1490 / 0.1526 |
-//! | `neck` | 0.1194 | +0.0025 | 0.1210 / 0.1179 |
-//! | `circle-normals` | 0.1358 | +0.0189 | 0.1371 / 0.1344 |
-//! | `tilt` | 0.1194 | +0.0025 | 0.1197 / 0.1191 |
-//! | `merge-fragments` | 0.1198 | +0.0029 | 0.1223 / 0.1173 |
-//! | `outer-parts` | 0.1473 | +0.0304 | 0.1555 / 0.1391 |
-//! | `outer-necks` | 0.1180 | +0.0011 | 0.1196 / 0.1165 |
-//! | `lone-target` | 0.1169 | +0.0000 | 0.1192 / 0.1147 |
-//! | `far-targets` | 0.1854 | +0.0685 | 0.1978 / 0.1731 |
-//! | `large-parts` | 0.1177 | +0.0008 | 0.1204 / 0.1151 |
-//! | `first-part-fraction` | 0.1198 | +0.0029 | 0.1206 / 0.1189 |
-//! | `own-fraction` | 0.1189 | +0.0020 | 0.1216 / 0.1162 |
-//! | `flat-sections` | 0.1343 | +0.0174 | 0.1366 / 0.1319 |
-//! | `refine` | 0.1345 | +0.0176 | 0.1362 / 0.1328 |
+//! | without | RI error | against the default | halves | most worse without it | most better without it |
+//! |---|---:|---:|---|---|---|
+//! | `feature-filter` | 0.1245 | +0.0076 | 0.1278 / 0.1212 | Vase +0.0505 | Chair -0.0275 |
+//! | `maxima-candidates` | 0.1228 | +0.0059 | 0.1272 / 0.1185 | Octopus +0.0502 | Ant -0.0027 |
+//! | `backward-normals` | 0.1296 | +0.0127 | 0.1324 / 0.1269 | Bearing +0.1892 | Chair -0.0549 |
+//! | `first-k` | 0.1189 | +0.0020 | 0.1228 / 0.1150 | Fourleg +0.0110 | Chair -0.0105 |
+//! | `first-area` | 0.1238 | +0.0069 | 0.1252 / 0.1224 | Mech +0.0635 | Hand -0.0014 |
+//! | `growth` | 0.1508 | +0.0338 | 0.1490 / 0.1526 | Bearing +0.1953 | Chair -0.0234 |
+//! | `neck` | 0.1194 | +0.0025 | 0.1210 / 0.1179 | Vase +0.0310 |  |
+//! | `circle-normals` | 0.1358 | +0.0188 | 0.1371 / 0.1344 | Bearing +0.1357 |  |
+//! | `tilt` | 0.1194 | +0.0025 | 0.1197 / 0.1191 | Airplane +0.0189 | Bearing -0.0047 |
+//! | `merge-fragments` | 0.1198 | +0.0028 | 0.1223 / 0.1173 | Vase +0.0463 | Bust -0.0053 |
+//! | `outer-parts` | 0.1473 | +0.0304 | 0.1555 / 0.1391 | Human +0.1569 | Airplane -0.0111 |
+//! | `outer-necks` | 0.1180 | +0.0011 | 0.1196 / 0.1165 | Bust +0.0134 | Armadillo -0.0062 |
+//! | `lone-target` | 0.1169 | +0.0000 | 0.1192 / 0.1147 |  |  |
+//! | `far-targets` | 0.1854 | +0.0685 | 0.1978 / 0.1731 | Armadillo +0.4604 | Chair -0.0178 |
+//! | `large-parts` | 0.1177 | +0.0008 | 0.1204 / 0.1151 | Glasses +0.0190 | Ant -0.0039 |
+//! | `first-part-fraction` | 0.1198 | +0.0028 | 0.1206 / 0.1189 | Bust +0.0414 | Armadillo -0.0002 |
+//! | `own-fraction` | 0.1189 | +0.0020 | 0.1216 / 0.1162 | Armadillo +0.0138 | Bird -0.0021 |
+//! | `flat-sections` | 0.1343 | +0.0173 | 0.1366 / 0.1319 | Cup +0.2786 |  |
+//! | `refine` | 0.1345 | +0.0175 | 0.1362 / 0.1328 | Vase +0.0665 | Mech -0.0075 |
 //!
 //! Every one but `lone-target` costs on both halves. `lone-target` changes no model of the
 //! development half any more: since the score's local maxima are candidates too
 //! (`maxima-candidates`), no vase is left with a single feature point on its component. It
 //! stays on for meshes that have one.
+//!
+//! Chair is the category most often better without an extension (backward normals -0.055,
+//! feature filter -0.028, growth -0.023, far targets -0.018, first-k -0.011): chairs are
+//! seats, backs and legs meeting at right angles rather than salient parts narrowing into a
+//! body. Each of those extensions costs several times more in other categories.
 //!
 //! ## Labels (the paper is silent here; these are this crate's rules)
 //! - The body (every face in no part) is label 0. Where the parts cover the whole mesh (on
