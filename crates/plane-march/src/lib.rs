@@ -110,12 +110,16 @@
 //! ## Dependencies
 //! `mesh-core` (mesh, ids, topology), `tracing` and `thiserror`: the stages are plain
 //! geometry on the indexed face set, and geodesics come in as polylines so that this crate does
-//! not depend on how they were computed. The maximum flow of [`refine`] is a small Dinic of
-//! its own: petgraph's, used first, clears and reallocates arrays the size of the graph for
-//! every augmenting path, which took 2 s per boundary on a bust's 24,000-face band; with
-//! this one the development half's segmentation time went from 37.7 s to 29.0 s and PSB
-//! model 305 from 4.8 s to 1.1 s, with the same labels on all 190 models (`cargo xtask
-//! bench-psb`).
+//! not depend on how they were computed. The maximum flow of [`refine`] is this crate's own
+//! Boykov-Kolmogorov, with no dependency:
+//! - petgraph's Dinic, used first, clears and reallocates arrays the size of the graph for
+//!   every augmenting path, which took 2 s per boundary on a bust's 24,000-face band.
+//! - This crate's own Dinic then brought the development half's segmentation time from
+//!   37.7 s to 29.0 s, and PSB model 305 from 4.8 s to 1.1 s.
+//! - Boykov-Kolmogorov brought it to about 24.5 s. It refines PSB 305 7.6 times faster than
+//!   that Dinic.
+//! - Every step kept the labels of all 190 models (`cargo xtask bench-psb`). The history is
+//!   in the `maxflow` module's source.
 
 pub mod boundary;
 pub mod cut;

@@ -1,13 +1,31 @@
-//! A minimum s-t cut by Dinic's maximum flow, for [`crate::refine`].
+//! A minimum s-t cut by maximum flow, for [`crate::refine`].
 //!
-//! Written here rather than taken from petgraph (whose `dinics` the refinement used first):
-//! petgraph's search for each augmenting path clears a visited map and allocates an array
-//! the size of the graph, so a band of 24,000 faces (PSB model 305, a bust) took 2 s per
-//! boundary. This one keeps a current-arc pointer per node (each phase costs `O(V E)` at
-//! worst, the textbook bound) and stores each undirected edge as one pair of arcs.
+//! The flow is Boykov and Kolmogorov's algorithm ("An experimental comparison of
+//! min-cut/max-flow algorithms for energy minimization in vision", 2004), written for the
+//! refinement's networks: a band of faces between two terminals, nearly planar, with a few
+//! thousand to tens of thousands of nodes. History, each step with the same labels on all 190
+//! development meshes of the benchmark:
+//! - petgraph's `dinics`, used first, clears a visited map and allocates an array the size of
+//!   the graph for every augmenting path: 2 s per boundary on the 24,000-face band of the
+//!   bust PSB 305.
+//! - This crate's Dinic (a current-arc pointer per node, each undirected edge one pair of
+//!   arcs) brought that to a few hundred milliseconds. But a band has hundreds of distinct
+//!   shortest-path lengths (PSB 305: 117 and 216 phases on its two boundaries), and every
+//!   phase searched the whole band again.
+//! - Boykov and Kolmogorov grow two search trees once and repair them after each
+//!   augmentation. The refinement of PSB 305's first human segmentation takes 85 ms instead
+//!   of 645 ms (7.6 times faster), and of the median-size PSB 390's 5.2 ms instead of 8.0 ms,
+//!   against a baseline of 12.3 ms and 2.3 ms for the same call with empty bands
+//!   (`cargo bench -p plane-march --bench refine`, before and after, back to back).
+//!   The development half's segmentation time went from 27.1 and 28.7 s to 24.9 and 24.4 s
+//!   (two back-to-back pairs of `cargo xtask bench-psb` runs). `--without refine` took 22.5 to
+//!   23.0 s, so the refinement now costs about 2 s of the run instead of 5.
+//!
+//! Dinic's algorithm stays in the tests as the reference: both give the same source side on
+//! random bands.
 //!
 //! Capacities are `f64`; an arc counts as saturated once its residual capacity is at most
-//! `1e-12` times the largest capacity, so rounding leftovers do not start new phases.
+//! `1e-12` times the largest capacity, so that rounding leftovers do not count as capacity.
 
 use std::collections::VecDeque;
 
@@ -41,12 +59,11 @@ impl Network {
     /// through arcs with capacity left after a maximum flow. Among minimum cuts this is the
     /// one nearest the source. (With `sink == source` no flow is sent: the nodes reachable
     /// from it; with `source` out of range, none.)
-    pub(crate) fn min_cut_source_side(mut self, source: usize, sink: usize) -> Vec<bool> {
+    /// Arc ids grouped by tail (compressed rows: node `u`'s arcs are
+    /// `arcs[start[u]..start[u + 1]]`), and the capacity below which an arc counts as
+    /// saturated.
+    fn rows(&self) -> (Vec<u32>, Vec<u32>, f64) {
         let n = self.n;
-        if source >= n {
-            return vec![false; n];
-        }
-        // Adjacency (CSR) of arc ids by tail.
         let mut start = vec![0u32; n + 1];
         for &t in &self.tail {
             start[t as usize + 1] += 1;
@@ -61,7 +78,199 @@ impl Network {
             fill[t as usize] += 1;
         }
         let max_cap = self.residual.iter().fold(0.0f64, |m, &c| m.max(c));
-        let eps = 1e-12 * max_cap.max(f64::MIN_POSITIVE);
+        (start, arcs, 1e-12 * max_cap.max(f64::MIN_POSITIVE))
+    }
+
+    /// The nodes on the source's side of a minimum cut: those reachable from `source`
+    /// through arcs with capacity left after a maximum flow. Among minimum cuts this is the
+    /// one nearest the source. (With `sink == source` no flow is sent: the nodes reachable
+    /// from it; with `source` out of range, none.)
+    ///
+    /// The flow is Boykov and Kolmogorov's (2004): two search trees grow from the source and
+    /// the sink until they touch, flow is pushed along the path they make, and the nodes cut
+    /// off from their tree's root are re-attached or freed. Unlike Dinic's algorithm (kept in
+    /// the tests as the reference), it does not search the whole band again for every phase
+    /// of shortest paths, which the refinement's wide, flat bands have by the hundred. When
+    /// no active node is left, the source's tree is exactly the set reachable from the
+    /// source.
+    pub(crate) fn min_cut_source_side(mut self, source: usize, sink: usize) -> Vec<bool> {
+        const FREE: u8 = 0;
+        const S: u8 = 1;
+        const T: u8 = 2;
+        // `parent[v]`: the arc from v's parent to v (source tree) or from v to its parent
+        // (sink tree); `ROOT` for the two roots, `NONE` for free nodes and orphans.
+        const NONE: u32 = u32::MAX;
+        const ROOT: u32 = u32::MAX - 1;
+        let n = self.n;
+        if source >= n {
+            return vec![false; n];
+        }
+        let (start, arcs, eps) = self.rows();
+        let tail = &self.tail;
+        let head = |e: usize| tail[e ^ 1] as usize;
+        let out = |u: usize| {
+            arcs[start[u] as usize..start[u + 1] as usize]
+                .iter()
+                .map(|&e| e as usize)
+        };
+        if sink >= n || sink == source {
+            let mut seen = vec![false; n];
+            seen[source] = true;
+            let mut stack = vec![source];
+            while let Some(u) = stack.pop() {
+                for e in out(u) {
+                    let v = head(e);
+                    if !seen[v] && self.residual[e] > eps {
+                        seen[v] = true;
+                        stack.push(v);
+                    }
+                }
+            }
+            return seen;
+        }
+        let mut tree = vec![FREE; n];
+        let mut parent = vec![NONE; n];
+        // A node's parent in its tree, from the arc that joins them.
+        let parent_node = |tree: u8, a: u32| {
+            if tree == S {
+                tail[a as usize] as usize
+            } else {
+                head(a as usize)
+            }
+        };
+        // The last augmentation at which a node was seen to hang from its root.
+        let mut stamp = vec![0u64; n];
+        let mut time = 1u64;
+        let mut active: VecDeque<u32> = VecDeque::new();
+        let mut is_active = vec![false; n];
+        let mut orphans: VecDeque<u32> = VecDeque::new();
+        for (root, side) in [(source, S), (sink, T)] {
+            tree[root] = side;
+            parent[root] = ROOT;
+            active.push_back(root as u32);
+            is_active[root] = true;
+        }
+        loop {
+            // Growth: the first arc from the source's tree into the sink's.
+            let mut meet = None;
+            while let Some(&p) = active.front() {
+                let p = p as usize;
+                let side = tree[p];
+                if side != FREE {
+                    for e in out(p) {
+                        // The arc that would join p and q in p's tree's direction.
+                        let a = if side == S { e } else { e ^ 1 };
+                        if self.residual[a] <= eps {
+                            continue;
+                        }
+                        let q = head(e);
+                        if tree[q] == FREE {
+                            tree[q] = side;
+                            parent[q] = a as u32;
+                            if !is_active[q] {
+                                is_active[q] = true;
+                                active.push_back(q as u32);
+                            }
+                        } else if tree[q] != side {
+                            meet = Some(a);
+                            break;
+                        }
+                    }
+                    if meet.is_some() {
+                        break;
+                    }
+                }
+                active.pop_front();
+                is_active[p] = false;
+            }
+            let Some(m) = meet else {
+                break;
+            };
+            // Augmentation along source .. tail(m) -> head(m) .. sink.
+            let mut push = self.residual[m];
+            let mut v = tail[m] as usize;
+            while parent[v] != ROOT {
+                let a = parent[v] as usize;
+                push = push.min(self.residual[a]);
+                v = tail[a] as usize;
+            }
+            let mut v = head(m);
+            while parent[v] != ROOT {
+                let a = parent[v] as usize;
+                push = push.min(self.residual[a]);
+                v = head(a);
+            }
+            self.residual[m] -= push;
+            self.residual[m ^ 1] += push;
+            for (first, side) in [(tail[m] as usize, S), (head(m), T)] {
+                let mut v = first;
+                while parent[v] != ROOT {
+                    let a = parent[v] as usize;
+                    self.residual[a] -= push;
+                    self.residual[a ^ 1] += push;
+                    let next = parent_node(side, a as u32);
+                    if self.residual[a] <= eps {
+                        parent[v] = NONE;
+                        orphans.push_back(v as u32);
+                    }
+                    v = next;
+                }
+            }
+            time += 1;
+            // Adoption: every orphan finds a parent in its tree that still hangs from the
+            // root, or is freed (and its children become orphans).
+            while let Some(o) = orphans.pop_front() {
+                let o = o as usize;
+                let side = tree[o];
+                let mut adopted = None;
+                for e in out(o) {
+                    let q = head(e);
+                    let a = if side == S { e ^ 1 } else { e };
+                    if tree[q] != side || self.residual[a] <= eps {
+                        continue;
+                    }
+                    if rooted(q, side, &parent, &mut stamp, time, &parent_node) {
+                        adopted = Some(a as u32);
+                        break;
+                    }
+                }
+                if let Some(a) = adopted {
+                    parent[o] = a;
+                    stamp[o] = time;
+                    continue;
+                }
+                for e in out(o) {
+                    let q = head(e);
+                    if tree[q] != side {
+                        continue;
+                    }
+                    let a = if side == S { e ^ 1 } else { e };
+                    if self.residual[a] > eps && !is_active[q] {
+                        is_active[q] = true;
+                        active.push_back(q as u32);
+                    }
+                    let pq = parent[q];
+                    if pq != NONE && pq != ROOT && parent_node(side, pq) == o {
+                        parent[q] = NONE;
+                        orphans.push_back(q as u32);
+                    }
+                }
+                tree[o] = FREE;
+            }
+        }
+        tree.iter().map(|&t| t == S).collect()
+    }
+
+    /// [`Self::min_cut_source_side`] by Dinic's algorithm (levels by breadth-first search,
+    /// then a blocking flow along rising levels with a current-arc pointer per node): the
+    /// reference the tests compare with, and what the refinement used before.
+    #[cfg(test)]
+    pub(crate) fn dinic_source_side(mut self, source: usize, sink: usize) -> Vec<bool> {
+        let n = self.n;
+        if source >= n {
+            return vec![false; n];
+        }
+        let (start, arcs, eps) = self.rows();
         let mut level = vec![u32::MAX; n];
         let mut current = vec![0u32; n];
         let mut queue = VecDeque::with_capacity(n);
@@ -145,6 +354,36 @@ impl Network {
     }
 }
 
+/// Whether `v` hangs from its tree's root through parents that are all still attached,
+/// walking up at most to a node already seen rooted at this `time` (then marking the walk).
+fn rooted(
+    v: usize,
+    side: u8,
+    parent: &[u32],
+    stamp: &mut [u64],
+    time: u64,
+    parent_node: &impl Fn(u8, u32) -> usize,
+) -> bool {
+    const NONE: u32 = u32::MAX;
+    const ROOT: u32 = u32::MAX - 1;
+    let mut u = v;
+    loop {
+        if stamp[u] == time || parent[u] == ROOT {
+            break;
+        }
+        if parent[u] == NONE {
+            return false;
+        }
+        u = parent_node(side, parent[u]);
+    }
+    let mut u = v;
+    while stamp[u] != time && parent[u] != ROOT {
+        stamp[u] = time;
+        u = parent_node(side, parent[u]);
+    }
+    true
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -185,6 +424,47 @@ mod tests {
         let g = Network::new(3);
         assert_eq!(g.clone().min_cut_source_side(0, 2), [true, false, false]);
         assert_eq!(g.min_cut_source_side(1, 1), [false, true, false]);
+    }
+
+    #[test]
+    fn matches_dinic_on_random_bands() {
+        // Grids of 6 to 30 by 4 to 12 nodes, every edge both ways with a random capacity (and
+        // some one-way arcs), the first column tied to a source and the last to a sink as
+        // the refinement's bands are: both algorithms find the same source side.
+        let mut state = 11u64;
+        let mut rand = move |m: u64| {
+            state = state
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (state >> 33) % m
+        };
+        for round in 0..60 {
+            let (w, h) = (6 + rand(25) as usize, 4 + rand(9) as usize);
+            let n = w * h + 2;
+            let (source, sink) = (w * h, w * h + 1);
+            let mut g = Network::new(n);
+            for r in 0..h {
+                for c in 0..w {
+                    let i = r * w + c;
+                    for j in [(c + 1 < w).then_some(i + 1), (r + 1 < h).then_some(i + w)]
+                        .into_iter()
+                        .flatten()
+                    {
+                        let cap = (rand(1000) + 1) as f64 / 97.0;
+                        let back = if rand(8) == 0 { 0.0 } else { cap };
+                        g.add(i, j, cap, back);
+                    }
+                }
+                g.add(source, r * w, (rand(50) + 1) as f64, 0.0);
+                g.add(r * w + w - 1, sink, (rand(50) + 1) as f64, 0.0);
+            }
+            let (bk, dinic) = (
+                g.clone().min_cut_source_side(source, sink),
+                g.dinic_source_side(source, sink),
+            );
+            assert_eq!(bk, dinic, "round {round}: {w} x {h}");
+            assert!(bk[source] && !bk[sink]);
+        }
     }
 
     #[test]

@@ -23,8 +23,8 @@
 //!   the larger side (the body). The marching plane cuts where the sections start to widen,
 //!   so the crease is on the body's side. Faces outside the band keep their label: they are
 //!   the flow's source and sink.
-//! - The maximum flow is Dinic's algorithm (this crate's own, see the crate docs); the faces
-//!   reachable from the source in the residual graph take the part's label.
+//! - The maximum flow is Boykov and Kolmogorov's algorithm (this crate's own, see the crate
+//!   docs); the faces reachable from the source in the residual graph take the part's label.
 //!
 //! Since the old boundary is one of the cuts considered, the new one is never dearer (with
 //! [`Refine::stay`], a cost for every face that changes sides, counted in). A pair
