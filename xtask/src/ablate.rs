@@ -226,7 +226,13 @@ pub fn svg(runs: &[Run]) -> String {
         v.zip(b).map(|(v, b)| v - b)
     };
     let (left, top, w, h) = (150.0, 90.0, 46.0, 20.0);
-    let width = left + w * cols.len() as f64 + 10.0;
+    let title = format!(
+        "RI error without each extension minus the default's ({:.4}), in thousandths: red, \
+         the extension helps; blue, it hurts",
+        base.overall
+    );
+    // Wide enough for the cells and for the title (about 6.5 px a character at 13 px).
+    let width = (left + w * cols.len() as f64 + 10.0).max(16.0 + 6.5 * title.len() as f64);
     let height = top + h * rows.len() as f64 + 40.0;
     let mut s = String::new();
     let _ = writeln!(
@@ -237,9 +243,8 @@ pub fn svg(runs: &[Run]) -> String {
     let _ = writeln!(
         s,
         "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n<text x=\"8\" y=\"18\" \
-         font-size=\"13\">RI error without each extension minus the default's ({:.4}), in \
-         thousandths: red, the extension helps; blue, it hurts</text>",
-        base.overall
+         font-size=\"13\">{}</text>",
+        esc(&title)
     );
     for (j, c) in cols.iter().enumerate() {
         let x = left + w * j as f64 + w / 2.0;
