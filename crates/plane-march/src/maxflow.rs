@@ -29,6 +29,15 @@
 
 use std::collections::VecDeque;
 
+/// A node of the Boykov-Kolmogorov search: in neither tree, the source's or the sink's.
+const FREE: u8 = 0;
+const S: u8 = 1;
+const T: u8 = 2;
+/// `parent[v]` in that search is the arc from v's parent to v (source tree) or from v to its
+/// parent (sink tree); `ROOT` for the two roots, `NONE` for free nodes and orphans.
+const NONE: u32 = u32::MAX;
+const ROOT: u32 = u32::MAX - 1;
+
 /// A flow network under construction: nodes `0..n`, arcs with capacities.
 #[derive(Clone, Debug)]
 pub(crate) struct Network {
@@ -55,10 +64,6 @@ impl Network {
         self.residual.extend([forward.max(0.0), backward.max(0.0)]);
     }
 
-    /// The nodes on the source's side of a minimum cut: those reachable from `source`
-    /// through arcs with capacity left after a maximum flow. Among minimum cuts this is the
-    /// one nearest the source. (With `sink == source` no flow is sent: the nodes reachable
-    /// from it; with `source` out of range, none.)
     /// Arc ids grouped by tail (compressed rows: node `u`'s arcs are
     /// `arcs[start[u]..start[u + 1]]`), and the capacity below which an arc counts as
     /// saturated.
@@ -94,13 +99,6 @@ impl Network {
     /// no active node is left, the source's tree is exactly the set reachable from the
     /// source.
     pub(crate) fn min_cut_source_side(mut self, source: usize, sink: usize) -> Vec<bool> {
-        const FREE: u8 = 0;
-        const S: u8 = 1;
-        const T: u8 = 2;
-        // `parent[v]`: the arc from v's parent to v (source tree) or from v to its parent
-        // (sink tree); `ROOT` for the two roots, `NONE` for free nodes and orphans.
-        const NONE: u32 = u32::MAX;
-        const ROOT: u32 = u32::MAX - 1;
         let n = self.n;
         if source >= n {
             return vec![false; n];
@@ -364,8 +362,6 @@ fn rooted(
     time: u64,
     parent_node: &impl Fn(u8, u32) -> usize,
 ) -> bool {
-    const NONE: u32 = u32::MAX;
-    const ROOT: u32 = u32::MAX - 1;
     let mut u = v;
     loop {
         if stamp[u] == time || parent[u] == ROOT {

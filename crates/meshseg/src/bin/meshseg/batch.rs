@@ -13,7 +13,7 @@ use std::time::Instant;
 use anyhow::{Context, Result, bail};
 use meshseg::mesh::io::{Format, write_mesh_with_labels};
 use meshseg::mesh::{read_mesh, write_seg};
-use meshseg::segment;
+use meshseg::{Params, segment};
 use rayon::prelude::*;
 
 use crate::segment::{Method, explain_of, write_explain, write_preview};
@@ -104,7 +104,7 @@ fn mesh_files(inputs: &[PathBuf]) -> Result<Vec<PathBuf>> {
 pub fn run(args: Args) -> Result<()> {
     let t0 = Instant::now();
     // A bad `--without` is refused before any mesh is read.
-    args.method.params()?;
+    let params = args.method.params()?;
     let files = mesh_files(&args.inputs)?;
     // One output name per mesh: two meshes with one stem would overwrite each other.
     let mut stems: BTreeMap<String, &Path> = BTreeMap::new();
@@ -151,7 +151,7 @@ pub fn run(args: Args) -> Result<()> {
     let outcomes: Vec<Outcome> = pool.install(|| {
         jobs.into_par_iter()
             .map(|(mesh, seg)| {
-                let result = one(&args, mesh, &seg).map_err(|e| format!("{e:#}"));
+                let result = one(&args, &params, mesh, &seg).map_err(|e| format!("{e:#}"));
                 let n = finished.fetch_add(1, Ordering::Relaxed) + 1;
                 let at = t0.elapsed().as_secs_f64();
                 match &result {
@@ -237,20 +237,19 @@ pub fn run(args: Args) -> Result<()> {
 }
 
 /// Segments one mesh and writes its files.
-fn one(args: &Args, mesh_path: &Path, seg_path: &Path) -> Result<Done> {
+fn one(args: &Args, params: &Params, mesh_path: &Path, seg_path: &Path) -> Result<Done> {
     if args.skip_existing && seg_path.is_file() {
         return Ok(Done::Skipped);
     }
     let t = Instant::now();
     let mesh = read_mesh(mesh_path)?;
-    let params = args.method.params()?;
     let seg =
-        segment(&mesh, &params).with_context(|| format!("segmenting {}", mesh_path.display()))?;
+        segment(&mesh, params).with_context(|| format!("segmenting {}", mesh_path.display()))?;
     let seconds = t.elapsed().as_secs_f64();
     let out = |ext: &str| seg_path.with_extension(ext);
     let name = mesh_path.display().to_string();
     if args.explain || args.png {
-        let ex = explain_of(&seg, &name, &args.method, &params);
+        let ex = explain_of(&seg, &name, &args.method, params);
         if args.explain {
             write_explain(&out("json"), &ex)?;
         }
