@@ -12,7 +12,7 @@ use std::path::PathBuf;
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use meshseg::mesh::read_mesh;
-use meshseg::{Params, segment};
+use meshseg::{Extension, Params, segment};
 
 fn meshes() -> Vec<(String, PathBuf)> {
     let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
@@ -43,18 +43,17 @@ fn bench(c: &mut Criterion) {
         g.sample_size(10);
         for (label, params) in [
             ("default", Params::DEFAULT),
-            ("default-without-refine", Params::DEFAULT.with_refine(None)),
+            (
+                "default-without-refine",
+                Params::DEFAULT.without(Extension::Refine),
+            ),
             (
                 "default-hull-candidates",
-                Params::DEFAULT.with_features(
-                    Params::DEFAULT
-                        .features
-                        .with_candidates(meshseg::mds_features::Candidates::Hull),
-                ),
+                Params::DEFAULT.without(Extension::MaximaCandidates),
             ),
             (
                 "default-without-tilt",
-                Params::DEFAULT.with_ring(Params::DEFAULT.ring.with_tilt(None)),
+                Params::DEFAULT.without(Extension::Tilt),
             ),
             ("paper", Params::PAPER),
         ] {
