@@ -239,7 +239,8 @@ pub struct Params {
     /// Default value: `true` (in [`Params::PAPER`]: `false`).
     pub merge_fragments: bool,
     /// Outer parts: after the boundary, the march is searched on for the next boundary by the
-    /// [`Growth`] rule (the body's junction beyond a hand's wrist); the faces between the two
+    /// configured [`Growth`] rule (`ring.march.boundary.growth`; none when it is off) and
+    /// [`Params::outer_necks`] (the body's junction beyond a hand's wrist); the faces between the two
     /// cuts become a part of their own (an arm without its hand), nested around the first.
     /// Up to this many outer parts are cut along a march, each at the next boundary; they
     /// obey [`Params::max_part_fraction`] like any part. The paper cuts once per feature
@@ -247,12 +248,12 @@ pub struct Params {
     ///
     /// Default value: `4` (in [`Params::PAPER`]: `0`).
     pub outer_parts: usize,
-    /// Outer parts are also cut at a neck ([`plane_march::Neck`], its default values) when
+    /// Outer parts are also cut at a neck ([`plane_march::Neck`], with these values) when
     /// one comes before the next growth boundary: a fish's tail narrows to the peduncle
     /// before the body widens smoothly, without a jump.
     ///
-    /// Default value: `true` (in [`Params::PAPER`]: `false`).
-    pub outer_necks: bool,
+    /// Default value: `Some(Neck::DEFAULT)` (window 8; in [`Params::PAPER`]: `None`).
+    pub outer_necks: Option<Neck>,
     /// A feature point alone on its connected component marches towards the vertex farthest
     /// from it. The paper marches only towards other feature points, so such a part (a vase
     /// whose only feature point is on its handle) is never cut.
@@ -305,7 +306,7 @@ impl Params {
         min_own_fraction: 0.3,
         merge_fragments: false,
         outer_parts: 0,
-        outer_necks: false,
+        outer_necks: None,
         lone_target: false,
         min_target_fraction: 0.0,
         large_part_fraction: 0.5,
@@ -345,7 +346,7 @@ impl Params {
         min_own_fraction: 0.15,
         merge_fragments: true,
         outer_parts: 4,
-        outer_necks: true,
+        outer_necks: Some(Neck::DEFAULT),
         lone_target: true,
         min_target_fraction: 0.75,
         large_part_fraction: 0.7,
@@ -401,8 +402,8 @@ impl Params {
         self
     }
     /// Sets [`Self::outer_necks`].
-    pub const fn with_outer_necks(mut self, on: bool) -> Self {
-        self.outer_necks = on;
+    pub const fn with_outer_necks(mut self, neck: Option<Neck>) -> Self {
+        self.outer_necks = neck;
         self
     }
     /// Sets [`Self::outer_parts`].
@@ -945,15 +946,17 @@ fn outer_parts(
     } else {
         m.areas()
     };
-    let growth = bo.growth.unwrap_or(Growth::DEFAULT);
     let mut prev_area = inner.area;
     while out.len() < params.outer_parts {
         // The growth base (the `t + 1` sections before k) must lie past the last jump.
-        let g = plane_march::growth_boundary(&areas, bo.t, b + bo.t + 2, &growth);
+        let g = bo
+            .growth
+            .as_ref()
+            .and_then(|growth| plane_march::growth_boundary(&areas, bo.t, b + bo.t + 2, growth));
         let n = params
             .outer_necks
-            .then(|| plane_march::neck_boundary(&areas, b + 2, &plane_march::Neck::DEFAULT))
-            .flatten();
+            .as_ref()
+            .and_then(|neck| plane_march::neck_boundary(&areas, b + 2, neck));
         let Some(k) = g.into_iter().chain(n).min() else {
             break;
         };
