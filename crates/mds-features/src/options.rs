@@ -62,7 +62,7 @@ pub struct FeatureOptions {
     /// measured depends on [`Self::selection`] (see [`Selection`]). It removes maxima on round
     /// or flat regions (a sphere, a cheek). `0` disables the test (the paper has none).
     ///
-    /// Default value: `0.1`; [`FeatureOptions::PAPER`]: `0.0`.
+    /// Default value: `0.025`; [`FeatureOptions::PAPER`]: `0.0`.
     pub min_protrusion: f64,
 
     /// Which vertices are candidates for the filter (see [`Candidates`]).
@@ -91,7 +91,7 @@ impl FeatureOptions {
         snap_to_maximum: true,
         metric: Metric::EdgeDijkstra,
         selection: Selection::Prominence,
-        min_protrusion: 0.1,
+        min_protrusion: 0.025,
         candidates: Candidates::HullAndMaxima,
         ..Self::PAPER
     };

@@ -37,7 +37,7 @@
 //!     without a boundary). This is the planar cut, turned by `tilt` degrees about a point
 //!     of the marching plane's contour when [`ring_parts::RingOptions::tilt`] tilted it
 //!     (`tilt` is `null` otherwise; the areas are the untilted planes'). With
-//!     [`crate::Params::refine`] the labels' boundary is then moved onto the crease next to
+//!     [`part_labels::LabelOptions::refine`] the labels' boundary is then moved onto the crease next to
 //!     it, so it may run a little off the contour.
 //!   - `outcome`: how the feature point's extraction ended (`"separated"`, `"not-separated"`,
 //!     `"empty-part"`, or a `skipped` reason), then `dropped`: why its part is not in the
@@ -130,7 +130,7 @@ pub struct ExplainPath {
     /// The part's label, if it has one.
     pub label: Option<u32>,
     /// The outer parts cut further along this march (first march only; see
-    /// [`crate::Params::outer_parts`]).
+    /// [`plane_march::OuterOptions`]).
     #[serde(default)]
     pub outer: Vec<ExplainOuter>,
 }

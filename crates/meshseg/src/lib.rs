@@ -7,8 +7,10 @@
 //! - [`mesh`] ([`mesh_core`]): the mesh type, topology, file formats and `.seg` labels.
 //! - [`geodesic`]: distances along the surface.
 //! - [`mds_features`]: prominent feature points (section 3.1).
-//! - [`plane_march`]: marching paths, planes, cross-sections, boundaries, cuts (§3.2–3.5).
+//! - [`plane_march`]: marching paths and targets, planes, cross-sections, boundaries, cuts,
+//!   outer parts (§3.2–3.5).
 //! - [`ring_parts`]: ring-like parts (§3.6).
+//! - [`part_labels`]: from parts to labels (label rules, boundary refinement).
 //! - [`explain`]: the JSON report of why each cut is where it is.
 //! - [`render`] ([`mesh_render`]): PNG previews of segmented meshes.
 //!
@@ -27,14 +29,17 @@
 pub use geodesic;
 pub use mds_features;
 pub use mesh_core as mesh;
+pub use part_labels;
 pub use plane_march;
 pub use ring_parts;
 
 pub mod explain;
+pub mod params;
 mod paths;
 pub mod segment;
 
 pub use mesh_render as render;
+pub use params::{Extension, Params, Preset, PresetError, UnknownExtension};
 pub use segment::{
-    Extension, Params, SegmentError, Segmentation, UnknownExtension, segment, segment_with_features,
+    SegmentError, Segmentation, assign_labels, march_feature, segment, segment_with_features,
 };

@@ -195,7 +195,8 @@ fn outer_part_is_cut_at_the_next_boundary() {
         feature(m.num_vertices() - 1),
         feature(1 + 9 * 32),
     ];
-    let all = Params::DEFAULT.with_min_target_fraction(0.0);
+    let mut all = Params::DEFAULT;
+    all.targets.min_fraction = 0.0;
     let a = meshseg::segment_with_features(&m, &topo, &near, &all).unwrap();
     assert_eq!(a.results[0].target, Some(2));
     let d = meshseg::segment_with_features(&m, &topo, &near, &Params::DEFAULT).unwrap();
@@ -229,7 +230,8 @@ fn large_part_behind_a_thin_section_is_kept() {
         2
     );
     // The large-part rule alone.
-    let large = Params::DEFAULT.with_max_first_part_fraction(0.5);
+    let mut large = Params::DEFAULT;
+    large.labels.max_first_part_fraction = 0.5;
     let s = meshseg::segment_with_features(&m, &topo, &lone, &large).unwrap();
     assert_eq!(s.num_labels, 2, "{:?}", s.results[0].dropped);
     let part = s.results[0]
@@ -240,7 +242,9 @@ fn large_part_behind_a_thin_section_is_kept() {
         .as_ref()
         .unwrap();
     assert!(part.area > 0.5 * m.total_area());
-    let strict = large.with_large_parts(0.5, 0.0);
+    let mut strict = large.clone();
+    strict.labels.large_part_fraction = 0.5;
+    strict.labels.large_part_section = 0.0;
     let s = meshseg::segment_with_features(&m, &topo, &lone, &strict).unwrap();
     assert_eq!(s.num_labels, 1);
     assert_eq!(
@@ -293,7 +297,8 @@ fn a_head_larger_than_the_body_is_still_a_part() {
     let frac = head_area(&s) / total;
     assert_eq!(s.num_labels, 2);
     assert!(frac > 0.5 && frac < 0.7, "{frac}");
-    let strict = Params::DEFAULT.with_max_first_part_fraction(Params::DEFAULT.max_part_fraction);
+    let mut strict = Params::DEFAULT;
+    strict.labels.max_first_part_fraction = Params::DEFAULT.labels.max_part_fraction;
     let p = meshseg::segment_with_features(&m, &topo, &features, &strict).unwrap();
     assert_eq!(p.num_labels, 1);
     assert_eq!(

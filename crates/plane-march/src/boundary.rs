@@ -32,7 +32,7 @@ pub struct BoundaryOptions {
     /// second section (`1 < k`, 1-based), i.e. index 1. A larger value ignores the fast relative
     /// growth of the sections right at a pointed tip, where `a_k` is tiny.
     ///
-    /// Default value: `1` (paper).
+    /// Default value: `4` (paper: `1`).
     pub first_k: usize,
     /// How many sections ahead the jump is measured: `R_k = (a_{k+lag} - a_k) / mean(..)`.
     /// The paper compares neighbours (`lag = 1`); a larger lag also catches parts that widen
@@ -43,11 +43,11 @@ pub struct BoundaryOptions {
     pub lag: usize,
     /// The growth rule ([`Growth`]) instead of the first `R_k > T_c`, if set.
     ///
-    /// Default value: `None` (paper: eq. 3).
+    /// Default value: `Some(Growth::DEFAULT)` (paper: `None`, eq. 3).
     pub growth: Option<Growth>,
     /// The neck rule ([`Neck`]) beside the others (the earliest boundary wins), if set.
     ///
-    /// Default value: `None` (paper).
+    /// Default value: a [`Neck`] with window 12 used as a fallback (paper: `None`).
     pub neck: Option<Neck>,
     /// Detect the boundary on the running median of three sections ([`median3`]) instead of
     /// the raw areas, so that one odd section neither makes nor hides a jump.
@@ -137,8 +137,18 @@ impl BoundaryOptions {
         neck: None,
         median: false,
     };
-    /// The default options (the paper's).
-    pub const DEFAULT: Self = Self::PAPER;
+    /// The recommended values: the paper's, tested from the 5th section (`first_k = 4`), with
+    /// the [`Growth`] rule and a [`Neck`] (window 12) where no other rule finds a boundary.
+    pub const DEFAULT: Self = Self {
+        first_k: 4,
+        growth: Some(Growth::DEFAULT),
+        neck: Some(Neck {
+            window: 12,
+            fallback: true,
+            ..Neck::DEFAULT
+        }),
+        ..Self::PAPER
+    };
 
     /// Sets [`Self::t`].
     pub const fn with_t(mut self, t: usize) -> Self {

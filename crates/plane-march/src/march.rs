@@ -21,23 +21,23 @@ pub struct MarchOptions {
     pub normal_t: usize,
     /// How `n_k` is estimated.
     ///
-    /// Default value: [`NormalMode::Centered`] (eq. 2).
+    /// Default value: [`NormalMode::Backward`] (paper: [`NormalMode::Centered`], eq. 2).
     pub normal_mode: NormalMode,
     /// Boundary detection (eq. 3): `t`, `T_c` and the first tested section.
     ///
-    /// Default value: [`BoundaryOptions::PAPER`].
+    /// Default value: [`BoundaryOptions::DEFAULT`] (paper: [`BoundaryOptions::PAPER`]).
     pub boundary: BoundaryOptions,
     /// A feature point whose first cross-section area exceeds this fraction of the mesh area
     /// is skipped (§4: it lies where there is no salient part).
     ///
-    /// Default value: `0.03` (paper).
+    /// Default value: `0.05` (paper: `0.03`).
     pub max_first_area: f64,
     /// The first-area rule looks at the smallest of the first `first_area_samples` sections.
     /// The paper uses the first section only (`1`). At a round tip (a head) the first planes
     /// are perpendicular to the surface and cut the whole tip, so the first section is large
     /// even though a salient part is there; a few sections later it is not.
     ///
-    /// Default value: `1` (paper).
+    /// Default value: `8` (paper: `1`).
     pub first_area_samples: usize,
     /// Take `n_k` from the axis of the part instead of the path: the direction between the
     /// centroids of the geodesic bands (from the feature point, width one step either side)
@@ -62,7 +62,7 @@ pub struct MarchOptions {
     /// effect). Needs the feature's distance field
     /// ([`Marcher::march_points_in_field`]); without one the option does nothing.
     ///
-    /// Default value: `None` (paper: normals from the path, eq. 2).
+    /// Default value: `Some(CircleNormals::DEFAULT)` (paper: `None`, normals from the path, eq. 2).
     pub circle_normals: Option<CircleNormals>,
 }
 
@@ -79,8 +79,23 @@ impl MarchOptions {
         level_set_samples: 0,
         circle_normals: None,
     };
-    /// The default options (the paper's).
-    pub const DEFAULT: Self = Self::PAPER;
+    /// The recommended values: the paper's, with backward plane normals, the boundary
+    /// options' [`BoundaryOptions::DEFAULT`], the first-area rule on the smallest of the
+    /// first 8 sections with the limit 0.05, and circle normals at blunt tips.
+    pub const DEFAULT: Self = Self {
+        normal_mode: NormalMode::Backward,
+        boundary: BoundaryOptions::DEFAULT,
+        first_area_samples: 8,
+        max_first_area: 0.05,
+        circle_normals: Some(CircleNormals::DEFAULT),
+        ..Self::PAPER
+    };
+
+    /// The path sampling step on a mesh of total area `mesh_area`:
+    /// `step_factor * sqrt(0.005 * mesh_area)` (§4).
+    pub fn step(&self, mesh_area: f64) -> f64 {
+        self.step_factor * (0.005 * mesh_area).sqrt()
+    }
 
     /// Sets [`Self::step_factor`].
     pub const fn with_step_factor(mut self, f: f64) -> Self {
@@ -336,7 +351,7 @@ impl<'a> Marcher<'a> {
 
     /// The sampling step: `step_factor * sqrt(0.005 * area)`.
     pub fn step(&self) -> f64 {
-        self.options.step_factor * (0.005 * self.area).sqrt()
+        self.options.step(self.area)
     }
 
     /// Samples `path` (a polyline on the surface, starting at the feature point) every

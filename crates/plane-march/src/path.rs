@@ -1,6 +1,73 @@
 //! Marching paths (paper §3.2) and marching-plane normals (§3.3).
+//!
+//! §3.2: from each feature point, the geodesic paths to the other feature points of its
+//! component are candidates, and the straightest by eq. (1) ([`straightness`], on paths
+//! [`resample`]d every step) is the marching path ([`crate::select_path`]). Two choices go
+//! beyond the paper ([`TargetOptions`]): only far feature points are targets
+//! ([`far_targets`]), and a feature point alone on its component marches to the vertex
+//! farthest from it ([`farthest_vertex`]).
 
-use mesh_core::DVec3;
+use mesh_core::{DVec3, VertexId};
+
+/// Options of the marching-target choice (§3.2).
+#[derive(Copy, Clone, Debug, PartialEq)]
+#[non_exhaustive]
+pub struct TargetOptions {
+    /// Only feature points at least this fraction of the farthest one's geodesic distance
+    /// are marching targets (eq. 1 chooses among them). The paper takes every other feature
+    /// point; the straightest path is then often the short one to a second tip of the same
+    /// part (a fish tail's two lobes, two fingers), which never reaches the body.
+    ///
+    /// Default value: `0.75` (in [`TargetOptions::PAPER`]: `0`).
+    pub min_fraction: f64,
+    /// A feature point alone on its connected component marches towards the vertex farthest
+    /// from it. The paper marches only towards other feature points, so such a part (a vase
+    /// whose only feature point is on its handle) is never cut.
+    ///
+    /// Default value: `true` (in [`TargetOptions::PAPER`]: `false`).
+    pub lone_target: bool,
+}
+
+impl TargetOptions {
+    /// The paper's: every other feature point of the component is a target.
+    pub const PAPER: Self = Self {
+        min_fraction: 0.0,
+        lone_target: false,
+    };
+    /// The recommended values.
+    pub const DEFAULT: Self = Self {
+        min_fraction: 0.75,
+        lone_target: true,
+    };
+}
+
+impl Default for TargetOptions {
+    fn default() -> Self {
+        Self::DEFAULT
+    }
+}
+
+/// Which candidate targets, at geodesic distances `dists` from the feature point, are far
+/// enough: at least `min_fraction` times the farthest. Every one is when `min_fraction` is 0.
+pub fn far_targets(dists: &[f64], min_fraction: f64) -> Vec<bool> {
+    if min_fraction <= 0.0 {
+        return vec![true; dists.len()];
+    }
+    let far = dists.iter().copied().fold(0.0, f64::max);
+    dists.iter().map(|&d| d >= min_fraction * far).collect()
+}
+
+/// The vertex farthest from `src` by the distance field `dist` (ties: the lowest id), other
+/// than `src`; `None` when no other vertex is reachable.
+pub fn farthest_vertex(dist: &[f64], src: VertexId) -> Option<VertexId> {
+    let mut best: Option<(f64, usize)> = None;
+    for (v, &d) in dist.iter().enumerate() {
+        if v != src.to_usize() && d.is_finite() && best.is_none_or(|(b, _)| d > b) {
+            best = Some((d, v));
+        }
+    }
+    best.map(|(_, v)| VertexId::new(v))
+}
 
 /// Straightness `D` of a path (eq. 1): the mean distance of the path's points from the straight
 /// line through its two end points. Smaller is straighter.
@@ -152,6 +219,18 @@ pub fn normals_with(points: &[DVec3], t: usize, mode: NormalMode) -> Vec<DVec3> 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn far_targets_and_the_farthest_vertex() {
+        assert_eq!(far_targets(&[1.0, 4.0, 3.0], 0.75), [false, true, true]);
+        assert_eq!(far_targets(&[1.0, 4.0], 0.0), [true, true]);
+        let dist = [0.0, 2.0, f64::INFINITY, 2.0, 1.0];
+        assert_eq!(
+            farthest_vertex(&dist, VertexId::new(0)),
+            Some(VertexId::new(1))
+        );
+        assert_eq!(farthest_vertex(&[0.0], VertexId::new(0)), None);
+    }
 
     #[test]
     fn straight_and_bent() {

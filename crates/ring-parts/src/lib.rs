@@ -71,7 +71,8 @@ pub use tilt::{Tilt, TiltedCut, tilt_cut};
 pub struct RingOptions {
     /// The marching options for every march.
     ///
-    /// Default value: [`MarchOptions::PAPER`].
+    /// Default value: [`MarchOptions::DEFAULT`] (in [`RingOptions::PAPER`]:
+    /// [`MarchOptions::PAPER`]).
     pub march: MarchOptions,
     /// The most cuts made from one feature point. The paper repeats "until there is no other
     /// path"; this bound only stops pathological inputs (a part attached many times).
@@ -86,7 +87,7 @@ pub struct RingOptions {
     /// Tilt a part's cut about a point of its contour where that gives a larger part along a
     /// slanted boundary ([`tilt_cut`]; not in the paper), for parts cut by one march.
     ///
-    /// Default value: `None` (paper).
+    /// Default value: `Some(Tilt::DEFAULT)` (in [`RingOptions::PAPER`]: `None`).
     pub tilt: Option<Tilt>,
 }
 
@@ -98,8 +99,12 @@ impl RingOptions {
         rings: true,
         tilt: None,
     };
-    /// The default options (the paper's).
-    pub const DEFAULT: Self = Self::PAPER;
+    /// The recommended values: the paper's, with [`MarchOptions::DEFAULT`] and tilted cuts.
+    pub const DEFAULT: Self = Self {
+        march: MarchOptions::DEFAULT,
+        tilt: Some(Tilt::DEFAULT),
+        ..Self::PAPER
+    };
 
     /// Sets [`Self::march`].
     pub const fn with_march(mut self, march: MarchOptions) -> Self {

@@ -11,31 +11,18 @@ use indicatif::ProgressBar;
 
 use super::runner::{self, BenchResults};
 
-/// A `meshseg::segment` parameter preset.
-#[derive(Copy, Clone, Debug, PartialEq, Eq, clap::ValueEnum)]
-pub enum Preset {
-    /// The paper's parameters and readings (`meshseg::Params::PAPER`).
-    Paper,
-    /// The recommended parameters (`meshseg::Params::DEFAULT`).
-    Default,
-}
+/// A `meshseg::segment` parameter preset (the library's: `paper` or `default`).
+pub use meshseg::Preset;
 
-impl Preset {
-    /// The preset's parameters.
-    pub fn params(self) -> meshseg::Params {
-        match self {
-            Preset::Paper => meshseg::Params::PAPER,
-            Preset::Default => meshseg::Params::DEFAULT,
-        }
-    }
-
-    /// The method name in reports: `marching-plane-<preset>`.
-    pub fn method_name(self) -> &'static str {
-        match self {
-            Preset::Paper => "marching-plane-paper",
-            Preset::Default => "marching-plane-default",
-        }
-    }
+/// Parses a [`Preset`] by name for `--preset`, listing the presets in `--help`.
+pub fn preset_parser() -> impl clap::builder::TypedValueParser<Value = Preset> {
+    use clap::builder::{PossibleValue, PossibleValuesParser, TypedValueParser as _};
+    PossibleValuesParser::new(
+        Preset::ALL
+            .iter()
+            .map(|p| PossibleValue::new(p.name()).help(p.help())),
+    )
+    .try_map(|s| s.parse::<Preset>())
 }
 
 /// Parses a `meshseg::Extension` by name for `--without`, listing the names in `--help`.
@@ -54,17 +41,8 @@ pub fn run_preset(
     without: &[meshseg::Extension],
     progress: &ProgressBar,
 ) -> Result<BenchResults> {
-    if preset == Preset::Paper && !without.is_empty() {
-        anyhow::bail!(
-            "--without switches off extensions of the default preset; the paper preset has none"
-        );
-    }
-    let params = without.iter().fold(preset.params(), |p, &e| p.without(e));
-    let mut name = preset.method_name().to_owned();
-    if !without.is_empty() {
-        let names: Vec<&str> = without.iter().map(|e| e.name()).collect();
-        name = format!("{name} without {}", names.join(","));
-    }
+    let params = preset.params_without(without)?;
+    let name = format!("marching-plane-{}", preset.label(without));
     runner::run_segmenter_with_id(data, models, &name, progress, |id, mesh| {
         let seg =
             meshseg::segment(mesh, &params).map_err(|e| anyhow::anyhow!("model {id}: {e}"))?;

@@ -92,7 +92,7 @@ pub struct Args {
     pub baseline: Option<Baseline>,
     /// Segment with `meshseg::segment` and this parameter preset (the default mode when
     /// neither --segs nor --baseline is given: `--preset default`).
-    #[arg(long, value_enum, conflicts_with_all = ["segs", "baseline"])]
+    #[arg(long, value_parser = method::preset_parser(), conflicts_with_all = ["segs", "baseline"])]
     pub preset: Option<method::Preset>,
     /// Switch off these extensions of the default preset, comma-separated (an ablation;
     /// see `meshseg::Extension`).

@@ -4,7 +4,7 @@ use std::path::PathBuf;
 
 use anyhow::{Context, Result};
 use meshseg::mesh::{read_mesh, read_seg, write_seg};
-use meshseg::plane_march::{Refine, refine_labels};
+use meshseg::part_labels::{Refine, refine_labels};
 
 /// Arguments of `meshseg refine`.
 #[derive(clap::Args)]

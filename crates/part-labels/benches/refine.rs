@@ -1,18 +1,18 @@
-//! The boundary refinement ([`plane_march::refine_labels`]) on benchmark meshes, started from
+//! The boundary refinement ([`part_labels::refine_labels`]) on benchmark meshes, started from
 //! a human segmentation (its first `.seg`): PSB 390 (a four-legged animal, 18,474 faces, the
 //! benchmark's median size) and PSB 305 (a bust, 55,644 faces, with the widest bands). The
 //! baseline is the same call with bands of width 0 (`boundary faces only`): the smoothed
 //! normals, the label pairs and a minimum cut among the faces along each boundary, so the
 //! difference is the cost of the bands' searches and cuts.
 //!
-//! `cargo bench -p plane-march --bench refine`. Needs the benchmark data in `$PSB_DIR` or
+//! `cargo bench -p part-labels --bench refine`. Needs the benchmark data in `$PSB_DIR` or
 //! `../shared/psb`; prints that it skipped otherwise.
 
 use std::path::PathBuf;
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use mesh_core::{Topology, read_mesh, read_seg};
-use plane_march::{Refine, refine_labels};
+use part_labels::{Refine, refine_labels};
 
 fn psb_dir() -> Option<PathBuf> {
     let dir = std::env::var_os("PSB_DIR")

@@ -30,11 +30,8 @@
 //! [`Refine::stay`], a cost for every face that changes sides, counted in). A pair
 //! is left as it is when either side has no face outside the band (a part too small for its
 //! band) or the area changing sides is more than [`Refine::max_change`] of the lower label's
-//! area (the flow's source; against the body, label 0, that is the body). Measured against
-//! the part's area instead, the guard cost the benchmark (0.1332 against 0.1300 on the
-//! development half). At the default 1 it only stops a refinement that would move more area
-//! than the whole lower label holds; 0.5 had stopped a head whose cut ran diagonally through
-//! a teddy's chest from being pulled back up to the neck (see `meshseg`'s module docs).
+//! area (the flow's source; against the body, label 0, that is the body). At the default 1 it
+//! only stops a refinement that would move more area than the whole lower label holds.
 
 use crate::maxflow::Network;
 use mesh_core::{FaceId, Topology, TriMesh};
@@ -69,7 +66,7 @@ pub struct Refine {
     /// `stay`) for changing sides, so that where all cuts cost the same (along a plain tube)
     /// the boundary stays where it was instead of moving to the end of the band.
     ///
-    /// Default value: `0` (measured worse on the benchmark, see `meshseg`'s module docs).
+    /// Default value: `0`.
     pub stay: f64,
     /// The scale, as a fraction of the square root of the mesh's area, at which the vertex
     /// positions are smoothed before the face normals (and so the edge angles) are taken:
@@ -82,7 +79,7 @@ pub struct Refine {
 }
 
 impl Refine {
-    /// The recommended values (see `meshseg`'s module docs for the measured effect).
+    /// The recommended values (the paper has no refinement).
     pub const DEFAULT: Self = Self {
         band: 0.5,
         body_band: 1.25,
@@ -102,24 +99,9 @@ impl Refine {
         self.body_band = body_band;
         self
     }
-    /// Sets [`Self::convex`].
-    pub const fn with_convex(mut self, convex: f64) -> Self {
-        self.convex = convex;
-        self
-    }
-    /// Sets [`Self::stay`].
-    pub const fn with_stay(mut self, stay: f64) -> Self {
-        self.stay = stay;
-        self
-    }
     /// Sets [`Self::smoothing`].
     pub const fn with_smoothing(mut self, smoothing: f64) -> Self {
         self.smoothing = smoothing;
-        self
-    }
-    /// Sets [`Self::max_change`].
-    pub const fn with_max_change(mut self, max_change: f64) -> Self {
-        self.max_change = max_change;
         self
     }
 }

@@ -7,44 +7,16 @@ use anyhow::{Context, Result, bail};
 use meshseg::explain::Explain;
 use meshseg::mesh::io::write_mesh_with_labels;
 use meshseg::mesh::{TriMesh, read_mesh, write_mesh, write_seg};
-use meshseg::{Extension, Params, segment};
-
-/// A parameter preset.
-#[derive(Copy, Clone, Debug, PartialEq, Eq, clap::ValueEnum)]
-pub enum Preset {
-    /// The paper's parameters and readings, as faithfully as the text allows.
-    Paper,
-    /// The recommended parameters (the paper's plus measured improvements).
-    Default,
-}
-
-impl Preset {
-    /// The parameters of the preset.
-    pub fn params(self) -> Params {
-        match self {
-            Preset::Paper => Params::PAPER,
-            Preset::Default => Params::DEFAULT,
-        }
-    }
-
-    /// The preset's name as on the command line.
-    pub fn name(self) -> &'static str {
-        match self {
-            Preset::Paper => "paper",
-            Preset::Default => "default",
-        }
-    }
-}
+use meshseg::{Extension, Params, Preset, segment};
 
 /// `--preset` and `--without`: the parameters a command segments with.
 #[derive(clap::Args, Clone, Debug)]
 pub struct Method {
     /// Parameter preset.
-    #[arg(long, value_enum, default_value = "default")]
+    #[arg(long, default_value = "default", value_parser = preset_parser())]
     pub preset: Preset,
     /// Switch off these extensions of the default preset, comma-separated (an ablation; each
-    /// is described in `meshseg::Extension`, and its measured effect in the `meshseg::segment`
-    /// module docs).
+    /// is described in `meshseg::Extension`).
     #[arg(
         long,
         value_name = "NAME,...",
@@ -54,8 +26,19 @@ pub struct Method {
     pub without: Vec<Extension>,
 }
 
+/// Parses a [`Preset`] by name, listing the presets in `--help` and in errors.
+pub fn preset_parser() -> impl clap::builder::TypedValueParser<Value = Preset> {
+    use clap::builder::{PossibleValue, PossibleValuesParser, TypedValueParser as _};
+    PossibleValuesParser::new(
+        Preset::ALL
+            .iter()
+            .map(|p| PossibleValue::new(p.name()).help(p.help())),
+    )
+    .try_map(|s| s.parse::<Preset>())
+}
+
 /// Parses an [`Extension`] by name, listing the names in `--help` and in errors.
-fn extension_parser() -> impl clap::builder::TypedValueParser<Value = Extension> {
+pub fn extension_parser() -> impl clap::builder::TypedValueParser<Value = Extension> {
     use clap::builder::TypedValueParser as _;
     clap::builder::PossibleValuesParser::new(Extension::ALL.iter().map(|e| e.name()))
         .try_map(|s| s.parse::<Extension>())
@@ -65,25 +48,13 @@ impl Method {
     /// The preset's parameters with the extensions of `--without` switched off. The paper
     /// preset has none to switch off, so `--without` is refused with it.
     pub fn params(&self) -> Result<Params> {
-        if self.preset == Preset::Paper && !self.without.is_empty() {
-            bail!(
-                "--without switches off extensions of the default preset; the paper preset has none"
-            );
-        }
-        Ok(self
-            .without
-            .iter()
-            .fold(self.preset.params(), |p, &e| p.without(e)))
+        Ok(self.preset.params_without(&self.without)?)
     }
 
     /// The name in reports: the preset's, then `without` and the extensions switched off
     /// (`default without refine,tilt`).
     pub fn name(&self) -> String {
-        if self.without.is_empty() {
-            return self.preset.name().to_owned();
-        }
-        let names: Vec<&str> = self.without.iter().map(|e| e.name()).collect();
-        format!("{} without {}", self.preset.name(), names.join(","))
+        self.preset.label(&self.without)
     }
 }
 
@@ -258,7 +229,7 @@ pub fn explain_of(
     method: &Method,
     params: &Params,
 ) -> Explain {
-    let step = params.ring.march.step_factor * (0.005 * seg.area).sqrt();
+    let step = params.ring.march.step(seg.area);
     let threshold = params.ring.march.boundary.threshold;
     Explain::new(seg, mesh_name, &method.name(), threshold, step)
 }

@@ -3,23 +3,11 @@
 //! The flow is Boykov and Kolmogorov's algorithm ("An experimental comparison of
 //! min-cut/max-flow algorithms for energy minimization in vision", 2004), written for the
 //! refinement's networks: a band of faces between two terminals, nearly planar, with a few
-//! thousand to tens of thousands of nodes. History, each step with the same labels on all 190
-//! development meshes of the benchmark:
-//! - petgraph's `dinics`, used first, clears a visited map and allocates an array the size of
-//!   the graph for every augmenting path: 2 s per boundary on the 24,000-face band of the
-//!   bust PSB 305.
-//! - This crate's Dinic (a current-arc pointer per node, each undirected edge one pair of
-//!   arcs) brought that to a few hundred milliseconds. But a band has hundreds of distinct
-//!   shortest-path lengths (PSB 305: 117 and 216 phases on its two boundaries), and every
-//!   phase searched the whole band again.
-//! - Boykov and Kolmogorov grow two search trees once and repair them after each
-//!   augmentation. The refinement of PSB 305's first human segmentation takes 85 ms instead
-//!   of 645 ms (7.6 times faster), and of the median-size PSB 390's 5.2 ms instead of 8.0 ms,
-//!   against a baseline of 12.3 ms and 2.3 ms for the same call with empty bands
-//!   (`cargo bench -p plane-march --bench refine`, before and after, back to back).
-//!   The development half's segmentation time went from 27.1 and 28.7 s to 24.9 and 24.4 s
-//!   (two back-to-back pairs of `cargo xtask bench-psb` runs). `--without refine` took 22.5 to
-//!   23.0 s, so the refinement now costs about 2 s of the run instead of 5.
+//! thousand to tens of thousands of nodes. It grows a search tree from each terminal once and
+//! repairs the trees after each augmentation, instead of searching the whole band again per
+//! phase as Dinic's algorithm does (a band has hundreds of distinct shortest-path lengths).
+//! No crate was taken: petgraph's `dinics` clears and reallocates arrays the size of the graph
+//! for every augmenting path.
 //!
 //! Dinic's algorithm stays in the tests as the reference: both give the same source side on
 //! random bands.
