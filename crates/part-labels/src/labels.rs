@@ -327,7 +327,7 @@ pub fn assign_labels(
             }
         })
         .collect();
-    next = label_other_bodies(topo, &comp, &mut labels, next);
+    next = label_other_bodies(topo, comp, &mut labels, next);
     if options.merge_fragments {
         merge_fragments(topo, &face_area, &mut labels);
     }

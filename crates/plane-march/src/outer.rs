@@ -75,6 +75,7 @@ pub struct OuterCut {
 /// The outer parts of `march` (see the module docs): `src` is the feature point, `target`
 /// the vertex the march leads to, `inner_area` the area of the part cut at the march's first
 /// boundary, `boundary` the options the march was detected with.
+#[allow(clippy::too_many_arguments)]
 pub fn outer_parts(
     mesh: &TriMesh,
     topo: &Topology,
