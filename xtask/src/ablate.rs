@@ -16,7 +16,11 @@
 //!   switched off (red: worse without it, so the extension helps there; blue: better without
 //!   it).
 //!
-//! The whole development half takes about 20 runs of `bench-psb` (6 minutes on 2 cores).
+//! A complete run (every model of the data, every extension) also runs the paper preset and
+//! writes `docs/results.md` in the workspace (or the file of `--results`): the date, the git
+//! revision and the data folder it was measured on, the leave-one-out table and the paper and
+//! default presets per category. The rows come from `meshseg::Extension::ALL`, so a new
+//! extension gets its row without editing this file.
 
 use std::fmt::Write as _;
 use std::path::PathBuf;
@@ -25,7 +29,7 @@ use anyhow::{Context, Result};
 use benchmark_eval::PsbDataset;
 use meshseg::Extension;
 
-use crate::bench_psb::{self, method, runner::BenchResults};
+use crate::bench_psb::{self, method, output::RunInfo, runner::BenchResults};
 
 /// Arguments of `cargo xtask ablate`.
 #[derive(clap::Args)]
@@ -47,6 +51,10 @@ pub struct Args {
     /// Output folder (default: target/ablate in the workspace).
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
+    /// Where to write the results page (default: `docs/results.md` in the workspace, and only
+    /// for a complete run: all models, all extensions).
+    #[arg(long, value_name = "FILE")]
+    pub results: Option<PathBuf>,
     /// No progress bars.
     #[arg(long)]
     pub quiet: bool,
@@ -103,9 +111,41 @@ pub fn run(args: Args) -> Result<()> {
         .out
         .clone()
         .unwrap_or_else(|| bench_psb::workspace_root().join("target/ablate"));
+    let complete = args.models.is_none() && args.only.is_empty();
+    let results_path = match (&args.results, complete) {
+        (Some(p), _) => Some(p.clone()),
+        (None, true) => Some(bench_psb::workspace_root().join("docs/results.md")),
+        (None, false) => None,
+    };
+    // Taken before the runs: the revision and the day they measure.
+    let info = RunInfo::detect(&bench_psb::workspace_root());
+    let date = utc_date(std::time::SystemTime::now());
     let runs = ablate(&data, &models, &args.only, args.quiet)?;
     let table = markdown(&runs);
     print!("{table}");
+    if let Some(path) = &results_path {
+        if !args.quiet {
+            eprintln!("ablate: the paper preset, for the results page");
+        }
+        let pb = bench_psb::progress_bar(args.quiet);
+        let paper = method::run_preset(&data, &models, method::Preset::Paper, &[], &pb)?;
+        pb.finish_and_clear();
+        let page = results_page(&Measured {
+            date,
+            revision: info.git_revision,
+            data: std::fs::canonicalize(&data_dir).unwrap_or_else(|_| data_dir.clone()),
+            models: models.len(),
+            runs: &runs,
+            paper: &Run::of(None, &paper),
+        });
+        if let Some(parent) = path.parent() {
+            std::fs::create_dir_all(parent)
+                .with_context(|| format!("creating {}", parent.display()))?;
+        }
+        mesh_core::io::write_atomic(path, |w| w.write_all(page.as_bytes()))
+            .with_context(|| format!("writing {}", path.display()))?;
+        eprintln!("wrote {}", path.display());
+    }
     std::fs::create_dir_all(&out).with_context(|| format!("creating {}", out.display()))?;
     for (name, text) in [
         ("ablation.md", table),
@@ -300,6 +340,82 @@ pub fn svg(runs: &[Run]) -> String {
     s
 }
 
+/// What `docs/results.md` is made of.
+pub struct Measured<'a> {
+    /// The day of the run, `YYYY-MM-DD` (UTC).
+    pub date: String,
+    /// The workspace's git revision (`-dirty` when tracked files were modified).
+    pub revision: String,
+    /// The benchmark folder.
+    pub data: PathBuf,
+    /// The number of models run.
+    pub models: usize,
+    /// The default's run, then one per extension (see [`ablate`]).
+    pub runs: &'a [Run],
+    /// The paper preset's run.
+    pub paper: &'a Run,
+}
+
+/// `docs/results.md`: how and on what it was measured, the leave-one-out table, and the paper
+/// and default presets per category.
+pub fn results_page(m: &Measured) -> String {
+    let mut s = String::new();
+    let _ = writeln!(s, "# Results\n");
+    let _ = writeln!(
+        s,
+        "Written by `cargo xtask ablate` (xtask/src/ablate.rs); do not edit by hand, run the \
+         command again.\n"
+    );
+    let _ = writeln!(s, "- Measured: {}", m.date);
+    let _ = writeln!(s, "- Revision: `{}`", m.revision);
+    let _ = writeln!(s, "- Data: `{}` ({} models)", m.data.display(), m.models);
+    let _ = writeln!(
+        s,
+        "- Score: Rand Index error (lower is better), mean over the models; the halves are the \
+         first half of every category's models by id and the rest (see `cargo xtask bench-psb`).\n"
+    );
+    let _ = writeln!(s, "## The default without each extension\n");
+    s.push_str(&markdown(m.runs));
+    let Some(base) = m.runs.iter().find(|r| r.without.is_none()) else {
+        return s;
+    };
+    let _ = writeln!(s, "\n## The paper and default presets per category\n");
+    let _ = writeln!(s, "| category | paper | default |");
+    let _ = writeln!(s, "|---|---:|---:|");
+    for &(c, v) in &base.categories {
+        let p = m.paper.category(c).map_or("".into(), |p| format!("{p:.4}"));
+        let _ = writeln!(s, "| {c} | {p} | {v:.4} |");
+    }
+    let _ = writeln!(
+        s,
+        "| overall | {:.4} | {:.4} |",
+        m.paper.overall, base.overall
+    );
+    if let (Some((pa, pb)), Some((da, db))) = (m.paper.halves, base.halves) {
+        let _ = writeln!(s, "| first half | {pa:.4} | {da:.4} |");
+        let _ = writeln!(s, "| second half | {pb:.4} | {db:.4} |");
+    }
+    s
+}
+
+/// The UTC calendar day of `t`, `YYYY-MM-DD`.
+pub fn utc_date(t: std::time::SystemTime) -> String {
+    let secs = t
+        .duration_since(std::time::UNIX_EPOCH)
+        .map_or(0, |d| d.as_secs());
+    // Days since 1970-01-01 to a civil date (H. Hinnant's `civil_from_days`).
+    let z = (secs / 86_400) as i64 + 719_468;
+    let era = z.div_euclid(146_097);
+    let doe = z.rem_euclid(146_097);
+    let yoe = (doe - doe / 1460 + doe / 36_524 - doe / 146_096) / 365;
+    let doy = doe - (365 * yoe + yoe / 4 - yoe / 100);
+    let mp = (5 * doy + 2) / 153;
+    let day = doy - (153 * mp + 2) / 5 + 1;
+    let month = if mp < 10 { mp + 3 } else { mp - 9 };
+    let year = yoe + era * 400 + i64::from(month <= 2);
+    format!("{year:04}-{month:02}-{day:02}")
+}
+
 fn esc(s: &str) -> String {
     s.replace('&', "&amp;")
         .replace('<', "&lt;")
@@ -355,6 +471,48 @@ mod tests {
         );
         assert!(s.contains("rgb(255,102,102)"), "{s}");
         assert_eq!(markdown(&runs[1..]), "");
+    }
+
+    #[test]
+    fn results_page_says_when_where_and_on_what() {
+        let runs = [
+            run(None, 0.10, 0.10),
+            run(Some(Extension::Refine), 0.13, 0.05),
+        ];
+        let paper = run(None, 0.2, 0.3);
+        let page = results_page(&Measured {
+            date: "2026-12-17".into(),
+            revision: "abc123".into(),
+            data: PathBuf::from("/data/psb"),
+            models: 2,
+            runs: &runs,
+            paper: &paper,
+        });
+        assert!(page.contains("- Measured: 2026-12-17\n"), "{page}");
+        assert!(page.contains("- Revision: `abc123`\n"), "{page}");
+        assert!(page.contains("- Data: `/data/psb` (2 models)\n"), "{page}");
+        assert!(page.contains(&markdown(&runs)), "{page}");
+        assert!(page.contains("| Cup | 0.3000 | 0.1000 |\n"), "{page}");
+        assert!(page.contains("| overall | 0.2000 | 0.1000 |\n"), "{page}");
+        assert!(
+            page.contains("| second half | 0.2000 | 0.1000 |\n"),
+            "{page}"
+        );
+    }
+
+    #[test]
+    fn utc_dates() {
+        use std::time::{Duration, UNIX_EPOCH};
+        assert_eq!(utc_date(UNIX_EPOCH), "1970-01-01");
+        // 2000-02-29 12:00 UTC and 2026-12-13 23:59:59 UTC.
+        assert_eq!(
+            utc_date(UNIX_EPOCH + Duration::from_secs(951_825_600)),
+            "2000-02-29"
+        );
+        assert_eq!(
+            utc_date(UNIX_EPOCH + Duration::from_secs(1_797_206_399)),
+            "2026-12-13"
+        );
     }
 
     #[test]
