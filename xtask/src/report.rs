@@ -30,20 +30,8 @@ use mesh_core::{TriMesh, read_mesh, read_seg};
 use mesh_render::{Overlay, RenderOptions, View, render};
 use rayon::prelude::*;
 
-use crate::bench_psb::output::RunInfo;
+use crate::bench_psb::output::{PUBLISHED_RI, RunInfo};
 use crate::bench_psb::runner::{BenchResults, run_human_baseline, run_none_baseline};
-
-/// Published overall Rand Index errors of the 2009 benchmark paper (lower is better).
-pub const PUBLISHED_RI: &[(&str, f64)] = &[
-    ("Human", 0.103),
-    ("RandCuts", 0.150),
-    ("NormCuts", 0.167),
-    ("ShapeDiam", 0.170),
-    ("CoreExtra", 0.206),
-    ("FitPrim", 0.209),
-    ("RandWalks", 0.214),
-    ("KMeans", 0.250),
-];
 
 /// Thumbnail size (three views in a row).
 pub const THUMB: (u32, u32) = (240, 80);

@@ -43,7 +43,7 @@
 //!   threads. Nothing is
 //!   printed or written by the runner except the progress bar passed in.
 //! - [`output`] turns it into text ([`output::table`]), CSV, Markdown and `summary.json`
-//!   ([`output::summary_json`], [`output::write_outputs`]); [`crate::report::PUBLISHED_RI`]
+//!   ([`output::summary_json`], [`output::write_outputs`]); [`output::PUBLISHED_RI`]
 //!   holds the published 2009 Rand Index anchors printed beside results. The HTML report
 //!   (`crate::report`) can be filled from a `BenchResults`: the method's labels are kept
 //!   per model in [`runner::ModelResult::labels`], mesh and human paths come from

@@ -9,7 +9,18 @@ use benchmark_eval::{Metric, Scores};
 use serde_json::{Map, Value};
 
 use super::runner::BenchResults;
-use crate::report::PUBLISHED_RI;
+
+/// Published overall Rand Index errors of the 2009 benchmark paper (lower is better).
+pub const PUBLISHED_RI: &[(&str, f64)] = &[
+    ("Human", 0.103),
+    ("RandCuts", 0.150),
+    ("NormCuts", 0.167),
+    ("ShapeDiam", 0.170),
+    ("CoreExtra", 0.206),
+    ("FitPrim", 0.209),
+    ("RandWalks", 0.214),
+    ("KMeans", 0.250),
+];
 
 /// Where a run happened: stored in `summary.json` so runs can be compared.
 #[derive(Clone, Debug, PartialEq, Eq)]
