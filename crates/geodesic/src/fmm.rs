@@ -730,11 +730,9 @@ struct March<'a> {
 /// With 0 (the strict causality condition) a vertex whose ray arrives through a sliver face
 /// whose far corner is frozen after it falls back to a worse update, and the error spreads
 /// downstream. Accepting rays that pass just outside the triangle (through the neighbouring
-/// face, which on a smooth surface is nearly coplanar) fixes most such cases. Chosen on PSB
-/// meshes 1 and 305 against exact geodesics (mean error relative to the largest distance,
-/// 3 sources each): 0 → 0.169 % / 0.108 %, 0.3 → 0.119 % / 0.073 %, 0.5 → 0.073 % / 0.047 %,
-/// 0.6 → 0.073 % / 0.061 %, 1 → 0.213 % / 0.199 % (larger values admit rays through faces that
-/// bend away and underestimate).
+/// face, which on a smooth surface is nearly coplanar) fixes most such cases; much larger
+/// values admit rays through faces that bend away and underestimate. 0.5 was chosen on PSB
+/// meshes against exact geodesics (the sweep is in `docs/tuning-log.md`).
 pub const RAY_TOLERANCE: f64 = 0.5;
 
 /// The two-point update of corner `C` of a triangle `(C, A, B)` given by its side lengths

@@ -84,10 +84,9 @@
 //!   corners, and 3 of the 8 arms' tips are more than 2 filter radii (geodesic) from any of
 //!   them, so those arms were never cut. Every tip is a
 //!   maximum of the score whatever the embedding, and the prominence test below removes the
-//!   maxima of noise. Measured with `meshseg`'s default preset (`cargo xtask bench-psb`): RI
-//!   error 0.1253 to 0.1197 on the development half (Octopus 0.081 to 0.030, Armadillo 0.130
-//!   to 0.101, Vase 0.212 to 0.186); the hull alone remains the paper's
-//!   ([`Candidates::Hull`]).
+//!   maxima of noise. The hull alone remains the paper's ([`Candidates::Hull`]); what the
+//!   maxima bring is measured by `cargo xtask ablate` (`maxima-candidates`, in
+//!   `docs/results.md`), its history in `docs/tuning-log.md`.
 //! - [`FeatureOptions::snap_to_maximum`]: each coarse point first climbs the score along mesh
 //!   edges, so a part whose hull corners sit a ring away from its score maximum is not lost;
 //! - [`Selection::Prominence`] with [`FeatureOptions::min_protrusion`] `= 0.1`: a maximum
