@@ -1,27 +1,20 @@
 //! On the real benchmark (skipped with a message when the data is absent): one human
 //! segmentation of a model against another, and the dataset reader.
 
-use std::path::PathBuf;
-
 use benchmark_eval::{EvalError, EvalMesh, PsbDataset, human_baseline, normalize_segmentation};
 
-fn data() -> Option<PsbDataset> {
-    let dir = std::env::var_os("PSB_DIR")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../../shared/psb"));
-    if !dir.join("off").is_dir() {
-        eprintln!(
-            "SKIPPED: benchmark data not found at {} (set PSB_DIR)",
-            dir.display()
-        );
-        return None;
-    }
+/// The benchmark (see `test_meshes::psb_or_skip`: skipped without it, unless
+/// `MESHSEG_REQUIRE_PSB=1`).
+fn data(test: &str) -> Option<PsbDataset> {
+    let dir = test_meshes::psb_or_skip(test)?;
     Some(PsbDataset::open(&dir).unwrap())
 }
 
 #[test]
 fn two_humans_of_one_model() {
-    let Some(data) = data() else { return };
+    let Some(data) = data("two_humans_of_one_model") else {
+        return;
+    };
     let id = data.models()[0];
     let model = data.load_model(id).unwrap();
     assert!(model.references.len() >= 2);
@@ -60,7 +53,9 @@ fn two_humans_of_one_model() {
 #[test]
 fn human_files_are_normalised() {
     // The issue says the human files are already normalised; check the first model's.
-    let Some(data) = data() else { return };
+    let Some(data) = data("human_files_are_normalised") else {
+        return;
+    };
     let model = data.load_model(data.models()[0]).unwrap();
     for (p, labels) in &model.references {
         let n = normalize_segmentation(&model.topology, labels).unwrap();

@@ -8,8 +8,7 @@ use mesh_core::{Topology, read_mesh};
 
 #[test]
 fn pliers_have_four_ends() {
-    let Some(dir) = common::psb_dir() else {
-        eprintln!("skipped: no benchmark data (set PSB_DIR or provide ../shared/psb)");
+    let Some(dir) = test_meshes::psb_or_skip("pliers_have_four_ends") else {
         return;
     };
     let mut checked = 0;

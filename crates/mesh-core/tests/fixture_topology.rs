@@ -11,21 +11,19 @@ use mesh_core::{EdgeId, Topology, read_mesh};
 #[test]
 fn closed_fixtures_have_the_expected_topology() {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../fixtures");
+    // The fixtures are committed: a missing folder or an empty one is a failure, not a skip.
     let mut files: Vec<PathBuf> = std::fs::read_dir(&dir)
-        .map(|rd| {
-            rd.map(|e| e.unwrap().path())
-                .filter(|p| p.extension().is_some_and(|e| e == "off"))
-                .collect()
-        })
-        .unwrap_or_default();
+        .unwrap_or_else(|e| panic!("{}: {e}", dir.display()))
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "off"))
+        .collect();
     files.sort();
-    if files.is_empty() {
-        eprintln!(
-            "SKIPPED closed_fixtures_have_the_expected_topology: no fixtures/*.off yet \
-             (run `cargo xtask fixtures`)"
-        );
-        return;
-    }
+    assert!(
+        files.len() >= 10,
+        "only {} fixtures in {}",
+        files.len(),
+        dir.display()
+    );
     for p in &files {
         let name = p.file_name().unwrap().to_string_lossy().into_owned();
         let mesh = read_mesh(p).unwrap();

@@ -7,13 +7,14 @@ use std::sync::Mutex;
 use mesh_core::Topology;
 use mesh_core::io::{ReadOptions, read_mesh_with};
 
-fn psb_off_dir() -> Option<PathBuf> {
-    let root = match std::env::var_os("PSB_DIR") {
-        Some(d) => PathBuf::from(d),
-        None => Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared/psb"),
-    };
-    let off = root.join("off");
-    off.is_dir().then_some(off)
+/// The meshes' folder: `off/`, or `data/off/` in the archive as distributed.
+fn psb_off_dir(test: &str) -> Option<PathBuf> {
+    let root = test_meshes::psb_or_skip(test)?;
+    Some(if root.join("off").is_dir() {
+        root.join("off")
+    } else {
+        root.join("data/off")
+    })
 }
 
 /// The face count of an OFF header (`OFF` then `nv nf ne`), read independently of the parser.
@@ -54,11 +55,7 @@ fn check(path: &Path) -> Result<(), String> {
 
 #[test]
 fn every_psb_mesh_is_one_closed_manifold_component() {
-    let Some(dir) = psb_off_dir() else {
-        eprintln!(
-            "SKIPPED every_psb_mesh_is_one_closed_manifold_component: no benchmark folder \
-             (set PSB_DIR or put the data at ../shared/psb beside the workspace)"
-        );
+    let Some(dir) = psb_off_dir("every_psb_mesh_is_one_closed_manifold_component") else {
         return;
     };
     let mut files: Vec<PathBuf> = std::fs::read_dir(&dir)

@@ -1,0 +1,45 @@
+//! Shared pieces of meshseg's tests (a dev-only crate, never published):
+//!
+//! - [`shapes`]: generated test meshes (icospheres, cylinders, a cone, a grid, surfaces of
+//!   revolution, a starfish), each deterministic;
+//! - [`psb`]: where the Princeton Segmentation Benchmark is (`$PSB_DIR`, else `../shared/psb`
+//!   beside the workspace), and what a test does when it is not there;
+//! - [`fixture`] and [`workspace_root`]: the committed files of `fixtures/`.
+//!
+//! ```
+//! let sphere = test_meshes::icosphere(1);
+//! assert_eq!(sphere.num_faces(), 80);
+//! ```
+//!
+//! # Who may use it
+//! The crate depends on `mesh-core` (its shapes are `mesh_core::TriMesh`es). A crate's
+//! integration tests (`tests/*.rs`) and benches link the same `mesh-core` library as this
+//! crate does, so every crate may dev-depend on it, `mesh-core` included. Unit tests inside
+//! `mesh-core/src` may not: there `mesh-core` is compiled a second time as the test harness,
+//! and its `TriMesh` is a different type from the one this crate returns. Those unit tests
+//! keep their own small meshes.
+
+pub mod psb;
+pub mod shapes;
+
+pub use psb::{psb_dir, psb_or_skip};
+pub use shapes::*;
+
+use std::path::PathBuf;
+
+/// The workspace root (two folders above this crate).
+pub fn workspace_root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..")
+}
+
+/// The committed file `fixtures/<name>`. Panics when it is missing: a committed file is never
+/// skipped.
+pub fn fixture(name: &str) -> PathBuf {
+    let p = workspace_root().join("fixtures").join(name);
+    assert!(
+        p.is_file(),
+        "committed fixture {} is missing (run `cargo xtask fixtures`)",
+        p.display()
+    );
+    p
+}
