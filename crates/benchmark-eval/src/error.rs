@@ -60,8 +60,13 @@ pub enum EvalError {
         area: f64,
     },
 
-    /// The benchmark folder lacks the `off/` folder of meshes.
-    #[error("{path}: not a benchmark folder (expected off/<id>.off and seg/<id>/<id>_<k>.seg)", path = path.display())]
+    /// The benchmark folder has neither an `off/` nor a `data/off/` folder of meshes.
+    #[error(
+        "{path}: not a benchmark folder (looked for off/<id>.off with seg/<id>/<id>_<k>.seg, \
+         and for the distributed archive's data/off/<id>.off with \
+         data/seg/Benchmark/<id>/<id>_<k>.seg; found neither off/ nor data/off/)",
+        path = path.display()
+    )]
     NotADataset {
         /// The folder given.
         path: PathBuf,

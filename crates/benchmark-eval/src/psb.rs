@@ -1,5 +1,10 @@
-//! Reading the benchmark's folder layout: `off/<id>.off` meshes and
-//! `seg/<id>/<id>_<k>.seg` human segmentations.
+//! Reading the benchmark's folder, in either of two layouts:
+//! - the archive as the benchmark's site distributes it (<https://segeval.cs.princeton.edu/>):
+//!   `data/off/<id>.off` meshes and `data/seg/Benchmark/<id>/<id>_<k>.seg` human
+//!   segmentations (the other folders of `data/seg/` hold the 2009 algorithms' results and are
+//!   not read). The folder given may be the archive's root or its `data/` folder.
+//! - a flat one: `off/<id>.off` and `seg/<id>/<id>_<k>.seg` (the development half in
+//!   `../shared/psb` is laid out so).
 
 use std::path::{Path, PathBuf};
 
@@ -11,6 +16,10 @@ use crate::error::EvalError;
 #[derive(Clone, Debug)]
 pub struct PsbDataset {
     root: PathBuf,
+    /// The folder of `<id>.off` meshes.
+    off: PathBuf,
+    /// The folder of the `<id>/` folders of human segmentations.
+    seg: PathBuf,
     models: Vec<u32>,
 }
 
@@ -28,18 +37,29 @@ pub struct PsbModel {
 }
 
 impl PsbDataset {
-    /// Opens a benchmark folder and lists its models: every `off/<id>.off` with a numeric id,
-    /// ascending.
+    /// Opens a benchmark folder and lists its models: every `<id>.off` with a numeric id,
+    /// ascending. The layout is detected (see the module docs): the meshes are in `root/off`
+    /// or `root/data/off`; the human segmentations in `seg/Benchmark/` beside that `off/`
+    /// folder when it exists, else in `seg/`.
     ///
     /// # Errors
-    /// [`EvalError::NotADataset`] if `root/off` is not a folder, [`EvalError::Io`] if it
-    /// cannot be listed.
+    /// [`EvalError::NotADataset`] if neither `root/off` nor `root/data/off` is a folder,
+    /// [`EvalError::Io`] if it cannot be listed.
     pub fn open(root: impl AsRef<Path>) -> Result<Self, EvalError> {
         let root = root.as_ref().to_path_buf();
-        let off = root.join("off");
-        if !off.is_dir() {
+        let Some(base) = [root.clone(), root.join("data")]
+            .into_iter()
+            .find(|b| b.join("off").is_dir())
+        else {
             return Err(EvalError::NotADataset { path: root });
-        }
+        };
+        let off = base.join("off");
+        let archive = base.join("seg").join("Benchmark");
+        let seg = if archive.is_dir() {
+            archive
+        } else {
+            base.join("seg")
+        };
         let io = |error| EvalError::Io {
             path: off.clone(),
             error,
@@ -57,12 +77,28 @@ impl PsbDataset {
             }
         }
         models.sort_unstable();
-        Ok(Self { root, models })
+        Ok(Self {
+            root,
+            off,
+            seg,
+            models,
+        })
     }
 
-    /// The folder.
+    /// The folder given to [`PsbDataset::open`].
     pub fn root(&self) -> &Path {
         &self.root
+    }
+
+    /// The folder of the meshes (`off/` or `data/off/`).
+    pub fn mesh_dir(&self) -> &Path {
+        &self.off
+    }
+
+    /// The folder holding one folder of human segmentations per model (`seg/`, or
+    /// `data/seg/Benchmark/` in the archive).
+    pub fn segmentation_dir(&self) -> &Path {
+        &self.seg
     }
 
     /// The model ids, ascending.
@@ -70,14 +106,14 @@ impl PsbDataset {
         &self.models
     }
 
-    /// `off/<id>.off`.
+    /// `off/<id>.off` (or `data/off/<id>.off`).
     pub fn mesh_path(&self, id: u32) -> PathBuf {
-        self.root.join("off").join(format!("{id}.off"))
+        self.off.join(format!("{id}.off"))
     }
 
-    /// `seg/<id>`.
+    /// `seg/<id>` (or `data/seg/Benchmark/<id>`).
     pub fn reference_dir(&self, id: u32) -> PathBuf {
-        self.root.join("seg").join(id.to_string())
+        self.seg.join(id.to_string())
     }
 
     /// The `.seg` files of model `id`, in natural order (`<id>_0`, `<id>_1`, ..., `<id>_10`).

@@ -108,8 +108,21 @@ fn none_baseline_scores_and_summary() {
         ["cd", "gce", "gcef", "hd", "lce", "lcef", "rf", "ri", "rm"]
     );
 
+    // The printed table: the overall row's RI column holds the mean computed above,
+    // 37 / 48 = 0.7708, and each category's row its model's (the same mesh and references).
     let text = output::table(&r);
-    assert!(text.contains("Human") && text.contains("overall") && text.contains("0.103"));
+    let header: Vec<&str> = text.lines().nth(1).unwrap().split_whitespace().collect();
+    let ri = header.iter().position(|&h| h == "RI").unwrap();
+    let cell = |name: &str| {
+        let line = text
+            .lines()
+            .find(|l| l.split_whitespace().next() == Some(name))
+            .unwrap_or_else(|| panic!("no {name} row in\n{text}"));
+        line.split_whitespace().nth(ri).unwrap().to_owned()
+    };
+    assert_eq!(cell("overall"), "0.7708", "{text}");
+    assert_eq!(cell("Human"), "0.7708", "{text}");
+    assert_eq!(cell("Cup"), "0.7708", "{text}");
     let out = d.path().join("out");
     let written = output::write_outputs(&r, &info(), &out).unwrap();
     assert_eq!(written.len(), 4);
@@ -248,4 +261,54 @@ fn halves_split_every_category_by_id() {
         runner::halves(&[(1, s(0.1)), (2, s(0.2)), (21, s(0.3))]),
         None
     );
+}
+
+#[test]
+fn bench_psb_runs_on_the_distributed_archive_layout() {
+    // `data/off/<id>.off` and `data/seg/Benchmark/<id>/<id>_<k>.seg`, from two committed
+    // fixtures (the stick figure as a Human, the mug as a Cup) with their ground truth as the
+    // one human segmentation.
+    let d = tempfile::tempdir().unwrap();
+    let data = d.path().join("data");
+    for (id, name) in [(1, "stick"), (21, "mug")] {
+        let seg = data.join(format!("seg/Benchmark/{id}"));
+        std::fs::create_dir_all(&seg).unwrap();
+        std::fs::create_dir_all(data.join("off")).unwrap();
+        std::fs::copy(
+            test_meshes::fixture(&format!("{name}.off")),
+            data.join(format!("off/{id}.off")),
+        )
+        .unwrap();
+        std::fs::copy(
+            test_meshes::fixture(&format!("{name}.seg")),
+            seg.join(format!("{id}_0.seg")),
+        )
+        .unwrap();
+    }
+    // The whole command, as `cargo xtask bench-psb --data DIR --baseline none` runs it.
+    let out = d.path().join("out");
+    super::run(super::Args {
+        data: Some(d.path().to_path_buf()),
+        segs: None,
+        baseline: Some(super::Baseline::None),
+        preset: None,
+        without: Vec::new(),
+        out: Some(out.clone()),
+        models: None,
+        name: None,
+        quiet: true,
+        no_report: true,
+    })
+    .unwrap();
+    let summary: Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    assert_eq!(summary["models"], 2);
+    assert_eq!(summary["categories"]["Human"]["models"], 1);
+    assert_eq!(summary["categories"]["Cup"]["models"], 1);
+    // Each model was scored against its ground truth: one segment is not the stick figure's
+    // or the mug's parts, so both RI errors are above 0.
+    for id in ["1", "21"] {
+        let ri = summary["per_model"][id]["ri"].as_f64().unwrap();
+        assert!(ri > 0.0 && ri < 1.0, "model {id}: {ri}");
+    }
 }
