@@ -65,8 +65,10 @@ fn fixtures_match_their_ground_truth() {
     assert!(bad.is_empty(), "RI error >= 0.05 on {bad:?}");
 }
 
-/// What is met of the target: every fixture under 0.05 except starfish-coarse, which is
-/// under 0.08.
+/// What is met of the target: every fixture under 0.05 except starfish-coarse (0.078 when
+/// this was written). Its bound of 0.08 is a regression guard, not a target (settled in issue
+/// 17: the coarse facets smear the crease the refinement follows, see above); the fixture
+/// nearest to its bound of 0.05 is stick-coarse (0.048), the next to break.
 #[test]
 fn every_fixture_but_the_coarse_starfish_matches() {
     let bad = over_bound(|name| {
@@ -124,6 +126,12 @@ fn boundaries_components_and_partless_meshes_segment() {
             assert!(seg.labels.iter().all(|&l| l < seg.num_labels), "{name}");
         }
     }
+    // The open cup (a mesh with a boundary) is the mug's body and handle, as well as the mug
+    // (measured 0.0041; the bound is every fixture's, 0.05).
+    let (e, n) = ri_error("open-cup", &Params::DEFAULT);
+    eprintln!("open-cup RI error {e:.4} labels {n}");
+    assert_eq!(n, 2, "open-cup: body and handle");
+    assert!(e < 0.05, "open-cup RI error {e:.4}");
     // A sphere has no salient part.
     let dir = fixtures();
     let sphere = read_mesh(dir.join("sphere.off")).unwrap();
@@ -134,7 +142,11 @@ fn boundaries_components_and_partless_meshes_segment() {
     let truth = read_seg(dir.join("two-starfish.seg"), Some(two.num_faces())).unwrap();
     let seg = segment(&two, &Params::DEFAULT).unwrap();
     let e = benchmark_eval::rand_index(&seg.labels, &truth).unwrap();
-    assert!(e < 0.1, "two-starfish RI error {e:.3}");
+    eprintln!("two-starfish RI error {e:.4} labels {}", seg.num_labels);
+    // Each starfish alone scores under 0.05 (above); two of them side by side as well as one
+    // (measured 0.0185).
+    assert_eq!(seg.num_labels, 12, "two bodies and ten arms");
+    assert!(e < 0.05, "two-starfish RI error {e:.4}");
 }
 
 #[test]

@@ -48,6 +48,18 @@ fn a_boundary_moved_off_the_crease_comes_back() {
     let (from_moved, from_truth) = (refine(&moved, "moved"), refine(&truth, "truth"));
     let before = differ(&moved, &from_truth);
     let after = differ(&from_moved, &from_truth);
+    // The refinement keeps the ground truth's parts where they are, up to the creases: few
+    // faces change from it (measured 205 of 4,176; a refinement that drops or merges parts
+    // changes thousands).
+    let kept = differ(&truth, &from_truth);
+    let parts = truth.iter().filter(|&&l| l != 0).count();
+    eprintln!(
+        "{before} faces moved, {after} apart after, {kept} of {parts} part faces changed from the truth"
+    );
+    assert!(kept * 10 < parts, "{kept} of {parts} part faces changed");
+    for label in 0..=*truth.iter().max().unwrap() {
+        assert!(from_moved.contains(&label), "label {label} lost");
+    }
     assert!(before > 200, "{before}");
     assert!(
         after * 3 < before,

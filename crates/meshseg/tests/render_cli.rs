@@ -74,14 +74,30 @@ fn render_writes_a_png_and_names_bad_files() {
     );
     let img = RgbImage::from_png(&std::fs::read(&out).unwrap()).unwrap();
     assert_eq!((img.width(), img.height()), (120, 80));
-    let blue = meshseg::mesh::palette::label_color(1);
-    let has_blue = (0..80).any(|y| {
-        (0..120).any(|x| {
-            let c = img.get(x, y).unwrap();
-            u16::from(c[2]) > u16::from(c[0]) + 60 && blue[2] > blue[0]
-        })
-    });
-    assert!(has_blue, "label 1 is drawn in the palette's blue");
+    // Both labels are drawn, each in a shade of its palette colour (the renderer's flat
+    // shading scales the colour by 0.3 to 1: mesh-render's `is_shade_of` test).
+    let is_shade_of = |c: [u8; 3], base: [u8; 3]| {
+        let s = f64::from(c[0].max(c[1]).max(c[2])) / f64::from(base[0].max(base[1]).max(base[2]));
+        (0.3..=1.01).contains(&s)
+            && c.iter()
+                .zip(base)
+                .all(|(&ch, b)| (f64::from(ch) - f64::from(b) * s).abs() <= 2.0)
+    };
+    let count = |base: [u8; 3]| {
+        (0..80)
+            .flat_map(|y| (0..120).map(move |x| (x, y)))
+            .filter(|&(x, y)| {
+                let c = img.get(x, y).unwrap();
+                c != [255, 255, 255] && is_shade_of(c, base)
+            })
+            .count()
+    };
+    let palette = meshseg::mesh::palette::label_color;
+    let (body, part) = (count(palette(0)), count(palette(1)));
+    assert!(
+        body > 100 && part > 100,
+        "{body} body pixels, {part} part pixels"
+    );
 
     // Wrong label count: the error names the .seg file and nothing is written.
     let bad = write(dir.path(), "bad.seg", "0\n1\n");

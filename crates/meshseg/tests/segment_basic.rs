@@ -56,10 +56,25 @@ fn two_components_and_open_meshes_segment() {
     p.extend(p2);
     f.extend(f2.iter().map(|t| [t[0] + n, t[1] + n, t[2] + n]));
     let m = TriMesh::new(p.clone(), f.clone()).unwrap();
+    // Faces of the first cylinder come first; the middle ring of each is its body.
+    let first = 24 * 24 * 2 + 2 * 24;
+    let (body_a, body_b) = (2 * 24 * 12, first + 2 * 16 * 6);
     for params in [Params::PAPER, Params::DEFAULT] {
         let a = segment(&m, &params).unwrap();
         assert_eq!(a.labels.len(), m.num_faces());
         assert!(a.labels.iter().all(|&l| l < a.num_labels));
+        // Separate objects are separate segments: the first one's body is 0, the second's has
+        // a label of its own, and no label is shared between the two.
+        assert_eq!(a.labels[body_a], 0);
+        assert_ne!(a.labels[body_b], 0);
+        let labels_of = |r: std::ops::Range<usize>| {
+            a.labels[r]
+                .iter()
+                .copied()
+                .collect::<std::collections::BTreeSet<u32>>()
+        };
+        let (la, lb) = (labels_of(0..first), labels_of(first..m.num_faces()));
+        assert!(la.is_disjoint(&lb), "{la:?} and {lb:?}");
         let b = segment(&m, &params).unwrap();
         assert_eq!(a.labels, b.labels, "deterministic");
     }
