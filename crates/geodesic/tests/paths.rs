@@ -53,6 +53,10 @@ fn check_path(m: &TriMesh, t: &Topology, d: &[f64], from: VertexId, path: &geode
     assert_eq!(path.positions().len(), pts.len());
 }
 
+/// How many of `sphere_paths_follow_great_circles`' 39 paths start between 0.3 and 0.8 π from
+/// the source: 28 on the icosphere of level 4 (counted from the vertex positions alone).
+const CHECKED_PATHS: usize = 28;
+
 #[test]
 fn sphere_paths_follow_great_circles() {
     let m = icosphere(4);
@@ -62,6 +66,7 @@ fn sphere_paths_follow_great_circles() {
     let d = fmm(&m, &t, &[src]);
     let mut worst_off: f64 = 0.0;
     let mut worst_len: f64 = 0.0;
+    let mut checked = 0;
     for k in 1..40 {
         let from = VertexId(k * 61);
         let f = m.position(from);
@@ -82,8 +87,14 @@ fn sphere_paths_follow_great_circles() {
             .fold(0.0, f64::max);
         worst_off = worst_off.max(off);
         worst_len = worst_len.max((path.length() - gc).abs() / gc);
+        checked += 1;
     }
-    eprintln!("great-circle plane offset {worst_off:.4}, length error {worst_len:.4}");
+    eprintln!(
+        "{checked} paths: great-circle plane offset {worst_off:.4}, length error {worst_len:.4}"
+    );
+    // The bounds below say something only if the paths were traced: all CHECKED_PATHS of
+    // them.
+    assert_eq!(checked, CHECKED_PATHS, "paths checked");
     // Edge length at this resolution is about 0.06: paths stay within a third of it of the
     // great circle (measured 0.009), and their length within 0.1 % (measured 0.06 %).
     assert!(worst_off < 0.02, "{worst_off}");

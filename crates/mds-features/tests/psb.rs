@@ -23,5 +23,7 @@ fn pliers_have_four_ends() {
         assert_eq!(f.points.len(), 4, "plier {id}: {:?}", f.vertices());
         checked += 1;
     }
-    eprintln!("checked {checked} pliers");
+    // The development half holds the first 10 pliers (201-210), the whole benchmark 20: a
+    // folder where none of them is found must not pass.
+    assert!(checked >= 10, "only {checked} pliers in {}", dir.display());
 }
