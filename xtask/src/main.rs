@@ -9,6 +9,7 @@ mod features;
 mod fixtures;
 mod golden;
 mod report;
+mod scale;
 
 /// meshseg developer tasks.
 #[derive(Parser)]
@@ -33,6 +34,9 @@ enum Command {
     /// Regenerate the golden preview images of `crates/mesh-render/tests/golden/`
     /// (`--check`: fail if they are stale).
     Golden(golden::Args),
+    /// The midpoint-subdivision series of a mesh, each level segmented by the release binary:
+    /// wall time, peak memory and Rand Index error against level 0, as a table and an SVG.
+    Scale(scale::Args),
 }
 
 fn main() -> Result<()> {
@@ -42,5 +46,6 @@ fn main() -> Result<()> {
         Command::BenchPsb(a) => bench_psb::run(a),
         Command::Fixtures(a) => fixtures::run(a),
         Command::Golden(a) => golden::run(a),
+        Command::Scale(a) => scale::run(a),
     }
 }
