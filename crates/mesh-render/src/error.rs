@@ -63,4 +63,8 @@ pub enum RenderError {
         /// The PNG bit depth.
         depth: png::BitDepth,
     },
+
+    /// The SVG document does not parse.
+    #[error("SVG: {0}")]
+    Svg(#[from] resvg::usvg::Error),
 }

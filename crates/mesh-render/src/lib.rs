@@ -49,9 +49,19 @@
 //! triangle coverage from integer edge functions on a 1/256-pixel grid: the same input gives
 //! the same pixels, and [`RgbImage::write_png`] the same bytes for a given `png` version.
 //!
+//! ## Also here
+//! - [`svg_to_image`]: an SVG document (charts with titles, ticks and legends) drawn to an
+//!   [`RgbImage`] with `resvg` and the bundled DejaVu Sans, so a PNG says what the SVG says.
+//! - [`viewer_html`]: an interactive 3D page of a segmented mesh (three.js, bundled; orbit,
+//!   zoom, segmentations side by side, overlay layers switched on and off), see [`ViewerPage`].
+//!
 //! ## Dependencies
 //! - `png`: the reference pure-Rust PNG codec (used by the `image` crate), small and without
 //!   system libraries; only encoding and decoding are needed here.
+//! - `resvg` (with `usvg`, `tiny-skia`, `fontdb`; only its `text` feature): the maintained
+//!   pure-Rust SVG renderer with the widest static-SVG support; drawing text ourselves would
+//!   mean a font rasteriser and shaping.
+//! - `serde`, `serde_json`, `base64`: the viewer page's inline data.
 //! - `mesh-core`: the mesh type and the shared segment palette.
 //!
 //! Speed: a median benchmark mesh (18k faces) at 512x512 renders in a few milliseconds (see
@@ -60,6 +70,8 @@
 mod error;
 mod image;
 mod raster;
+mod svg;
+mod viewer;
 
 use mesh_core::palette::label_color;
 use mesh_core::{DVec3, TriMesh};
@@ -67,6 +79,11 @@ use mesh_core::{DVec3, TriMesh};
 pub use error::RenderError;
 pub use image::RgbImage;
 use raster::Rect;
+pub use svg::{FONT_FAMILY, svg_to_image};
+pub use viewer::{
+    VIEWER_SCRIPT, VIEWER_SCRIPT_NAME, ViewerLayer, ViewerPage, ViewerPane, ViewerScript,
+    viewer_html,
+};
 
 /// The body colour used when no labels are given (the palette's label 0).
 pub fn body_color() -> [u8; 3] {

@@ -1,0 +1,269 @@
+// The 3D view of a segmented mesh, for the pages that mesh-render's `viewer_html` writes.
+//
+// Built by build.sh into one classic script (an IIFE, no ES modules) so that a page opened from
+// file:// works offline: Chromium refuses module imports and fetch() of local files there. The
+// page carries its data as JSON in <script type="application/json" id="meshseg-data"> (the
+// format is documented in mesh-render's src/viewer.rs) and calls MeshsegViewer.start().
+//
+// One canvas, one camera and one OrbitControls; each pane (our segmentation, the human one) is
+// drawn into its own viewport with the same camera, so both turn together. After the first
+// frame the page reads its pixels back (preserveDrawingBuffer) and writes the result into
+// <body data-viewer-status="ok|error: ..." data-drawn-pixels="N">, for tests and for people.
+
+import {
+  AmbientLight,
+  BufferAttribute,
+  BufferGeometry,
+  Color,
+  DataTexture,
+  DirectionalLight,
+  DoubleSide,
+  Group,
+  Line,
+  LineBasicMaterial,
+  LineLoop,
+  Mesh,
+  MeshLambertMaterial,
+  PerspectiveCamera,
+  Points,
+  PointsMaterial,
+  RGBAFormat,
+  SRGBColorSpace,
+  Scene,
+  Vector3,
+  WebGLRenderer,
+} from "three";
+import { OrbitControls } from "three/addons/controls/OrbitControls.js";
+
+function setStatus(s) {
+  document.body.setAttribute("data-viewer-status", s);
+  const el = document.getElementById("meshseg-status");
+  if (el) el.textContent = s === "ok" ? "" : s;
+}
+
+window.addEventListener("error", (e) => setStatus("error: " + (e.message || e)));
+
+function bytes(b64) {
+  const s = atob(b64);
+  const out = new Uint8Array(s.length);
+  for (let i = 0; i < s.length; i++) out[i] = s.charCodeAt(i);
+  return out;
+}
+
+// Little-endian typed arrays from base64 ("u8", "u16", "u32").
+function typed(b64, type) {
+  const b = bytes(b64);
+  const dv = new DataView(b.buffer);
+  if (type === "u8") return b;
+  if (type === "u16") {
+    const a = new Uint16Array(b.length / 2);
+    for (let i = 0; i < a.length; i++) a[i] = dv.getUint16(2 * i, true);
+    return a;
+  }
+  if (type === "u32") {
+    const a = new Uint32Array(b.length / 4);
+    for (let i = 0; i < a.length; i++) a[i] = dv.getUint32(4 * i, true);
+    return a;
+  }
+  throw new Error("unknown array type " + type);
+}
+
+// Vertex positions from u16 quantised over the bounding box.
+function positions(p) {
+  const q = typed(p.data, "u16");
+  const out = new Float32Array(q.length);
+  for (let i = 0; i < q.length; i++) {
+    const k = i % 3;
+    out[i] = p.min[k] + (q[i] / 65535) * (p.max[k] - p.min[k]);
+  }
+  return out;
+}
+
+// Palette colours are sRGB bytes; three.js works in linear light and converts on output.
+function rgb(c) {
+  return new Color().setRGB(c[0] / 255, c[1] / 255, c[2] / 255, SRGBColorSpace);
+}
+
+// A round dot for point sprites (alpha-tested disc).
+let dotTexture = null;
+function dot() {
+  if (dotTexture) return dotTexture;
+  const n = 64;
+  const a = new Uint8Array(n * n * 4);
+  for (let y = 0; y < n; y++) {
+    for (let x = 0; x < n; x++) {
+      const r = Math.hypot(x + 0.5 - n / 2, y + 0.5 - n / 2) / (n / 2);
+      const i = 4 * (y * n + x);
+      const ring = r > 0.75 && r <= 1;
+      a[i] = a[i + 1] = a[i + 2] = ring ? 0 : 255; // the material's colour inside, dark ring
+      a[i + 3] = r <= 1 ? 255 : 0;
+    }
+  }
+  dotTexture = new DataTexture(a, n, n, RGBAFormat);
+  dotTexture.needsUpdate = true;
+  return dotTexture;
+}
+
+// One scene per pane: the mesh coloured per face by the pane's labels, and its layers.
+function paneScene(data, pos, index, pane) {
+  const faces = index.length / 3;
+  const labels = pane.labels ? typed(pane.labels.data, pane.labels.type) : null;
+  const lin = pane.colors.map((c) => {
+    const l = rgb(c);
+    return [l.r, l.g, l.b];
+  });
+  // Flat colours per face need unshared corners.
+  const p = new Float32Array(faces * 9);
+  const col = new Float32Array(faces * 9);
+  for (let f = 0; f < faces; f++) {
+    const c = lin[labels ? labels[f] : 0] || lin[0];
+    for (let j = 0; j < 3; j++) {
+      const v = index[3 * f + j];
+      for (let k = 0; k < 3; k++) {
+        p[9 * f + 3 * j + k] = pos[3 * v + k];
+        col[9 * f + 3 * j + k] = c[k];
+      }
+    }
+  }
+  const geo = new BufferGeometry();
+  geo.setAttribute("position", new BufferAttribute(p, 3));
+  geo.setAttribute("color", new BufferAttribute(col, 3));
+  geo.computeVertexNormals();
+  const mat = new MeshLambertMaterial({
+    vertexColors: true,
+    side: DoubleSide,
+    polygonOffset: true,
+    polygonOffsetFactor: 1,
+    polygonOffsetUnits: 1,
+  });
+  const scene = new Scene();
+  scene.background = rgb(data.background);
+  scene.add(new Mesh(geo, mat));
+  scene.add(new AmbientLight(0xffffff, 0.9));
+  const layers = {};
+  for (const layer of pane.layers || []) {
+    const g = new Group();
+    for (const pl of layer.polylines) {
+      const lg = new BufferGeometry();
+      lg.setAttribute("position", new BufferAttribute(new Float32Array(pl.points.flat()), 3));
+      const lm = new LineBasicMaterial({ color: rgb(pl.color) });
+      g.add(pl.closed ? new LineLoop(lg, lm) : new Line(lg, lm));
+    }
+    if (layer.points.length > 0) {
+      // One Points object per colour and size.
+      const by = new Map();
+      for (const pt of layer.points) {
+        const key = pt.color.join(",") + "/" + pt.radius;
+        if (!by.has(key)) by.set(key, { color: pt.color, radius: pt.radius, xyz: [] });
+        by.get(key).xyz.push(...pt.position);
+      }
+      for (const b of by.values()) {
+        const pg = new BufferGeometry();
+        pg.setAttribute("position", new BufferAttribute(new Float32Array(b.xyz), 3));
+        const pm = new PointsMaterial({
+          color: rgb(b.color),
+          size: 2 * b.radius * window.devicePixelRatio,
+          sizeAttenuation: false,
+          map: dot(),
+          alphaTest: 0.5,
+        });
+        g.add(new Points(pg, pm));
+      }
+    }
+    g.visible = layer.visible !== false;
+    scene.add(g);
+    layers[layer.name] = g;
+  }
+  return { scene, layers };
+}
+
+function start() {
+  const data = JSON.parse(document.getElementById("meshseg-data").textContent);
+  const pos = positions(data.positions);
+  const index = typed(data.index.data, data.index.type);
+  const canvas = document.getElementById("meshseg-canvas");
+  const renderer = new WebGLRenderer({ canvas, antialias: true, preserveDrawingBuffer: true });
+  renderer.setPixelRatio(window.devicePixelRatio);
+  renderer.setScissorTest(true);
+  const panes = data.panes.map((pane) => paneScene(data, pos, index, pane));
+
+  // Camera: looks at the bounding-box centre along the page's front axis, its up axis up.
+  const min = new Vector3(...data.positions.min);
+  const max = new Vector3(...data.positions.max);
+  const centre = min.clone().add(max).multiplyScalar(0.5);
+  const radius = Math.max(max.distanceTo(min) / 2, 1e-9);
+  const camera = new PerspectiveCamera(30, 1, radius / 100, radius * 100);
+  camera.up.set(...data.up);
+  const dist = radius / Math.sin(((30 / 2) * Math.PI) / 180);
+  camera.position.copy(centre).add(new Vector3(...data.front).multiplyScalar(dist * 1.05));
+  camera.lookAt(centre);
+  const light = new DirectionalLight(0xffffff, 2.2);
+  light.position.set(-0.4, 0.6, 1.0);
+  camera.add(light);
+  // Light from the upper left in front, in camera space, wherever the camera turns.
+  camera.add(light.target);
+  light.target.position.set(0, 0, -1);
+
+  const controls = new OrbitControls(camera, canvas);
+  controls.target.copy(centre);
+  controls.update();
+
+  function draw() {
+    const w = canvas.clientWidth;
+    const h = canvas.clientHeight;
+    if (canvas.width !== Math.floor(w * renderer.getPixelRatio())) renderer.setSize(w, h, false);
+    const n = panes.length;
+    const pw = Math.floor(w / n);
+    camera.aspect = pw / Math.max(h, 1);
+    camera.updateProjectionMatrix();
+    panes.forEach((p, i) => {
+      // A camera can belong to one parent only: hand it (and its light) to this pane's scene.
+      p.scene.add(camera);
+      renderer.setViewport(i * pw, 0, pw, h);
+      renderer.setScissor(i * pw, 0, pw, h);
+      renderer.render(p.scene, camera);
+    });
+  }
+  controls.addEventListener("change", draw);
+  window.addEventListener("resize", draw);
+
+  for (const box of document.querySelectorAll("input[data-layer]")) {
+    const name = box.getAttribute("data-layer");
+    box.addEventListener("change", () => {
+      for (const p of panes) if (p.layers[name]) p.layers[name].visible = box.checked;
+      draw();
+    });
+  }
+  const reset = document.getElementById("meshseg-reset");
+  if (reset) reset.addEventListener("click", () => { controls.reset(); draw(); });
+  controls.saveState();
+
+  draw();
+  // Count the pixels that differ from the background (the check that something was drawn).
+  const gl = renderer.getContext();
+  const W = gl.drawingBufferWidth;
+  const H = gl.drawingBufferHeight;
+  const px = new Uint8Array(W * H * 4);
+  gl.readPixels(0, 0, W, H, gl.RGBA, gl.UNSIGNED_BYTE, px);
+  const bg = data.background;
+  let drawn = 0;
+  for (let i = 0; i < px.length; i += 4) {
+    if (Math.abs(px[i] - bg[0]) + Math.abs(px[i + 1] - bg[1]) + Math.abs(px[i + 2] - bg[2]) > 12) drawn++;
+  }
+  document.body.setAttribute("data-drawn-pixels", String(drawn));
+  document.body.setAttribute("data-canvas-size", `${canvas.clientWidth}x${canvas.clientHeight} ${W}x${H}`);
+  if (!document.body.getAttribute("data-viewer-status")) {
+    setStatus(drawn > 0 ? "ok" : "error: nothing drawn");
+  }
+}
+
+window.MeshsegViewer = {
+  start() {
+    try {
+      start();
+    } catch (e) {
+      setStatus("error: " + (e && e.message ? e.message : e));
+      throw e;
+    }
+  },
+};
