@@ -155,6 +155,25 @@ fn plot_marks_threshold_and_boundary() {
     let has_green =
         (0..img.height()).any(|y| (0..img.width()).any(|x| img.get(x, y) == Some(green)));
     assert!(has_green, "the boundary line is drawn");
+    // The PNG has the SVG's words: the title (rgb(60,60,60), 15 px, centred on y = 24) draws
+    // dark pixels in its band and nowhere above it, and the right panel's label
+    // "R_k (eq. 3)" (orange, centred over the panel at y = 84) is there too.
+    let count = |x0: u32, x1: u32, y0: u32, y1: u32, f: &dyn Fn([u8; 3]) -> bool| {
+        (y0..y1)
+            .flat_map(|y| (x0..x1).map(move |x| (x, y)))
+            .filter(|&(x, y)| f(img.get(x, y).unwrap()))
+            .count()
+    };
+    let title_ink = |c: [u8; 3]| c.iter().all(|&v| (50..=75).contains(&v));
+    let title = count(200, 760, 10, 30, &title_ink);
+    assert!(
+        title > 150,
+        "{title} title-coloured pixels in the title band"
+    );
+    assert_eq!(count(0, 960, 0, 8, &|c| c != [255; 3]), 0, "nothing above");
+    let orange = |c: [u8; 3]| c[0] > 200 && c[1] > 90 && c[1] < 170 && c[2] < 90;
+    let label = count(700, 790, 72, 90, &orange);
+    assert!(label > 20, "{label} orange pixels of the R_k label");
 
     let st = run("plot", &[&explain, &"-o", &dir.path().join("e.txt")]);
     assert_fails_with(&st, &[]);

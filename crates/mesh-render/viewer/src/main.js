@@ -194,7 +194,11 @@ function start() {
   const radius = Math.max(max.distanceTo(min) / 2, 1e-9);
   const camera = new PerspectiveCamera(30, 1, radius / 100, radius * 100);
   camera.up.set(...data.up);
-  const dist = radius / Math.sin(((30 / 2) * Math.PI) / 180);
+  // Far enough that the bounding sphere fits the narrower of the pane's two angles of view.
+  const aspect = Math.floor(canvas.clientWidth / panes.length) / Math.max(canvas.clientHeight, 1);
+  const half = (15 * Math.PI) / 180;
+  const narrow = Math.min(half, Math.atan(Math.tan(half) * aspect));
+  const dist = radius / Math.sin(narrow);
   camera.position.copy(centre).add(new Vector3(...data.front).multiplyScalar(dist * 1.05));
   camera.lookAt(centre);
   const light = new DirectionalLight(0xffffff, 2.2);
@@ -211,7 +215,10 @@ function start() {
   function draw() {
     const w = canvas.clientWidth;
     const h = canvas.clientHeight;
-    if (canvas.width !== Math.floor(w * renderer.getPixelRatio())) renderer.setSize(w, h, false);
+    const r = renderer.getPixelRatio();
+    if (canvas.width !== Math.floor(w * r) || canvas.height !== Math.floor(h * r)) {
+      renderer.setSize(w, h, false);
+    }
     const n = panes.length;
     const pw = Math.floor(w / n);
     camera.aspect = pw / Math.max(h, 1);

@@ -2,8 +2,9 @@
 //! path of a `meshseg segment --explain` file, with the threshold and the chosen boundary
 //! marked (the paper's Fig. 6 (b) and (d)).
 //!
-//! SVG output has titles, axis ticks and labels. PNG output draws the same charts without text
-//! (text would need a font; none is shipped), for quick looks.
+//! SVG output has titles, axis ticks and labels. PNG output is that SVG drawn by
+//! `mesh_render::svg_to_image` (resvg, with the DejaVu Sans bundled in mesh-render), so both
+//! say the same.
 
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -18,7 +19,7 @@ use meshseg::render::RgbImage;
 pub struct Args {
     /// The JSON written by `meshseg segment --explain`.
     explain: PathBuf,
-    /// Output file: .svg (with text) or .png (charts only, no text).
+    /// Output file: .svg, or .png (the same picture as pixels).
     #[arg(short, long)]
     output: PathBuf,
 }
@@ -45,7 +46,7 @@ pub fn run(args: Args) -> Result<()> {
             write_atomic(&args.output, |w| w.write_all(svg.as_bytes()))?;
         }
         Some("png") => {
-            let img = plot_png(&explain);
+            let img = plot_png(&explain)?;
             write_atomic(&args.output, |w| {
                 img.write_png(w).map_err(std::io::Error::other)
             })?;
@@ -69,7 +70,7 @@ const AXIS: Rgb = [60, 60, 60];
 const GRID: Rgb = [225, 225, 225];
 const CLIPPED: Rgb = [140, 20, 20];
 
-/// Drawing primitives shared by the SVG and PNG outputs.
+/// Drawing primitives of the SVG output.
 trait Canvas {
     fn polyline(&mut self, pts: &[[f64; 2]], color: Rgb, width: f64, dashed: bool);
     fn dot(&mut self, c: [f64; 2], r: f64, color: Rgb);
@@ -119,43 +120,6 @@ impl Canvas for Svg {
     }
 }
 
-struct Raster(RgbImage);
-
-impl Canvas for Raster {
-    fn polyline(&mut self, pts: &[[f64; 2]], c: Rgb, width: f64, dashed: bool) {
-        for s in pts.windows(2) {
-            if !dashed {
-                self.0.draw_line(s[0], s[1], width, c);
-                continue;
-            }
-            let len = (s[1][0] - s[0][0]).hypot(s[1][1] - s[0][1]);
-            let n = (len / 9.0).ceil().max(1.0) as usize;
-            for i in 0..n {
-                let t0 = i as f64 / n as f64;
-                let t1 = (t0 + 5.0 / 9.0 / n as f64).min(1.0);
-                let at = |t: f64| {
-                    [
-                        s[0][0] + (s[1][0] - s[0][0]) * t,
-                        s[0][1] + (s[1][1] - s[0][1]) * t,
-                    ]
-                };
-                self.0.draw_line(at(t0), at(t1), width, c);
-            }
-        }
-    }
-    fn dot(&mut self, q: [f64; 2], r: f64, c: Rgb) {
-        let r = r.max(1.0);
-        self.0.fill_rect(
-            (q[0] - r).round() as i64,
-            (q[1] - r).round() as i64,
-            (q[0] + r).round() as i64,
-            (q[1] + r).round() as i64,
-            c,
-        );
-    }
-    fn text(&mut self, _: [f64; 2], _: &str, _: f64, _: &str, _: Rgb) {}
-}
-
 fn xml_escape(s: &str) -> String {
     s.replace('&', "&amp;")
         .replace('<', "&lt;")
@@ -184,15 +148,13 @@ pub fn plot_svg(e: &Explain) -> String {
     svg.0
 }
 
-/// The plot as an image (no text).
-pub fn plot_png(e: &Explain) -> RgbImage {
-    let mut r = Raster(RgbImage::new(
-        WIDTH as u32,
-        page_height(e) as u32,
+/// The plot as an image: the SVG drawn by resvg with mesh-render's bundled font.
+pub fn plot_png(e: &Explain) -> Result<RgbImage> {
+    Ok(meshseg::render::svg_to_image(
+        &plot_svg(e),
+        1.0,
         [255, 255, 255],
-    ));
-    draw(&mut r, e);
-    r.0
+    )?)
 }
 
 fn draw(c: &mut dyn Canvas, e: &Explain) {

@@ -152,3 +152,55 @@ fn overlay_of(e: &Explain, tile: f64) -> Overlay {
     }
     o
 }
+
+/// Writes the interactive 3D page of `meshseg segment --html` atomically: ours (with the
+/// explain file's feature points, cut contours and, hidden at first, marching paths) and, if
+/// given, a reference segmentation beside it; the viewer script inline, so the page is one
+/// file that works offline.
+pub fn write_html(
+    mesh: &TriMesh,
+    labels: &[u32],
+    reference: Option<(&str, &[u32])>,
+    explain: Option<&Explain>,
+    title: &str,
+    output: &Path,
+) -> Result<()> {
+    use meshseg::render::{ViewerLayer, ViewerPage, ViewerPane, viewer_html};
+    let mut ours = ViewerPane::new("ours", Some(labels));
+    if let Some(e) = explain {
+        let v = |p: &[f64; 3]| DVec3::from_array(*p);
+        let mut features = ViewerLayer::new("feature points");
+        features.points = e
+            .features
+            .iter()
+            .map(|f| OverlayPoint::new(v(&f.position), [220, 30, 30]).with_radius(5.0))
+            .collect();
+        let mut contours = ViewerLayer::new("cut contours");
+        let mut paths = ViewerLayer::new("marching paths").with_visible(false);
+        for path in &e.paths {
+            if !path.contour.is_empty() {
+                contours.polylines.push(
+                    OverlayPolyline::new(path.contour.iter().map(v).collect(), [20, 20, 20])
+                        .with_closed(path.contour_closed.unwrap_or(true)),
+                );
+            }
+            if path.points.len() > 1 {
+                paths.polylines.push(OverlayPolyline::new(
+                    path.points.iter().map(v).collect(),
+                    [90, 90, 90],
+                ));
+            }
+        }
+        ours = ours
+            .with_layer(features)
+            .with_layer(contours)
+            .with_layer(paths);
+    }
+    let mut page = ViewerPage::new(title, mesh).with_pane(ours);
+    if let Some((name, r)) = reference {
+        page = page.with_pane(ViewerPane::new(name, Some(r)));
+    }
+    let html = viewer_html(&page)?;
+    write_atomic(output, |w| w.write_all(html.as_bytes()))?;
+    Ok(())
+}

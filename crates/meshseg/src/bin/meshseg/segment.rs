@@ -6,7 +6,7 @@ use std::time::Instant;
 use anyhow::{Context, Result, bail};
 use meshseg::explain::Explain;
 use meshseg::mesh::io::write_mesh_with_labels;
-use meshseg::mesh::{TriMesh, read_mesh, write_mesh, write_seg};
+use meshseg::mesh::{TriMesh, read_mesh, read_seg, write_mesh, write_seg};
 use meshseg::{Extension, Params, segment};
 
 /// A parameter preset.
@@ -115,6 +115,13 @@ pub struct Args {
     /// 512x512, feature points and cut contours drawn).
     #[arg(long, value_name = "OUT.png")]
     png: Option<PathBuf>,
+    /// Also write an interactive 3D view (one HTML file that works offline: orbit, zoom, one
+    /// colour per segment, feature points and cut contours switched on and off).
+    #[arg(long, value_name = "OUT.html")]
+    html: Option<PathBuf>,
+    /// A reference segmentation (.seg, e.g. a human one) shown beside ours in `--html`.
+    #[arg(long, value_name = "SEG", requires = "html")]
+    reference: Option<PathBuf>,
     /// Print a JSON summary on stdout instead of text.
     #[arg(long)]
     json: bool,
@@ -122,7 +129,7 @@ pub struct Args {
 
 pub fn run(args: Args) -> Result<()> {
     let t0 = Instant::now();
-    for out in [&args.output, &args.explain, &args.png]
+    for out in [&args.output, &args.explain, &args.png, &args.html]
         .into_iter()
         .flatten()
     {
@@ -142,6 +149,10 @@ pub fn run(args: Args) -> Result<()> {
     }
     let params = args.method.params()?;
     let mesh = read_mesh(&args.mesh)?;
+    let reference = match &args.reference {
+        Some(p) => Some(read_seg(p, Some(mesh.num_faces()))?),
+        None => None,
+    };
     eprintln!(
         "[{:6.2}s] read {} ({} vertices, {} faces)",
         t0.elapsed().as_secs_f64(),
@@ -195,7 +206,7 @@ pub fn run(args: Args) -> Result<()> {
         );
     }
     // The report, for `--explain` and for the preview's overlays.
-    let ex = (args.explain.is_some() || args.png.is_some()).then(|| {
+    let ex = (args.explain.is_some() || args.png.is_some() || args.html.is_some()).then(|| {
         explain_of(
             &seg,
             &args.mesh.display().to_string(),
@@ -217,6 +228,31 @@ pub fn run(args: Args) -> Result<()> {
             "[{:6.2}s] wrote {}",
             t0.elapsed().as_secs_f64(),
             png.display()
+        );
+    }
+    if let Some(html) = &args.html {
+        let reference = reference
+            .as_deref()
+            .zip(args.reference.as_ref())
+            .map(|(r, p)| {
+                (
+                    p.file_name()
+                        .map_or("reference".into(), |n| n.to_string_lossy()),
+                    r,
+                )
+            });
+        crate::render::write_html(
+            &mesh,
+            &seg.labels,
+            reference.as_ref().map(|(n, r)| (n.as_ref(), *r)),
+            ex.as_ref(),
+            &args.mesh.display().to_string(),
+            html,
+        )?;
+        eprintln!(
+            "[{:6.2}s] wrote {}",
+            t0.elapsed().as_secs_f64(),
+            html.display()
         );
     }
     let mut sizes = vec![0usize; seg.num_labels as usize];
