@@ -149,6 +149,10 @@ pub fn write_report(dir: &Path, report: &Report) -> Result<ReportStats> {
                 }
                 None => None,
             };
+            if m.result.is_some() || human.is_some() {
+                view_page(&mesh, m, &files.join(view_name(m.id)))
+                    .with_context(|| format!("model {}: 3D view", m.id))?;
+            }
             let n = done.fetch_add(1, Ordering::Relaxed) + 1;
             if n % 20 == 0 || n == total {
                 eprintln!("report: thumbnails of {n}/{total} models");
@@ -160,6 +164,10 @@ pub fn write_report(dir: &Path, report: &Report) -> Result<ReportStats> {
         .iter()
         .map(|(a, b)| usize::from(a.is_some()) + usize::from(b.is_some()))
         .sum();
+    // One copy of the 3D viewer beside report.html for all the models' view pages.
+    write_atomic(&dir.join(mesh_render::VIEWER_SCRIPT_NAME), |w| {
+        w.write_all(mesh_render::VIEWER_SCRIPT.as_bytes())
+    })?;
     let html = page(report, &thumbs);
     let path = dir.join("report.html");
     write_atomic(&path, |w| w.write_all(html.as_bytes()))?;
@@ -352,6 +360,33 @@ fn thumbnail(mesh: &TriMesh, labels: &[u32], path: &Path) -> Result<()> {
     Ok(())
 }
 
+/// File name of a model's 3D view page in [`FILES_DIR`].
+fn view_name(id: u32) -> String {
+    format!("{id}-view.html")
+}
+
+/// Writes a model's 3D view: the result and the human segmentation side by side, the shared
+/// viewer script from beside `report.html`.
+fn view_page(mesh: &TriMesh, m: &ModelEntry, path: &Path) -> Result<()> {
+    use mesh_render::{ViewerPage, ViewerPane, ViewerScript, viewer_html};
+    let human = match &m.human {
+        Some(seg) => Some(read_seg(seg, Some(mesh.num_faces()))?),
+        None => None,
+    };
+    let mut page = ViewerPage::new(format!("model {} ({})", m.id, m.category), mesh).with_script(
+        ViewerScript::Beside(format!("../{}", mesh_render::VIEWER_SCRIPT_NAME)),
+    );
+    if let Some(r) = &m.result {
+        page = page.with_pane(ViewerPane::new("result", Some(r)));
+    }
+    if let Some(h) = &human {
+        page = page.with_pane(ViewerPane::new("human", Some(h)));
+    }
+    let html = viewer_html(&page)?;
+    write_atomic(path, |w| w.write_all(html.as_bytes()))?;
+    Ok(())
+}
+
 fn esc(s: &str) -> String {
     s.replace('&', "&amp;")
         .replace('<', "&lt;")
@@ -503,7 +538,8 @@ fn page(r: &Report, thumbs: &[(Option<String>, Option<String>)]) -> String {
                     Some(s) => {
                         let _ = write!(
                             h,
-                            "<figure><img src=\"{}\" width=\"{}\" height=\"{}\" alt=\"model {} {cap}\"><figcaption>{cap}</figcaption></figure>",
+                            "<figure><a href=\"{FILES_DIR}/{}\" title=\"3D view\"><img src=\"{}\" width=\"{}\" height=\"{}\" alt=\"model {} {cap}\"></a><figcaption>{cap}</figcaption></figure>",
+                            view_name(m.id),
                             esc(s),
                             THUMB.0,
                             THUMB.1,
@@ -880,6 +916,9 @@ mod tests {
                 "--disable-component-update",
                 "--disable-sync",
                 "--virtual-time-budget=10000",
+                // WebGL for the 3D views without a GPU.
+                "--use-angle=swiftshader",
+                "--enable-unsafe-swiftshader",
             ])
             .arg(format!("--user-data-dir={}", profile.path().display()))
             .args(args)
@@ -932,6 +971,21 @@ mod tests {
             "the check script ran and saw 9 images"
         );
         assert!(dom.contains("data-images-broken=\"0\""), "no broken images");
+        // Every thumbnail links to a 3D view page, and a view draws.
+        let views: Vec<&str> = dom
+            .split("<a href=\"")
+            .skip(1)
+            .filter_map(|s| s.split('"').next())
+            .filter(|s| s.ends_with("-view.html"))
+            .collect();
+        assert_eq!(views.len(), 9, "one link per thumbnail");
+        assert!(views.iter().all(|v| dir.path().join(v).is_file()));
+        let view = format!("file://{}", dir.path().join(views[0]).display());
+        let vdom = run_chromium(&exe, &["--dump-dom".into()], &view);
+        assert!(
+            vdom.contains("data-viewer-status=\"ok\""),
+            "the 3D view drew: {vdom:.300}"
+        );
         let shot = dir.path().join("shot.png");
         run_chromium(
             &exe,

@@ -233,3 +233,26 @@ fn segment_explain_plots_and_png() {
         }
     }
 }
+
+/// `meshseg segment --html` writes one self-contained 3D view page (viewer inline), with the
+/// `--reference` segmentation beside ours and the explain layers' toggles; a reference of the
+/// wrong length is refused, naming the file, and no page is written.
+#[test]
+fn segment_html_writes_the_3d_view() {
+    let dir = tempfile::tempdir().unwrap();
+    let (mesh, seg) = write_box(dir.path());
+    let html = dir.path().join("box.html");
+    run_ok("segment", &[&mesh, &"--html", &html, &"--reference", &seg]);
+    let page = std::fs::read_to_string(&html).unwrap();
+    assert!(page.contains("id=\"meshseg-data\""));
+    assert!(page.contains(meshseg::render::VIEWER_SCRIPT), "viewer inline");
+    assert!(page.contains("<b>box.seg</b>"), "the reference pane");
+    assert!(page.contains("data-layer=\"feature points\""));
+    assert!(page.contains("data-layer=\"cut contours\""));
+
+    let bad = write(dir.path(), "bad.seg", "0\n1\n");
+    let html2 = dir.path().join("bad.html");
+    let st = run("segment", &[&mesh, &"--html", &html2, &"--reference", &bad]);
+    assert_fails_with(&st, &["bad.seg"]);
+    assert!(!html2.exists());
+}
