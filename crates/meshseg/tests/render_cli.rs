@@ -245,7 +245,10 @@ fn segment_html_writes_the_3d_view() {
     run_ok("segment", &[&mesh, &"--html", &html, &"--reference", &seg]);
     let page = std::fs::read_to_string(&html).unwrap();
     assert!(page.contains("id=\"meshseg-data\""));
-    assert!(page.contains(meshseg::render::VIEWER_SCRIPT), "viewer inline");
+    assert!(
+        page.contains(meshseg::render::VIEWER_SCRIPT),
+        "viewer inline"
+    );
     assert!(page.contains("<b>box.seg</b>"), "the reference pane");
     assert!(page.contains("data-layer=\"feature points\""));
     assert!(page.contains("data-layer=\"cut contours\""));
