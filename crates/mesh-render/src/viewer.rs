@@ -48,12 +48,15 @@
 //! face), `colors` (one RGB per label) and `layers` (points with colour and pixel radius,
 //! polylines with colour and closedness), and the camera frame `up` and `front`
 //! ([`crate::Orientation::Auto`]: the longest bounding-box axis up, as in the PNG previews).
-//! A benchmark mesh of 18k faces makes a page of about 270 kB.
+//! Measured: benchmark model 1 (4,706 vertices, 9,408 faces, ours and one human
+//! segmentation, via `meshseg segment --html`) makes a page of 826 kB with the viewer
+//! inline, so about 256 kB with [`ViewerScript::Beside`].
 //!
 //! ## Checking that it drew
 //! After the first frame the page reads its pixels back (`preserveDrawingBuffer`) and writes
 //! `data-viewer-status="ok"` (or `"error: …"`, also for script errors and a missing viewer
-//! script) and `data-drawn-pixels` (pixels that differ from the background) on `<body>`;
+//! script), `data-drawn-pixels` (pixels that differ from the background) and
+//! `data-canvas-size` (CSS and drawing-buffer sizes) on `<body>`;
 //! a headless browser's `--dump-dom` shows them.
 
 use base64::Engine as _;
