@@ -1,0 +1,216 @@
+"""meshseg: marching-plane mesh segmentation (Hong & Kim) on numpy arrays.
+
+The same method, parameters and labels as the ``meshseg`` command line: ``segment`` gives
+one ``int32`` label per face, 0 for the body and ``1..n`` for the salient parts, identical
+to the ``.seg`` file of ``meshseg segment`` (and ``meshseg batch``) on the same mesh.
+
+Meshes are ``(vertices, faces)`` pairs: an ``(n, 3)`` array of coordinates (any real dtype)
+and an ``(m, 3)`` array of vertex indices (any integer dtype), C or Fortran order. Every
+function that takes them also takes one object with ``.vertices`` and ``.faces`` (a
+``trimesh.Trimesh``, say) in their place.
+
+Errors: a bad array (shape, dtype, a face index out of range, a NaN or infinite
+coordinate, no faces) or a bad parameter raises ``ValueError`` with the command line's
+message; a file that cannot be read or written raises ``OSError``.
+
+The computing functions release the GIL, so threads segment meshes in parallel.
+``meshseg.ray.segment_dataset`` runs a whole dataset as Ray tasks.
+
+>>> import meshseg, trimesh
+>>> mesh = trimesh.load("mug.off", process=False)
+>>> labels = meshseg.segment(mesh)
+>>> int(labels.max()) + 1        # the body and the handle
+2
+"""
+
+from __future__ import annotations
+
+import os
+from typing import Any, Dict, Iterable, List, Optional, Sequence, Tuple, Union
+
+import numpy as np
+
+from . import _meshseg
+
+__version__: str = _meshseg.__version__
+
+PathLike = Union[str, "os.PathLike[str]"]
+
+#: The extensions of the default preset that ``without=`` can switch off (see the Rust
+#: docs of ``meshseg::Extension`` for what each does and what it is worth).
+EXTENSIONS: Tuple[str, ...] = tuple(_meshseg.extensions())
+
+__all__ = [
+    "EXTENSIONS",
+    "evaluate",
+    "features",
+    "geodesic_distance",
+    "read_mesh",
+    "read_seg",
+    "segment",
+    "segment_file",
+    "write_seg",
+    "write_segments",
+]
+
+
+def _mesh_args(vertices: Any, faces: Any, fn: str) -> Tuple[Any, Any]:
+    """``(vertices, faces)``, taking them from a mesh object when ``faces`` is None."""
+    if faces is None:
+        if hasattr(vertices, "vertices") and hasattr(vertices, "faces"):
+            return vertices.vertices, vertices.faces
+        raise TypeError(
+            f"{fn}() needs faces, or a mesh object with .vertices and .faces as its first "
+            "argument"
+        )
+    return vertices, faces
+
+
+def _without(without: Union[str, Iterable[str]]) -> List[str]:
+    if isinstance(without, str):
+        return [w for w in without.split(",") if w]
+    return [str(w) for w in without]
+
+
+def read_mesh(path: PathLike) -> Tuple[np.ndarray, np.ndarray]:
+    """Read a mesh file in any format the command line reads (off, obj, ply, stl, gltf, glb).
+
+    Returns ``(vertices, faces)``: ``float64`` of shape ``(n, 3)`` and ``int64`` of shape
+    ``(m, 3)`` (polygons fan-triangulated, as the command line reads them).
+
+    Raises ``OSError`` when the file cannot be read or is not a valid mesh (the message
+    names the file, and the line or byte).
+    """
+    return _meshseg.read_mesh(os.fspath(path))
+
+
+def segment(
+    vertices: Any,
+    faces: Any = None,
+    *,
+    preset: str = "default",
+    without: Union[str, Iterable[str]] = (),
+    threads: Optional[int] = None,
+) -> np.ndarray:
+    """Segment a mesh into its body (label 0) and salient parts (labels 1..n).
+
+    ``vertices`` and ``faces`` are arrays (see the module docs), or ``vertices`` is an
+    object with ``.vertices`` and ``.faces`` (a ``trimesh.Trimesh``) and ``faces`` is left
+    out. ``preset`` is ``"default"`` (recommended) or ``"paper"``; ``without`` names
+    extensions of the default preset to switch off (``EXTENSIONS``), as ``--without``.
+    ``threads`` runs the computation on that many threads (default: one per core); the
+    labels do not depend on it.
+
+    Returns one ``int32`` label per face, identical to ``meshseg segment``'s ``.seg``. The
+    GIL is released while it computes.
+
+    Raises ``ValueError`` for a bad array or parameter.
+    """
+    v, f = _mesh_args(vertices, faces, "segment")
+    return _meshseg.segment(v, f, preset, _without(without), threads)
+
+
+def segment_file(
+    path: PathLike,
+    *,
+    preset: str = "default",
+    without: Union[str, Iterable[str]] = (),
+    threads: Optional[int] = None,
+) -> np.ndarray:
+    """Read and segment a mesh file: ``segment(*read_mesh(path), ...)`` in one call.
+
+    Raises ``OSError`` when the file cannot be read, ``ValueError`` when it cannot be
+    segmented (``"segmenting PATH: the mesh has no faces"``) or for a bad parameter.
+    """
+    return _meshseg.segment_file(os.fspath(path), preset, _without(without), threads)
+
+
+def features(vertices: Any, faces: Any = None, *, preset: str = "default") -> List[Dict[str, Any]]:
+    """The prominent feature points (tips of salient parts; paper section 3.1).
+
+    As ``meshseg features --json``: a list of ``{"vertex": int, "position": [x, y, z],
+    "score": float}``, by descending score. ``preset`` is ``"default"`` or ``"paper"``.
+    """
+    v, f = _mesh_args(vertices, faces, "features")
+    return _meshseg.features(v, f, preset)
+
+
+def geodesic_distance(
+    vertices: Any,
+    faces: Any = None,
+    sources: Any = None,
+    *,
+    method: str = "fmm",
+) -> np.ndarray:
+    """The distance along the surface from every vertex to the nearest source vertex.
+
+    As ``meshseg distance``: ``method="fmm"`` (fast marching, geodesic distance) or
+    ``"dijkstra"`` (shortest paths along edges). ``sources`` is a vertex id or a sequence of
+    them. Returns ``float64``, one value per vertex, ``inf`` where unreachable. With a mesh
+    object: ``geodesic_distance(mesh, sources=[0])`` or ``geodesic_distance(mesh, None, [0])``.
+    """
+    if sources is None and faces is not None and hasattr(vertices, "faces"):
+        # geodesic_distance(mesh, [0]): the second argument is the sources.
+        faces, sources = None, faces
+    if sources is None:
+        raise TypeError("geodesic_distance() needs sources (a vertex id or a list of them)")
+    v, f = _mesh_args(vertices, faces, "geodesic_distance")
+    return _meshseg.geodesic_distance(v, f, np.atleast_1d(np.asarray(sources)), method)
+
+
+def evaluate(
+    vertices: Any,
+    faces: Any,
+    labels: Any = None,
+    references: Any = None,
+    *,
+    raw: bool = False,
+) -> Dict[str, Any]:
+    """Score ``labels`` against reference segmentations with the Princeton Segmentation
+    Benchmark's metrics, as ``meshseg eval --json``.
+
+    ``references`` is a sequence whose items are label arrays or paths of ``.seg`` files.
+    Returns ``{"per_reference": [scores, ...], "mean": scores, "segments": n}`` where
+    ``scores`` maps ``cd, hd, rm, rf, ri, gce, lce, gcef, lcef`` to a float (``None`` where
+    undefined) and ``segments`` counts the segments of ``labels`` after the benchmark's
+    normalisation (skipped with ``raw=True``, as ``--raw``). With a mesh object:
+    ``evaluate(mesh, labels, references)``.
+    """
+    if references is None and hasattr(vertices, "faces"):
+        vertices, faces, labels, references = vertices, None, faces, labels
+    if labels is None or references is None:
+        raise TypeError("evaluate() needs labels and references")
+    v, f = _mesh_args(vertices, faces, "evaluate")
+    if isinstance(references, (str, os.PathLike)):
+        references = [references]
+    num_faces = len(f)
+    refs = [
+        read_seg(r, num_faces) if isinstance(r, (str, os.PathLike)) else r for r in references
+    ]
+    return _meshseg.evaluate(v, f, labels, refs, raw)
+
+
+def write_segments(path: PathLike, vertices: Any, faces: Any = None, labels: Any = None) -> None:
+    """Write the mesh coloured by segment, the format chosen by the extension, as
+    ``meshseg segment --ply/--glb``: ``.ply`` per-face colours, ``.glb``/``.gltf`` one node
+    and material per segment, ``.off`` coloured faces, ``.obj`` one group per segment.
+
+    The file is written atomically (no partial file on error). With a mesh object:
+    ``write_segments(path, mesh, labels)``.
+    """
+    if labels is None and hasattr(vertices, "faces"):
+        vertices, faces, labels = vertices, None, faces
+    if labels is None:
+        raise TypeError("write_segments() needs labels")
+    v, f = _mesh_args(vertices, faces, "write_segments")
+    _meshseg.write_segments(os.fspath(path), v, f, labels)
+
+
+def write_seg(path: PathLike, labels: Any) -> None:
+    """Write labels as a ``.seg`` file (one label per line, in face order), atomically."""
+    _meshseg.write_seg(os.fspath(path), labels)
+
+
+def read_seg(path: PathLike, num_faces: Optional[int] = None) -> np.ndarray:
+    """Read a ``.seg`` file as ``int32`` labels; checked against ``num_faces`` when given."""
+    return _meshseg.read_seg(os.fspath(path), num_faces)

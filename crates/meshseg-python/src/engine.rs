@@ -1,0 +1,188 @@
+//! Every call the Python module makes into the meshseg libraries, in one place.
+//!
+//! Each function does what the corresponding `meshseg` subcommand does (the same reader, the
+//! same topology options, the same parameters, the same writers), so that the Python results
+//! are the command line's bit for bit:
+//!
+//! | function | as |
+//! |---|---|
+//! | [`params`] | `--preset` and `--without` (`meshseg segment`, `meshseg batch`) |
+//! | [`read`] | every subcommand's mesh reader |
+//! | [`segment`] | `meshseg segment` / `meshseg batch` |
+//! | [`write_labelled`], [`write_seg`] | `--ply`, `--glb` and `-o OUT.seg` / `<stem>.seg` |
+//! | [`features`] | `meshseg features --json` |
+//! | [`distance`] | `meshseg distance` |
+//! | [`evaluate`] | `meshseg eval --json` |
+//!
+//! The rest of the crate converts Python values and maps errors; it does not name the
+//! `meshseg` facade.
+
+use std::path::Path;
+
+use mesh_core::{MeshError, Topology, TopologyOptions, TriMesh, VertexId};
+use meshseg::Extension;
+pub use meshseg::Params;
+
+/// The parameters of `--preset PRESET --without A,B`, or the CLI's message for a bad one.
+pub fn params(preset: &str, without: &[String]) -> Result<Params, String> {
+    let base = match preset {
+        "default" => Params::DEFAULT,
+        "paper" => Params::PAPER,
+        p => return Err(format!("unknown preset {p:?} (expected default or paper)")),
+    };
+    if preset == "paper" && !without.is_empty() {
+        return Err(
+            "without switches off extensions of the default preset; the paper preset has none"
+                .into(),
+        );
+    }
+    without.iter().try_fold(base, |p, name| {
+        let e: Extension = name.parse().map_err(|e| format!("{e}"))?;
+        Ok(p.without(e))
+    })
+}
+
+/// The names of the extensions `without` accepts.
+pub fn extension_names() -> Vec<&'static str> {
+    Extension::ALL.iter().map(|e| e.name()).collect()
+}
+
+/// Reads a mesh as the CLI does (format from the extension).
+pub fn read(path: &Path) -> Result<TriMesh, MeshError> {
+    mesh_core::read_mesh(path)
+}
+
+/// Segments a mesh as `meshseg segment` does: one label per face. With `threads`, the work
+/// runs on a pool of that many threads (the labels do not depend on it); otherwise on the
+/// global pool (one thread per core).
+pub fn segment(
+    mesh: &TriMesh,
+    params: &Params,
+    threads: Option<usize>,
+) -> Result<Vec<u32>, String> {
+    let run = || meshseg::segment(mesh, params).map(|s| s.labels);
+    let result = match threads {
+        None => run(),
+        Some(n) => rayon::ThreadPoolBuilder::new()
+            .num_threads(n)
+            .build()
+            .map_err(|e| format!("starting {n} worker threads: {e}"))?
+            .install(run),
+    };
+    result.map_err(|e| e.to_string())
+}
+
+/// Writes the mesh coloured by `labels` (format by extension: `.ply` per-face colours, `.glb`
+/// one node per segment, ...), as `meshseg segment --ply/--glb`.
+pub fn write_labelled(path: &Path, mesh: &TriMesh, labels: &[u32]) -> Result<(), MeshError> {
+    mesh_core::io::write_mesh_with_labels(path, mesh, Some(labels))
+}
+
+/// Writes a `.seg` file (one label per line), as `meshseg segment -o`.
+pub fn write_seg(path: &Path, labels: &[u32]) -> Result<(), MeshError> {
+    mesh_core::write_seg(path, labels)
+}
+
+/// Reads a `.seg` file, checked against `num_faces` when given.
+pub fn read_seg(path: &Path, num_faces: Option<usize>) -> Result<Vec<u32>, MeshError> {
+    mesh_core::read_seg(path, num_faces)
+}
+
+/// One feature point: vertex, position, score.
+pub type FeaturePoint = (u32, [f64; 3], f64);
+
+/// The feature points of `meshseg features --json --preset PRESET`.
+pub fn features(mesh: &TriMesh, preset: &str) -> Result<Vec<FeaturePoint>, String> {
+    let options = match preset {
+        "default" => mds_features::FeatureOptions::DEFAULT,
+        "paper" => mds_features::FeatureOptions::PAPER,
+        p => return Err(format!("unknown preset {p:?} (expected default or paper)")),
+    };
+    let topo = Topology::new(mesh).map_err(|e| e.to_string())?;
+    let found = mds_features::feature_points(mesh, &topo, &options).map_err(|e| e.to_string())?;
+    Ok(found
+        .points
+        .iter()
+        .map(|p| (p.vertex.0, p.position.to_array(), p.score))
+        .collect())
+}
+
+/// The topology of `meshseg distance` and `meshseg eval` (non-manifold edges accepted).
+fn lenient_topology(mesh: &TriMesh) -> Result<Topology, String> {
+    Topology::with_options(mesh, TopologyOptions::DEFAULT.with_allow_non_manifold(true))
+        .map_err(|e| e.to_string())
+}
+
+/// The distance of every vertex to the nearest source, as `meshseg distance --method METHOD`
+/// (`fmm` or `dijkstra`); `INFINITY` where unreachable.
+pub fn distance(mesh: &TriMesh, sources: &[u32], method: &str) -> Result<Vec<f64>, String> {
+    if method != "fmm" && method != "dijkstra" {
+        return Err(format!(
+            "unknown method {method:?} (expected fmm or dijkstra)"
+        ));
+    }
+    let n = mesh.num_vertices();
+    for &v in sources {
+        if v as usize >= n {
+            return Err(format!(
+                "source vertex {v} is out of range: the mesh has {n} vertices (ids 0..{n})"
+            ));
+        }
+    }
+    let topo = lenient_topology(mesh)?;
+    let sources: Vec<VertexId> = sources.iter().map(|&v| VertexId(v)).collect();
+    Ok(if method == "fmm" {
+        let s: Vec<geodesic::Source> = sources
+            .iter()
+            .map(|&v| geodesic::Source::Vertex(v))
+            .collect();
+        geodesic::fmm_with(mesh, &topo, &s, &geodesic::FmmOptions::DEFAULT)
+    } else {
+        geodesic::dijkstra(mesh, &topo, &sources)
+    })
+}
+
+/// One metric's value per key of `meshseg eval --json` (`None` where undefined).
+pub type Scores = Vec<(&'static str, Option<f64>)>;
+
+/// The scores of `meshseg eval --json`: per reference, and their mean.
+pub struct Evaluation {
+    /// One entry per reference, in order.
+    pub per_reference: Vec<Scores>,
+    /// The mean over the references.
+    pub mean: Scores,
+    /// Segments of the evaluated segmentation (after normalisation unless raw).
+    pub segments: usize,
+}
+
+/// Scores `labels` against `references` as `meshseg eval` does (with `raw`, as `--raw`:
+/// without the benchmark's normalisation).
+pub fn evaluate(
+    mesh: &TriMesh,
+    labels: &[u32],
+    references: &[Vec<u32>],
+    raw: bool,
+) -> Result<Evaluation, String> {
+    use benchmark_eval::{EvalMesh, Scores as S, evaluate_model};
+    let s = |e: benchmark_eval::EvalError| e.to_string();
+    let topo = lenient_topology(mesh)?;
+    let em = EvalMesh::new(mesh, &topo).map_err(s)?;
+    let seg = if raw {
+        em.prepare(labels)
+    } else {
+        em.prepare_normalized(labels)
+    }
+    .map_err(s)?;
+    let refs = references
+        .iter()
+        .map(|r| em.prepare(r))
+        .collect::<Result<Vec<_>, _>>()
+        .map_err(s)?;
+    let result = evaluate_model(&em, &seg, &refs).map_err(s)?;
+    let scores = |x: &S| x.iter().map(|(m, v)| (m.key(), v)).collect::<Scores>();
+    Ok(Evaluation {
+        per_reference: result.per_reference.iter().map(scores).collect(),
+        mean: scores(&result.mean),
+        segments: seg.num_segments(),
+    })
+}

@@ -1,0 +1,499 @@
+//! `meshseg._meshseg`: the compiled part of the Python package `meshseg`.
+//!
+//! The public functions, with their docs and the handling of mesh objects (`trimesh.Trimesh`),
+//! are in `python/meshseg/__init__.py`; this module converts numpy arrays to meshes and label
+//! arrays, calls [`engine`] (the only module that calls into the meshseg libraries) with the
+//! GIL released, and maps errors to Python exceptions:
+//!
+//! - a bad array (shape, dtype, an index out of range, a NaN or infinite coordinate, no faces)
+//!   or bad parameters: `ValueError`, with the message of the command line where it has one;
+//! - a file that cannot be read or written (missing, not a valid mesh, ...): `OSError`
+//!   (`FileNotFoundError`, `PermissionError`, `IsADirectoryError` where the system says so).
+//!
+//! Arrays may have any strides (C or Fortran order, slices); vertices any real dtype, faces
+//! and labels any integer dtype. Nothing the caller passes can panic the module.
+
+use std::path::PathBuf;
+
+use mesh_core::{DVec3, MeshError, TriMesh};
+use numpy::{
+    PyArray1, PyArray2, PyArrayDescrMethods, PyArrayMethods, PyUntypedArray, PyUntypedArrayMethods,
+};
+use pyo3::exceptions::{
+    PyFileNotFoundError, PyIsADirectoryError, PyOSError, PyPermissionError, PyValueError,
+};
+use pyo3::prelude::*;
+use pyo3::types::{PyDict, PyList};
+
+mod engine;
+
+/// A `ValueError` with `msg`.
+fn value_error(msg: impl Into<String>) -> PyErr {
+    PyValueError::new_err(msg.into())
+}
+
+/// A file error as `OSError` (the subclass the system error calls for), with the CLI's
+/// message (which names the file).
+fn file_error(e: MeshError) -> PyErr {
+    let msg = e.to_string();
+    match e.kind() {
+        MeshError::Io { error, .. } => match error.kind() {
+            std::io::ErrorKind::NotFound => PyFileNotFoundError::new_err(msg),
+            std::io::ErrorKind::PermissionDenied => PyPermissionError::new_err(msg),
+            std::io::ErrorKind::IsADirectory => PyIsADirectoryError::new_err(msg),
+            _ => PyOSError::new_err(msg),
+        },
+        _ => PyOSError::new_err(msg),
+    }
+}
+
+/// `obj` as a numpy array (`numpy.asarray` for anything else, such as nested lists).
+fn as_array<'py>(obj: &Bound<'py, PyAny>, what: &str) -> PyResult<Bound<'py, PyUntypedArray>> {
+    if let Ok(a) = obj.cast::<PyUntypedArray>() {
+        return Ok(a.clone());
+    }
+    let np = obj.py().import("numpy")?;
+    np.call_method1("asarray", (obj,))
+        .map_err(|e| value_error(format!("{what} is not an array: {e}")))?
+        .cast_into::<PyUntypedArray>()
+        .map_err(|_| value_error(format!("{what} is not an array")))
+}
+
+/// The dtype's kind character (`f`, `i`, `u`, `b`, ...) and its name.
+fn kind(a: &Bound<'_, PyUntypedArray>) -> PyResult<(u8, String)> {
+    let d = a.dtype();
+    Ok((d.kind(), d.str()?.to_string()))
+}
+
+/// A shape as Python prints it: `(4, 2)`, `(12,)`.
+fn shape_str(shape: &[usize]) -> String {
+    match shape {
+        [n] => format!("({n},)"),
+        s => format!(
+            "({})",
+            s.iter()
+                .map(|n| n.to_string())
+                .collect::<Vec<_>>()
+                .join(", ")
+        ),
+    }
+}
+
+/// Checks an `(n, 3)` shape.
+fn check_rows3(a: &Bound<'_, PyUntypedArray>, what: &str, of: &str) -> PyResult<()> {
+    if a.ndim() != 2 || a.shape()[1] != 3 {
+        let rows = if what == "faces" { "m" } else { "n" };
+        return Err(value_error(format!(
+            "{what} must be an ({rows}, 3) array of {of}; got shape {}",
+            shape_str(a.shape())
+        )));
+    }
+    Ok(())
+}
+
+/// `a.astype(dtype, copy=False)`.
+fn astype<'py>(a: &Bound<'py, PyUntypedArray>, dtype: &str) -> PyResult<Bound<'py, PyAny>> {
+    let kwargs = PyDict::new(a.py());
+    kwargs.set_item("copy", false)?;
+    a.call_method("astype", (dtype,), Some(&kwargs))
+}
+
+/// Vertex positions from an `(n, 3)` array of any real dtype.
+fn positions(obj: &Bound<'_, PyAny>) -> PyResult<Vec<DVec3>> {
+    let a = as_array(obj, "vertices")?;
+    check_rows3(&a, "vertices", "floats")?;
+    let (k, name) = kind(&a)?;
+    if !matches!(k, b'f' | b'i' | b'u') {
+        return Err(value_error(format!(
+            "vertices must be an (n, 3) array of floats; got dtype {name}"
+        )));
+    }
+    let a = astype(&a, "float64")?;
+    let a = a.cast::<PyArray2<f64>>().map_err(PyErr::from)?.readonly();
+    Ok(a.as_array()
+        .rows()
+        .into_iter()
+        .map(|r| DVec3::new(r[0], r[1], r[2]))
+        .collect())
+}
+
+/// Integer values of an array of any integer dtype (as `i128`, so every `int64` and `uint64`
+/// value is exact), in the array's logical (C) order.
+fn integers(a: &Bound<'_, PyUntypedArray>, what: &str, shape: &str) -> PyResult<Vec<i128>> {
+    let (k, name) = kind(a)?;
+    match k {
+        b'i' => {
+            let a = astype(a, "int64")?;
+            let a = a.cast::<numpy::PyArrayDyn<i64>>().map_err(PyErr::from)?;
+            Ok(a.readonly().as_array().iter().map(|&x| x as i128).collect())
+        }
+        b'u' => {
+            let a = astype(a, "uint64")?;
+            let a = a.cast::<numpy::PyArrayDyn<u64>>().map_err(PyErr::from)?;
+            Ok(a.readonly().as_array().iter().map(|&x| x as i128).collect())
+        }
+        _ => Err(value_error(format!(
+            "{what} must be {shape} of integers; got dtype {name}"
+        ))),
+    }
+}
+
+/// A mesh from vertex and face arrays, with the library's checks and messages.
+fn mesh_from(vertices: &Bound<'_, PyAny>, faces: &Bound<'_, PyAny>) -> PyResult<TriMesh> {
+    let pos = positions(vertices)?;
+    let fa = as_array(faces, "faces")?;
+    check_rows3(&fa, "faces", "integers")?;
+    let flat = integers(&fa, "faces", "an (m, 3) array")?;
+    // Indices outside u32 (negative ones, say) cannot reach `TriMesh::new`: the first is
+    // kept aside and reported, in the library's words, unless the library finds an earlier
+    // problem.
+    let n = pos.len();
+    let mut first_bad: Option<(usize, i128)> = None;
+    let tris: Vec<[u32; 3]> = flat
+        .chunks_exact(3)
+        .enumerate()
+        .map(|(f, c)| {
+            let mut t = [0u32; 3];
+            for (slot, &i) in t.iter_mut().zip(c) {
+                match u32::try_from(i) {
+                    Ok(v) => *slot = v,
+                    Err(_) => {
+                        first_bad.get_or_insert((f, i));
+                    }
+                }
+            }
+            t
+        })
+        .collect();
+    let out_of_range = |f: usize, i: i128| {
+        value_error(format!(
+            "face {f}: vertex index {i} is out of range (the mesh has {n} vertices)"
+        ))
+    };
+    match TriMesh::new(pos, tris) {
+        Ok(m) => match first_bad {
+            Some((f, i)) => Err(out_of_range(f, i)),
+            None => Ok(m),
+        },
+        Err(MeshError::IndexOutOfRange { face, .. })
+            if first_bad.is_some_and(|(f, _)| f <= face.to_usize()) =>
+        {
+            let (f, i) = first_bad.unwrap_or_default();
+            Err(out_of_range(f, i))
+        }
+        Err(e) => Err(value_error(e.to_string())),
+    }
+}
+
+/// One label per face from a 1-D integer array (`what` names it in messages).
+fn labels_from(obj: &Bound<'_, PyAny>, what: &str, num_faces: usize) -> PyResult<Vec<u32>> {
+    let a = as_array(obj, what)?;
+    if a.ndim() != 1 {
+        return Err(value_error(format!(
+            "{what} must be a 1-D array of integers; got shape {}",
+            shape_str(a.shape())
+        )));
+    }
+    let values = integers(&a, what, "a 1-D array")?;
+    if values.len() != num_faces {
+        return Err(value_error(format!(
+            "{what} has {} labels but the mesh has {num_faces} faces",
+            values.len()
+        )));
+    }
+    values
+        .iter()
+        .enumerate()
+        .map(|(f, &l)| {
+            u32::try_from(l).map_err(|_| {
+                value_error(format!(
+                    "{what}: face {f} has label {l}; labels are 0 to 4294967295"
+                ))
+            })
+        })
+        .collect()
+}
+
+/// Labels as an `int32` array.
+fn labels_out(py: Python<'_>, labels: Vec<u32>) -> Bound<'_, PyArray1<i32>> {
+    PyArray1::from_vec(py, labels.into_iter().map(|l| l as i32).collect())
+}
+
+/// The vertices `(n, 3)` float64 and faces `(m, 3)` int64 of a mesh file.
+#[pyfunction]
+fn read_mesh<'py>(
+    py: Python<'py>,
+    path: PathBuf,
+) -> PyResult<(Bound<'py, PyArray2<f64>>, Bound<'py, PyArray2<i64>>)> {
+    let mesh = py.detach(|| engine::read(&path)).map_err(file_error)?;
+    arrays_of(py, &mesh)
+}
+
+/// A mesh's arrays.
+fn arrays_of<'py>(
+    py: Python<'py>,
+    mesh: &TriMesh,
+) -> PyResult<(Bound<'py, PyArray2<f64>>, Bound<'py, PyArray2<i64>>)> {
+    let v: Vec<f64> = mesh.positions().iter().flat_map(|p| p.to_array()).collect();
+    let f: Vec<i64> = mesh.faces().iter().flat_map(|t| t.map(i64::from)).collect();
+    let v = PyArray1::from_vec(py, v).reshape([mesh.num_vertices(), 3])?;
+    let f = PyArray1::from_vec(py, f).reshape([mesh.num_faces(), 3])?;
+    Ok((v, f))
+}
+
+/// The parameters of a preset with extensions switched off.
+fn params_of(preset: &str, without: Vec<String>) -> PyResult<engine::Params> {
+    engine::params(preset, &without).map_err(value_error)
+}
+
+/// Checks a thread count.
+fn threads_of(threads: Option<usize>) -> PyResult<Option<usize>> {
+    match threads {
+        Some(0) => Err(value_error("threads must be at least 1")),
+        t => Ok(t),
+    }
+}
+
+/// Segments a mesh given as arrays.
+#[pyfunction]
+#[pyo3(signature = (vertices, faces, preset, without, threads))]
+fn segment<'py>(
+    py: Python<'py>,
+    vertices: &Bound<'py, PyAny>,
+    faces: &Bound<'py, PyAny>,
+    preset: &str,
+    without: Vec<String>,
+    threads: Option<usize>,
+) -> PyResult<Bound<'py, PyArray1<i32>>> {
+    let params = params_of(preset, without)?;
+    let threads = threads_of(threads)?;
+    let mesh = mesh_from(vertices, faces)?;
+    let labels = py
+        .detach(|| engine::segment(&mesh, &params, threads))
+        .map_err(value_error)?;
+    Ok(labels_out(py, labels))
+}
+
+/// As [`segment`], also returning the seconds spent in the library's segmentation alone
+/// (the benchmark's baseline: the Python overhead is the rest of the call).
+#[pyfunction]
+#[pyo3(signature = (vertices, faces, preset, without, threads))]
+fn _segment_timed<'py>(
+    py: Python<'py>,
+    vertices: &Bound<'py, PyAny>,
+    faces: &Bound<'py, PyAny>,
+    preset: &str,
+    without: Vec<String>,
+    threads: Option<usize>,
+) -> PyResult<(Bound<'py, PyArray1<i32>>, f64)> {
+    let params = params_of(preset, without)?;
+    let threads = threads_of(threads)?;
+    let mesh = mesh_from(vertices, faces)?;
+    let (labels, seconds) = py.detach(|| {
+        let t = std::time::Instant::now();
+        let labels = engine::segment(&mesh, &params, threads);
+        (labels, t.elapsed().as_secs_f64())
+    });
+    Ok((labels_out(py, labels.map_err(value_error)?), seconds))
+}
+
+/// Reads and segments a mesh file.
+#[pyfunction]
+#[pyo3(signature = (path, preset, without, threads))]
+fn segment_file<'py>(
+    py: Python<'py>,
+    path: PathBuf,
+    preset: &str,
+    without: Vec<String>,
+    threads: Option<usize>,
+) -> PyResult<Bound<'py, PyArray1<i32>>> {
+    let params = params_of(preset, without)?;
+    let threads = threads_of(threads)?;
+    let labels = py.detach(|| -> PyResult<Vec<u32>> {
+        let mesh = engine::read(&path).map_err(file_error)?;
+        engine::segment(&mesh, &params, threads)
+            .map_err(|e| value_error(format!("segmenting {}: {e}", path.display())))
+    })?;
+    Ok(labels_out(py, labels))
+}
+
+/// Feature points as dicts.
+#[pyfunction]
+#[pyo3(signature = (vertices, faces, preset))]
+fn features<'py>(
+    py: Python<'py>,
+    vertices: &Bound<'py, PyAny>,
+    faces: &Bound<'py, PyAny>,
+    preset: &str,
+) -> PyResult<Bound<'py, PyList>> {
+    let mesh = mesh_from(vertices, faces)?;
+    let points = py
+        .detach(|| engine::features(&mesh, preset))
+        .map_err(value_error)?;
+    let list = PyList::empty(py);
+    for (vertex, position, score) in points {
+        let d = PyDict::new(py);
+        d.set_item("vertex", vertex)?;
+        d.set_item("position", position.to_vec())?;
+        d.set_item("score", score)?;
+        list.append(d)?;
+    }
+    Ok(list)
+}
+
+/// Geodesic (or edge-graph) distances to the nearest source.
+#[pyfunction]
+#[pyo3(signature = (vertices, faces, sources, method))]
+fn geodesic_distance<'py>(
+    py: Python<'py>,
+    vertices: &Bound<'py, PyAny>,
+    faces: &Bound<'py, PyAny>,
+    sources: &Bound<'py, PyAny>,
+    method: &str,
+) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    let mesh = mesh_from(vertices, faces)?;
+    let s = as_array(sources, "sources")?;
+    if s.ndim() > 1 {
+        return Err(value_error(format!(
+            "sources must be a vertex id or a 1-D array of vertex ids; got shape {}",
+            shape_str(s.shape())
+        )));
+    }
+    let ids = integers(&s, "sources", "a 1-D array")?;
+    if ids.is_empty() {
+        return Err(value_error("sources is empty: give at least one vertex id"));
+    }
+    let n = mesh.num_vertices();
+    let ids = ids
+        .iter()
+        .map(|&v| {
+            u32::try_from(v).map_err(|_| {
+                value_error(format!(
+                    "source vertex {v} is out of range: the mesh has {n} vertices (ids 0..{n})"
+                ))
+            })
+        })
+        .collect::<PyResult<Vec<u32>>>()?;
+    let d = py
+        .detach(|| engine::distance(&mesh, &ids, method))
+        .map_err(value_error)?;
+    Ok(PyArray1::from_vec(py, d))
+}
+
+/// The benchmark's scores of `labels` against reference label arrays.
+#[pyfunction]
+#[pyo3(signature = (vertices, faces, labels, references, raw))]
+fn evaluate<'py>(
+    py: Python<'py>,
+    vertices: &Bound<'py, PyAny>,
+    faces: &Bound<'py, PyAny>,
+    labels: &Bound<'py, PyAny>,
+    references: Vec<Bound<'py, PyAny>>,
+    raw: bool,
+) -> PyResult<Bound<'py, PyDict>> {
+    let mesh = mesh_from(vertices, faces)?;
+    let nf = mesh.num_faces();
+    let labels = labels_from(labels, "labels", nf)?;
+    if references.is_empty() {
+        return Err(value_error("references is empty: give at least one"));
+    }
+    let refs = references
+        .iter()
+        .enumerate()
+        .map(|(i, r)| labels_from(r, &format!("references[{i}]"), nf))
+        .collect::<PyResult<Vec<_>>>()?;
+    let ev = py
+        .detach(|| engine::evaluate(&mesh, &labels, &refs, raw))
+        .map_err(value_error)?;
+    let scores = |s: &engine::Scores| -> PyResult<Bound<'py, PyDict>> {
+        let d = PyDict::new(py);
+        for (k, v) in s {
+            d.set_item(*k, *v)?;
+        }
+        Ok(d)
+    };
+    let out = PyDict::new(py);
+    let per = PyList::empty(py);
+    for s in &ev.per_reference {
+        per.append(scores(s)?)?;
+    }
+    out.set_item("per_reference", per)?;
+    out.set_item("mean", scores(&ev.mean)?)?;
+    out.set_item("segments", ev.segments)?;
+    Ok(out)
+}
+
+/// Writes the mesh coloured by segment (format from the extension).
+#[pyfunction]
+fn write_segments(
+    py: Python<'_>,
+    path: PathBuf,
+    vertices: &Bound<'_, PyAny>,
+    faces: &Bound<'_, PyAny>,
+    labels: &Bound<'_, PyAny>,
+) -> PyResult<()> {
+    let mesh = mesh_from(vertices, faces)?;
+    let labels = labels_from(labels, "labels", mesh.num_faces())?;
+    py.detach(|| engine::write_labelled(&path, &mesh, &labels))
+        .map_err(|e| {
+            if matches!(e.kind(), MeshError::UnknownFormat { .. }) {
+                value_error(e.to_string())
+            } else {
+                file_error(e)
+            }
+        })
+}
+
+/// Writes a `.seg` file.
+#[pyfunction]
+fn write_seg(py: Python<'_>, path: PathBuf, labels: &Bound<'_, PyAny>) -> PyResult<()> {
+    let a = as_array(labels, "labels")?;
+    let n = if a.ndim() == 1 { a.shape()[0] } else { 0 };
+    let labels = labels_from(labels, "labels", n)?;
+    py.detach(|| engine::write_seg(&path, &labels))
+        .map_err(file_error)
+}
+
+/// Reads a `.seg` file.
+#[pyfunction]
+#[pyo3(signature = (path, num_faces=None))]
+fn read_seg(
+    py: Python<'_>,
+    path: PathBuf,
+    num_faces: Option<usize>,
+) -> PyResult<Bound<'_, PyArray1<i32>>> {
+    let labels = py
+        .detach(|| engine::read_seg(&path, num_faces))
+        .map_err(file_error)?;
+    Ok(labels_out(py, labels))
+}
+
+/// Checks a preset and its `without` list (`ValueError` with the CLI's message).
+#[pyfunction]
+fn check_params(preset: &str, without: Vec<String>) -> PyResult<()> {
+    params_of(preset, without).map(|_| ())
+}
+
+/// The extension names `without` accepts.
+#[pyfunction]
+fn extensions() -> Vec<&'static str> {
+    engine::extension_names()
+}
+
+#[pymodule]
+fn _meshseg(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_function(wrap_pyfunction!(read_mesh, m)?)?;
+    m.add_function(wrap_pyfunction!(segment, m)?)?;
+    m.add_function(wrap_pyfunction!(segment_file, m)?)?;
+    m.add_function(wrap_pyfunction!(_segment_timed, m)?)?;
+    m.add_function(wrap_pyfunction!(features, m)?)?;
+    m.add_function(wrap_pyfunction!(geodesic_distance, m)?)?;
+    m.add_function(wrap_pyfunction!(evaluate, m)?)?;
+    m.add_function(wrap_pyfunction!(write_segments, m)?)?;
+    m.add_function(wrap_pyfunction!(write_seg, m)?)?;
+    m.add_function(wrap_pyfunction!(read_seg, m)?)?;
+    m.add_function(wrap_pyfunction!(extensions, m)?)?;
+    m.add_function(wrap_pyfunction!(check_params, m)?)?;
+    m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    Ok(())
+}
