@@ -18,7 +18,10 @@ Two ratios, each against a baseline measured in the same run:
    `meshseg batch -j 2`, over the same meshes into fresh folders, alternating the two
    `--repeats` times; the ratio is batch's wall time over Ray's (at least 0.85 is the
    target). Ray is started and warmed up (two small meshes) before the timing; starting a
-   cluster is not part of a dataset's throughput.
+   cluster is not part of a dataset's throughput. Ray runs its workers at nice 15 by
+   default (`worker_niceness`, below its own daemons); on a machine shared with other work
+   that alone made them 3.4 times slower than `meshseg batch` at nice 0, so the workers run
+   at nice 0 here, as batch does (`--worker-niceness` to change it).
 
 Usage (from the repository, with the package installed in the current environment):
 
@@ -84,12 +87,17 @@ def overhead(files: list[pathlib.Path]) -> None:
     )
 
 
-def throughput(files: list[pathlib.Path], binary: str, repeats: int) -> None:
+def throughput(files: list[pathlib.Path], binary: str, repeats: int, niceness: int) -> None:
     import ray
 
     import meshseg.ray
 
-    ray.init(num_cpus=2, include_dashboard=False, log_to_driver=False)
+    ray.init(
+        num_cpus=2,
+        include_dashboard=False,
+        log_to_driver=False,
+        _system_config={"worker_niceness": niceness},
+    )
     tmp = pathlib.Path(tempfile.mkdtemp(prefix="meshseg-bench-"))
     try:
         small = sorted(files, key=lambda p: p.stat().st_size)[:2]
@@ -141,14 +149,17 @@ def main() -> None:
     ap.add_argument("--meshseg", default=str(REPO / "target" / "release" / "meshseg"))
     ap.add_argument("--repeats", type=int, default=2)
     ap.add_argument("--skip-ray", action="store_true")
+    ap.add_argument("--skip-overhead", action="store_true")
+    ap.add_argument("--worker-niceness", type=int, default=0)
     args = ap.parse_args()
     if args.data is None:
         ap.error("--data DIR is needed (../shared/psb/off does not exist)")
     files = mesh_files(args.data, args.every)
     print(f"data: {args.data} ({len(files)} meshes), meshseg {meshseg.__version__}")
-    overhead(files)
+    if not args.skip_overhead:
+        overhead(files)
     if not args.skip_ray:
-        throughput(files, args.meshseg, args.repeats)
+        throughput(files, args.meshseg, args.repeats, args.worker_niceness)
 
 
 if __name__ == "__main__":

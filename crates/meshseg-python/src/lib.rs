@@ -219,21 +219,18 @@ fn labels_out(py: Python<'_>, labels: Vec<u32>) -> Bound<'_, PyArray1<i32>> {
     PyArray1::from_vec(py, labels.into_iter().map(|l| l as i32).collect())
 }
 
+/// A mesh as numpy arrays: vertices `(n, 3)` float64, faces `(m, 3)` int64.
+type MeshArrays<'py> = (Bound<'py, PyArray2<f64>>, Bound<'py, PyArray2<i64>>);
+
 /// The vertices `(n, 3)` float64 and faces `(m, 3)` int64 of a mesh file.
 #[pyfunction]
-fn read_mesh<'py>(
-    py: Python<'py>,
-    path: PathBuf,
-) -> PyResult<(Bound<'py, PyArray2<f64>>, Bound<'py, PyArray2<i64>>)> {
+fn read_mesh<'py>(py: Python<'py>, path: PathBuf) -> PyResult<MeshArrays<'py>> {
     let mesh = py.detach(|| engine::read(&path)).map_err(file_error)?;
     arrays_of(py, &mesh)
 }
 
 /// A mesh's arrays.
-fn arrays_of<'py>(
-    py: Python<'py>,
-    mesh: &TriMesh,
-) -> PyResult<(Bound<'py, PyArray2<f64>>, Bound<'py, PyArray2<i64>>)> {
+fn arrays_of<'py>(py: Python<'py>, mesh: &TriMesh) -> PyResult<MeshArrays<'py>> {
     let v: Vec<f64> = mesh.positions().iter().flat_map(|p| p.to_array()).collect();
     let f: Vec<i64> = mesh.faces().iter().flat_map(|t| t.map(i64::from)).collect();
     let v = PyArray1::from_vec(py, v).reshape([mesh.num_vertices(), 3])?;

@@ -13,6 +13,11 @@ that ``pyarrow.fs`` opens (``s3://bucket/meshes/a.off``, ``gs://...``, ``hdfs://
 ``out_dir`` likewise. Remote inputs are copied to a temporary folder on the worker before
 reading, so every format reads as it does from a local file.
 
+Ray runs its workers at nice 15 by default (below its own daemons). On a node shared with
+other work, they then get little CPU; start Ray with ``ray.init(_system_config={
+"worker_niceness": 0})`` (or ``RAY_worker_niceness=0 ray start ...``) to run them as any
+other program.
+
 >>> import ray, meshseg.ray
 >>> ray.init(address="auto")                                        # doctest: +SKIP
 >>> records = meshseg.ray.segment_dataset(paths, "/shared/labels")  # doctest: +SKIP
