@@ -4,7 +4,16 @@
 //! ([`VertexId`], [`FaceId`], [`EdgeId`]), its derived connectivity ([`Topology`]), mesh file
 //! reading and writing in OFF, OBJ, PLY, STL, glTF and GLB ([`io`]), and the Princeton Segmentation Benchmark's `.seg` label files
 //! ([`seg`]), and validation ([`validate()`]: degenerate and duplicate faces, non-manifold
-//! edges, orientation, boundaries, components).
+//! edges, orientation, boundaries, components), and label post-processing ([`labels`]:
+//! duplicate faces take their twin's label, crumbs join a neighbour).
+//!
+//! **Files from the wild.** The readers accept what trimesh and MeshLab accept and say what
+//! they skipped ([`io::ReadReport::warnings`]; [`io::ReadOptions::strict`] refuses instead),
+//! and weld triangle soups ([`io`]). A mesh whose faces meet at non-manifold edges stays one
+//! object: [`Topology::face_components`] joins faces across every shared edge, non-manifold
+//! ones included, while the face adjacency ([`Topology::face_neighbors`]) stays manifold, so
+//! the stages that walk across edges treat a non-manifold edge locally, as a boundary for the
+//! faces beyond its first two.
 //!
 //! ```
 //! use mesh_core::{TriMesh, Topology};
@@ -54,6 +63,7 @@
 pub mod error;
 pub mod ids;
 pub mod io;
+pub mod labels;
 pub mod mesh;
 pub mod palette;
 pub mod seg;

@@ -111,6 +111,9 @@ impl Topology {
         let mut face_edges = vec![[NONE; 3]; nf];
         let mut non_manifold_edges = Vec::new();
         let mut inconsistent_edges = Vec::new();
+        // Faces beyond the first two of a non-manifold edge, joined to the first for the
+        // components (both directions).
+        let mut joined: Vec<(u32, u32)> = Vec::new();
         for a in 0..nv {
             let bucket = &mut he[off[a] as usize..off[a + 1] as usize];
             bucket.sort_unstable();
@@ -142,6 +145,10 @@ impl Topology {
                         });
                     }
                     non_manifold_edges.push(EdgeId(e));
+                    for &(_, code) in &group[2..] {
+                        joined.push((f0, code / 3));
+                        joined.push((code / 3, f0));
+                    }
                 }
                 if group.len() == 2 {
                     // Consistently oriented neighbours traverse the shared edge in opposite
@@ -240,7 +247,9 @@ impl Topology {
             .collect();
         let boundary_loops = trace_boundary_loops(faces, &edges, &edge_faces, &boundary_edges);
 
-        let (face_component, num_components) = face_components(&face_faces);
+        joined.sort_unstable();
+        joined.dedup();
+        let (face_component, num_components) = face_components(&face_faces, &joined);
 
         Ok(Self {
             edges,
@@ -405,7 +414,11 @@ impl Topology {
     }
 
     /// The connected component (by shared edges) of each face, numbered in order of their
-    /// lowest face.
+    /// lowest face. Faces are joined through every shared edge, non-manifold ones included (all
+    /// the faces of such an edge are in one component, though only its first two are
+    /// [`Topology::face_neighbors`]): a mesh whose sheets meet at a non-manifold edge is one
+    /// object, and the stages that need a manifold neighbourhood see that edge as a boundary
+    /// for the faces beyond its first two.
     #[inline]
     pub fn face_components(&self) -> &[u32] {
         &self.face_component
@@ -427,7 +440,8 @@ impl Topology {
 }
 
 /// Labels faces by edge-connected component, numbering components by their lowest face.
-fn face_components(face_faces: &[[u32; 3]]) -> (Vec<u32>, usize) {
+/// `joined` (sorted `(face, face)` pairs) adds the links through non-manifold edges.
+fn face_components(face_faces: &[[u32; 3]], joined: &[(u32, u32)]) -> (Vec<u32>, usize) {
     let nf = face_faces.len();
     let mut comp = vec![NONE; nf];
     let mut stack = Vec::new();
@@ -443,6 +457,18 @@ fn face_components(face_faces: &[[u32; 3]]) -> (Vec<u32>, usize) {
                 if g != NONE && comp[g as usize] == NONE {
                     comp[g as usize] = n;
                     stack.push(g);
+                }
+            }
+            if !joined.is_empty() {
+                let start = joined.partition_point(|&(a, _)| a < f);
+                for &(a, g) in &joined[start..] {
+                    if a != f {
+                        break;
+                    }
+                    if comp[g as usize] == NONE {
+                        comp[g as usize] = n;
+                        stack.push(g);
+                    }
                 }
             }
         }

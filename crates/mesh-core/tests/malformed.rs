@@ -85,7 +85,12 @@ fn seg_files() {
 
 #[test]
 fn obj_files() {
-    let e = expect_err("two_corner_face.obj", &["face 1 has 2 corners"]);
+    // Skipped with a warning by default (fixtures/wild), refused when strict.
+    let path = fixture("two_corner_face.obj");
+    let (m, report) = mesh_core::read_mesh_with(&path, &mesh_core::ReadOptions::DEFAULT).unwrap();
+    assert_eq!((m.num_faces(), report.warnings.len()), (1, 1));
+    let e = mesh_core::read_mesh_with(&path, &mesh_core::ReadOptions::STRICT).unwrap_err();
+    assert!(e.to_string().contains("face 1 has 2 corners"), "{e}");
     assert!(matches!(e.kind(), MeshError::Parse { line: 6, .. }), "{e}");
     let e = expect_err(
         "out_of_range.obj",

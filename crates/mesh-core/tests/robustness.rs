@@ -59,6 +59,20 @@ fn seeds() -> Vec<(Format, Vec<u8>)> {
     out
 }
 
+/// The files of `fixtures/wild/` (each loads only leniently).
+fn wild() -> Vec<(Format, Vec<u8>)> {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../fixtures/wild");
+    let mut names: Vec<_> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .collect();
+    names.sort();
+    names
+        .into_iter()
+        .map(|p| (Format::from_path(&p).unwrap(), std::fs::read(&p).unwrap()))
+        .collect()
+}
+
 #[derive(Debug, Clone)]
 enum Mutation {
     Flip(usize, u8),
@@ -125,6 +139,33 @@ proptest! {
             apply(&mut bytes, m);
         }
         let _ = parse_mesh(&bytes, format, &ReadOptions::DEFAULT);
+    }
+
+    #[test]
+    fn mutated_wild_files_never_panic_in_any_reader(
+        seed in 0usize..7,
+        muts in prop::collection::vec(mutation(), 1..6),
+    ) {
+        let (_, mut bytes) = wild().swap_remove(seed);
+        for m in &muts {
+            apply(&mut bytes, m);
+        }
+        for f in Format::ALL {
+            for o in [ReadOptions::DEFAULT, ReadOptions::STRICT] {
+                let _ = parse_mesh(&bytes, f, &o);
+            }
+        }
+    }
+}
+
+#[test]
+fn wild_seeds_load() {
+    let w = wild();
+    assert_eq!(w.len(), 7);
+    for (f, b) in w {
+        let (_, report) =
+            parse_mesh(&b, f, &ReadOptions::DEFAULT).unwrap_or_else(|e| panic!("{f}: {e}"));
+        assert_eq!(report.warnings.len(), 1);
     }
 }
 

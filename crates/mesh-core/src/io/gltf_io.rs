@@ -356,6 +356,7 @@ pub(crate) fn parse_gltf_counted(bytes: &[u8], base: Option<&Path>) -> Result<Pa
     Ok(Parsed {
         mesh: TriMesh::new(positions, faces)?,
         polygons,
+        soup: false,
     })
 }
 

@@ -19,8 +19,29 @@
 //! come in unconnected. By default ([`Weld::Auto`]) exactly coincident positions of those
 //! formats are merged (bitwise after mapping `-0.0` to `0.0`): face order is kept, vertices are
 //! numbered by their first occurrence, and [`ReadReport::weld`] says how many were merged. OFF
-//! and PLY are indexed formats whose vertex numbering is kept as it is unless
-//! [`Weld::Always`] is asked for.
+//! and PLY are indexed formats whose vertex numbering is kept as it is, unless no vertex is
+//! used by two of the file's polygons (a triangle soup, as some exporters write PLY and OFF):
+//! then they are welded too, and a [`WarningKind::SoupWelded`] warning says so. A file whose
+//! polygons share vertices loads exactly as written. [`Weld::Always`] welds every file.
+//!
+//! **Leniency.** The readers accept the harmless deviations that trimesh and MeshLab accept,
+//! and say what they did: one [`ReadWarning`] per kind of deviation ([`WarningKind`]) with its
+//! count and the first line (or face) where it happened, returned in [`ReadReport::warnings`]
+//! and logged as a `tracing` warning. The cases, each with a file in `fixtures/wild/`:
+//!
+//! | case | file | what the reader does |
+//! | --- | --- | --- |
+//! | OFF header run into its counts (`OFF8 6 12`) | `off_header_joined.off` | reads the counts ([`WarningKind::OffHeaderJoined`]) |
+//! | OBJ line continued with a trailing backslash | `obj_continuation.obj` | joins the lines ([`WarningKind::ObjLineContinuation`]) |
+//! | OBJ face naming `vt`/`vn` indices the file lacks | `obj_missing_vt_vn.obj` | ignores them, positions only ([`WarningKind::ObjMissingAttribute`]) |
+//! | OBJ face with fewer than three corners | `obj_short_face.obj` | skips the face ([`WarningKind::ObjShortFace`]) |
+//! | ASCII PLY line with more values than the header declares | `ply_extra_values.ply` | skips the extra values to the end of the line ([`WarningKind::PlyExtraValues`]) |
+//! | PLY/OFF whose polygons share no vertex | `soup.ply`, `soup.off` | welds ([`WarningKind::SoupWelded`]) |
+//!
+//! Truly broken files are still errors: indices out of range, non-finite coordinates,
+//! truncated files, malformed numbers. [`ReadOptions::strict`] turns the leniency off: every
+//! case above is then refused with the error the reader gave before it was lenient (and soups
+//! are not welded).
 //!
 //! **Errors** are [`MeshError`]s wrapped in [`MeshError::InFile`] naming the file, with the
 //! 1-based line (text formats), the byte offset (binary formats), the face index or the glTF
@@ -34,6 +55,7 @@ mod obj;
 mod off;
 mod ply;
 mod stl;
+mod warn;
 mod weld;
 
 use std::io::Write;
@@ -44,6 +66,8 @@ pub use obj::{parse_obj, write_obj};
 pub use off::{parse_off, write_off, write_off_with_labels};
 pub use ply::{parse_ply, write_ply};
 pub use stl::{parse_stl, write_stl};
+pub(crate) use warn::Ctx;
+pub use warn::{ReadWarning, WarningKind};
 pub use weld::{WeldReport, weld_exact};
 
 use crate::error::MeshError;
@@ -139,8 +163,9 @@ impl std::fmt::Display for Format {
 #[derive(Copy, Clone, Debug, PartialEq, Eq, Default)]
 #[non_exhaustive]
 pub enum Weld {
-    /// Weld the formats that store unconnected corners (OBJ, STL, glTF, GLB), keep the vertex
-    /// numbering of the indexed formats (OFF, PLY). The default.
+    /// Weld the formats that store unconnected corners (OBJ, STL, glTF, GLB), and OFF and PLY
+    /// files whose polygons share no vertex (triangle soups); keep the vertex numbering of
+    /// every other OFF and PLY file. The default.
     #[default]
     Auto,
     /// Weld every format.
@@ -157,6 +182,10 @@ pub struct ReadOptions {
     pub format: Option<Format>,
     /// Whether to weld coincident positions. Default value: [`Weld::Auto`].
     pub weld: Weld,
+    /// Refuse the harmless deviations the readers otherwise accept with a warning (see the
+    /// module docs), with the errors they gave before they accepted them, and do not weld OFF
+    /// or PLY soups under [`Weld::Auto`]. Default value: `false`.
+    pub strict: bool,
 }
 
 impl ReadOptions {
@@ -164,7 +193,17 @@ impl ReadOptions {
     pub const DEFAULT: Self = Self {
         format: None,
         weld: Weld::Auto,
+        strict: false,
     };
+
+    /// The default options with [`Self::strict`] set.
+    pub const STRICT: Self = Self::DEFAULT.with_strict(true);
+
+    /// Sets [`Self::strict`].
+    pub const fn with_strict(mut self, strict: bool) -> Self {
+        self.strict = strict;
+        self
+    }
 
     /// Sets [`Self::format`].
     pub const fn with_format(mut self, format: Option<Format>) -> Self {
@@ -195,12 +234,55 @@ pub struct ReadReport {
     pub polygons: usize,
     /// The weld step's result, when it ran.
     pub weld: Option<WeldReport>,
+    /// What the reader accepted with a warning, one entry per kind, in the order first met
+    /// (empty for a clean file, and always empty with [`ReadOptions::strict`]).
+    pub warnings: Vec<ReadWarning>,
 }
 
 /// A reader's raw result: the mesh and its polygon count before triangulation.
 pub(crate) struct Parsed {
     pub mesh: TriMesh,
     pub polygons: usize,
+    /// No vertex is used by two polygons (only computed by the OFF and PLY readers).
+    pub soup: bool,
+}
+
+/// Finds whether any vertex is used by two polygons (cheap: one owner per vertex).
+pub(crate) struct SoupCheck {
+    owner: Vec<u32>,
+    shared: bool,
+}
+
+impl SoupCheck {
+    pub fn new(num_vertices: usize) -> Self {
+        Self {
+            owner: vec![u32::MAX; num_vertices],
+            shared: false,
+        }
+    }
+
+    /// Records polygon `p`'s corners (in range).
+    #[inline]
+    pub fn polygon(&mut self, p: usize, corners: &[u32]) {
+        if self.shared {
+            return;
+        }
+        let p = p as u32;
+        for &v in corners {
+            let o = &mut self.owner[v as usize];
+            if *o == u32::MAX {
+                *o = p;
+            } else if *o != p {
+                self.shared = true;
+                return;
+            }
+        }
+    }
+
+    /// Whether the polygons recorded share no vertex (and there are at least two of them).
+    pub fn is_soup(&self, polygons: usize) -> bool {
+        !self.shared && polygons >= 2
+    }
 }
 
 /// Reads a whole file, mapping the error to [`MeshError::Io`].
@@ -246,7 +328,10 @@ pub fn read_mesh_with(
         Some(d) if !d.as_os_str().is_empty() => d,
         _ => Path::new("."),
     };
-    parse_impl(&bytes, format, options.weld, Some(base)).map_err(|e| e.in_file(path))
+    let (mesh, report) =
+        parse_impl(&bytes, format, options, Some(base)).map_err(|e| e.in_file(path))?;
+    warn::log(Some(path), &report.warnings);
+    Ok((mesh, report))
 }
 
 /// Parses a mesh from memory in the given format. glTF files with external buffers cannot be
@@ -259,24 +344,28 @@ pub fn parse_mesh(
     format: Format,
     options: &ReadOptions,
 ) -> Result<(TriMesh, ReadReport), MeshError> {
-    parse_impl(bytes, format, options.weld, None)
+    let (mesh, report) = parse_impl(bytes, format, options, None)?;
+    warn::log(None, &report.warnings);
+    Ok((mesh, report))
 }
 
 fn parse_impl(
     bytes: &[u8],
     format: Format,
-    weld: Weld,
+    options: &ReadOptions,
     base: Option<&Path>,
 ) -> Result<(TriMesh, ReadReport), MeshError> {
+    let mut ctx = Ctx::new(options.strict);
     let parsed = match format {
-        Format::Off => off::parse_off_counted(bytes)?,
-        Format::Obj => obj::parse_obj_counted(bytes)?,
-        Format::Ply => ply::parse_ply_counted(bytes)?,
+        Format::Off => off::parse_off_counted(bytes, &mut ctx)?,
+        Format::Obj => obj::parse_obj_counted(bytes, &mut ctx)?,
+        Format::Ply => ply::parse_ply_counted(bytes, &mut ctx)?,
         Format::Stl => stl::parse_stl_counted(bytes)?,
         Format::Gltf | Format::Glb => gltf_io::parse_gltf_counted(bytes, base)?,
     };
-    let do_weld = match weld {
-        Weld::Auto => format.welds_by_default(),
+    let soup = !options.strict && parsed.soup && !format.welds_by_default();
+    let do_weld = match options.weld {
+        Weld::Auto => format.welds_by_default() || soup,
         Weld::Always => true,
         Weld::Never => false,
     };
@@ -284,17 +373,27 @@ fn parse_impl(
         let (m, r) = weld_exact(&parsed.mesh);
         if r.merged > 0 {
             tracing::debug!(merged = r.merged, "welded coincident vertices");
+            if soup {
+                ctx.note(WarningKind::SoupWelded, None, None, || {
+                    format!(
+                        "no vertex is shared by two polygons (a triangle soup): welded {} coincident vertices ({} to {})",
+                        r.merged, r.vertices_before, r.vertices_after
+                    )
+                });
+            }
         }
         (m, Some(r))
     } else {
         (parsed.mesh, None)
     };
+    let warnings = ctx.finish();
     Ok((
         mesh,
         ReadReport {
             format,
             polygons: parsed.polygons,
             weld,
+            warnings,
         },
     ))
 }

@@ -8,6 +8,13 @@
 //! faces with fewer than three corners, index 0, indices out of range). It also strips `#`
 //! comments at the ends of lines, which tobj would misread as data.
 //!
+//! Unless strict, the scan also accepts what trimesh accepts, with one warning per kind
+//! ([`WarningKind`]): a line ending in a backslash continues on the next (the OBJ format allows
+//! it); a face's texture-coordinate or normal indices that the file does not have (out of range,
+//! 0, or before the first) are dropped from that face, since only positions are read; a face
+//! with fewer than three corners is skipped. Strict reading refuses all three with the errors
+//! below.
+//!
 //! tobj numbers each model's vertices by first use, so the mesh's vertex order is first-use
 //! order, unused vertices are dropped, and vertices shared by two objects are duplicated until
 //! the (default) weld merges them again. Faces and their corners keep the file's order.
@@ -17,7 +24,7 @@ use std::io::{self, Write};
 use glam::DVec3;
 
 use crate::error::MeshError;
-use crate::io::{Parsed, parse_err};
+use crate::io::{Ctx, Parsed, WarningKind, parse_err};
 use crate::mesh::TriMesh;
 
 /// Parses an OBJ file's bytes (no materials are loaded; `mtllib` lines are ignored).
@@ -25,8 +32,11 @@ use crate::mesh::TriMesh;
 /// # Errors
 /// [`MeshError::Parse`] naming the line for malformed content; [`MeshError::Obj`] when tobj
 /// rejects a file the scan accepted.
+///
+/// Lenient as [`crate::io::ReadOptions::DEFAULT`] (without its weld); use
+/// [`crate::io::parse_mesh`] for the options and the warnings.
 pub fn parse_obj(bytes: &[u8]) -> Result<TriMesh, MeshError> {
-    parse_obj_counted(bytes).map(|p| p.mesh)
+    parse_obj_counted(bytes, &mut Ctx::new(false)).map(|p| p.mesh)
 }
 
 struct Counts {
@@ -43,13 +53,17 @@ fn numbers(words: &mut std::str::SplitWhitespace<'_>, n: usize) -> Option<Vec<f6
     Some(out)
 }
 
-/// Checks one corner's `v[/vt[/vn]]` reference; returns the position index (0-based).
+/// Checks one corner's `v[/vt[/vn]]` reference; returns the position index (0-based). With
+/// `lenient`, a texture-coordinate or normal index that names nothing in the file is not an
+/// error: its message is pushed onto `ignored` instead.
 fn corner(
     tok: &str,
     line: usize,
     face: usize,
     so_far: &Counts,
     total: &Counts,
+    lenient: bool,
+    ignored: &mut Vec<String>,
 ) -> Result<usize, MeshError> {
     let mut parts = tok.split('/');
     let mut pos = 0;
@@ -72,6 +86,19 @@ fn corner(
                 format!("face {face}: expected a {name} index, found {tok:?}"),
             )
         })?;
+        if lenient && k > 0 {
+            let missing = if x > 0 {
+                x as u64 > all as u64
+            } else {
+                x == 0 || x.unsigned_abs() > now as u64
+            };
+            if missing {
+                ignored.push(format!(
+                    "face {face}: {name} index {x} names no {name} (the file has {all}); ignored"
+                ));
+                continue;
+            }
+        }
         let idx = if x > 0 {
             x as u64 - 1
         } else if x < 0 {
@@ -115,7 +142,7 @@ fn corner(
 
 /// The line scan: checks the file and returns tobj-friendly text (comments removed, lines
 /// kept) and the number of polygons.
-fn scan(bytes: &[u8]) -> Result<(String, usize), MeshError> {
+fn scan(bytes: &[u8], ctx: &mut Ctx) -> Result<(String, usize), MeshError> {
     let text = match std::str::from_utf8(bytes) {
         Ok(t) => t,
         Err(e) => {
@@ -150,9 +177,33 @@ fn scan(bytes: &[u8]) -> Result<(String, usize), MeshError> {
     let mut so_far = Counts { v: 0, vt: 0, vn: 0 };
     let mut out = String::with_capacity(text.len());
     let mut faces = 0usize;
-    for (i, raw) in text.split('\n').enumerate() {
+    let mut raw_lines = text.split('\n').enumerate();
+    let mut ignored = Vec::new();
+    while let Some((i, raw)) = raw_lines.next() {
         let line = i + 1;
-        let l = strip(raw);
+        let mut l = strip(raw);
+        // A trailing backslash continues the line (lenient only); the lines it swallows are
+        // kept as blank lines so tobj's text has the file's line count.
+        let mut swallowed = 0;
+        while !ctx.strict && l.trim_end().ends_with('\\') {
+            let Some((_, next)) = raw_lines.next() else {
+                break;
+            };
+            let keep = l.trim_end().len() - 1;
+            l.truncate(keep);
+            l.push(' ');
+            l.push_str(&strip(next));
+            swallowed += 1;
+        }
+        if swallowed > 0 {
+            ctx.note_n(
+                WarningKind::ObjLineContinuation,
+                swallowed,
+                Some(line),
+                None,
+                || "a line ending in a backslash continues on the next; joined".to_string(),
+            );
+        }
         let mut words = l.split_whitespace();
         match words.next() {
             Some("v") => {
@@ -213,6 +264,16 @@ fn scan(bytes: &[u8]) -> Result<(String, usize), MeshError> {
             }
             Some("f") => {
                 let corners: Vec<&str> = words.collect();
+                if corners.len() < 3 && !ctx.strict {
+                    let n = corners.len();
+                    ctx.note(WarningKind::ObjShortFace, Some(line), Some(faces), || {
+                        format!("face {faces} has {n} corners; skipped (a face needs at least 3)")
+                    });
+                    for _ in 0..=swallowed {
+                        out.push('\n');
+                    }
+                    continue;
+                }
                 if corners.len() < 3 {
                     return Err(parse_err(
                         line,
@@ -222,21 +283,39 @@ fn scan(bytes: &[u8]) -> Result<(String, usize), MeshError> {
                         ),
                     ));
                 }
+                ignored.clear();
+                let mut positions_only = String::from("f");
                 for c in &corners {
-                    corner(c, line, faces, &so_far, &total)?;
+                    let v = corner(c, line, faces, &so_far, &total, !ctx.strict, &mut ignored)?;
+                    positions_only.push_str(&format!(" {}", v + 1));
+                }
+                if !ignored.is_empty() {
+                    let n = ignored.len();
+                    ctx.note_n(
+                        WarningKind::ObjMissingAttribute,
+                        n,
+                        Some(line),
+                        Some(faces),
+                        || ignored[0].clone(),
+                    );
+                    // Only positions are read: the face without its attribute indices (as
+                    // absolute positions, the same vertices).
+                    l = positions_only;
                 }
                 faces += 1;
             }
             _ => {}
         }
         out.push_str(&l);
-        out.push('\n');
+        for _ in 0..=swallowed {
+            out.push('\n');
+        }
     }
     Ok((out, faces))
 }
 
-pub(crate) fn parse_obj_counted(bytes: &[u8]) -> Result<Parsed, MeshError> {
-    let (clean, polygons) = scan(bytes)?;
+pub(crate) fn parse_obj_counted(bytes: &[u8], ctx: &mut Ctx) -> Result<Parsed, MeshError> {
+    let (clean, polygons) = scan(bytes, ctx)?;
     let options = tobj::LoadOptions {
         triangulate: true,
         single_index: false,
@@ -272,6 +351,7 @@ pub(crate) fn parse_obj_counted(bytes: &[u8]) -> Result<Parsed, MeshError> {
     Ok(Parsed {
         mesh: TriMesh::new(positions, faces)?,
         polygons,
+        soup: false,
     })
 }
 
@@ -327,7 +407,10 @@ mod tests {
             (b"v 0 0 0\n\xff\xfe\n", 2, "UTF-8"),
         ];
         for (src, line, msg) in cases {
-            let e = parse_obj(src).unwrap_err();
+            // Strict: the two-corner face is only skipped when lenient.
+            let e = parse_obj_counted(src, &mut Ctx::new(true))
+                .map(|p| p.mesh)
+                .unwrap_err();
             assert!(
                 matches!(e, MeshError::Parse { line: l, .. } if l == *line)
                     && e.to_string().contains(msg),

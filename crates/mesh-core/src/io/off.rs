@@ -3,14 +3,16 @@
 //! Accepted: an optional `OFF`/`COFF`/`NOFF`/`CNOFF` header line (counts may follow on the same
 //! line), `#` comments anywhere, blank lines, vertex lines with extra columns (colours, normals)
 //! ignored, polygon faces fan-triangulated (`n i0 i1 ... in-1` becomes the triangles
-//! `(i0, ik, ik+1)`), and trailing colour columns on face lines ignored.
+//! `(i0, ik, ik+1)`), and trailing colour columns on face lines ignored. Unless strict, a
+//! header keyword run into the vertex count (`OFF8 6 12`, as some exporters write it) is read
+//! as `OFF 8 6 12` with a [`WarningKind::OffHeaderJoined`] warning.
 
 use std::io::{self, Write};
 
 use glam::DVec3;
 
 use crate::error::MeshError;
-use crate::io::{Parsed, fan};
+use crate::io::{Ctx, Parsed, SoupCheck, WarningKind, fan};
 use crate::mesh::TriMesh;
 use crate::palette::label_color;
 
@@ -176,11 +178,25 @@ fn num<T: FastParse>(tok: Option<&[u8]>, line: usize, what: &str) -> Result<T, M
 /// # Errors
 /// [`MeshError::Parse`] for malformed or truncated content, non-finite coordinates, faces with
 /// fewer than 3 corners and out-of-range indices.
+///
+/// Lenient as [`crate::io::ReadOptions::DEFAULT`] (without its weld); use
+/// [`crate::io::parse_mesh`] for the options and the warnings.
 pub fn parse_off(bytes: &[u8]) -> Result<TriMesh, MeshError> {
-    parse_off_counted(bytes).map(|p| p.mesh)
+    parse_off_counted(bytes, &mut Ctx::new(false)).map(|p| p.mesh)
 }
 
-pub(crate) fn parse_off_counted(bytes: &[u8]) -> Result<Parsed, MeshError> {
+/// Header keywords, longest first (so that `COFF8` is `COFF` + `8`).
+const HEADERS: [&[u8]; 5] = [b"CNOFF", b"NCOFF", b"COFF", b"NOFF", b"OFF"];
+
+/// The vertex count run into a header keyword (`OFF8` gives `8`), if `tok` is one.
+fn joined_count(tok: &[u8]) -> Option<&[u8]> {
+    HEADERS.iter().find_map(|h| {
+        tok.strip_prefix(*h)
+            .filter(|rest| !rest.is_empty() && rest.iter().all(u8::is_ascii_digit))
+    })
+}
+
+pub(crate) fn parse_off_counted(bytes: &[u8], ctx: &mut Ctx) -> Result<Parsed, MeshError> {
     let mut c = Cursor {
         b: bytes,
         i: 0,
@@ -191,7 +207,24 @@ pub(crate) fn parse_off_counted(bytes: &[u8]) -> Result<Parsed, MeshError> {
     }
     let first = c.peek_token().unwrap_or(&[]);
     let header = matches!(first, b"OFF" | b"COFF" | b"NOFF" | b"CNOFF" | b"NCOFF");
-    if header {
+    let joined = if header || ctx.strict {
+        None
+    } else {
+        joined_count(first)
+    };
+    let nv_token = if let Some(count) = joined {
+        let ln = c.line;
+        c.token();
+        ctx.note(WarningKind::OffHeaderJoined, Some(ln), None, || {
+            format!(
+                "the header {:?} runs into the vertex count; read as {:?} and {:?}",
+                String::from_utf8_lossy(first),
+                String::from_utf8_lossy(&first[..first.len() - count.len()]),
+                String::from_utf8_lossy(count)
+            )
+        });
+        Some(count)
+    } else if header {
         c.token();
         if c.peek_token().is_none() {
             let ln = c.line;
@@ -203,6 +236,7 @@ pub(crate) fn parse_off_counted(bytes: &[u8]) -> Result<Parsed, MeshError> {
                 ));
             }
         }
+        None
     } else if first.first().is_some_and(|b| b.is_ascii_alphabetic()) {
         return Err(parse_err(
             c.line,
@@ -211,9 +245,11 @@ pub(crate) fn parse_off_counted(bytes: &[u8]) -> Result<Parsed, MeshError> {
                 String::from_utf8_lossy(first)
             ),
         ));
-    }
+    } else {
+        None
+    };
     let ln = c.line;
-    let nv: usize = num(c.token(), ln, "the vertex count")?;
+    let nv: usize = num(nv_token.or_else(|| c.token()), ln, "the vertex count")?;
     let nf: usize = num(c.token(), ln, "the face count")?;
     c.end_line();
     // Guard against absurd counts before allocating.
@@ -250,6 +286,7 @@ pub(crate) fn parse_off_counted(bytes: &[u8]) -> Result<Parsed, MeshError> {
 
     let mut faces = Vec::with_capacity(nf);
     let mut corners: Vec<u32> = Vec::with_capacity(8);
+    let mut soup = SoupCheck::new(nv);
     for i in 0..nf {
         if !c.next_line() {
             return Err(parse_err(
@@ -279,11 +316,13 @@ pub(crate) fn parse_off_counted(bytes: &[u8]) -> Result<Parsed, MeshError> {
             corners.push(v as u32);
         }
         c.end_line();
+        soup.polygon(i, &corners);
         fan(&corners, &mut faces);
     }
     Ok(Parsed {
         mesh: TriMesh::new(positions, faces)?,
         polygons: nf,
+        soup: soup.is_soup(nf),
     })
 }
 

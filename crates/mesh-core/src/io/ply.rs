@@ -6,13 +6,19 @@
 //! line for ASCII, the byte offset for binary). It reads the `vertex` element's `x`, `y`, `z`
 //! (any numeric type) and the `face` element's `vertex_indices` (or `vertex_index`) list, keeps
 //! the face order (polygons fan-triangulated), and skips every other element and property.
+//!
+//! In ASCII files each item is expected on its own line: unless strict, values left on an
+//! item's line after the properties the header declares (colours some exporters append to
+//! face lines without declaring them) are skipped with a [`WarningKind::PlyExtraValues`]
+//! warning. Strict reading takes the values as a stream, as the format's grammar allows, so
+//! such a file fails further on.
 
 use std::io::{self, Write};
 
 use glam::DVec3;
 
 use crate::error::MeshError;
-use crate::io::{Parsed, bin_err, fan, parse_err};
+use crate::io::{Ctx, Parsed, SoupCheck, WarningKind, bin_err, fan, parse_err};
 use crate::mesh::TriMesh;
 use crate::palette::label_color;
 
@@ -22,8 +28,11 @@ use crate::palette::label_color;
 /// [`MeshError::Parse`] (header line, or body line for ASCII) or [`MeshError::Binary`] (byte
 /// offset) for malformed or truncated content, non-finite coordinates, faces with fewer than 3
 /// corners and out-of-range indices.
+///
+/// Lenient as [`crate::io::ReadOptions::DEFAULT`] (without its weld); use
+/// [`crate::io::parse_mesh`] for the options and the warnings.
 pub fn parse_ply(bytes: &[u8]) -> Result<TriMesh, MeshError> {
-    parse_ply_counted(bytes).map(|p| p.mesh)
+    parse_ply_counted(bytes, &mut Ctx::new(false)).map(|p| p.mesh)
 }
 
 #[derive(Copy, Clone, Debug, PartialEq, Eq)]
@@ -106,6 +115,24 @@ impl Body<'_> {
             Body::Ascii { line, .. } => parse_err(*line, message),
             Body::Bin { pos, .. } => bin_err(*pos, message),
         }
+    }
+
+    /// ASCII only: skips what is left on the current line; returns how many values were there
+    /// and the line (`None` when the line held nothing more, and for binary bodies).
+    fn skip_rest_of_line(&mut self) -> Option<(usize, usize)> {
+        let Body::Ascii { rest, line } = self else {
+            return None;
+        };
+        let end = rest.iter().position(|&b| b == b'\n').unwrap_or(rest.len());
+        let extra = rest[..end]
+            .split(|b| b.is_ascii_whitespace())
+            .filter(|t| !t.is_empty())
+            .count();
+        if extra == 0 {
+            return None;
+        }
+        *rest = &rest[end..];
+        Some((extra, *line))
     }
 
     fn remaining(&self) -> usize {
@@ -308,7 +335,7 @@ fn parse_header(bytes: &[u8]) -> Result<Header, MeshError> {
     })
 }
 
-pub(crate) fn parse_ply_counted(bytes: &[u8]) -> Result<Parsed, MeshError> {
+pub(crate) fn parse_ply_counted(bytes: &[u8], ctx: &mut Ctx) -> Result<Parsed, MeshError> {
     let h = parse_header(bytes)?;
     let mut body = match h.encoding {
         Encoding::Ascii => Body::Ascii {
@@ -355,6 +382,7 @@ pub(crate) fn parse_ply_counted(bytes: &[u8]) -> Result<Parsed, MeshError> {
     let mut faces: Vec<[u32; 3]> = Vec::new();
     let mut polygons = 0;
     let mut corners: Vec<u32> = Vec::new();
+    let mut soup = SoupCheck::new(nv);
     for (ei, el) in h.elements.iter().enumerate() {
         // Each item takes at least one byte per property in binary, two in ASCII ("0 "): an
         // element count the rest of the file cannot hold is an error before allocating.
@@ -436,11 +464,29 @@ pub(crate) fn parse_ply_counted(bytes: &[u8]) -> Result<Parsed, MeshError> {
                             }
                         }
                         if wanted {
+                            soup.polygon(polygons, &corners);
                             fan(&corners, &mut faces);
                             polygons += 1;
                         }
                     }
                 }
+            }
+            if !ctx.strict
+                && let Some((extra, line)) = body.skip_rest_of_line()
+            {
+                let declared = el.props.len();
+                ctx.note_n(
+                    WarningKind::PlyExtraValues,
+                    1,
+                    Some(line),
+                    is_face.then_some(item),
+                    || {
+                        format!(
+                            "{} {item} has {extra} more values than the {declared} properties the header declares; skipped",
+                            el.name
+                        )
+                    },
+                );
             }
             if is_vertex {
                 let p = DVec3::from_array(p);
@@ -454,6 +500,7 @@ pub(crate) fn parse_ply_counted(bytes: &[u8]) -> Result<Parsed, MeshError> {
     Ok(Parsed {
         mesh: TriMesh::new(positions, faces)?,
         polygons,
+        soup: soup.is_soup(polygons),
     })
 }
 

@@ -87,6 +87,7 @@ fn parse_binary(bytes: &[u8], n: usize) -> Result<Parsed, MeshError> {
     Ok(Parsed {
         mesh: TriMesh::new(positions, faces)?,
         polygons: n,
+        soup: false,
     })
 }
 
@@ -245,6 +246,7 @@ fn parse_ascii(bytes: &[u8]) -> Result<Parsed, MeshError> {
     Ok(Parsed {
         mesh: TriMesh::new(positions, faces)?,
         polygons: n,
+        soup: false,
     })
 }
 
