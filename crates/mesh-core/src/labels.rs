@@ -6,7 +6,7 @@
 //! segment here is the set of faces of one label within one object.
 //!
 //! **Crumbs** ([`merge_crumbs`]): a segment with fewer than
-//! [`CrumbOptions::min_fraction`] of its object's faces that is not the whole object is merged
+//! [`CrumbOptions::min_fraction`] (0.1 % by default) of its object's faces that is not the whole object is merged
 //! into the neighbouring segment (same object, across any edge) with which it shares the
 //! longest boundary (sum of edge lengths; ties: the lower label). Segments are visited
 //! smallest first (ties: the lower label, then the lower object), each once; a segment that has
@@ -47,8 +47,15 @@ pub struct CrumbOptions {
 }
 
 impl CrumbOptions {
-    /// The recommended options.
-    pub const DEFAULT: Self = Self { min_fraction: 0.01 };
+    /// The recommended options: crumbs are segments under 0.1 % of their object's faces.
+    /// Measured on the benchmark's development half (`cargo xtask bench-psb`, default preset):
+    /// 0.1 % merges segments of 1 to 34 faces on 5 of the 190 meshes and leaves the Rand
+    /// Index error as it was (0.1169; halves 0.1192 / 0.1147 to 0.1192 / 0.1146); 1 % also
+    /// merges small true parts (fingers, handles of 0.2 % to 0.9 % of the faces on 24 meshes)
+    /// and costs 0.0003 (0.1172; halves 0.1193 / 0.1151).
+    pub const DEFAULT: Self = Self {
+        min_fraction: 0.001,
+    };
 
     /// The paper has no crumb rule: nothing is merged.
     pub const PAPER: Self = Self { min_fraction: 0.0 };
@@ -322,7 +329,8 @@ mod tests {
         labels[150] = 3;
         labels[100] = 4; // shares edge with 99 (label 1) and 101 (label 2)
         let before = labels.clone();
-        let n = merge_crumbs(&m, &topo, &mut labels, &CrumbOptions::DEFAULT);
+        let one = CrumbOptions::DEFAULT.with_min_fraction(0.01);
+        let n = merge_crumbs(&m, &topo, &mut labels, &one);
         assert_eq!(n, 2);
         assert_eq!(labels[150], 2);
         assert!(labels[100] == 1 || labels[100] == 2);

@@ -157,11 +157,16 @@ fn welding_is_reported_and_can_be_switched_off() {
     assert!(report.weld.is_none());
     assert_eq!(raw.num_vertices(), 24);
     assert_eq!(triangles(&raw), triangles(&welded));
-    // OFF is indexed: not welded unless asked.
+    // OFF is indexed, but these triangles share no vertex (a soup): welded, with a warning,
+    // unless strict.
     let off = dir.path().join("w.off");
     let (p, f) = raw.clone().into_parts();
     write_mesh(&off, &TriMesh::new(p, f).unwrap()).unwrap();
     let (r, report) = read_mesh_with(&off, &ReadOptions::DEFAULT).unwrap();
+    assert_eq!(report.weld.unwrap().merged, 18);
+    assert_eq!(report.warnings.len(), 1);
+    assert_eq!(r.num_vertices(), 6);
+    let (r, report) = read_mesh_with(&off, &ReadOptions::STRICT).unwrap();
     assert!(report.weld.is_none());
     assert_eq!(r.num_vertices(), 24);
     let (r, report) = read_mesh_with(&off, &ReadOptions::DEFAULT.with_weld(Weld::Always)).unwrap();
