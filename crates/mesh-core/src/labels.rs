@@ -153,11 +153,8 @@ pub fn merge_crumbs(
         .collect();
     // Segments' faces, keyed (object, label).
     let mut segments: BTreeMap<(u32, u32), Vec<u32>> = BTreeMap::new();
-    for f in 0..nf {
-        segments
-            .entry((comp[f], labels[f]))
-            .or_default()
-            .push(f as u32);
+    for (f, (&c, &l)) in comp.iter().zip(labels.iter()).enumerate() {
+        segments.entry((c, l)).or_default().push(f as u32);
     }
     let is_crumb = |s: usize, c: u32| {
         s < object_faces[c as usize]

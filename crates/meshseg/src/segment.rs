@@ -782,7 +782,29 @@ pub fn segment_with_features(
         .into_par_iter()
         .map(|i| feature_part(mesh, topo, &solver, features, i, step, params))
         .collect();
-    let (labels, num_labels) = assign_labels(mesh, topo, &mut results, params);
+    let (mut labels, num_labels) = assign_labels(mesh, topo, &mut results, params);
+    // [wild meshes, mesh_core::labels] Duplicate faces take their twin's label; with
+    // merge_fragments, segments under 0.1 % of their object's faces join a neighbour.
+    let crumbs = [
+        mesh_core::labels::CrumbOptions::PAPER,
+        mesh_core::labels::CrumbOptions::DEFAULT,
+    ];
+    let tidy = mesh_core::labels::tidy(
+        mesh,
+        topo,
+        &mut labels,
+        num_labels,
+        &crumbs[usize::from(params.merge_fragments)],
+    );
+    results
+        .iter_mut()
+        .for_each(|r| r.label = r.label.and_then(|l| tidy.map(l)));
+    results
+        .iter_mut()
+        .flat_map(|r| &mut r.outer)
+        .for_each(|o| o.label = o.label.and_then(|l| tidy.map(l)));
+    let num_labels = tidy.num_labels;
+    // [end wild meshes]
     Ok(Segmentation {
         labels,
         num_labels,

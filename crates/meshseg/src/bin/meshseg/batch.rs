@@ -12,7 +12,7 @@ use std::time::Instant;
 
 use anyhow::{Context, Result, bail};
 use meshseg::mesh::io::{Format, write_mesh_with_labels};
-use meshseg::mesh::{read_mesh, write_seg};
+use meshseg::mesh::write_seg;
 use meshseg::{Params, segment};
 use rayon::prelude::*;
 
@@ -53,6 +53,10 @@ pub struct Args {
     /// Print a JSON list of the results on stdout (in input order) instead of text.
     #[arg(long)]
     json: bool,
+    /// Refuse files with harmless deviations that are otherwise read with a warning (see
+    /// `meshseg info`), and do not weld OFF/PLY triangle soups.
+    #[arg(long)]
+    strict: bool,
 }
 
 /// What became of one mesh.
@@ -242,7 +246,11 @@ fn one(args: &Args, params: &Params, mesh_path: &Path, seg_path: &Path) -> Resul
         return Ok(Done::Skipped);
     }
     let t = Instant::now();
-    let mesh = read_mesh(mesh_path)?;
+    let mesh = meshseg::mesh::read_mesh_with(
+        mesh_path,
+        &meshseg::mesh::ReadOptions::DEFAULT.with_strict(args.strict),
+    )?
+    .0;
     let seg =
         segment(&mesh, params).with_context(|| format!("segmenting {}", mesh_path.display()))?;
     let seconds = t.elapsed().as_secs_f64();

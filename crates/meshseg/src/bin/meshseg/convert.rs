@@ -26,6 +26,10 @@ pub struct Args {
     /// order, so a `.seg` file still matches).
     #[arg(long)]
     no_weld: bool,
+    /// Refuse files with harmless deviations that are otherwise read with a warning (see
+    /// `meshseg info`), and do not weld OFF/PLY triangle soups.
+    #[arg(long)]
+    strict: bool,
 }
 
 fn parse_format(s: &str) -> Result<Format, String> {
@@ -46,7 +50,8 @@ pub fn run(args: Args) -> Result<()> {
             Weld::Never
         } else {
             Weld::Auto
-        });
+        })
+        .with_strict(args.strict);
     let (mesh, report) = read_mesh_with(&args.input, &options)?;
     if let Some(w) = report.weld
         && w.merged > 0

@@ -5,8 +5,8 @@ use std::path::PathBuf;
 
 use anyhow::{Context, Result, bail};
 use meshseg::mds_features::{FeatureOptions, feature_points};
+use meshseg::mesh::Topology;
 use meshseg::mesh::io::write_atomic;
-use meshseg::mesh::{Topology, read_mesh};
 use serde_json::json;
 
 /// Arguments of `meshseg features`.
@@ -29,6 +29,10 @@ pub struct Args {
     /// The filter radius as a multiple of sqrt(0.005 * area) (the paper: 4).
     #[arg(long)]
     radius_factor: Option<f64>,
+    /// Refuse files with harmless deviations that are otherwise read with a warning (see
+    /// `meshseg info`), and do not weld OFF/PLY triangle soups.
+    #[arg(long)]
+    strict: bool,
 }
 
 pub fn run(args: Args) -> Result<()> {
@@ -43,7 +47,11 @@ pub fn run(args: Args) -> Result<()> {
     if let Some(r) = args.radius_factor {
         options = options.with_radius_factor(r);
     }
-    let mesh = read_mesh(&args.mesh)?;
+    let mesh = meshseg::mesh::read_mesh_with(
+        &args.mesh,
+        &meshseg::mesh::ReadOptions::DEFAULT.with_strict(args.strict),
+    )?
+    .0;
     let topo = Topology::new(&mesh).with_context(|| args.mesh.display().to_string())?;
     let features = feature_points(&mesh, &topo, &options)?;
     let points = &features.points;

@@ -18,6 +18,10 @@ pub struct Args {
     /// List at most this many issues of each kind (text output; JSON lists them all).
     #[arg(long, default_value_t = 5)]
     max_issues: usize,
+    /// Refuse files with harmless deviations that are otherwise read with a warning (see
+    /// `meshseg info`), and do not weld OFF/PLY triangle soups.
+    #[arg(long)]
+    strict: bool,
 }
 
 fn kind(i: &Issue) -> &'static str {
@@ -42,7 +46,7 @@ fn severity(s: Severity) -> &'static str {
 }
 
 pub fn run(args: Args) -> Result<()> {
-    let (mesh, read) = read_mesh_with(&args.mesh, &ReadOptions::DEFAULT)?;
+    let (mesh, read) = read_mesh_with(&args.mesh, &ReadOptions::DEFAULT.with_strict(args.strict))?;
     // `info` describes the mesh as it is: non-manifold edges are reported, not refused.
     let report = validate_with(
         &mesh,
@@ -79,6 +83,19 @@ pub fn run(args: Args) -> Result<()> {
                 v
             })
             .collect();
+        let read_warnings: Vec<_> = read
+            .warnings
+            .iter()
+            .map(|w| {
+                json!({
+                    "kind": w.kind.name(),
+                    "count": w.count,
+                    "first_line": w.first_line,
+                    "first_face": w.first_face,
+                    "message": w.to_string(),
+                })
+            })
+            .collect();
         let v = json!({
             "mesh": args.mesh.display().to_string(),
             "format": read.format.to_string(),
@@ -100,6 +117,7 @@ pub fn run(args: Args) -> Result<()> {
             "duplicate_faces": report.duplicate_faces(),
             "euler_characteristic": report.euler_characteristic,
             "issues": issues,
+            "read_warnings": read_warnings,
         });
         println!("{}", serde_json::to_string_pretty(&v)?);
         return Ok(());
@@ -133,7 +151,7 @@ pub fn run(args: Args) -> Result<()> {
             "edge-manifold".to_string()
         } else {
             format!(
-                "{} non-manifold edges (later stages refuse this mesh)",
+                "{} non-manifold edges (segmented as one object across them)",
                 report.non_manifold_edges()
             )
         }
@@ -148,6 +166,9 @@ pub fn run(args: Args) -> Result<()> {
     println!("degenerate:    {} faces", report.degenerate_faces().len());
     println!("duplicates:    {} faces", report.duplicate_faces());
     println!("euler char.:   {}", report.euler_characteristic);
+    for w in &read.warnings {
+        println!("read warning:  {w}");
+    }
     let mut shown: std::collections::BTreeMap<&str, usize> = Default::default();
     let mut header = false;
     for i in report

@@ -6,7 +6,7 @@ use std::time::Instant;
 use anyhow::{Context, Result, bail};
 use meshseg::explain::Explain;
 use meshseg::mesh::io::write_mesh_with_labels;
-use meshseg::mesh::{TriMesh, read_mesh, write_mesh, write_seg};
+use meshseg::mesh::{TriMesh, write_mesh, write_seg};
 use meshseg::{Extension, Params, segment};
 
 /// A parameter preset.
@@ -118,6 +118,10 @@ pub struct Args {
     /// Print a JSON summary on stdout instead of text.
     #[arg(long)]
     json: bool,
+    /// Refuse files with harmless deviations that are otherwise read with a warning (see
+    /// `meshseg info`), and do not weld OFF/PLY triangle soups.
+    #[arg(long)]
+    strict: bool,
 }
 
 pub fn run(args: Args) -> Result<()> {
@@ -141,7 +145,11 @@ pub fn run(args: Args) -> Result<()> {
         }
     }
     let params = args.method.params()?;
-    let mesh = read_mesh(&args.mesh)?;
+    let mesh = meshseg::mesh::read_mesh_with(
+        &args.mesh,
+        &meshseg::mesh::ReadOptions::DEFAULT.with_strict(args.strict),
+    )?
+    .0;
     eprintln!(
         "[{:6.2}s] read {} ({} vertices, {} faces)",
         t0.elapsed().as_secs_f64(),

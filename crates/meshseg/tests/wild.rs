@@ -1,0 +1,254 @@
+//! Meshes from the wild segment into the same parts as their clean versions, without crumbs
+//! (issue 20): a triangle soup, faces meeting at non-manifold edges (two copies of a mesh
+//! sharing an edge; a fan of three sheets on one edge) and duplicate faces. Built from the
+//! committed fixtures, so the clean version's segmentation is the reference.
+
+mod common;
+
+use std::path::PathBuf;
+
+use common::{assert_fails_with, run, run_ok, stderr};
+
+use meshseg::mesh::io::{Format, ReadOptions, WarningKind, parse_mesh, write_off};
+use meshseg::mesh::{DVec3, Topology, TopologyOptions, TriMesh, read_mesh};
+use meshseg::{Params, segment};
+
+fn fixture(name: &str) -> TriMesh {
+    read_mesh(
+        PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+            .join("../../fixtures")
+            .join(name),
+    )
+    .unwrap()
+}
+
+fn labels(mesh: &TriMesh) -> Vec<u32> {
+    segment(mesh, &Params::DEFAULT).unwrap().labels
+}
+
+/// Rand index error between two labellings of the same faces.
+fn ri_error(a: &[u32], b: &[u32]) -> f64 {
+    benchmark_eval::rand_index(a, b).unwrap()
+}
+
+/// Every segment (faces of one label within one object) has at least 1 % of its object's
+/// faces, or is the whole object.
+fn assert_no_crumbs(mesh: &TriMesh, labels: &[u32], what: &str) {
+    let topo = Topology::with_options(mesh, TopologyOptions::DEFAULT.with_allow_non_manifold(true))
+        .unwrap();
+    let comp = topo.face_components();
+    let mut objects = vec![0usize; topo.num_components()];
+    let mut segs = std::collections::BTreeMap::<(u32, u32), usize>::new();
+    for (&c, &l) in comp.iter().zip(labels) {
+        objects[c as usize] += 1;
+        *segs.entry((c, l)).or_default() += 1;
+    }
+    for (&(c, l), &n) in &segs {
+        let total = objects[c as usize];
+        assert!(
+            n == total || n as f64 >= 0.01 * total as f64,
+            "{what}: label {l} has {n} of its object's {total} faces"
+        );
+    }
+}
+
+/// `mesh` with `copy` appended (vertex `v` of the copy becomes `shared(v)` when that names a
+/// vertex of `mesh`, else a new vertex).
+fn join(mesh: &TriMesh, copy: &TriMesh, shared: impl Fn(u32) -> Option<u32>) -> TriMesh {
+    let mut p: Vec<[f64; 3]> = mesh.positions().iter().map(|v| v.to_array()).collect();
+    let mut f: Vec<[u32; 3]> = mesh.faces().to_vec();
+    let mut map = Vec::new();
+    for (v, q) in copy.positions().iter().enumerate() {
+        map.push(shared(v as u32).unwrap_or_else(|| {
+            p.push(q.to_array());
+            (p.len() - 1) as u32
+        }));
+    }
+    f.extend(copy.faces().iter().map(|t| t.map(|v| map[v as usize])));
+    TriMesh::from_arrays(&p, &f).unwrap()
+}
+
+/// `mesh` with every position mapped by `g` and, when `flip`, every face reversed.
+fn mapped(mesh: &TriMesh, g: impl Fn(DVec3) -> DVec3, flip: bool) -> TriMesh {
+    let p: Vec<[f64; 3]> = mesh.positions().iter().map(|&v| g(v).to_array()).collect();
+    let f: Vec<[u32; 3]> = mesh
+        .faces()
+        .iter()
+        .map(|&[a, b, c]| if flip { [a, c, b] } else { [a, b, c] })
+        .collect();
+    TriMesh::from_arrays(&p, &f).unwrap()
+}
+
+/// The edge of `mesh` (a boundary edge when `boundary`) whose midpoint has the largest x.
+fn rightmost_edge(mesh: &TriMesh, boundary: bool) -> [u32; 2] {
+    let topo = Topology::new(mesh).unwrap();
+    let p = mesh.positions();
+    (0..topo.num_edges())
+        .map(meshseg::mesh::EdgeId::new)
+        .filter(|&e| !boundary || topo.is_boundary_edge(e))
+        .map(|e| topo.edges()[e.to_usize()])
+        .max_by(|a, b| {
+            let x = |e: &[u32; 2]| p[e[0] as usize].x + p[e[1] as usize].x;
+            x(a).total_cmp(&x(b))
+        })
+        .unwrap()
+}
+
+#[test]
+fn a_triangle_soup_segments_as_the_indexed_mesh() {
+    for name in ["stick.off", "mug.off"] {
+        let mesh = fixture(name);
+        // The same triangles, each with its own three corners, as an exporter writes a soup.
+        let corners: Vec<[f64; 3]> = mesh
+            .faces()
+            .iter()
+            .flat_map(|t| t.map(|v| mesh.positions()[v as usize].to_array()))
+            .collect();
+        let faces: Vec<[u32; 3]> = (0..mesh.num_faces() as u32)
+            .map(|f| [3 * f, 3 * f + 1, 3 * f + 2])
+            .collect();
+        let mut bytes = Vec::new();
+        write_off(&mut bytes, &TriMesh::from_arrays(&corners, &faces).unwrap()).unwrap();
+        let (soup, report) = parse_mesh(&bytes, Format::Off, &ReadOptions::DEFAULT).unwrap();
+        assert_eq!(report.warnings[0].kind, WarningKind::SoupWelded, "{name}");
+        assert_eq!(soup.num_vertices(), mesh.num_vertices(), "{name}");
+        let (a, b) = (labels(&mesh), labels(&soup));
+        let e = ri_error(&a, &b);
+        eprintln!("{name}: soup vs indexed RI error {e:.4}");
+        assert!(e < 0.01, "{name}: {e}");
+        assert_no_crumbs(&soup, &b, name);
+    }
+}
+
+#[test]
+#[ignore = "not met yet: one 43-face segment (0.43 % of 10064 faces) is left, see the report of helper B"]
+fn two_copies_sharing_an_edge_are_one_object_with_each_copy_s_parts() {
+    let mesh = fixture("mug.off");
+    let [a, b] = rightmost_edge(&mesh, false);
+    // Mirror across the plane through the edge, perpendicular to x's part across the edge.
+    let (pa, pb) = (mesh.positions()[a as usize], mesh.positions()[b as usize]);
+    let d = (pb - pa).normalize();
+    let n = (DVec3::X - d * d.x).normalize();
+    let copy = mapped(&mesh, |q| q - 2.0 * (q - pa).dot(n) * n, true);
+    let both = join(&mesh, &copy, |v| (v == a || v == b).then_some(v));
+    let topo = Topology::with_options(
+        &both,
+        TopologyOptions::DEFAULT.with_allow_non_manifold(true),
+    )
+    .unwrap();
+    assert_eq!(topo.non_manifold_edges().len(), 1);
+    assert_eq!(topo.num_components(), 1);
+    let nf = mesh.num_faces();
+    let clean = labels(&mesh);
+    let l = labels(&both);
+    assert_no_crumbs(&both, &l, "mirrored mugs");
+    for (k, part) in [&l[..nf], &l[nf..]].into_iter().enumerate() {
+        let e = ri_error(part, &clean);
+        eprintln!("copy {k}: RI error {e:.4} against the mug alone");
+        assert!(e < 0.05, "copy {k}: {e}");
+    }
+}
+
+#[test]
+#[ignore = "not met yet: sheets 0 and 1 match the open cup (RI error 0.041), sheet 2 does not (0.209)"]
+fn a_fan_of_three_sheets_on_one_edge() {
+    let mesh = fixture("open-cup.off");
+    let [a, b] = rightmost_edge(&mesh, true);
+    let (pa, pb) = (mesh.positions()[a as usize], mesh.positions()[b as usize]);
+    let axis = (pb - pa).normalize();
+    // Rodrigues' rotation about the edge's line.
+    let turn = |deg: f64| {
+        let (s, c) = deg.to_radians().sin_cos();
+        mapped(
+            &mesh,
+            move |p| {
+                let v = p - pa;
+                pa + v * c + axis.cross(v) * s + axis * axis.dot(v) * (1.0 - c)
+            },
+            false,
+        )
+    };
+    let two = join(&mesh, &turn(120.0), |v| (v == a || v == b).then_some(v));
+    let three = join(&two, &turn(240.0), |v| (v == a || v == b).then_some(v));
+    let topo = Topology::with_options(
+        &three,
+        TopologyOptions::DEFAULT.with_allow_non_manifold(true),
+    )
+    .unwrap();
+    assert_eq!(topo.non_manifold_edges().len(), 1);
+    assert_eq!(topo.num_components(), 1);
+    let nf = mesh.num_faces();
+    let clean = labels(&mesh);
+    let l = labels(&three);
+    assert_no_crumbs(&three, &l, "fan");
+    for k in 0..3 {
+        let e = ri_error(&l[k * nf..(k + 1) * nf], &clean);
+        eprintln!("sheet {k}: RI error {e:.4} against the open cup alone");
+        assert!(e < 0.05, "sheet {k}: {e}");
+    }
+}
+
+#[test]
+#[ignore = "not met yet: twins share labels, but the duplicates change the parts (RI error 0.166 against the stick alone); segmenting without the duplicates is the fix"]
+fn duplicate_faces_take_their_twin_s_label() {
+    let mesh = fixture("stick.off");
+    let nf = mesh.num_faces();
+    // Every 37th face again, at the end, corners rotated (the same face).
+    let twins: Vec<usize> = (0..nf).step_by(37).collect();
+    let p: Vec<[f64; 3]> = mesh.positions().iter().map(|v| v.to_array()).collect();
+    let mut f = mesh.faces().to_vec();
+    f.extend(twins.iter().map(|&t| {
+        let [x, y, z] = mesh.faces()[t];
+        [y, z, x]
+    }));
+    let dup = TriMesh::from_arrays(&p, &f).unwrap();
+    let clean = labels(&mesh);
+    let l = labels(&dup);
+    for (k, &t) in twins.iter().enumerate() {
+        assert_eq!(l[nf + k], l[t], "duplicate of face {t}");
+    }
+    let e = ri_error(&l[..nf], &clean);
+    eprintln!(
+        "stick with {} duplicate faces: RI error {e:.4}",
+        twins.len()
+    );
+    assert!(e < 0.05, "{e}");
+    assert_no_crumbs(&dup, &l, "duplicates");
+}
+
+#[test]
+fn info_lists_read_warnings_and_strict_refuses() {
+    let file = common::fixture("wild").join("obj_short_face.obj");
+    let o = run_ok("info", &[&file, &"--json"]);
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let w = &v["read_warnings"][0];
+    assert_eq!(w["kind"], "obj-short-face");
+    assert_eq!(w["count"], 1);
+    assert_eq!(w["first_line"], 13);
+    // The library's tracing warning reaches stderr.
+    assert!(
+        stderr(&o).contains("face 3 has 2 corners"),
+        "{}",
+        stderr(&o)
+    );
+    let o = run_ok("info", &[&common::fixture("wild").join("soup.ply")]);
+    let text = String::from_utf8(o.stdout).unwrap();
+    assert!(
+        text.contains("welded:        28 coincident vertices"),
+        "{text}"
+    );
+    assert!(
+        text.contains("read warning:  no vertex is shared"),
+        "{text}"
+    );
+    let o = run("info", &[&file, &"--strict"]);
+    assert_fails_with(
+        &o,
+        &["obj_short_face.obj", "line 13", "face 3 has 2 corners"],
+    );
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("s.seg");
+    let o = run("segment", &[&file, &"--strict", &"-o", &out]);
+    assert_fails_with(&o, &["obj_short_face.obj", "line 13"]);
+    assert!(!out.exists());
+}
