@@ -60,6 +60,8 @@ fn expected(stem: &str) -> (i64, usize, usize) {
         "open-cup" => (-1, 1, 1),
         "two-starfish" => (4, 2, 0),
         s if s == "mug" || s.starts_with("mug-") => (0, 1, 0),
+        // Two handles: genus 2.
+        s if s == "vase" || s.starts_with("vase-") => (-2, 1, 0),
         _ => (2, 1, 0),
     }
 }
@@ -82,7 +84,17 @@ fn committed_fixtures_are_valid() {
             );
         }
     }
-    for s in ["sphere", "open-cup", "two-starfish"] {
+    for s in [
+        "sphere",
+        "open-cup",
+        "two-starfish",
+        "shaft",
+        "goblet",
+        "vase",
+        "vase-coarse",
+        "plate",
+        "chair",
+    ] {
         assert!(stems.contains(&s), "{s}");
     }
     for m in meshes {
@@ -146,8 +158,12 @@ fn committed_fixtures_are_valid() {
                         "{name}: tip of part {i} is not on the part"
                     );
                 }
+                // The body, and a part between two others (a shaft's inner step, a goblet's
+                // stem), have no tip.
                 (None, None) => assert!(
-                    p["name"].as_str().unwrap().starts_with("body"),
+                    ["body", "shoulder", "stem"]
+                        .iter()
+                        .any(|b| p["name"].as_str().unwrap().starts_with(b)),
                     "{name}: part {i} has no tip"
                 ),
                 _ => panic!("{name}: part {i} has half a tip"),
