@@ -292,6 +292,13 @@ pub struct Params {
     ///
     /// Default value: `Some(Refine::DEFAULT)` (in [`Params::PAPER`]: `None`).
     pub refine: Option<Refine>,
+    /// Axis marches ([`plane_march::axis`], issue 17): every body (label 0 and the bodies of
+    /// other components) is marched along its own principal axis and split where its section
+    /// steps (a shaft's shoulders, a goblet's stem and foot). The paper marches only from
+    /// feature points.
+    ///
+    /// Default value: `Some(AxisMarch::DEFAULT)` (in [`Params::PAPER`]: `None`).
+    pub axis_march: Option<plane_march::AxisMarch>,
 }
 
 impl Params {
@@ -312,6 +319,7 @@ impl Params {
         large_part_section: 0.01,
         min_compactness: 0.0,
         refine: None,
+        axis_march: None,
     };
 
     /// The recommended parameters: the paper's, with backward normals, the boundary tested
@@ -352,6 +360,7 @@ impl Params {
         large_part_section: 0.02,
         min_compactness: 0.2,
         refine: Some(Refine::DEFAULT),
+        axis_march: Some(plane_march::AxisMarch::DEFAULT),
     };
 
     /// Sets [`Self::features`].
@@ -418,6 +427,11 @@ impl Params {
     /// Sets [`Self::min_compactness`].
     pub const fn with_min_compactness(mut self, c: f64) -> Self {
         self.min_compactness = c;
+        self
+    }
+    /// Sets [`Self::axis_march`].
+    pub const fn with_axis_march(mut self, axis: Option<plane_march::AxisMarch>) -> Self {
+        self.axis_march = axis;
         self
     }
     /// Sets [`Self::refine`].
@@ -498,6 +512,9 @@ pub enum Extension {
     FlatSections,
     /// Boundaries refined onto concave creases ([`Params::refine`]).
     Refine,
+    /// Axis marches: bodies split where their sections step along their own axis
+    /// ([`Params::axis_march`], [`plane_march::axis`]).
+    AxisMarch,
 }
 
 impl Extension {
@@ -522,6 +539,7 @@ impl Extension {
         Extension::OwnFraction,
         Extension::FlatSections,
         Extension::Refine,
+        Extension::AxisMarch,
     ];
 
     /// The name used on the command line (`--without NAME`) and in reports.
@@ -546,6 +564,7 @@ impl Extension {
             Extension::OwnFraction => "own-fraction",
             Extension::FlatSections => "flat-sections",
             Extension::Refine => "refine",
+            Extension::AxisMarch => "axis-march",
         }
     }
 }
@@ -615,6 +634,7 @@ impl Params {
             Extension::OwnFraction => self.min_own_fraction = paper.min_own_fraction,
             Extension::FlatSections => self.min_compactness = paper.min_compactness,
             Extension::Refine => self.refine = paper.refine,
+            Extension::AxisMarch => self.axis_march = paper.axis_march,
         }
         self
     }
@@ -1165,6 +1185,11 @@ fn assign_labels(
         if let Some(l) = body_label[c] {
             labels[f] = l;
         }
+    }
+    // Axis marches (issue 17): segments split where their sections step along their own axis.
+    if let Some(a) = &params.axis_march {
+        let segments: Vec<u32> = (0..next).collect();
+        next = plane_march::axis_split(mesh, topo, &mut labels, &segments, next, a);
     }
     if params.merge_fragments {
         merge_fragments(topo, &face_area, &mut labels);

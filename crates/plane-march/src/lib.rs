@@ -46,6 +46,9 @@
 //! - [`refine`]: beyond the paper, switchable (off in the paper's preset): every boundary
 //!   between two labels moved onto the concave crease next to it by a minimum cut in a band
 //!   around the planar cut ([`refine_labels`]).
+//! - [`axis`]: beyond the paper, switchable: the same planes marched along a segment's own
+//!   principal axis and cut where its section steps, for bodies without a tip
+//!   ([`axis_split`]).
 //! - [`section::SectionTracer::trace_level`]: the same edge-to-edge walk on a level set of a
 //!   per-vertex field (a geodesic circle), used by [`CircleNormals`].
 //!
@@ -121,6 +124,7 @@
 //! - Every step kept the labels of all 190 models (`cargo xtask bench-psb`). The history is
 //!   in the `maxflow` module's source.
 
+pub mod axis;
 pub mod boundary;
 pub mod cut;
 pub mod march;
@@ -132,6 +136,7 @@ pub mod section;
 #[cfg(test)]
 mod test_meshes;
 
+pub use axis::{AxisMarch, AxisTrace, axis_split, axis_trace};
 pub use boundary::{
     BoundaryOptions, Discount, Growth, Neck, boundary_of, detect_boundary, growth_boundary,
     neck_boundary, ratios, ratios_lag,
