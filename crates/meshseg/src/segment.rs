@@ -1189,7 +1189,7 @@ fn assign_labels(
     // Axis marches (issue 17): segments split where their sections step along their own axis.
     if let Some(a) = &params.axis_march {
         let segments: Vec<u32> = (0..next).collect();
-        next = plane_march::axis_split(mesh, topo, &mut labels, &segments, next, a);
+        next = plane_march::axis_split(mesh, &mut labels, &segments, next, a);
     }
     if params.merge_fragments {
         merge_fragments(topo, &face_area, &mut labels);

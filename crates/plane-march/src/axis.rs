@@ -97,6 +97,7 @@ pub struct AxisTrace {
 
 /// The principal direction of a symmetric 3x3 matrix whose eigenvalue stands furthest from
 /// the other two (cyclic Jacobi rotations).
+#[allow(clippy::needless_range_loop)]
 fn distinct_axis(m: [[f64; 3]; 3]) -> DVec3 {
     let mut a = m;
     let mut v = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
@@ -409,7 +410,7 @@ fn pieces(mesh: &TriMesh, topo: &Topology, trace: &AxisTrace, step: f64) -> (Vec
 /// label, the others get new labels from `next` on. Returns the next free label.
 ///
 /// ```
-/// use mesh_core::{DVec3, Topology, TriMesh};
+/// use mesh_core::{DVec3, TriMesh};
 /// use plane_march::axis::{AxisMarch, axis_split};
 ///
 /// // A thin cylinder standing on a wide one: a shaft with one shoulder.
@@ -439,9 +440,8 @@ fn pieces(mesh: &TriMesh, topo: &Topology, trace: &AxisTrace, step: f64) -> (Vec
 ///     faces.push([top, last + i, last + (i + 1) % n]);
 /// }
 /// let mesh = TriMesh::new(pos, faces)?;
-/// let topo = Topology::new(&mesh)?;
 /// let mut labels = vec![0; mesh.num_faces()];
-/// let next = axis_split(&mesh, &topo, &mut labels, &[0], 1, &AxisMarch::DEFAULT);
+/// let next = axis_split(&mesh, &mut labels, &[0], 1, &AxisMarch::DEFAULT);
 /// assert_eq!(next, 2);
 /// // The wide base and the thin shaft are told apart.
 /// let c = mesh.face_centroid(mesh_core::FaceId::new(0));
@@ -451,13 +451,11 @@ fn pieces(mesh: &TriMesh, topo: &Topology, trace: &AxisTrace, step: f64) -> (Vec
 /// ```
 pub fn axis_split(
     mesh: &TriMesh,
-    topo: &Topology,
     labels: &mut [u32],
     segments: &[u32],
     mut next: u32,
     options: &AxisMarch,
 ) -> u32 {
-    let _ = topo;
     let step = options.step_factor * (0.005 * mesh.total_area()).sqrt();
     for &seg in segments {
         let faces: Vec<usize> = (0..labels.len()).filter(|&f| labels[f] == seg).collect();
