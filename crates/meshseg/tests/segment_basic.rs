@@ -222,14 +222,17 @@ fn large_part_behind_a_thin_section_is_kept() {
         position: m.positions()[0],
         score: 1.0,
     }];
+    // Without the axis march (this body of revolution has more steps along its axis).
     assert_eq!(
-        meshseg::segment_with_features(&m, &topo, &lone, &Params::DEFAULT)
+        meshseg::segment_with_features(&m, &topo, &lone, &Params::DEFAULT.with_axis_march(None))
             .unwrap()
             .num_labels,
         2
     );
     // The large-part rule alone.
-    let large = Params::DEFAULT.with_max_first_part_fraction(0.5);
+    let large = Params::DEFAULT
+        .with_axis_march(None)
+        .with_max_first_part_fraction(0.5);
     let s = meshseg::segment_with_features(&m, &topo, &lone, &large).unwrap();
     assert_eq!(s.num_labels, 2, "{:?}", s.results[0].dropped);
     let part = s.results[0]
@@ -289,11 +292,13 @@ fn a_head_larger_than_the_body_is_still_a_part() {
             .map(|f| areas[f])
             .sum()
     };
-    let s = meshseg::segment_with_features(&m, &topo, &features, &Params::DEFAULT).unwrap();
+    // Without the axis march (the drum steps to the neck along the axis).
+    let no_axis = Params::DEFAULT.with_axis_march(None);
+    let s = meshseg::segment_with_features(&m, &topo, &features, &no_axis).unwrap();
     let frac = head_area(&s) / total;
     assert_eq!(s.num_labels, 2);
     assert!(frac > 0.5 && frac < 0.7, "{frac}");
-    let strict = Params::DEFAULT.with_max_first_part_fraction(Params::DEFAULT.max_part_fraction);
+    let strict = no_axis.with_max_first_part_fraction(Params::DEFAULT.max_part_fraction);
     let p = meshseg::segment_with_features(&m, &topo, &features, &strict).unwrap();
     assert_eq!(p.num_labels, 1);
     assert_eq!(
