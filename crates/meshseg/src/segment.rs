@@ -292,10 +292,11 @@ pub struct Params {
     ///
     /// Default value: `Some(Refine::DEFAULT)` (in [`Params::PAPER`]: `None`).
     pub refine: Option<Refine>,
-    /// Axis marches ([`plane_march::axis`], issue 17): every body (label 0 and the bodies of
-    /// other components) is marched along its own principal axis and split where its section
-    /// steps (a shaft's shoulders, a goblet's stem and foot). The paper marches only from
-    /// feature points.
+    /// Axis marches ([`plane_march::axis`], issue 17): every segment, once the feature points'
+    /// parts are laid down (the bodies and the parts, before fragments are merged and
+    /// boundaries refined), is marched along its own principal axis and split where its
+    /// section steps (a shaft's shoulders, a goblet's stem and foot). The paper marches only
+    /// from feature points.
     ///
     /// Default value: `Some(AxisMarch::DEFAULT)` (in [`Params::PAPER`]: `None`).
     pub axis_march: Option<plane_march::AxisMarch>,
@@ -512,7 +513,7 @@ pub enum Extension {
     FlatSections,
     /// Boundaries refined onto concave creases ([`Params::refine`]).
     Refine,
-    /// Axis marches: bodies split where their sections step along their own axis
+    /// Axis marches: segments split where their sections step along their own axis
     /// ([`Params::axis_march`], [`plane_march::axis`]).
     AxisMarch,
 }
