@@ -9,7 +9,7 @@
 
 use mds_features::FeatureOptions;
 use part_labels::LabelOptions;
-use plane_march::{OuterOptions, TargetOptions};
+use plane_march::{AxisMarch, OuterOptions, TargetOptions};
 use ring_parts::RingOptions;
 
 /// Parameters of [`crate::segment()`]: one options struct per stage.
@@ -26,6 +26,11 @@ pub struct Params {
     pub outer: OuterOptions,
     /// The label rules and the boundary refinement (`part-labels`).
     pub labels: LabelOptions,
+    /// Axis marches (`plane-march`'s axis module): once the parts are laid down, every segment
+    /// is marched along its own principal axis and split where its section steps (a shaft's
+    /// shoulders, a goblet's stem and foot). `None` in the paper, which marches only from
+    /// feature points.
+    pub axis: Option<AxisMarch>,
 }
 
 impl Params {
@@ -37,6 +42,7 @@ impl Params {
         ring: RingOptions::PAPER,
         outer: OuterOptions::PAPER,
         labels: LabelOptions::PAPER,
+        axis: None,
     };
 
     /// The recommended parameters: every stage's `DEFAULT`.
@@ -46,6 +52,7 @@ impl Params {
         ring: RingOptions::DEFAULT,
         outer: OuterOptions::DEFAULT,
         labels: LabelOptions::DEFAULT,
+        axis: Some(AxisMarch::DEFAULT),
     };
 
     /// These parameters with `extension` switched off: the fields it concerns take their
@@ -88,6 +95,7 @@ impl Params {
             Extension::OwnFraction => labels.min_own_fraction = paper.labels.min_own_fraction,
             Extension::FlatSections => labels.min_compactness = paper.labels.min_compactness,
             Extension::Refine => labels.refine = paper.labels.refine,
+            Extension::AxisMarch => self.axis = paper.axis,
         }
         self
     }
@@ -164,6 +172,8 @@ pub enum Extension {
     FlatSections,
     /// Boundaries refined onto concave creases ([`LabelOptions::refine`]).
     Refine,
+    /// Segments split where their sections step along their own axis ([`Params::axis`]).
+    AxisMarch,
 }
 
 impl Extension {
@@ -188,6 +198,7 @@ impl Extension {
         Extension::OwnFraction,
         Extension::FlatSections,
         Extension::Refine,
+        Extension::AxisMarch,
     ];
 
     /// The name used on the command line (`--without NAME`) and in reports.
@@ -212,6 +223,7 @@ impl Extension {
             Extension::OwnFraction => "own-fraction",
             Extension::FlatSections => "flat-sections",
             Extension::Refine => "refine",
+            Extension::AxisMarch => "axis-march",
         }
     }
 

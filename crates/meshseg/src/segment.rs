@@ -387,7 +387,12 @@ pub fn assign_labels(
     params: &Params,
 ) -> (Vec<u32>, u32) {
     let proposals: Vec<Proposal<'_>> = results.iter().map(proposal).collect();
-    let labelling = part_labels::assign_labels(mesh, topo, &proposals, &params.labels);
+    // Axis marches split the segments once the parts and bodies are labelled.
+    let split = |labels: &mut Vec<u32>, next: u32| match &params.axis {
+        Some(a) => plane_march::axis_split(mesh, labels, &(0..next).collect::<Vec<_>>(), next, a),
+        None => next,
+    };
+    let labelling = part_labels::assign_labels_with(mesh, topo, &proposals, &params.labels, split);
     drop(proposals);
     let dropped = |r: Rejection| match r {
         Rejection::TooLarge => Dropped::TooLarge,

@@ -238,14 +238,20 @@ fn large_part_behind_a_thin_section_is_kept() {
         position: m.positions()[0],
         score: 1.0,
     }];
+    // Without the axis march (this body of revolution has more steps along its axis).
     assert_eq!(
-        meshseg::segment_with_features(&m, &topo, &lone, &Params::DEFAULT)
-            .unwrap()
-            .num_labels,
+        meshseg::segment_with_features(
+            &m,
+            &topo,
+            &lone,
+            &Params::DEFAULT.without(meshseg::Extension::AxisMarch)
+        )
+        .unwrap()
+        .num_labels,
         2
     );
     // The large-part rule alone.
-    let mut large = Params::DEFAULT;
+    let mut large = Params::DEFAULT.without(meshseg::Extension::AxisMarch);
     large.labels.max_first_part_fraction = 0.5;
     let s = meshseg::segment_with_features(&m, &topo, &lone, &large).unwrap();
     assert_eq!(s.num_labels, 2, "{:?}", s.results[0].dropped);
@@ -308,11 +314,13 @@ fn a_head_larger_than_the_body_is_still_a_part() {
             .map(|f| areas[f])
             .sum()
     };
-    let s = meshseg::segment_with_features(&m, &topo, &features, &Params::DEFAULT).unwrap();
+    // Without the axis march (the drum steps to the neck along the axis).
+    let no_axis = Params::DEFAULT.without(meshseg::Extension::AxisMarch);
+    let s = meshseg::segment_with_features(&m, &topo, &features, &no_axis).unwrap();
     let frac = head_area(&s) / total;
     assert_eq!(s.num_labels, 2);
     assert!(frac > 0.5 && frac < 0.7, "{frac}");
-    let mut strict = Params::DEFAULT;
+    let mut strict = no_axis.clone();
     strict.labels.max_first_part_fraction = Params::DEFAULT.labels.max_part_fraction;
     let p = meshseg::segment_with_features(&m, &topo, &features, &strict).unwrap();
     assert_eq!(p.num_labels, 1);

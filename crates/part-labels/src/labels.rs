@@ -195,6 +195,20 @@ pub fn assign_labels(
     proposals: &[Proposal<'_>],
     options: &LabelOptions,
 ) -> Labelling {
+    assign_labels_with(mesh, topo, proposals, options, |_, next| next)
+}
+
+/// [`assign_labels`] with one more step: `split(labels, num_labels)` runs once the parts and
+/// the bodies are labelled, before fragments are merged and boundaries refined, and returns
+/// the new label count (labels it adds are `num_labels..`). The facade splits segments along
+/// their own axis there (`plane_march::axis_split`).
+pub fn assign_labels_with(
+    mesh: &TriMesh,
+    topo: &Topology,
+    proposals: &[Proposal<'_>],
+    options: &LabelOptions,
+    split: impl FnOnce(&mut Vec<u32>, u32) -> u32,
+) -> Labelling {
     let nf = mesh.num_faces();
     let face_area = mesh.face_areas();
     let comp = topo.face_components();
@@ -328,6 +342,7 @@ pub fn assign_labels(
         })
         .collect();
     next = label_other_bodies(topo, comp, &mut labels, next);
+    next = split(&mut labels, next);
     if options.merge_fragments {
         merge_fragments(topo, &face_area, &mut labels);
     }

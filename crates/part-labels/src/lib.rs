@@ -40,6 +40,6 @@ mod test_meshes;
 
 pub use labels::{
     Candidate, LabelOptions, Labelling, Proposal, ProposalVerdict, Rejection, Verdict,
-    assign_labels, merge_fragments,
+    assign_labels, assign_labels_with, merge_fragments,
 };
 pub use refine::{Refine, refine_labels};

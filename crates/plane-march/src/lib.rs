@@ -45,6 +45,9 @@
 //!   first cut, and the outer parts cut there ([`outer_parts`]).
 //! - [`march`]: the whole march along one path ([`Marcher`]), with the §4 rule that skips a
 //!   feature point whose first section exceeds 0.03 of the mesh area.
+//! - [`axis`]: beyond the paper, switchable: the same planes marched along a segment's own
+//!   principal axis and cut where its section steps, for bodies without a tip
+//!   ([`axis_split`]).
 //! - [`section::SectionTracer::trace_level`]: the same edge-to-edge walk on a level set of a
 //!   per-vertex field (a geodesic circle), used by [`CircleNormals`].
 //!
@@ -68,6 +71,7 @@
 //! how they were computed. The boundary refinement and the label rules that follow a cut
 //! are in `part-labels`.
 
+pub mod axis;
 pub mod boundary;
 pub mod cut;
 pub mod march;
@@ -78,6 +82,7 @@ pub mod section;
 #[cfg(test)]
 mod test_meshes;
 
+pub use axis::{AxisMarch, AxisTrace, axis_split, axis_trace};
 pub use boundary::{
     BoundaryOptions, Discount, Growth, Neck, boundary_of, detect_boundary, growth_boundary,
     neck_boundary, ratios, ratios_lag,
