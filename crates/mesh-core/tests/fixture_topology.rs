@@ -1,7 +1,8 @@
 //! Topology invariants on the generated fixtures (`fixtures/*.off`, from `cargo xtask
 //! fixtures`), from what each shape is rather than from the generator's manifest: the closed
 //! shapes have two faces on every edge, one component and the Euler characteristic of their
-//! genus (2 for genus 0, 0 for the mug, whose handle makes a ring); `two-starfish` is two such
+//! genus (2 for genus 0, 0 for the mug, whose handle makes a ring, -2 for the vase with two
+//! handles); `two-starfish` is two such
 //! components (χ = 4); `open-cup` is the mug without a lid: genus 1 with one boundary loop (χ = 2 - 2·1 - 1 = -1).
 
 use std::path::{Path, PathBuf};
@@ -38,6 +39,9 @@ fn closed_fixtures_have_the_expected_topology() {
             (2, 0, 4)
         } else if name.starts_with("mug") {
             (1, 0, 0)
+        } else if name.starts_with("vase") {
+            // Two handles: genus 2.
+            (1, 0, -2)
         } else {
             (1, 0, 2)
         };
