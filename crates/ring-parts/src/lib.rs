@@ -62,6 +62,7 @@
 use mesh_core::{DVec3, Topology, TopologyOptions, TriMesh, VertexId};
 use plane_march::{Cut, March, MarchOptions, Marcher, Part, Skip, cut_part};
 
+pub mod handles;
 mod tilt;
 pub use tilt::{Tilt, TiltedCut, tilt_cut};
 
