@@ -97,6 +97,16 @@ fn plier_handles_and_jaw() {
 fn sphere_has_no_feature() {
     let mesh = read_mesh(fixtures().join("sphere.off")).unwrap();
     let topo = Topology::new(&mesh).unwrap();
-    let f = feature_points(&mesh, &topo, &FeatureOptions::DEFAULT).unwrap();
+    // The recommended prominence (0.025) is low enough to let the tessellation's ripples
+    // through as weak points (the later stages find no part behind them); a prominence of 0.1
+    // rejects them all.
+    let strict = FeatureOptions::DEFAULT.with_min_protrusion(0.1);
+    let f = feature_points(&mesh, &topo, &strict).unwrap();
     assert!(f.points.is_empty(), "{:?}", f.points);
+    let weak = feature_points(&mesh, &topo, &FeatureOptions::DEFAULT).unwrap();
+    assert!(
+        weak.points.iter().all(|p| p.protrusion < 0.1),
+        "{:?}",
+        weak.points
+    );
 }

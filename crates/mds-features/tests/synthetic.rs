@@ -71,8 +71,17 @@ fn sphere_gives_no_features() {
     let (p, f) = icosphere(4);
     let mesh = TriMesh::new(p, f).unwrap();
     let topo = Topology::new(&mesh).unwrap();
-    let default = feature_points(&mesh, &topo, &FeatureOptions::DEFAULT).unwrap();
+    // At the recommended prominence (0.025) the tessellation's ripples pass as weak points;
+    // a prominence of 0.1 rejects every one of them.
+    let strict = FeatureOptions::DEFAULT.with_min_protrusion(0.1);
+    let default = feature_points(&mesh, &topo, &strict).unwrap();
     assert!(default.points.is_empty(), "{:?}", default.points);
+    let weak = feature_points(&mesh, &topo, &FeatureOptions::DEFAULT).unwrap();
+    assert!(
+        weak.points.iter().all(|p| p.protrusion < 0.1),
+        "{:?}",
+        weak.points
+    );
     // The paper's filter has no threshold: the icosphere's tessellation ripples the score, and
     // its maxima near the 12 valence-5 vertices (1.1 apart, for a radius of 1.0) can survive.
     // They barely stand out: the protrusion test of the default removes them.

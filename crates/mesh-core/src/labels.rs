@@ -18,16 +18,16 @@
 //! use mesh_core::{TriMesh, Topology};
 //! use mesh_core::labels::{CrumbOptions, merge_crumbs};
 //!
-//! // A square of two triangles, one labelled 1 among faces labelled 0: with a threshold of
-//! // 60 % of the object's faces, the lone face (50 %) is a crumb.
+//! // A square of four triangles around its centre, one labelled 1 among faces labelled 0:
+//! // with a threshold of 30 % of the object's faces, the lone face (25 %) is a crumb.
 //! let mesh = TriMesh::from_arrays(
-//!     &[[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [1.0, 1.0, 0.0], [0.0, 1.0, 0.0]],
-//!     &[[0, 1, 2], [0, 2, 3]],
+//!     &[[0.5, 0.5, 0.0], [0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [1.0, 1.0, 0.0], [0.0, 1.0, 0.0]],
+//!     &[[0, 1, 2], [0, 2, 3], [0, 3, 4], [0, 4, 1]],
 //! )?;
 //! let topo = Topology::new(&mesh)?;
-//! let mut labels = vec![0, 1];
-//! let merged = merge_crumbs(&mesh, &topo, &mut labels, &CrumbOptions::DEFAULT.with_min_fraction(0.6));
-//! assert_eq!((merged, labels), (1, vec![0, 0]));
+//! let mut labels = vec![0, 0, 0, 1];
+//! let merged = merge_crumbs(&mesh, &topo, &mut labels, &CrumbOptions::DEFAULT.with_min_fraction(0.3));
+//! assert_eq!((merged, labels), (1, vec![0, 0, 0, 0]));
 //! # Ok::<(), mesh_core::MeshError>(())
 //! ```
 
