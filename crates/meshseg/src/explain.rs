@@ -46,6 +46,8 @@
 //!   - `candidates`: `[feature index, D]` for every path considered, eq. (1).
 //!   - `outer` (round 0 only): the outer parts cut further along the march (`boundary`: its
 //!     section index; `label`, `dropped` as above), innermost first.
+//! - `handles`: the handles found from the topology (`start`, `target`: vertices; `cycle`:
+//!   the loop's vertices; `length`: its length; `boundaries`: each march's cut; `label`, `dropped` as above).
 //! - `labels_count`: the number of labels in the output (body included).
 
 use serde::{Deserialize, Serialize};
@@ -74,8 +76,30 @@ pub struct Explain {
     pub paths: Vec<ExplainPath>,
     /// Feature points that were not marched from, with the reason.
     pub unmarched: Vec<ExplainUnmarched>,
+    /// The handles found from the topology ([`crate::Params::handles`]).
+    #[serde(default)]
+    pub handles: Vec<ExplainHandle>,
     /// Number of labels in the output, the body included.
     pub labels_count: u32,
+}
+
+/// A handle found from the topology, cut at both ends without a feature point.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ExplainHandle {
+    /// The vertex its marches start from (on the loop around it).
+    pub start: u32,
+    /// The vertex its marches head for.
+    pub target: u32,
+    /// The loop around the handle, as vertex ids (closed: the last joins the first).
+    pub cycle: Vec<u32>,
+    /// The loop's length.
+    pub length: f64,
+    /// The section index of the cut on each march.
+    pub boundaries: Vec<Option<usize>>,
+    /// Its label, if it has one.
+    pub label: Option<u32>,
+    /// Why it is not in the labelling, if it is not.
+    pub dropped: Option<String>,
 }
 
 /// A feature point.
@@ -228,6 +252,25 @@ impl Explain {
                 });
             }
         }
+        let handles = seg
+            .handles
+            .iter()
+            .map(|h| ExplainHandle {
+                start: h.handle.start.0,
+                target: h.handle.target.0,
+                cycle: h.handle.cycle.iter().map(|v| v.0).collect(),
+                length: h.handle.length,
+                boundaries: h
+                    .handle
+                    .extraction
+                    .marches
+                    .iter()
+                    .map(|m| m.march.boundary)
+                    .collect(),
+                label: h.label,
+                dropped: h.dropped.map(|d| d.name().to_string()),
+            })
+            .collect();
         Self {
             mesh: mesh.to_string(),
             preset: preset.to_string(),
@@ -238,6 +281,7 @@ impl Explain {
             features,
             paths,
             unmarched,
+            handles,
             labels_count: seg.num_labels,
         }
     }

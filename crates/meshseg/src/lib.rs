@@ -41,5 +41,6 @@ pub mod segment;
 pub use mesh_render as render;
 pub use params::{Extension, Params, Preset, PresetError, UnknownExtension};
 pub use segment::{
-    SegmentError, Segmentation, assign_labels, march_feature, segment, segment_with_features,
+    HandleResult, SegmentError, Segmentation, assign_labels, march_feature, segment,
+    segment_with_features,
 };

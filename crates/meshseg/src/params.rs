@@ -11,6 +11,7 @@ use mds_features::FeatureOptions;
 use part_labels::LabelOptions;
 use plane_march::{AxisMarch, OuterOptions, TargetOptions};
 use ring_parts::RingOptions;
+use ring_parts::handles::HandleOptions;
 
 /// Parameters of [`crate::segment()`]: one options struct per stage.
 #[derive(Clone, Debug, PartialEq)]
@@ -31,6 +32,11 @@ pub struct Params {
     /// shoulders, a goblet's stem and foot). `None` in the paper, which marches only from
     /// feature points.
     pub axis: Option<AxisMarch>,
+    /// Handles found from the topology (`ring-parts`' handles module): on a component of
+    /// genus above 0, a short loop around each handle starts the §3.6 loop without a feature
+    /// point (a vase's handle on a coarse mesh, a chair's frame). `None` in the paper, which
+    /// starts the §3.6 loop only from feature points.
+    pub handles: Option<HandleOptions>,
 }
 
 impl Params {
@@ -43,6 +49,7 @@ impl Params {
         outer: OuterOptions::PAPER,
         labels: LabelOptions::PAPER,
         axis: None,
+        handles: None,
     };
 
     /// The recommended parameters: every stage's `DEFAULT`.
@@ -53,6 +60,7 @@ impl Params {
         outer: OuterOptions::DEFAULT,
         labels: LabelOptions::DEFAULT,
         axis: Some(AxisMarch::DEFAULT),
+        handles: Some(HandleOptions::DEFAULT),
     };
 
     /// These parameters with `extension` switched off: the fields it concerns take their
@@ -96,6 +104,7 @@ impl Params {
             Extension::FlatSections => labels.min_compactness = paper.labels.min_compactness,
             Extension::Refine => labels.refine = paper.labels.refine,
             Extension::AxisMarch => self.axis = paper.axis,
+            Extension::Handles => self.handles = paper.handles,
         }
         self
     }
@@ -174,6 +183,8 @@ pub enum Extension {
     Refine,
     /// Segments split where their sections step along their own axis ([`Params::axis`]).
     AxisMarch,
+    /// Handles found from the topology and cut at both ends ([`Params::handles`]).
+    Handles,
 }
 
 impl Extension {
@@ -199,6 +210,7 @@ impl Extension {
         Extension::FlatSections,
         Extension::Refine,
         Extension::AxisMarch,
+        Extension::Handles,
     ];
 
     /// The name used on the command line (`--without NAME`) and in reports.
@@ -224,6 +236,7 @@ impl Extension {
             Extension::FlatSections => "flat-sections",
             Extension::Refine => "refine",
             Extension::AxisMarch => "axis-march",
+            Extension::Handles => "handles",
         }
     }
 

@@ -8,7 +8,10 @@
 //!    [`plane_march::select_path`], [`plane_march::farthest_vertex`] for a lone feature
 //!    point); the march, the boundary and the cut, repeated for ring-like parts (§3.3–3.6,
 //!    [`ring_parts::extract_part_in_field`]); and the outer parts further along the same
-//!    march ([`plane_march::outer_parts`]). **New kinds of parts are found here.**
+//!    march ([`plane_march::outer_parts`]). Beside them, with [`Params::handles`], the
+//!    handles found from the topology ([`ring_parts::handles::find_handles`]), each cut at
+//!    both ends by the §3.6 loop without a feature point. **New kinds of parts are found
+//!    here.**
 //! 4. Labels ([`assign_labels`], [`part_labels::assign_labels`]): the parts are merged into
 //!    one label per face by the label rules, then refined onto creases. **Parts become labels
 //!    here.**
@@ -148,6 +151,21 @@ pub struct Segmentation {
     pub features: Vec<Feature>,
     /// One entry per feature point, in feature order.
     pub results: Vec<FeatureResult>,
+    /// The handles found from the topology ([`Params::handles`]), by component, then by
+    /// loop length.
+    pub handles: Vec<HandleResult>,
+}
+
+/// A handle found from the topology ([`ring_parts::handles::find_handles`]), cut at both ends
+/// without a feature point.
+#[derive(Clone, Debug, PartialEq)]
+pub struct HandleResult {
+    /// The loop around it and its extraction.
+    pub handle: ring_parts::handles::Handle,
+    /// Why it is not in the labelling, if it is not.
+    pub dropped: Option<Dropped>,
+    /// Its label, if it has one.
+    pub label: Option<u32>,
 }
 
 /// Segments a mesh: feature points by `mds-features`, then [`segment_with_features`].
@@ -227,7 +245,8 @@ pub fn segment_with_features(
         .into_par_iter()
         .map(|i| march_feature(mesh, topo, &solver, features, i, params))
         .collect();
-    let (mut labels, num_labels) = assign_labels(mesh, topo, &mut results, params);
+    let mut handles = find_handles(mesh, topo, params);
+    let (mut labels, num_labels) = assign_labels(mesh, topo, &mut results, &mut handles, params);
     // [wild meshes, mesh_core::labels] Duplicate faces take their twin's label; with
     // merge_fragments, segments under 0.1 % of their object's faces join a neighbour.
     let crumbs = [
@@ -248,6 +267,9 @@ pub fn segment_with_features(
         .iter_mut()
         .flat_map(|r| &mut r.outer)
         .for_each(|o| o.label = o.label.and_then(|l| tidy.map(l)));
+    handles
+        .iter_mut()
+        .for_each(|h| h.label = h.label.and_then(|l| tidy.map(l)));
     let num_labels = tidy.num_labels;
     // [end wild meshes]
     Ok(Segmentation {
@@ -256,7 +278,27 @@ pub fn segment_with_features(
         area: mesh.total_area(),
         features: features.to_vec(),
         results,
+        handles,
     })
+}
+
+/// The handles of [`Params::handles`], none when it is off. Serial and in a fixed order.
+fn find_handles(mesh: &TriMesh, topo: &Topology, params: &Params) -> Vec<HandleResult> {
+    let Some(options) = &params.handles else {
+        return Vec::new();
+    };
+    let mut find = |m: &TriMesh, t: &Topology, a: VertexId, b: VertexId| {
+        crate::paths::path_between(m, t, a, b)
+    };
+    ring_parts::handles::find_handles(mesh, topo, &mut find, &params.ring, options)
+        .into_iter()
+        .filter(|h| h.extraction.part.is_some())
+        .map(|handle| HandleResult {
+            handle,
+            dropped: None,
+            label: None,
+        })
+        .collect()
 }
 
 /// Step 3 of the module docs for feature point `i` of `features`: its target, its marches
@@ -377,23 +419,29 @@ pub fn march_feature(
     }
 }
 
-/// Step 4 of the module docs: the parts of `results` merged into one label per face by
-/// [`part_labels::assign_labels`]; records each part's label or why it has none in
-/// `results`. Returns the labels and their count.
+/// Step 4 of the module docs: the parts of `results` and `handles` merged into one label per
+/// face by [`part_labels::assign_labels_with`]; records each part's label or why it has none
+/// in `results` and `handles`. Returns the labels and their count.
 pub fn assign_labels(
     mesh: &TriMesh,
     topo: &Topology,
     results: &mut [FeatureResult],
+    handles: &mut [HandleResult],
     params: &Params,
 ) -> (Vec<u32>, u32) {
     let proposals: Vec<Proposal<'_>> = results.iter().map(proposal).collect();
+    let extra: Vec<Candidate<'_>> = handles
+        .iter()
+        .filter_map(|h| own_candidate(&h.handle.extraction))
+        .collect();
     // Axis marches split the segments once the parts and bodies are labelled.
     let split = |labels: &mut Vec<u32>, next: u32| match &params.axis {
         Some(a) => plane_march::axis_split(mesh, labels, &(0..next).collect::<Vec<_>>(), next, a),
         None => next,
     };
-    let labelling = part_labels::assign_labels_with(mesh, topo, &proposals, &params.labels, split);
-    drop(proposals);
+    let labelling =
+        part_labels::assign_labels_with(mesh, topo, &proposals, &extra, &params.labels, split);
+    drop((proposals, extra));
     let dropped = |r: Rejection| match r {
         Rejection::TooLarge => Dropped::TooLarge,
         Rejection::FlatSection => Dropped::FlatSection,
@@ -409,33 +457,22 @@ pub fn assign_labels(
             o.dropped = w.rejected.map(dropped);
         }
     }
+    // `extra` is aligned with `handles`: every handle kept by `find_handles` has a part.
+    for (h, v) in handles.iter_mut().zip(&labelling.extra) {
+        h.label = v.label;
+        h.dropped = v.rejected.map(dropped);
+    }
     (labelling.labels, labelling.num_labels)
 }
 
 /// A feature point's parts as `part-labels` takes them: its own part with the sections it was
 /// cut along (one per march of a ring-like part), and its outer parts.
 fn proposal(res: &FeatureResult) -> Proposal<'_> {
-    let Some(ex) = res.extraction.as_ref() else {
+    let Some(own) = res.extraction.as_ref().and_then(own_candidate) else {
         return Proposal::default();
     };
-    let Some(part) = ex.part.as_ref() else {
-        return Proposal::default();
-    };
-    let sections: Vec<&plane_march::CrossSection> = ex
-        .marches
-        .iter()
-        .filter_map(|m| m.march.boundary_sample()?.section.as_ref())
-        .collect();
     Proposal {
-        own: Some(Candidate {
-            faces: &part.faces,
-            area: part.area,
-            section_area: sections.iter().map(|s| s.area).fold(0.0, f64::max),
-            section_compactness: sections
-                .iter()
-                .map(|s| s.compactness())
-                .fold(f64::INFINITY, f64::min),
-        }),
+        own: Some(own),
         outer: res
             .outer
             .iter()
@@ -447,4 +484,24 @@ fn proposal(res: &FeatureResult) -> Proposal<'_> {
             })
             .collect(),
     }
+}
+
+/// An extraction's part with the sections it was cut along (one per march of a ring-like
+/// part), if it cut one.
+fn own_candidate(ex: &Extraction) -> Option<Candidate<'_>> {
+    let part = ex.part.as_ref()?;
+    let sections: Vec<&plane_march::CrossSection> = ex
+        .marches
+        .iter()
+        .filter_map(|m| m.march.boundary_sample()?.section.as_ref())
+        .collect();
+    Some(Candidate {
+        faces: &part.faces,
+        area: part.area,
+        section_area: sections.iter().map(|s| s.area).fold(0.0, f64::max),
+        section_compactness: sections
+            .iter()
+            .map(|s| s.compactness())
+            .fold(f64::INFINITY, f64::min),
+    })
 }

@@ -185,6 +185,8 @@ pub struct Labelling {
     pub num_labels: u32,
     /// One entry per proposal, in order.
     pub verdicts: Vec<ProposalVerdict>,
+    /// One entry per part of [`assign_labels_with`]'s `extra`, in order.
+    pub extra: Vec<Verdict>,
 }
 
 /// The label rules of the module docs, applied to one proposal per feature point (in feature
@@ -195,17 +197,26 @@ pub fn assign_labels(
     proposals: &[Proposal<'_>],
     options: &LabelOptions,
 ) -> Labelling {
-    assign_labels_with(mesh, topo, proposals, options, |_, next| next)
+    assign_labels_with(mesh, topo, proposals, &[], options, |_, next| next)
 }
 
-/// [`assign_labels`] with one more step: `split(labels, num_labels)` runs once the parts and
-/// the bodies are labelled, before fragments are merged and boundaries refined, and returns
-/// the new label count (labels it adds are `num_labels..`). The facade splits segments along
-/// their own axis there (`plane_march::axis_split`).
+/// [`assign_labels`] with two more kinds of input:
+///
+/// - `extra`: parts found without a feature point (a handle found from the topology). They
+///   obey a feature point's own part's size and flatness rules, and are laid after the
+///   proposals' parts have their labels, smallest first, on the faces still in a body; one
+///   of which other parts already hold more than `1 - min_own_fraction` of the area is
+///   dropped ([`Rejection::Merged`]) rather than merged: it was found from a feature point
+///   too, and the rest is a sliver. Kept ones are numbered after the proposals' parts.
+/// - `split(labels, num_labels)` runs once the parts and the bodies are labelled, before
+///   fragments are merged and boundaries refined, and returns the new label count (labels it
+///   adds are `num_labels..`). The facade splits segments along their own axis there
+///   (`plane_march::axis_split`).
 pub fn assign_labels_with(
     mesh: &TriMesh,
     topo: &Topology,
     proposals: &[Proposal<'_>],
+    extra: &[Candidate<'_>],
     options: &LabelOptions,
     split: impl FnOnce(&mut Vec<u32>, u32) -> u32,
 ) -> Labelling {
@@ -341,6 +352,33 @@ pub fn assign_labels_with(
             }
         })
         .collect();
+    let mut extra_verdicts = vec![Verdict::default(); extra.len()];
+    let mut order: Vec<usize> = (0..extra.len()).collect();
+    order.sort_by(|&a, &b| extra[a].area.total_cmp(&extra[b].area).then(a.cmp(&b)));
+    for i in order {
+        let p = &extra[i];
+        let c = p.faces.first().map_or(0, |f| comp[f.to_usize()] as usize);
+        if p.area > options.max_first_part_fraction * comp_area[c] {
+            extra_verdicts[i].rejected = Some(Rejection::TooLarge);
+            continue;
+        }
+        if p.section_compactness < options.min_compactness {
+            extra_verdicts[i].rejected = Some(Rejection::FlatSection);
+            continue;
+        }
+        let free = || p.faces.iter().filter(|f| labels[f.to_usize()] == 0);
+        let own: f64 = free().map(|f| face_area[f.to_usize()]).sum();
+        if own == 0.0 || p.area - own > options.min_own_fraction * p.area {
+            extra_verdicts[i].rejected = Some(Rejection::Merged);
+            continue;
+        }
+        let faces: Vec<FaceId> = free().copied().collect();
+        for f in faces {
+            labels[f.to_usize()] = next;
+        }
+        extra_verdicts[i].label = Some(next);
+        next += 1;
+    }
     next = label_other_bodies(topo, comp, &mut labels, next);
     next = split(&mut labels, next);
     if options.merge_fragments {
@@ -353,13 +391,20 @@ pub fn assign_labels_with(
         }
     }
     if nf > 0 && !labels.contains(&0) {
-        next = largest_segment_is_zero(&mut labels, &face_area, &mut verdicts, next);
+        next = largest_segment_is_zero(
+            &mut labels,
+            &face_area,
+            &mut verdicts,
+            &mut extra_verdicts,
+            next,
+        );
     }
     tracing::debug!(parts = parts.len(), labels = next, "labels assigned");
     Labelling {
         labels,
         num_labels: next,
         verdicts,
+        extra: extra_verdicts,
     }
 }
 
@@ -400,12 +445,13 @@ fn label_other_bodies(topo: &Topology, comp: &[u32], labels: &mut [u32], mut nex
 
 /// Where the parts cover the whole mesh (no face is left in label 0), the largest segment by
 /// area (ties: the lowest label) becomes label 0 and the labels above it move down by one, so
-/// that labels stay `0..n` with 0 the body. Updates the labels recorded in `verdicts`; returns
+/// that labels stay `0..n` with 0 the body. Updates the labels recorded in `verdicts` and `extra`; returns
 /// the new label count.
 fn largest_segment_is_zero(
     labels: &mut [u32],
     face_area: &[f64],
     verdicts: &mut [ProposalVerdict],
+    extra: &mut [Verdict],
     num_labels: u32,
 ) -> u32 {
     let mut area = vec![0.0; num_labels as usize];
@@ -432,6 +478,9 @@ fn largest_segment_is_zero(
         for o in &mut v.outer {
             o.label = o.label.map(map);
         }
+    }
+    for v in extra.iter_mut() {
+        v.label = v.label.map(map);
     }
     num_labels - 1
 }
@@ -517,14 +566,93 @@ mod tests {
         // Labels 1..=3 cover four faces; label 2 has the most area.
         let mut labels = vec![1, 2, 2, 3];
         let area = [1.0, 1.0, 1.5, 0.5];
-        assert_eq!(largest_segment_is_zero(&mut labels, &area, &mut [], 4), 3);
+        assert_eq!(
+            largest_segment_is_zero(&mut labels, &area, &mut [], &mut [], 4),
+            3
+        );
         assert_eq!(labels, [1, 0, 0, 2]);
         // Equal areas: the lowest label.
         let mut labels = vec![2, 1];
         assert_eq!(
-            largest_segment_is_zero(&mut labels, &[1.0, 1.0], &mut [], 3),
+            largest_segment_is_zero(&mut labels, &[1.0, 1.0], &mut [], &mut [], 3),
             2
         );
         assert_eq!(labels, [1, 0]);
+    }
+
+    /// A strip of `n` unit squares, two faces each (faces `2i`, `2i + 1` in square `i`).
+    fn strip(n: usize) -> TriMesh {
+        let mut p = Vec::new();
+        for i in 0..=n {
+            p.push([i as f64, 0.0, 0.0]);
+            p.push([i as f64, 1.0, 0.0]);
+        }
+        let mut f = Vec::new();
+        for i in 0..n as u32 {
+            let (a, b, c, d) = (2 * i, 2 * i + 2, 2 * i + 3, 2 * i + 1);
+            f.push([a, b, c]);
+            f.push([a, c, d]);
+        }
+        TriMesh::from_arrays(&p, &f).unwrap()
+    }
+
+    fn faces(r: std::ops::Range<u32>) -> Vec<FaceId> {
+        r.map(FaceId).collect()
+    }
+
+    #[test]
+    fn extra_parts_are_laid_after_the_proposals_on_free_faces_or_dropped() {
+        let mesh = strip(10);
+        let topo = Topology::new(&mesh).unwrap();
+        let cand = |f: &[FaceId], compactness: f64| Candidate {
+            faces: f,
+            area: 0.5 * f.len() as f64,
+            section_area: 0.0,
+            section_compactness: compactness,
+        };
+        let (own, free, covered, large, flat) = (
+            faces(0..4),
+            faces(12..16),
+            faces(2..8),
+            faces(0..16),
+            faces(16..20),
+        );
+        let proposals = [Proposal {
+            own: Some(cand(&own, f64::INFINITY)),
+            outer: Vec::new(),
+        }];
+        let extra = [
+            cand(&covered, 1.0),
+            cand(&free, 1.0),
+            cand(&large, 1.0),
+            cand(&flat, 0.1),
+        ];
+        let options = LabelOptions {
+            refine: None,
+            merge_fragments: false,
+            ..LabelOptions::DEFAULT
+        };
+        let l = assign_labels_with(&mesh, &topo, &proposals, &extra, &options, |_, n| n);
+        assert_eq!(l.verdicts[0].own.label, Some(1));
+        // A third of `covered` lies in the proposal's part, more than `min_own_fraction`:
+        // dropped, not merged (its free faces stay in the body).
+        assert_eq!(l.extra[0].rejected, Some(Rejection::Merged));
+        assert_eq!(l.extra[0].label, None);
+        assert_eq!(l.extra[1].label, Some(2));
+        assert_eq!(l.extra[2].rejected, Some(Rejection::TooLarge));
+        assert_eq!(l.extra[3].rejected, Some(Rejection::FlatSection));
+        assert_eq!(l.num_labels, 3);
+        for f in 0..20 {
+            let want = match f {
+                0..4 => 1,
+                12..16 => 2,
+                _ => 0,
+            };
+            assert_eq!(l.labels[f], want, "face {f}");
+        }
+        // Without the proposal, `covered` is free: laid after `free` (smallest first).
+        let l = assign_labels_with(&mesh, &topo, &[], &extra, &options, |_, n| n);
+        assert_eq!(l.extra[1].label, Some(1));
+        assert_eq!(l.extra[0].label, Some(2));
     }
 }
