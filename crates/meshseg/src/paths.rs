@@ -42,3 +42,18 @@ pub(crate) fn path_between(
     );
     path_from(mesh, topo, &d, to)
 }
+
+/// [`path_between`] with `solver` (built for `mesh` and `topo`), the same path.
+pub(crate) fn path_between_with(
+    solver: &FmmSolver<'_>,
+    mesh: &TriMesh,
+    topo: &Topology,
+    from: VertexId,
+    to: VertexId,
+) -> Option<Vec<DVec3>> {
+    let d = solver.solve(
+        &[Source::Vertex(from)],
+        &FmmOptions::DEFAULT.with_targets(vec![to]),
+    );
+    path_from(mesh, topo, &d, to)
+}

@@ -245,7 +245,7 @@ pub fn segment_with_features(
         .into_par_iter()
         .map(|i| march_feature(mesh, topo, &solver, features, i, params))
         .collect();
-    let mut handles = find_handles(mesh, topo, params);
+    let mut handles = find_handles(mesh, topo, &solver, params);
     let (mut labels, num_labels) = assign_labels(mesh, topo, &mut results, &mut handles, params);
     // [wild meshes, mesh_core::labels] Duplicate faces take their twin's label; with
     // merge_fragments, segments under 0.1 % of their object's faces join a neighbour.
@@ -283,12 +283,23 @@ pub fn segment_with_features(
 }
 
 /// The handles of [`Params::handles`], none when it is off. Serial and in a fixed order.
-fn find_handles(mesh: &TriMesh, topo: &Topology, params: &Params) -> Vec<HandleResult> {
+fn find_handles(
+    mesh: &TriMesh,
+    topo: &Topology,
+    solver: &geodesic::FmmSolver<'_>,
+    params: &Params,
+) -> Vec<HandleResult> {
     let Some(options) = &params.handles else {
         return Vec::new();
     };
+    // On the whole mesh the pipeline's solver serves (its set-up is a tenth of a run); the
+    // later marches of the §3.6 loop run on the mesh less the cut's faces.
     let mut find = |m: &TriMesh, t: &Topology, a: VertexId, b: VertexId| {
-        crate::paths::path_between(m, t, a, b)
+        if std::ptr::eq(m, mesh) {
+            crate::paths::path_between_with(solver, m, t, a, b)
+        } else {
+            crate::paths::path_between(m, t, a, b)
+        }
     };
     ring_parts::handles::find_handles(mesh, topo, &mut find, &params.ring, options)
         .into_iter()

@@ -456,7 +456,7 @@ pub fn axis_split(
     mut next: u32,
     options: &AxisMarch,
 ) -> u32 {
-    let step = options.step_factor * (0.005 * mesh.total_area()).sqrt();
+    let step = crate::march::marching_step(options.step_factor, mesh.total_area());
     for &seg in segments {
         let faces: Vec<usize> = (0..labels.len()).filter(|&f| labels[f] == seg).collect();
         if faces.len() < 4 {

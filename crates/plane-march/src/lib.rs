@@ -88,7 +88,7 @@ pub use boundary::{
     neck_boundary, ratios, ratios_lag,
 };
 pub use cut::{Cut, Part, cut_part, flood};
-pub use march::{CircleNormals, March, MarchOptions, Marcher, Sample, Skip, locate};
+pub use march::{CircleNormals, March, MarchOptions, Marcher, Sample, Skip, locate, marching_step};
 pub use outer::{OuterCut, OuterOptions, outer_parts};
 pub use path::{
     NormalMode, TargetOptions, far_targets, farthest_vertex, marching_normals, normals_with,

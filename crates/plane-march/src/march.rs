@@ -94,7 +94,7 @@ impl MarchOptions {
     /// The path sampling step on a mesh of total area `mesh_area`:
     /// `step_factor * sqrt(0.005 * mesh_area)` (§4).
     pub fn step(&self, mesh_area: f64) -> f64 {
-        self.step_factor * (0.005 * mesh_area).sqrt()
+        marching_step(self.step_factor, mesh_area)
     }
 
     /// Sets [`Self::step_factor`].
@@ -808,6 +808,13 @@ pub fn point_triangle_distance(p: DVec3, [a, b, c]: [DVec3; 3]) -> f64 {
     let v = vb / den;
     let w = vc / den;
     (p - (a + ab * v + ac * w)).length()
+}
+
+/// The marching step of the paper's §4 on a mesh of total area `mesh_area`:
+/// `step_factor * sqrt(0.005 * mesh_area)` (`step_factor` 0.25 in the paper). Every march of the
+/// workspace takes its step from here ([`MarchOptions::step`], the axis marches).
+pub fn marching_step(step_factor: f64, mesh_area: f64) -> f64 {
+    step_factor * (0.005 * mesh_area).sqrt()
 }
 
 #[cfg(test)]

@@ -1,9 +1,7 @@
 //! Handles found from the mesh's topology, without a feature point (not in the paper).
 //!
-//! A stage of its own, not yet called by `meshseg::segment`: measured as a switchable part of
-//! the default preset (docs/tuning-log.md, "Handles and crease loops"), it changed two chairs
-//! of the development half's second half for the better and nothing in the first half, so it
-//! is not in the default; its pipeline hook waits for a measurement on both halves.
+//! `meshseg::segment` calls it when `Params::handles` is set (the default preset does;
+//! `--without handles` switches it off) and lays its parts after the feature points' parts.
 //!
 //! The paper's §3.6 loop cuts a ring-like part at both ends, but only when a feature point lies
 //! on it: a vase's handle has no corner on the MDS hull, so it is never marched. A handle is a
