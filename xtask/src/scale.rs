@@ -10,6 +10,10 @@
 //! the level-0 faces by majority over each face's `4^k` children (ties to the smaller label)
 //! and compared with level 0's labels by the Rand Index error (`benchmark_eval::rand_index`).
 //!
+//! The subdivided files are deleted once segmented unless `--keep` is given (to profile a
+//! level on its own, e.g. with `cargo run --release -p meshseg --example memory -- FILE`,
+//! which reports the heap of each stage in bytes per face).
+//!
 //! Output: a table on stdout, `target/scale/<mesh>.md` and `.csv`, and
 //! `target/scale/<mesh>.svg` (time and peak memory against faces, log-log). Progress goes to
 //! stderr.
@@ -42,6 +46,10 @@ pub struct Args {
     /// Output folder.
     #[arg(long, default_value = "target/scale")]
     out_dir: PathBuf,
+    /// Keep the subdivided meshes (`<mesh>-L<k>.off` in the output folder); by default only
+    /// level 0's file is kept.
+    #[arg(long)]
+    keep: bool,
 }
 
 /// Time and peak memory of one child process.
@@ -225,7 +233,7 @@ pub fn run(args: Args) -> Result<()> {
             ri_error,
         });
         // Keep only the original's copy on disk: the subdivided files are large.
-        if level > 0 {
+        if level > 0 && !args.keep {
             let _ = std::fs::remove_file(&file);
         }
     }

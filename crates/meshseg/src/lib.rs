@@ -11,6 +11,7 @@
 //!   outer parts (§3.2–3.5).
 //! - [`ring_parts`]: ring-like parts (§3.6).
 //! - [`part_labels`]: from parts to labels (label rules, boundary refinement).
+//! - [`proxy`]: the global stages on a simplified proxy of large meshes.
 //! - [`explain`]: the JSON report of why each cut is where it is.
 //! - [`render`] ([`mesh_render`]): PNG previews of segmented meshes.
 //!
@@ -36,10 +37,12 @@ pub use ring_parts;
 pub mod explain;
 pub mod params;
 mod paths;
+pub mod proxy;
 pub mod segment;
 
 pub use mesh_render as render;
 pub use params::{Extension, Params, Preset, PresetError, UnknownExtension};
 pub use segment::{
-    SegmentError, Segmentation, assign_labels, march_feature, segment, segment_with_features,
+    GlobalStages, SegmentError, Segmentation, TargetChoice, assign_labels, global_stages,
+    march_feature, march_feature_with, segment, segment_with_features, segment_with_global,
 };

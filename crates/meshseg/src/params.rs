@@ -12,6 +12,8 @@ use part_labels::LabelOptions;
 use plane_march::{AxisMarch, OuterOptions, TargetOptions};
 use ring_parts::RingOptions;
 
+use crate::proxy::ProxyOptions;
+
 /// Parameters of [`crate::segment()`]: one options struct per stage.
 #[derive(Clone, Debug, PartialEq)]
 #[non_exhaustive]
@@ -31,6 +33,10 @@ pub struct Params {
     /// shoulders, a goblet's stem and foot). `None` in the paper, which marches only from
     /// feature points.
     pub axis: Option<AxisMarch>,
+    /// The global stages (feature points, marching targets) on a simplified proxy of meshes
+    /// above a size bound ([`crate::proxy`]); `None` computes them on the full mesh whatever
+    /// its size, as the paper's parameters do.
+    pub proxy: Option<ProxyOptions>,
 }
 
 impl Params {
@@ -43,6 +49,7 @@ impl Params {
         outer: OuterOptions::PAPER,
         labels: LabelOptions::PAPER,
         axis: None,
+        proxy: None,
     };
 
     /// The recommended parameters: every stage's `DEFAULT`.
@@ -53,6 +60,7 @@ impl Params {
         outer: OuterOptions::DEFAULT,
         labels: LabelOptions::DEFAULT,
         axis: Some(AxisMarch::DEFAULT),
+        proxy: Some(ProxyOptions::DEFAULT),
     };
 
     /// These parameters with `extension` switched off: the fields it concerns take their
@@ -96,6 +104,7 @@ impl Params {
             Extension::FlatSections => labels.min_compactness = paper.labels.min_compactness,
             Extension::Refine => labels.refine = paper.labels.refine,
             Extension::AxisMarch => self.axis = paper.axis,
+            Extension::Proxy => self.proxy = paper.proxy,
         }
         self
     }
@@ -174,6 +183,9 @@ pub enum Extension {
     Refine,
     /// Segments split where their sections step along their own axis ([`Params::axis`]).
     AxisMarch,
+    /// Feature points and marching targets of meshes above 100,000 faces computed on a
+    /// simplified proxy of 40,000 ([`Params::proxy`], [`crate::proxy`]).
+    Proxy,
 }
 
 impl Extension {
@@ -199,6 +211,7 @@ impl Extension {
         Extension::FlatSections,
         Extension::Refine,
         Extension::AxisMarch,
+        Extension::Proxy,
     ];
 
     /// The name used on the command line (`--without NAME`) and in reports.
@@ -224,6 +237,7 @@ impl Extension {
             Extension::FlatSections => "flat-sections",
             Extension::Refine => "refine",
             Extension::AxisMarch => "axis-march",
+            Extension::Proxy => "proxy",
         }
     }
 

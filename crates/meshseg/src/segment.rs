@@ -77,7 +77,10 @@ pub struct FeatureResult {
     /// Eq. (1) straightness `D` of the path to each other feature point of the component
     /// (`(feature index, D)`), in feature order.
     pub candidates: Vec<(usize, f64)>,
-    /// The marches and the cut (absent when the component has no other feature point).
+    /// The marches and the cut (absent when the component has no other feature point). Of
+    /// the marches' cross-sections only the boundaries keep their contours (points, edges,
+    /// faces); the others keep their area and whether they closed. The part keeps its faces
+    /// and area; its per-face mask is emptied once it is cut.
     pub extraction: Option<Extraction>,
     /// Why this feature point gave no label of its own, if it did not.
     pub dropped: Option<Dropped>,
@@ -93,7 +96,8 @@ pub struct FeatureResult {
 pub struct OuterPart {
     /// The section index of the second boundary on the first march.
     pub boundary: usize,
-    /// Everything on the feature point's side of the second boundary.
+    /// Everything on the feature point's side of the second boundary (its faces and area;
+    /// its mask is emptied once it is cut, as for [`FeatureResult::extraction`]'s part).
     pub part: plane_march::Part,
     /// The area of the boundary's cross-section.
     pub section_area: f64,
@@ -170,7 +174,40 @@ pub struct Segmentation {
 /// topology cannot be built, [`SegmentError::Features`] when the feature stage fails.
 pub fn segment(mesh: &TriMesh, params: &Params) -> Result<Segmentation, SegmentError> {
     let topo = topology(mesh)?;
-    let found = mds_features::feature_points(mesh, &topo, &params.features)?;
+    let global = global_stages(mesh, &topo, params)?;
+    segment_with_global(mesh, &topo, &global, params)
+}
+
+/// The results of the resolution-independent stages: the feature points (§3.1) and, when
+/// they were computed on a proxy ([`crate::proxy`]), each one's marching target (§3.2).
+#[derive(Clone, Debug, PartialEq)]
+pub struct GlobalStages {
+    /// The feature points, as vertices of the full mesh.
+    pub features: Vec<Feature>,
+    /// The target of each feature point (parallel to [`Self::features`]) when it was chosen
+    /// on a proxy; `None` when [`march_feature`] chooses it on the full mesh. A feature point
+    /// without an entry here has its target chosen on the full mesh.
+    pub targets: Option<Vec<TargetChoice>>,
+    /// The proxy's face count, when there was one.
+    pub proxy_faces: Option<usize>,
+}
+
+/// The global stages of [`segment`]: on a mesh above [`Params::proxy`]'s bound, on a proxy
+/// ([`crate::proxy::global_stages`]); otherwise the feature points of the full mesh (and
+/// the targets are chosen by [`march_feature`]). The feature stage's intermediate results
+/// (its landmark fields) are dropped here.
+///
+/// # Errors
+/// As [`segment`].
+pub fn global_stages(
+    mesh: &TriMesh,
+    topo: &Topology,
+    params: &Params,
+) -> Result<GlobalStages, SegmentError> {
+    if let Some(proxy) = params.proxy.filter(|p| p.applies(mesh.num_faces())) {
+        return crate::proxy::global_stages(mesh, params, &proxy);
+    }
+    let found = mds_features::feature_points(mesh, topo, &params.features)?;
     let features: Vec<Feature> = found
         .points
         .iter()
@@ -180,7 +217,11 @@ pub fn segment(mesh: &TriMesh, params: &Params) -> Result<Segmentation, SegmentE
             score: p.score,
         })
         .collect();
-    segment_with_features(mesh, &topo, &features, params)
+    Ok(GlobalStages {
+        features,
+        targets: None,
+        proxy_faces: None,
+    })
 }
 
 /// The topology [`segment`] uses: non-manifold edges are accepted (their extra faces are not
@@ -210,6 +251,26 @@ pub fn segment_with_features(
     features: &[Feature],
     params: &Params,
 ) -> Result<Segmentation, SegmentError> {
+    let global = GlobalStages {
+        features: features.to_vec(),
+        targets: None,
+        proxy_faces: None,
+    };
+    segment_with_global(mesh, topo, &global, params)
+}
+
+/// Segments a mesh from the results of its global stages ([`global_stages`]):
+/// [`march_feature_with`] for each feature point, then [`assign_labels`].
+///
+/// # Errors
+/// As [`segment_with_features`].
+pub fn segment_with_global(
+    mesh: &TriMesh,
+    topo: &Topology,
+    global: &GlobalStages,
+    params: &Params,
+) -> Result<Segmentation, SegmentError> {
+    let features = global.features.as_slice();
     if mesh.num_faces() == 0 {
         return Err(SegmentError::EmptyMesh);
     }
@@ -225,8 +286,9 @@ pub fn segment_with_features(
     let solver = geodesic::FmmSolver::new(mesh, topo);
     let mut results: Vec<FeatureResult> = (0..features.len())
         .into_par_iter()
-        .map(|i| march_feature(mesh, topo, &solver, features, i, params))
+        .map(|i| march_feature_with(mesh, topo, &solver, global, i, params))
         .collect();
+    drop(solver);
     let (mut labels, num_labels) = assign_labels(mesh, topo, &mut results, params);
     // [wild meshes, mesh_core::labels] Duplicate faces take their twin's label; with
     // merge_fragments, segments under 0.1 % of their object's faces join a neighbour.
@@ -269,15 +331,56 @@ pub fn march_feature(
     i: usize,
     params: &Params,
 ) -> FeatureResult {
+    march_feature_from(mesh, topo, solver, features, i, None, params)
+}
+
+/// [`march_feature`] for feature point `i` of `global`, with its target as chosen there
+/// ([`GlobalStages::targets`]) when it was chosen on a proxy.
+pub fn march_feature_with(
+    mesh: &TriMesh,
+    topo: &Topology,
+    solver: &geodesic::FmmSolver<'_>,
+    global: &GlobalStages,
+    i: usize,
+    params: &Params,
+) -> FeatureResult {
+    let chosen = global.targets.as_ref().and_then(|t| t.get(i));
+    march_feature_from(mesh, topo, solver, &global.features, i, chosen, params)
+}
+
+/// The marching target of a feature point (§3.2), chosen from its distance field.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TargetChoice {
+    /// The other feature point the marching path leads to, if there is one.
+    pub target: Option<usize>,
+    /// The vertex the path leads to: the target feature point's, or the farthest vertex for a
+    /// lone feature point; `None` when there is no marching path.
+    pub target_vertex: Option<VertexId>,
+    /// Eq. (1) straightness `D` of the path to each other (far enough) feature point of the
+    /// component, in feature order.
+    pub candidates: Vec<(usize, f64)>,
+}
+
+/// §3.2 for feature point `i` of `features` on `mesh`, from its distance field `dist`: the
+/// geodesic paths to the other feature points of its component, the far ones kept
+/// ([`far_targets`]), the straightest ([`select_path`]), or the farthest vertex for a lone
+/// feature point. Returns the choice and the path to the target (from the feature point).
+pub(crate) fn choose_target(
+    mesh: &TriMesh,
+    topo: &Topology,
+    dist: &[f64],
+    features: &[Feature],
+    i: usize,
+    params: &Params,
+) -> (TargetChoice, Option<Vec<DVec3>>) {
     let step = params.ring.march.step(mesh.total_area());
     let src = features[i].vertex;
-    let dist = crate::paths::field(solver, src);
     let mut cands: Vec<(usize, Vec<DVec3>)> = Vec::new();
     for (j, g) in features.iter().enumerate() {
         if j == i || g.vertex == src || !dist[g.vertex.to_usize()].is_finite() {
             continue;
         }
-        if let Some(p) = crate::paths::path_from(mesh, topo, &dist, g.vertex) {
+        if let Some(p) = crate::paths::path_from(mesh, topo, dist, g.vertex) {
             cands.push((j, p));
         }
     }
@@ -298,36 +401,74 @@ pub fn march_feature(
             )
         })
         .collect();
-    let (target, target_feature, path) = match select_path(&paths, step) {
+    let (target, target_vertex, path) = match select_path(&paths, step) {
         Some(best) => {
             let (j, path) = &cands[best];
-            (features[*j].vertex, Some(*j), path.clone())
+            (Some(*j), Some(features[*j].vertex), Some(path.clone()))
         }
         None => {
             let lone = (params.targets.lone_target && cands.is_empty())
-                .then(|| farthest_vertex(&dist, src))
+                .then(|| farthest_vertex(dist, src))
                 .flatten()
-                .and_then(|far| Some((far, crate::paths::path_from(mesh, topo, &dist, far)?)))
+                .and_then(|far| Some((far, crate::paths::path_from(mesh, topo, dist, far)?)))
                 .filter(|(_, p)| p.len() >= 2);
-            let Some((far, p)) = lone else {
-                return FeatureResult {
-                    feature: i,
-                    target: None,
-                    target_vertex: None,
-                    candidates,
-                    extraction: None,
-                    dropped: Some(Dropped::NoTarget),
-                    label: None,
-                    outer: Vec::new(),
-                };
-            };
-            (far, None, p)
+            match lone {
+                Some((far, p)) => (None, Some(far), Some(p)),
+                None => (None, None, None),
+            }
         }
+    };
+    let choice = TargetChoice {
+        target,
+        target_vertex,
+        candidates,
+    };
+    (choice, path)
+}
+
+fn march_feature_from(
+    mesh: &TriMesh,
+    topo: &Topology,
+    solver: &geodesic::FmmSolver<'_>,
+    features: &[Feature],
+    i: usize,
+    chosen: Option<&TargetChoice>,
+    params: &Params,
+) -> FeatureResult {
+    let src = features[i].vertex;
+    let dist = crate::paths::field(solver, src);
+    let (choice, path) = match chosen {
+        None => choose_target(mesh, topo, &dist, features, i, params),
+        // Chosen on a proxy: the path to the same target on the full mesh.
+        Some(c) => {
+            let path = c
+                .target_vertex
+                .and_then(|t| crate::paths::path_from(mesh, topo, &dist, t))
+                .filter(|p| p.len() >= 2);
+            (c.clone(), path)
+        }
+    };
+    let TargetChoice {
+        target: target_feature,
+        target_vertex,
+        candidates,
+    } = choice;
+    let (Some(target), Some(path)) = (target_vertex, path) else {
+        return FeatureResult {
+            feature: i,
+            target: None,
+            target_vertex: None,
+            candidates,
+            extraction: None,
+            dropped: Some(Dropped::NoTarget),
+            label: None,
+            outer: Vec::new(),
+        };
     };
     let mut find = |m: &TriMesh, t: &Topology, from: VertexId, to: VertexId| {
         crate::paths::path_between(m, t, from, to)
     };
-    let ex = extract_part_in_field(
+    let mut ex = extract_part_in_field(
         mesh,
         topo,
         src,
@@ -337,6 +478,7 @@ pub fn march_feature(
         &mut find,
         &params.ring,
     );
+    drop(dist);
     let dropped = ex.part.is_none().then_some(Dropped::NoPart(ex.outcome));
     let mut outer = Vec::new();
     if ex.outcome == Outcome::Separated
@@ -355,9 +497,12 @@ pub fn march_feature(
         );
         outer = cuts
             .into_iter()
-            .map(|c| OuterPart {
+            .map(|mut c| OuterPart {
                 boundary: c.boundary,
-                part: c.part,
+                part: {
+                    compact_part(&mut c.part);
+                    c.part
+                },
                 section_area: c.section_area,
                 section_compactness: c.section_compactness,
                 dropped: None,
@@ -365,6 +510,7 @@ pub fn march_feature(
             })
             .collect();
     }
+    drop_contours(&mut ex);
     FeatureResult {
         feature: i,
         target: target_feature,
@@ -375,6 +521,33 @@ pub fn march_feature(
         label: None,
         outer,
     }
+}
+
+/// Frees the contours (points, edges, faces) of every section of `ex`'s marches but their
+/// boundaries', keeping each section's area and closedness: the contours of the other
+/// sections are only needed while marching, and on a large mesh they are most of a
+/// feature point's result (a few thousand crossings for each of a hundred planes).
+fn drop_contours(ex: &mut Extraction) {
+    if let Some(p) = ex.part.as_mut() {
+        compact_part(p);
+    }
+    for m in &mut ex.marches {
+        let boundary = m.march.boundary;
+        for (k, s) in m.march.samples.iter_mut().enumerate() {
+            if let Some(c) = s.section.as_mut().filter(|_| Some(k) != boundary) {
+                c.points = Vec::new();
+                c.edges = Vec::new();
+                c.faces = Vec::new();
+            }
+        }
+    }
+}
+
+/// Frees what a part holds beyond its face list and area once it is cut: its per-face mask
+/// (a byte per face of the mesh, for every part) and the face list's spare capacity.
+fn compact_part(part: &mut plane_march::Part) {
+    part.mask = Vec::new();
+    part.faces.shrink_to_fit();
 }
 
 /// Step 4 of the module docs: the parts of `results` merged into one label per face by
