@@ -152,6 +152,9 @@ pub struct Segmentation {
     pub features: Vec<Feature>,
     /// One entry per feature point, in feature order.
     pub results: Vec<FeatureResult>,
+    /// The face count of the proxy the feature points and their targets were found on
+    /// ([`crate::proxy`]), when one was used.
+    pub proxy_faces: Option<usize>,
 }
 
 /// Segments a mesh: feature points by `mds-features`, then [`segment_with_features`].
@@ -318,6 +321,7 @@ pub fn segment_with_global(
         area: mesh.total_area(),
         features: features.to_vec(),
         results,
+        proxy_faces: global.proxy_faces,
     })
 }
 
