@@ -156,7 +156,8 @@ pub fn simplify(mesh: &TriMesh, target_faces: usize) -> Proxy {
 }
 
 /// The global stages of [`crate::segment`] on a proxy of `mesh` (module docs): the feature
-/// points and each one's marching target, as vertices of `mesh`.
+/// points and each one's marching target, as vertices of `mesh`. `None` when the simplifier
+/// left no face (the caller then uses the full mesh).
 ///
 /// # Errors
 /// As the feature stage ([`SegmentError::Features`], [`SegmentError::Mesh`]).
@@ -164,9 +165,13 @@ pub fn global_stages(
     mesh: &TriMesh,
     params: &Params,
     options: &ProxyOptions,
-) -> Result<GlobalStages, SegmentError> {
+) -> Result<Option<GlobalStages>, SegmentError> {
     let proxy = simplify(mesh, options.target_faces);
     let pm = &proxy.mesh;
+    if pm.num_faces() == 0 {
+        tracing::warn!("the proxy has no face left; the global stages use the full mesh");
+        return Ok(None);
+    }
     let ptopo: Topology = crate::segment::topology(pm)?;
     tracing::debug!(
         faces = mesh.num_faces(),
@@ -205,11 +210,11 @@ pub fn global_stages(
             }
         })
         .collect();
-    Ok(GlobalStages {
+    Ok(Some(GlobalStages {
         features,
         targets: Some(targets),
         proxy_faces: Some(pm.num_faces()),
-    })
+    }))
 }
 
 #[cfg(test)]

@@ -207,8 +207,10 @@ pub fn global_stages(
     topo: &Topology,
     params: &Params,
 ) -> Result<GlobalStages, SegmentError> {
-    if let Some(proxy) = params.proxy.filter(|p| p.applies(mesh.num_faces())) {
-        return crate::proxy::global_stages(mesh, params, &proxy);
+    if let Some(proxy) = params.proxy.filter(|p| p.applies(mesh.num_faces()))
+        && let Some(global) = crate::proxy::global_stages(mesh, params, &proxy)?
+    {
+        return Ok(global);
     }
     let found = mds_features::feature_points(mesh, topo, &params.features)?;
     let features: Vec<Feature> = found
