@@ -13,6 +13,8 @@ use plane_march::{AxisMarch, OuterOptions, TargetOptions};
 use ring_parts::RingOptions;
 use ring_parts::handles::HandleOptions;
 
+use crate::proxy::ProxyOptions;
+
 /// Parameters of [`crate::segment()`]: one options struct per stage.
 #[derive(Clone, Debug, PartialEq)]
 #[non_exhaustive]
@@ -37,6 +39,10 @@ pub struct Params {
     /// point (a vase's handle on a coarse mesh, a chair's frame). `None` in the paper, which
     /// starts the §3.6 loop only from feature points.
     pub handles: Option<HandleOptions>,
+    /// The global stages (feature points, marching targets) on a simplified proxy of meshes
+    /// above a size bound ([`crate::proxy`]); `None` computes them on the full mesh whatever
+    /// its size, as the paper's parameters do.
+    pub proxy: Option<ProxyOptions>,
 }
 
 impl Params {
@@ -50,6 +56,7 @@ impl Params {
         labels: LabelOptions::PAPER,
         axis: None,
         handles: None,
+        proxy: None,
     };
 
     /// The recommended parameters: every stage's `DEFAULT`.
@@ -61,6 +68,7 @@ impl Params {
         labels: LabelOptions::DEFAULT,
         axis: Some(AxisMarch::DEFAULT),
         handles: Some(HandleOptions::DEFAULT),
+        proxy: Some(ProxyOptions::DEFAULT),
     };
 
     /// These parameters with `extension` switched off: the fields it concerns take their
@@ -105,6 +113,7 @@ impl Params {
             Extension::Refine => labels.refine = paper.labels.refine,
             Extension::AxisMarch => self.axis = paper.axis,
             Extension::Handles => self.handles = paper.handles,
+            Extension::Proxy => self.proxy = paper.proxy,
         }
         self
     }
@@ -185,6 +194,9 @@ pub enum Extension {
     AxisMarch,
     /// Handles found from the topology and cut at both ends ([`Params::handles`]).
     Handles,
+    /// Feature points and marching targets of meshes above 100,000 faces computed on a
+    /// simplified proxy of 40,000 ([`Params::proxy`], [`crate::proxy`]).
+    Proxy,
 }
 
 impl Extension {
@@ -211,6 +223,7 @@ impl Extension {
         Extension::Refine,
         Extension::AxisMarch,
         Extension::Handles,
+        Extension::Proxy,
     ];
 
     /// The name used on the command line (`--without NAME`) and in reports.
@@ -237,6 +250,7 @@ impl Extension {
             Extension::Refine => "refine",
             Extension::AxisMarch => "axis-march",
             Extension::Handles => "handles",
+            Extension::Proxy => "proxy",
         }
     }
 
