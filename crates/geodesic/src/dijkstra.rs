@@ -1,33 +1,8 @@
 //! Exact shortest paths along mesh edges (Euclidean edge lengths).
 
-use std::cmp::Ordering;
-use std::collections::BinaryHeap;
-
 use mesh_core::{Topology, TriMesh, VertexId};
 
-/// Heap entry ordered so that the smallest `(distance, vertex)` pops first.
-#[derive(Copy, Clone, PartialEq)]
-pub(crate) struct Entry {
-    pub(crate) dist: f64,
-    pub(crate) vertex: u32,
-}
-
-impl Eq for Entry {}
-
-impl Ord for Entry {
-    fn cmp(&self, other: &Self) -> Ordering {
-        other
-            .dist
-            .total_cmp(&self.dist)
-            .then_with(|| other.vertex.cmp(&self.vertex))
-    }
-}
-
-impl PartialOrd for Entry {
-    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
-        Some(self.cmp(other))
-    }
-}
+use crate::heap::IndexedHeap;
 
 /// Multi-source Dijkstra distances along mesh edges: for every vertex, the length of the
 /// shortest edge path to the nearest source. Unreachable vertices get `f64::INFINITY`.
@@ -53,31 +28,21 @@ fn run(
     entry: impl Fn(usize, usize) -> (u32, f64),
 ) -> Vec<f64> {
     let mut dist = vec![f64::INFINITY; n];
-    let mut heap = BinaryHeap::with_capacity(sources.len() + 64);
+    let mut heap = IndexedHeap::new(n);
     for &s in sources {
-        if s.to_usize() < n {
+        if s.to_usize() < n && dist[s.to_usize()] != 0.0 {
             dist[s.to_usize()] = 0.0;
-            heap.push(Entry {
-                dist: 0.0,
-                vertex: s.0,
-            });
+            heap.push(0.0, s.0, s.0);
         }
     }
-    while let Some(Entry { dist: d, vertex: u }) = heap.pop() {
-        let u = u as usize;
-        if d > dist[u] {
-            continue;
-        }
+    while let Some(item) = heap.pop() {
+        let (d, u) = (f64::from_bits(item.key), item.v as usize);
         for k in off[u] as usize..off[u + 1] as usize {
             let (w, len) = entry(u, k);
-            let w = w as usize;
             let nd = d + len;
-            if nd < dist[w] {
-                dist[w] = nd;
-                heap.push(Entry {
-                    dist: nd,
-                    vertex: w as u32,
-                });
+            if nd < dist[w as usize] {
+                dist[w as usize] = nd;
+                heap.push(nd, w, w);
             }
         }
     }

@@ -4,9 +4,10 @@
 //! PNAS 95(15), 1998, §"Fast marching on triangulated domains" (the method the paper, Hong &
 //! Kim §3, measures everything with):
 //!
-//! - **Marching.** Vertices are frozen in increasing order of `(distance, id)` from a binary
-//!   heap (lazy deletion, ties by id), so the result depends on nothing but the input. When a
-//!   vertex is frozen, every not-yet-frozen corner of its faces is updated.
+//! - **Marching.** Vertices are frozen in increasing order of `(distance, id)` (ties by the
+//!   vertex id of the input mesh) from an indexed binary heap with decrease-key (one entry per
+//!   vertex of the front), so the result depends on nothing but the input. When a vertex is
+//!   frozen, every not-yet-frozen corner of its faces is updated.
 //! - **Two-point update** of a corner `C` of a triangle `(C, A, B)` whose corners `A`, `B` are
 //!   frozen with values `T_A`, `T_B`. Two rules ([`Update`]):
 //!   - [`Update::Planar`], the paper's: `T_C = T_A + t` for the planar wavefront
@@ -46,17 +47,21 @@
 //!
 //! The per-mesh geometry (edge lengths, the side lengths and area of every face, seen from
 //! each vertex, and the virtual triangles) is computed once by [`FmmSolver::new`] and stored
-//! per vertex (24 bytes per face corner, `f32`), so that the loop reads memory sequentially;
-//! frozen vertices are marked by the sign bit of their distance. A query allocates only its
-//! output, the heap and (with several sources) the front labels.
-
-use std::cmp::Ordering;
-use std::collections::BinaryHeap;
+//! per vertex (24 bytes per face corner, `f32`), so that the loop reads memory sequentially.
+//! The solver numbers the vertices internally along a Morton curve of their positions
+//! (`order.rs`), so that the rows and distances of vertices frozen one after the other are
+//! near each other in memory whatever the order of the mesh file; sources, targets and the
+//! output are translated, and ties still go to the smaller id of the input mesh. Frozen
+//! vertices are marked by the sign bit of their distance. A query allocates its working
+//! distances and output, the heap (with a position per vertex) and (with several sources)
+//! the front labels.
 
 use mesh_core::{DVec3, FaceId, Topology, TriMesh, VertexId};
 use rayon::prelude::*;
 
 use crate::error::GeodesicError;
+use crate::heap::IndexedHeap;
+use crate::order::morton_order;
 
 /// Maximum number of faces unfolded when looking for the virtual vertex of an obtuse corner.
 pub const MAX_UNFOLD: usize = 16;
@@ -286,6 +291,10 @@ struct Virt {
 #[derive(Clone, Debug)]
 pub struct FmmSolver<'a> {
     mesh: &'a TriMesh,
+    /// The internal vertex order ([`crate::order`]): every array below is indexed by the
+    /// internal id and holds internal ids.
+    old_of_new: Vec<u32>,
+    new_of_old: Vec<u32>,
     wedge_off: Vec<u32>,
     wedges: Vec<Wedge>,
     virt_off: Vec<u32>,
@@ -372,10 +381,13 @@ impl<'a> FmmSolver<'a> {
                 }
             }
         }
+        let (old_of_new, new_of_old) = morton_order(pos);
+        let new = |v: u32| new_of_old[v as usize];
         let mut wedge_off = Vec::with_capacity(n + 1);
         wedge_off.push(0u32);
         let mut wedges = Vec::with_capacity(3 * faces.len());
-        for v in 0..n {
+        for &v in &old_of_new {
+            let v = v as usize;
             for &f in topo.vertex_faces(VertexId::new(v)) {
                 let rec = &recs[f as usize];
                 let Some(k) = (0..3).find(|&k| rec.v[k] as usize == v) else {
@@ -388,8 +400,8 @@ impl<'a> FmmSolver<'a> {
                 // Twice the area from corner k's frame (la * by).
                 let area2 = rec.frame[k][0] * rec.frame[k][2];
                 wedges.push(Wedge {
-                    a: rec.v[k1],
-                    b: rec.v[k2],
+                    a: new(rec.v[k1]),
+                    b: new(rec.v[k2]),
                     la: rec.len[k],
                     lb: rec.len[k2],
                     lab: sign(rec.len[k1], skip_a),
@@ -400,6 +412,9 @@ impl<'a> FmmSolver<'a> {
         }
         drop(recs);
         // Each virtual triangle is triggered by either of its two known vertices.
+        for x in &mut virt_list {
+            (x.0, x.1, x.2) = (new(x.0), new(x.1), new(x.2));
+        }
         let mut virt_off = vec![0u32; n + 1];
         for &(_, a, b, _, _) in &virt_list {
             virt_off[a as usize + 1] += 1;
@@ -444,6 +459,8 @@ impl<'a> FmmSolver<'a> {
         );
         Self {
             mesh,
+            old_of_new,
+            new_of_old,
             wedge_off,
             wedges,
             virt_off,
@@ -510,7 +527,8 @@ impl<'a> FmmSolver<'a> {
         // (`label`), and two-point updates only combine values of the same front: a triangle
         // whose known corners lie on different fronts has no single wavefront through it.
         let mut label: Vec<u32> = Vec::new();
-        let mut heap = BinaryHeap::with_capacity(256);
+        let mut heap = IndexedHeap::new(n);
+        let new = |v: u32| self.new_of_old[v as usize];
         let valid: Vec<&Source> = sources
             .iter()
             .filter(|s| match check_source(self.mesh, s) {
@@ -526,13 +544,15 @@ impl<'a> FmmSolver<'a> {
             label = vec![u32::MAX; n];
         }
         for (i, s) in valid.iter().enumerate() {
-            let mut seed = |v: u32, d: f64| {
+            // `v` is an internal id, `old` the original one (the tie-breaker).
+            let mut seed = |old: u32, d: f64| {
+                let v = new(old);
                 if d < dist[v as usize] {
                     dist[v as usize] = d;
                     if labelled {
                         label[v as usize] = i as u32;
                     }
-                    heap.push(Entry { dist: d, v });
+                    heap.push(d, v, old);
                 }
             };
             match **s {
@@ -552,7 +572,10 @@ impl<'a> FmmSolver<'a> {
         if !options.targets.is_empty() {
             is_target = vec![false; n];
             for &t in &options.targets {
-                if let Some(x) = is_target.get_mut(t.to_usize())
+                if let Some(x) = self
+                    .new_of_old
+                    .get(t.to_usize())
+                    .and_then(|&v| is_target.get_mut(v as usize))
                     && !*x
                 {
                     *x = true;
@@ -574,14 +597,18 @@ impl<'a> FmmSolver<'a> {
         } else {
             self.march::<false>(&mut march, &mut visit);
         }
-        for d in &mut dist {
-            *d = if d.is_sign_negative() {
-                -*d
-            } else {
-                f64::INFINITY
-            };
-        }
-        dist
+        // Back to the original order; unfrozen vertices are cut off by a stop rule.
+        self.new_of_old
+            .iter()
+            .map(|&v| {
+                let d = dist[v as usize];
+                if d.is_sign_negative() {
+                    -d
+                } else {
+                    f64::INFINITY
+                }
+            })
+            .collect()
     }
 
     /// The marching loop; `LABELS` enables the same-front rule of several sources.
@@ -591,8 +618,8 @@ impl<'a> FmmSolver<'a> {
         m: &mut March<'_>,
         visit: &mut impl FnMut(VertexId, f64) -> bool,
     ) {
-        let dist = &mut *m.dist;
-        let label = &mut *m.label;
+        let dist: &mut [f64] = &mut m.dist[..];
+        let label: &mut [u32] = &mut m.label[..];
         let heap = &mut *m.heap;
         let stop_on_targets = m.targets_left > 0;
         let mut targets_left = m.targets_left;
@@ -600,7 +627,9 @@ impl<'a> FmmSolver<'a> {
         // Two corners on different fronts: only the planar update (a plane through both
         // values is still a fair local model where fronts meet; a single point source is not).
         let mode = |label: &[u32], x: usize, y: usize| planar || (LABELS && label[x] != label[y]);
-        while let Some(Entry { dist: d, v: u }) = heap.pop() {
+        let tie = |v: u32| self.old_of_new[v as usize];
+        while let Some(item) = heap.pop() {
+            let (d, u) = (f64::from_bits(item.key), item.v);
             let ui = u as usize;
             let x = dist[ui];
             if x.is_sign_negative() || d > x {
@@ -610,7 +639,7 @@ impl<'a> FmmSolver<'a> {
                 break;
             }
             dist[ui] = -d;
-            if !visit(VertexId(u), d) {
+            if !visit(VertexId(item.tie), d) {
                 break;
             }
             if stop_on_targets && m.is_target[ui] {
@@ -644,7 +673,7 @@ impl<'a> FmmSolver<'a> {
                         if LABELS {
                             label[a] = label[ui];
                         }
-                        heap.push(Entry { dist: nd, v: w.a });
+                        heap.push(nd, w.a, tie(w.a));
                     }
                 }
                 if !fb {
@@ -660,7 +689,7 @@ impl<'a> FmmSolver<'a> {
                         if LABELS {
                             label[b] = label[ui];
                         }
-                        heap.push(Entry { dist: nd, v: w.b });
+                        heap.push(nd, w.b, tie(w.b));
                     }
                 }
             }
@@ -680,7 +709,7 @@ impl<'a> FmmSolver<'a> {
                         if LABELS {
                             label[c] = label[ui];
                         }
-                        heap.push(Entry { dist: nd, v: vt.c });
+                        heap.push(nd, vt.c, tie(vt.c));
                     }
                 }
             }
@@ -717,7 +746,7 @@ fn prefetch<T>(p: *const T) {
 struct March<'a> {
     dist: &'a mut Vec<f64>,
     label: &'a mut Vec<u32>,
-    heap: &'a mut BinaryHeap<Entry>,
+    heap: &'a mut IndexedHeap,
     is_target: &'a [bool],
     targets_left: usize,
     max: f64,
@@ -878,30 +907,4 @@ fn unfold(
         from = g;
     }
     None
-}
-
-/// Heap entry: the smallest `(dist, v)` pops first.
-#[derive(Copy, Clone, PartialEq)]
-struct Entry {
-    dist: f64,
-    v: u32,
-}
-
-impl Eq for Entry {}
-
-impl Ord for Entry {
-    #[inline]
-    fn cmp(&self, other: &Self) -> Ordering {
-        other
-            .dist
-            .total_cmp(&self.dist)
-            .then_with(|| other.v.cmp(&self.v))
-    }
-}
-
-impl PartialOrd for Entry {
-    #[inline]
-    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
-        Some(self.cmp(other))
-    }
 }

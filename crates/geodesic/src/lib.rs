@@ -82,13 +82,17 @@
 //! - `mesh-core`: the mesh, ids and topology.
 //! - `rayon`: [`fmm_many`] runs independent sources in parallel (map/collect only, so the
 //!   result does not depend on the thread count).
-//! - No heap crate: `std`'s binary heap with lazy deletion; profiling shows the loop bound by
-//!   loads of the per-vertex geometry, not by the heap.
+//! - No heap crate: the marching loops share a small indexed binary heap with decrease-key
+//!   (`heap.rs`), ordered by `(distance, vertex id)` like the lazy-deletion heap it replaced,
+//!   so the marching order and every bit of the results are the same; it holds one entry per
+//!   front vertex and pops each vertex once.
 //! - `thiserror`, `tracing`: the error enum and logs, as in every library crate here.
 
 mod dijkstra;
 mod error;
 pub mod fmm;
+mod heap;
+mod order;
 mod path;
 
 pub use dijkstra::{DijkstraSolver, dijkstra};
