@@ -72,11 +72,20 @@ pub struct DijkstraSolver<'a> {
     offsets: &'a [u32],
     /// Per entry of the vertex graph: the neighbour and the edge's length.
     adjacency: Vec<(u32, f64)>,
+    /// The width of a bucket of [`Self::solve`]'s queue (the mean edge length), or 0 when
+    /// the graph has no edge of positive finite length (the heap is used then).
+    width: f64,
+    /// The number of buckets, enough for every pending distance (see [`Self::solve`]).
+    slots: usize,
 }
 
 impl<'a> DijkstraSolver<'a> {
     /// The vertex graph of `topo` (which must belong to `mesh`) with `mesh`'s edge lengths.
     pub fn new(mesh: &TriMesh, topo: &'a Topology) -> Self {
+        Self::with_graph(mesh, topo)
+    }
+
+    fn with_graph(mesh: &TriMesh, topo: &'a Topology) -> Self {
         let pos = mesh.positions();
         let (offsets, nbr, _) = topo.vertex_graph();
         let n = offsets.len().saturating_sub(1);
@@ -87,7 +96,33 @@ impl<'a> DijkstraSolver<'a> {
                 adjacency.push((w, (pos[w as usize] - pu).length()));
             }
         }
-        Self { offsets, adjacency }
+        let (mut sum, mut max, mut count) = (0.0, 0.0f64, 0usize);
+        for &(_, l) in &adjacency {
+            if l.is_finite() && l > 0.0 {
+                sum += l;
+                max = max.max(l);
+                count += 1;
+            }
+        }
+        let all_finite = adjacency.iter().all(|&(_, l)| l.is_finite() && l >= 0.0);
+        let width = if count > 0 && all_finite {
+            sum / count as f64
+        } else {
+            0.0
+        };
+        // Pending distances lie within [b w, (b + 1) w + max) of the bucket b being emptied;
+        // one more slot covers rounding in the bucket index.
+        let slots = if width > 0.0 {
+            (max / width) as usize + 3
+        } else {
+            0
+        };
+        Self {
+            offsets,
+            adjacency,
+            width,
+            slots,
+        }
     }
 
     /// The number of vertices.
@@ -95,11 +130,59 @@ impl<'a> DijkstraSolver<'a> {
         self.offsets.len().saturating_sub(1)
     }
 
-    /// Distances from the nearest of `sources` (see [`dijkstra`]).
+    /// Distances from the nearest of `sources` (see [`dijkstra`]; the same bits).
+    ///
+    /// The queue is a ring of buckets of width `w` (the mean edge length), emptied in order
+    /// of distance: Dial's bucket queue with buckets wider than the shortest edge, as in
+    /// delta-stepping (Meyer & Sanders, 2003). A vertex whose distance falls while its bucket
+    /// is being emptied is processed again, so the search is label-correcting within a
+    /// bucket; it stops when every vertex's last value has been propagated, i.e. when
+    /// `d(v) <= d(u) + |uv|` (as rounded) on every edge. That fixed point is the minimum over
+    /// edge paths of the path's rounded left-to-right length sum, whatever the processing
+    /// order (rounding is monotone), which is also what the heap-ordered search of
+    /// [`dijkstra`] returns: the results are bit-identical, with O(1) queue operations.
     pub fn solve(&self, sources: &[VertexId]) -> Vec<f64> {
-        run(self.offsets, self.num_vertices(), sources, |_, k| {
-            self.adjacency[k]
-        })
+        let n = self.num_vertices();
+        if self.width <= 0.0 {
+            return run(self.offsets, n, sources, |_, k| self.adjacency[k]);
+        }
+        let inv = 1.0 / self.width;
+        let slots = self.slots;
+        let mut dist = vec![f64::INFINITY; n];
+        let mut ring: Vec<Vec<(u32, f64)>> = (0..slots).map(|_| Vec::new()).collect();
+        let mut pending = 0usize;
+        for &s in sources {
+            if s.to_usize() < n && dist[s.to_usize()] != 0.0 {
+                dist[s.to_usize()] = 0.0;
+                ring[0].push((s.0, 0.0));
+                pending += 1;
+            }
+        }
+        let mut bucket = 0usize;
+        while pending > 0 {
+            let slot = bucket % slots;
+            while let Some((u, d)) = ring[slot].pop() {
+                pending -= 1;
+                let u = u as usize;
+                if d > dist[u] {
+                    continue; // superseded by a smaller value, pushed later
+                }
+                for &(w, len) in
+                    &self.adjacency[self.offsets[u] as usize..self.offsets[u + 1] as usize]
+                {
+                    let nd = d + len;
+                    if nd < dist[w as usize] {
+                        dist[w as usize] = nd;
+                        // `nd >= d`, so its bucket is this one or a later one.
+                        let b = ((nd * inv) as usize).max(bucket);
+                        ring[b % slots].push((w, nd));
+                        pending += 1;
+                    }
+                }
+            }
+            bucket += 1;
+        }
+        dist
     }
 }
 

@@ -261,3 +261,39 @@ fn many_sources_are_deterministic_across_thread_counts() {
         );
     }
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig {
+        cases: 24,
+        rng_seed: proptest::test_runner::RngSeed::Fixed(20261217),
+        ..ProptestConfig::default()
+    })]
+
+    /// The bucket-queue search of `DijkstraSolver` returns the heap-ordered search's bits, on
+    /// the fixtures and on a grid whose edge lengths span three orders of magnitude (many
+    /// vertices re-processed within a bucket, distances spread over many buckets).
+    #[test]
+    fn dijkstra_solver_matches_the_heap_search_bit_for_bit(
+        seed in 0u64..1000,
+        picks in proptest::collection::vec(0usize..10_000, 1..4),
+    ) {
+        let (pos, faces) = test_meshes::shapes::grid(24, 18).into_parts();
+        let stretched: Vec<DVec3> = pos
+            .iter()
+            .map(|p| DVec3::new((p.x * 7.0).exp(), p.y * (1.0 + p.x), 0.1 * (p.x * p.y).sin()))
+            .collect();
+        let mut meshes = fixtures(seed);
+        meshes.push(("stretched grid", TriMesh::new(stretched, faces).unwrap()));
+        for (name, m) in meshes {
+            let t = topo(&m);
+            let solver = geodesic::DijkstraSolver::new(&m, &t);
+            let s: Vec<VertexId> = picks.iter().map(|&p| VertexId::new(p % m.num_vertices())).collect();
+            let a = solver.solve(&s);
+            let b = dijkstra(&m, &t, &s);
+            prop_assert_eq!(a.len(), b.len());
+            for (v, (x, y)) in a.iter().zip(&b).enumerate() {
+                prop_assert_eq!(x.to_bits(), y.to_bits(), "{} vertex {}", name, v);
+            }
+        }
+    }
+}
