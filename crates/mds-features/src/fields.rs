@@ -115,15 +115,22 @@ fn component_fields(
     while landmarks.len() < count {
         let l = landmarks.len() as u32;
         let f = gather(geo.field(vertices[next]));
+        // The distance to the nearest landmark so far, and its argmax (ties to the smallest
+        // index, as `argmax`), in one pass.
+        let mut best: Option<usize> = None;
         for i in 0..n {
             if f[i] < min_d[i] {
                 min_d[i] = f[i];
                 nearest[i] = l;
             }
+            match best {
+                Some(b) if min_d[b] >= min_d[i] => {}
+                _ => best = Some(i),
+            }
         }
         landmarks.push(vertices[next]);
         fields.push(f);
-        match argmax(&min_d) {
+        match best {
             Some(i) if min_d[i] > 0.0 => next = i,
             _ => break, // every vertex is a landmark
         }
