@@ -1,8 +1,33 @@
 //! Exact shortest paths along mesh edges (Euclidean edge lengths).
 
+use std::cmp::Ordering;
+use std::collections::BinaryHeap;
+
 use mesh_core::{Topology, TriMesh, VertexId};
 
-use crate::heap::IndexedHeap;
+/// Heap entry ordered so that the smallest `(distance, vertex)` pops first.
+#[derive(Copy, Clone, PartialEq)]
+pub(crate) struct Entry {
+    pub(crate) dist: f64,
+    pub(crate) vertex: u32,
+}
+
+impl Eq for Entry {}
+
+impl Ord for Entry {
+    fn cmp(&self, other: &Self) -> Ordering {
+        other
+            .dist
+            .total_cmp(&self.dist)
+            .then_with(|| other.vertex.cmp(&self.vertex))
+    }
+}
+
+impl PartialOrd for Entry {
+    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
+        Some(self.cmp(other))
+    }
+}
 
 /// Multi-source Dijkstra distances along mesh edges: for every vertex, the length of the
 /// shortest edge path to the nearest source. Unreachable vertices get `f64::INFINITY`.
@@ -28,21 +53,31 @@ fn run(
     entry: impl Fn(usize, usize) -> (u32, f64),
 ) -> Vec<f64> {
     let mut dist = vec![f64::INFINITY; n];
-    let mut heap = IndexedHeap::new(n);
+    let mut heap = BinaryHeap::with_capacity(sources.len() + 64);
     for &s in sources {
-        if s.to_usize() < n && dist[s.to_usize()] != 0.0 {
+        if s.to_usize() < n {
             dist[s.to_usize()] = 0.0;
-            heap.push(0.0, s.0, s.0);
+            heap.push(Entry {
+                dist: 0.0,
+                vertex: s.0,
+            });
         }
     }
-    while let Some(item) = heap.pop() {
-        let (d, u) = (f64::from_bits(item.key), item.v as usize);
+    while let Some(Entry { dist: d, vertex: u }) = heap.pop() {
+        let u = u as usize;
+        if d > dist[u] {
+            continue;
+        }
         for k in off[u] as usize..off[u + 1] as usize {
             let (w, len) = entry(u, k);
+            let w = w as usize;
             let nd = d + len;
-            if nd < dist[w as usize] {
-                dist[w as usize] = nd;
-                heap.push(nd, w, w);
+            if nd < dist[w] {
+                dist[w] = nd;
+                heap.push(Entry {
+                    dist: nd,
+                    vertex: w as u32,
+                });
             }
         }
     }
@@ -82,10 +117,6 @@ pub struct DijkstraSolver<'a> {
 impl<'a> DijkstraSolver<'a> {
     /// The vertex graph of `topo` (which must belong to `mesh`) with `mesh`'s edge lengths.
     pub fn new(mesh: &TriMesh, topo: &'a Topology) -> Self {
-        Self::with_graph(mesh, topo)
-    }
-
-    fn with_graph(mesh: &TriMesh, topo: &'a Topology) -> Self {
         let pos = mesh.positions();
         let (offsets, nbr, _) = topo.vertex_graph();
         let n = offsets.len().saturating_sub(1);

@@ -82,10 +82,11 @@
 //! - `mesh-core`: the mesh, ids and topology.
 //! - `rayon`: [`fmm_many`] runs independent sources in parallel (map/collect only, so the
 //!   result does not depend on the thread count).
-//! - No heap crate: the marching loops share a small indexed binary heap with decrease-key
-//!   (`heap.rs`), ordered by `(distance, vertex id)` like the lazy-deletion heap it replaced,
-//!   so the marching order and every bit of the results are the same; it holds one entry per
-//!   front vertex and pops each vertex once.
+//! - No heap crate: fast marching uses a small indexed binary heap with decrease-key
+//!   (`heap.rs`), ordered by `(distance, vertex id)` like a lazy-deletion heap, so the
+//!   marching order and every bit of the results are the same; it holds one entry per front
+//!   vertex and pops each vertex once. [`dijkstra`] keeps `std`'s binary heap with lazy
+//!   deletion (the indexed heap was slower there); [`DijkstraSolver`] uses a bucket queue.
 //! - `thiserror`, `tracing`: the error enum and logs, as in every library crate here.
 
 mod dijkstra;
