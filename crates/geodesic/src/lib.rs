@@ -61,22 +61,25 @@
 //! ## Speed
 //! One run of that command (single-threaded, one core, best of at least 5 rounds of 5
 //! sources; milliseconds per source to all vertices / mean error in % of the largest
-//! distance; per-mesh set-up excluded: 7-40 ms for [`FmmSolver::new`], 6-33 ms for meshlib,
-//! 0.1-1 s for the heat method's factorisation). The machine was shared with other jobs (load
-//! average 8-12 on 2 cores), so absolute times are inflated and vary between runs by up to 2x
-//! per method; ratios within a row are the measure, and even they vary.
+//! distance; per-mesh set-up excluded: 0.04-0.24 s for [`FmmSolver::new`], 0.03-0.17 s for
+//! meshlib, 0.4-5.5 s for the heat method's factorisation), measured 2026-12-17 on a machine
+//! shared with other jobs (load average 12-15 on 2 cores): absolute times are inflated
+//! several times and vary between runs by up to 3x per method; ratios within a row are the
+//! measure, and even they vary.
 //!
 //! | mesh | faces | this FMM | planar FMM | Dijkstra | geometry-central FMM | heat method | meshlib |
 //! |---|---|---|---|---|---|---|---|
-//! | 1 | 9408 | 1.10 / 0.10 | 1.02 / 0.62 | 0.44 / 2.01 | 9.54 / 0.83 | 2.06 / 0.69 | 2.51 / 0.60 |
-//! | 101 | 16998 | 2.75 / 0.08 | 2.89 / 0.54 | 0.73 / 3.46 | 26.2 / 0.55 | 3.81 / 0.50 | 3.92 / 0.55 |
-//! | 281 | 50542 | 17.2 / 0.05 | 16.6 / 0.52 | 4.88 / 2.33 | 130 / 0.55 | 14.9 / 0.64 | 16.0 / 0.51 |
-//! | 305 | 55644 | 16.8 / 0.05 | 15.9 / 0.43 | 8.11 / 2.52 | 115 / 0.45 | 21.3 / 0.39 | 20.8 / 0.43 |
+//! | 1 | 9408 | 4.22 / 0.10 | 4.29 / 0.62 | 0.54 / 2.01 | 66.4 / 0.83 | 15.9 / 0.69 | 19.7 / 0.60 |
+//! | 101 | 16998 | 3.33 / 0.08 | 8.32 / 0.54 | 5.38 / 3.46 | 142 / 0.55 | 31.2 / 0.50 | 36.7 / 0.55 |
+//! | 281 | 50542 | 38.5 / 0.05 | 41.7 / 0.52 | 41.7 / 2.33 | 729 / 0.55 | 102 / 0.64 | 106 / 0.51 |
+//! | 305 | 55644 | 51.4 / 0.05 | 50.6 / 0.43 | 39.6 / 2.52 | 677 / 0.45 | 135 / 0.39 | 152 / 0.43 |
 //!
 //! Fast marching here is 5-8x more accurate than the most accurate peer on every mesh. Its
-//! speed against the fastest fast-marching peer (meshlib) was 2.3x, 1.4x, 0.9x and 1.2x in this
-//! run, and 1.3-2.8x in other runs of the same code on the same meshes; it is 2-4x slower than
-//! edge Dijkstra. The goal of twice meshlib's speed is therefore not reliably met.
+//! speed against the fastest fast-marching peer (meshlib) was 4.7x, 11x, 2.7x and 3.0x in
+//! this run and 5.5x, 4.3x, 9.7x and 1.6x in another run of the same code under the same
+//! load; the runs are too disturbed to show a reliable 2x on every mesh. Measured in one
+//! process against the previous implementation, the marching loop is 1.5-1.7x faster
+//! (`docs/tuning-log.md`).
 //!
 //! ## Dependencies
 //! - `mesh-core`: the mesh, ids and topology.
