@@ -76,8 +76,9 @@
 //!
 //! Fast marching here is 5-8x more accurate than the most accurate peer on every mesh. Its
 //! speed against the fastest fast-marching peer (meshlib) was 4.7x, 11x, 2.7x and 3.0x in
-//! this run and 5.5x, 4.3x, 9.7x and 1.6x in another run of the same code under the same
-//! load; the runs are too disturbed to show a reliable 2x on every mesh. Measured in one
+//! this run, and 5.5x, 4.3x, 9.7x, 1.6x and 3.4x, 2.9x, 1.6x, 2.2x in two other runs of the
+//! same code under the same load; the runs are too disturbed to show a reliable 2x on every
+//! mesh. Measured in one
 //! process against the previous implementation, the marching loop is 1.5-1.7x faster
 //! (`docs/tuning-log.md`).
 //!
