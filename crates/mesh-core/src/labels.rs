@@ -5,21 +5,30 @@
 //! joined through any shared edge, including non-manifold ones (see [`crate::topology`]). A
 //! segment here is the set of faces of one label within one object.
 //!
-//! **Crumbs** ([`merge_crumbs`]): a segment with fewer than
-//! [`CrumbOptions::min_fraction`] (0.1 % by default) of its object's faces that is not the whole object is merged
-//! into the neighbouring segment (same object, across any edge) with which it shares the
-//! longest boundary (sum of edge lengths; ties: the lower label). Segments are visited
-//! smallest first (ties: the lower label, then the lower object), each once; a segment that has
-//! grown by absorbing crumbs is measured at its grown size. A segment with no neighbour (it
-//! meets the rest of its object only at vertices) stays. The rule counts faces, not area,
-//! because what it removes are segments of a handful of faces, whatever their size.
+//! **Crumbs** ([`merge_crumbs`]): a segment that is not the whole object, has fewer than
+//! [`CrumbOptions::min_fraction`] (1 % by default) of its object's faces, and does not stand out
+//! of the surface is merged into the neighbouring segment (same object, across any edge) with
+//! which it shares the longest boundary (sum of edge lengths; ties: the lower label). *Standing
+//! out* is read from the segment's isoperimetric quotient `Q = 4 pi A / L^2`, with `A` its area
+//! and `L` its perimeter (its boundary with the other segments and its edges on the mesh's own
+//! boundary): no flat piece of surface has `Q` above 1 (the isoperimetric inequality; a flat
+//! disk has 1), a hemispherical cap has 2, a finger or a handle far more (its surface is long,
+//! its cut short), and a sliver along a boundary or a patch of a few faces less than 1. A
+//! segment with `Q` at least [`CrumbOptions::max_quotient`] (1 by default: rounder than any
+//! flat piece) is a small part, not a crumb, and stays, unless it has fewer than
+//! [`CrumbOptions::always_fraction`] (0.1 %) of its object's faces: a handful of faces (a fan
+//! round a spike of the surface) is a crumb whatever its shape. Segments are visited smallest
+//! first (ties: the lower label, then the lower object), each once; a segment that has grown
+//! by absorbing crumbs is measured at its grown size and shape. A segment with no neighbour
+//! (it meets the rest of its object only at vertices) stays. The size counts faces, not area,
+//! as the objects' shares do.
 //!
 //! ```
 //! use mesh_core::{TriMesh, Topology};
 //! use mesh_core::labels::{CrumbOptions, merge_crumbs};
 //!
 //! // A square of four triangles around its centre, one labelled 1 among faces labelled 0:
-//! // with a threshold of 30 % of the object's faces, the lone face (25 %) is a crumb.
+//! // with a threshold of 30 % of the object's faces, the lone face (25 %, flat) is a crumb.
 //! let mesh = TriMesh::from_arrays(
 //!     &[[0.5, 0.5, 0.0], [0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [1.0, 1.0, 0.0], [0.0, 1.0, 0.0]],
 //!     &[[0, 1, 2], [0, 2, 3], [0, 3, 4], [0, 4, 1]],
@@ -42,27 +51,53 @@ use crate::topology::Topology;
 #[non_exhaustive]
 pub struct CrumbOptions {
     /// A segment with fewer than this fraction of its object's faces is a crumb (unless it is
-    /// the whole object). Default value: see [`CrumbOptions::DEFAULT`].
+    /// the whole object) when it is flatter than [`Self::max_quotient`]. Default value: see
+    /// [`CrumbOptions::DEFAULT`].
     pub min_fraction: f64,
+    /// A segment whose isoperimetric quotient `4 pi A / L^2` (module docs) is at least this
+    /// stands out of the surface: a small part, not a crumb (above [`Self::always_fraction`]).
+    /// Default value: see [`CrumbOptions::DEFAULT`].
+    pub max_quotient: f64,
+    /// A segment with fewer than this fraction of its object's faces is a crumb whatever its
+    /// shape (unless it is the whole object). Default value: see [`CrumbOptions::DEFAULT`].
+    pub always_fraction: f64,
 }
 
 impl CrumbOptions {
-    /// The recommended options: crumbs are segments under 0.1 % of their object's faces.
-    /// Measured on the benchmark's development half (`cargo xtask bench-psb`, default preset):
-    /// 0.1 % merges segments of 1 to 34 faces on 5 of the 190 meshes and leaves the Rand
-    /// Index error as it was (0.1169; halves 0.1192 / 0.1147 to 0.1192 / 0.1146); 1 % also
-    /// merges small true parts (fingers, handles of 0.2 % to 0.9 % of the faces on 24 meshes)
-    /// and costs 0.0003 (0.1172; halves 0.1193 / 0.1151).
+    /// The recommended options: crumbs are segments under 1 % of their object's faces (the
+    /// bound of issue 20 for a segment that is not an object of its own) that are no rounder
+    /// than a flat piece can be (`Q < 1`), and every segment under 0.1 % of them. Small parts
+    /// (fingers, handles, a nose) have `Q` well above 1 and stay; a sliver left along a
+    /// boundary, a patch of a few faces, fall below it.
     pub const DEFAULT: Self = Self {
-        min_fraction: 0.001,
+        min_fraction: 0.01,
+        max_quotient: 1.0,
+        always_fraction: 0.001,
     };
 
     /// The paper has no crumb rule: nothing is merged.
-    pub const PAPER: Self = Self { min_fraction: 0.0 };
+    pub const PAPER: Self = Self {
+        min_fraction: 0.0,
+        max_quotient: 1.0,
+        always_fraction: 0.0,
+    };
 
     /// Sets [`Self::min_fraction`].
     pub const fn with_min_fraction(mut self, f: f64) -> Self {
         self.min_fraction = f;
+        self
+    }
+
+    /// Sets [`Self::max_quotient`] (`f64::INFINITY`: any segment under
+    /// [`Self::min_fraction`] is a crumb).
+    pub const fn with_max_quotient(mut self, q: f64) -> Self {
+        self.max_quotient = q;
+        self
+    }
+
+    /// Sets [`Self::always_fraction`].
+    pub const fn with_always_fraction(mut self, f: f64) -> Self {
+        self.always_fraction = f;
         self
     }
 }
@@ -128,7 +163,7 @@ pub fn merge_crumbs(
 ) -> usize {
     let nf = topo.num_faces();
     assert_eq!(labels.len(), nf, "one label per face");
-    if options.min_fraction <= 0.0 || nf == 0 {
+    if (options.min_fraction <= 0.0 && options.always_fraction <= 0.0) || nf == 0 {
         return 0;
     }
     let comp = topo.face_components();
@@ -146,6 +181,7 @@ pub fn merge_crumbs(
             }
         }
     }
+    let face_area = mesh.face_areas();
     let edge_len: Vec<f64> = topo
         .edges()
         .iter()
@@ -156,10 +192,12 @@ pub fn merge_crumbs(
     for (f, (&c, &l)) in comp.iter().zip(labels.iter()).enumerate() {
         segments.entry((c, l)).or_default().push(f as u32);
     }
-    let is_crumb = |s: usize, c: u32| {
-        s < object_faces[c as usize]
-            && (s as f64) < options.min_fraction * object_faces[c as usize] as f64
+    // Small enough to be a crumb (if flat), and small enough to be one whatever its shape.
+    let small = |s: usize, c: u32, fraction: f64| {
+        s < object_faces[c as usize] && (s as f64) < fraction * object_faces[c as usize] as f64
     };
+    let is_crumb =
+        |s: usize, c: u32| small(s, c, options.min_fraction.max(options.always_fraction));
     let mut order: Vec<(usize, u32, u32)> = segments
         .iter()
         .filter(|&(&(c, _), s)| is_crumb(s.len(), c))
@@ -175,9 +213,14 @@ pub fn merge_crumbs(
         }
         let members = segments.remove(&(c, l)).unwrap_or_default();
         let mut boundary: BTreeMap<u32, f64> = BTreeMap::new();
+        let mut open = 0.0;
         for &f in &members {
             for &e in &topo.face_edges_raw()[f as usize] {
-                for &g in &edge_faces[e as usize] {
+                let faces = &edge_faces[e as usize];
+                if faces.len() == 1 {
+                    open += edge_len[e as usize];
+                }
+                for &g in faces {
                     let lg = labels[g as usize];
                     if lg != l {
                         *boundary.entry(lg).or_default() += edge_len[e as usize];
@@ -185,11 +228,17 @@ pub fn merge_crumbs(
                 }
             }
         }
+        // Standing out of the surface: a small part, not a crumb.
+        let area: f64 = members.iter().map(|&f| face_area[f as usize]).sum();
+        let length: f64 = boundary.values().sum::<f64>() + open;
+        let quotient = 4.0 * std::f64::consts::PI * area / (length * length);
         // Longest shared boundary; ties to the lower label.
-        let Some((&into, _)) = boundary
+        let into = boundary
             .iter()
             .max_by(|a, b| a.1.total_cmp(b.1).then(b.0.cmp(a.0)))
-        else {
+            .map(|(&into, _)| into);
+        let flat = quotient < options.max_quotient;
+        let Some(into) = into.filter(|_| flat || small(s, c, options.always_fraction)) else {
             segments.insert((c, l), members);
             continue;
         };
@@ -347,6 +396,57 @@ mod tests {
             0
         );
         assert_eq!(labels, before);
+    }
+
+    /// A closed box `[0, 1] x [0, 1] x [0, n]`, its sides cut every unit of z: 8 faces per
+    /// unit (the unit from `z = k` is faces `8k..8k + 8`), then the two end caps.
+    fn finger(n: u32) -> TriMesh {
+        let mut p = Vec::new();
+        for z in 0..=n {
+            for (x, y) in [(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0)] {
+                p.push([x, y, f64::from(z)]);
+            }
+        }
+        let mut f = Vec::new();
+        for z in 0..n {
+            for i in 0..4 {
+                let (a, b) = (4 * z + i, 4 * z + (i + 1) % 4);
+                f.push([a, b, b + 4]);
+                f.push([a, b + 4, a + 4]);
+            }
+        }
+        let t = 4 * n;
+        f.extend([[0, 2, 1], [0, 3, 2], [t, t + 1, t + 2], [t, t + 2, t + 3]]);
+        TriMesh::from_arrays(&p, &f).unwrap()
+    }
+
+    #[test]
+    fn a_small_part_that_stands_out_stays_and_a_flat_one_merges() {
+        let m = finger(10);
+        let topo = Topology::new(&m).unwrap();
+        assert!(topo.is_closed());
+        // The last unit and its cap (10 of 84 faces): area 5, cut 4, Q = 20 pi / 16 = 3.9.
+        let mut labels = vec![0u32; 84];
+        for f in (72..80).chain(82..84) {
+            labels[f] = 1;
+        }
+        // One flat triangle on a side: Q = 4 pi 0.5 / (2 + sqrt 2)^2 = 0.54.
+        labels[40] = 2;
+        let before = labels.clone();
+        let opts = CrumbOptions::DEFAULT.with_min_fraction(0.3);
+        assert_eq!(merge_crumbs(&m, &topo, &mut labels, &opts), 1);
+        assert_eq!(labels[40], 0);
+        assert!((72..80).chain(82..84).all(|f| labels[f] == 1));
+        // Without the shape test, or under the size a crumb has whatever its shape, the tip
+        // is a crumb too.
+        for any in [
+            opts.with_max_quotient(f64::INFINITY),
+            opts.with_always_fraction(0.3),
+        ] {
+            let mut labels = before.clone();
+            assert_eq!(merge_crumbs(&m, &topo, &mut labels, &any), 2);
+            assert!(labels.iter().all(|&l| l == 0));
+        }
     }
 
     #[test]

@@ -4,8 +4,9 @@
 //! ([`VertexId`], [`FaceId`], [`EdgeId`]), its derived connectivity ([`Topology`]), mesh file
 //! reading and writing in OFF, OBJ, PLY, STL, glTF and GLB ([`io`]), and the Princeton Segmentation Benchmark's `.seg` label files
 //! ([`seg`]), and validation ([`validate()`]: degenerate and duplicate faces, non-manifold
-//! edges, orientation, boundaries, components), and label post-processing ([`labels`]:
-//! duplicate faces take their twin's label, crumbs join a neighbour).
+//! edges, orientation, boundaries, components), label post-processing ([`labels`]:
+//! duplicate faces take their twin's label, crumbs join a neighbour), and the split of a mesh
+//! into manifold sheets without duplicate faces ([`sheets`]).
 //!
 //! **Files from the wild.** The readers accept what trimesh and MeshLab accept and say what
 //! they skipped ([`io::ReadReport::warnings`]; [`io::ReadOptions::strict`] refuses instead),
@@ -13,7 +14,8 @@
 //! object: [`Topology::face_components`] joins faces across every shared edge, non-manifold
 //! ones included, while the face adjacency ([`Topology::face_neighbors`]) stays manifold, so
 //! the stages that walk across edges treat a non-manifold edge locally, as a boundary for the
-//! faces beyond its first two.
+//! faces beyond its first two. The segmentation itself runs on [`sheets::split`]'s mesh: the
+//! duplicate faces dropped and the faces cut apart at every non-manifold edge.
 //!
 //! ```
 //! use mesh_core::{TriMesh, Topology};
@@ -67,6 +69,7 @@ pub mod labels;
 pub mod mesh;
 pub mod palette;
 pub mod seg;
+pub mod sheets;
 pub mod topology;
 pub mod validate;
 

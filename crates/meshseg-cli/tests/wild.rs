@@ -116,24 +116,22 @@ fn a_triangle_soup_segments_as_the_indexed_mesh() {
         let e = ri_error(&a, &b);
         eprintln!("{name}: soup vs indexed RI error {e:.4}");
         assert!(e < 0.01, "{name}: {e}");
-        if name == "mug.off" {
-            assert_no_crumbs(&soup, &b, name);
-        }
+        assert_no_crumbs(&soup, &b, name);
     }
 }
 
-/// Not met since the axis march: on the stick figure it splits a piece of 173 faces off the
-/// body, which the boundary refinement then shrinks to 23 (0.4 % of the 5,958 faces, in the
-/// indexed mesh as in the soup), under the 1 % this checks and over the crumbs rule's 0.1 %.
+/// On the stick figure the axis march splits a piece of 173 faces off the body, which the
+/// boundary refinement then shrinks to a sliver of 23 (0.4 % of the 5,958 faces, isoperimetric
+/// quotient 0.36): the crumbs rule merges it.
 #[test]
-#[ignore = "the axis march and the refinement leave a 23-face segment on stick.off"]
 fn the_stick_has_no_crumbs() {
     let mesh = fixture("stick.off");
     assert_no_crumbs(&mesh, &labels(&mesh), "stick.off");
 }
 
+/// The copies are split apart at the shared edge and segmented as two mugs, one object for
+/// the crumbs rule.
 #[test]
-#[ignore = "not met yet: one 43-face segment (0.43 % of 10064 faces) is left, see the report of helper B"]
 fn two_copies_sharing_an_edge_are_one_object_with_each_copy_s_parts() {
     let mesh = fixture("mug.off");
     let [a, b] = rightmost_edge(&mesh, false);
@@ -161,8 +159,41 @@ fn two_copies_sharing_an_edge_are_one_object_with_each_copy_s_parts() {
     }
 }
 
+/// A stray triangle on an edge of the mug (a fin: a third face on the edge) is a sheet of its
+/// own, too small to be a part: the mug keeps its parts and the fin joins the mug's segment it
+/// hangs on.
 #[test]
-#[ignore = "not met yet: sheets 0 and 1 match the open cup (RI error 0.041), sheet 2 does not (0.209)"]
+fn a_fin_on_a_non_manifold_edge_joins_its_object() {
+    let mesh = fixture("mug.off");
+    let [a, b] = rightmost_edge(&mesh, false);
+    let (pa, pb) = (mesh.positions()[a as usize], mesh.positions()[b as usize]);
+    let apex = (pa + pb) / 2.0 + DVec3::X * pa.distance(pb);
+    let fin = TriMesh::new(vec![pa, pb, apex], vec![[0, 1, 2]]).unwrap();
+    let both = join(&mesh, &fin, |v| [Some(a), Some(b), None][v as usize]);
+    let topo = Topology::with_options(
+        &both,
+        TopologyOptions::DEFAULT.with_allow_non_manifold(true),
+    )
+    .unwrap();
+    assert_eq!(topo.non_manifold_edges().len(), 1);
+    assert_eq!(topo.num_components(), 1);
+    let nf = mesh.num_faces();
+    let l = labels(&both);
+    assert_eq!(ri_error(&l[..nf], &labels(&mesh)), 0.0);
+    assert_no_crumbs(&both, &l, "mug with a fin");
+    // The fin takes the label of a face on its edge.
+    let on_edge: Vec<u32> = (0..nf)
+        .filter(|&f| {
+            let t = mesh.faces()[f];
+            t.contains(&a) && t.contains(&b)
+        })
+        .map(|f| l[f])
+        .collect();
+    assert!(on_edge.contains(&l[nf]), "{:?} {}", on_edge, l[nf]);
+}
+
+/// The three sheets are split apart at their edge and segmented each on its own.
+#[test]
 fn a_fan_of_three_sheets_on_one_edge() {
     let mesh = fixture("open-cup.off");
     let [a, b] = rightmost_edge(&mesh, true);
@@ -200,8 +231,8 @@ fn a_fan_of_three_sheets_on_one_edge() {
     }
 }
 
+/// The mesh is segmented without its duplicates, which then take their twin's label.
 #[test]
-#[ignore = "not met yet: twins share labels, but the duplicates change the parts (RI error 0.166 against the stick alone); segmenting without the duplicates is the fix"]
 fn duplicate_faces_take_their_twin_s_label() {
     let mesh = fixture("stick.off");
     let nf = mesh.num_faces();

@@ -37,6 +37,7 @@ pub mod explain;
 pub mod params;
 mod paths;
 pub mod segment;
+mod wild;
 
 pub use mesh_render as render;
 pub use params::{Extension, Params, Preset, PresetError, UnknownExtension};

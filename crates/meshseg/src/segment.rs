@@ -1,6 +1,8 @@
 //! The whole marching-plane segmentation, as a short sequence of stage calls:
 //!
-//! 1. [`topology`]: the mesh's connectivity (non-manifold edges accepted).
+//! 1. [`topology`]: the mesh's connectivity (non-manifold edges accepted). A mesh with
+//!    duplicate faces or non-manifold edges is segmented on its manifold sheets instead, the
+//!    duplicates dropped (`crate::wild`, [`mesh_core::sheets`]).
 //! 2. Feature points (§3.1): [`mds_features::feature_points`].
 //! 3. Per feature point, in parallel ([`march_feature`]): a geodesic distance field from it
 //!    ([`geodesic::FmmSolver`]) and paths to the other feature points of its component; the
@@ -10,8 +12,9 @@
 //!    [`ring_parts::extract_part_in_field`]); and the outer parts further along the same
 //!    march ([`plane_march::outer_parts`]). **New kinds of parts are found here.**
 //! 4. Labels ([`assign_labels`], [`part_labels::assign_labels`]): the parts are merged into
-//!    one label per face by the label rules, then refined onto creases. **Parts become labels
-//!    here.**
+//!    one label per face by the label rules, then refined onto creases; last, duplicate faces
+//!    take their twin's label and crumbs join a neighbour ([`mesh_core::labels::tidy`]).
+//!    **Parts become labels here.**
 //!
 //! [`segment`] runs everything; [`segment_with_features`] starts from given feature points
 //! (so that the expensive feature stage can be kept while the marching parameters change),
@@ -170,6 +173,10 @@ pub struct Segmentation {
 /// topology cannot be built, [`SegmentError::Features`] when the feature stage fails.
 pub fn segment(mesh: &TriMesh, params: &Params) -> Result<Segmentation, SegmentError> {
     let topo = topology(mesh)?;
+    // Duplicate faces, non-manifold edges: segmented on the manifold sheets ([`crate::wild`]).
+    if let Some(sheets) = mesh_core::sheets::split(mesh) {
+        return crate::wild::segment_sheets(mesh, &topo, &sheets, None, params);
+    }
     let found = mds_features::feature_points(mesh, &topo, &params.features)?;
     let features: Vec<Feature> = found
         .points
@@ -222,34 +229,19 @@ pub fn segment_with_features(
             });
         }
     }
+    // Duplicate faces, non-manifold edges: segmented on the manifold sheets ([`crate::wild`]).
+    if let Some(sheets) = mesh_core::sheets::split(mesh) {
+        return crate::wild::segment_sheets(mesh, topo, &sheets, Some(features), params);
+    }
     let solver = geodesic::FmmSolver::new(mesh, topo);
     let mut results: Vec<FeatureResult> = (0..features.len())
         .into_par_iter()
         .map(|i| march_feature(mesh, topo, &solver, features, i, params))
         .collect();
     let (mut labels, num_labels) = assign_labels(mesh, topo, &mut results, params);
-    // [wild meshes, mesh_core::labels] Duplicate faces take their twin's label; with
-    // merge_fragments, segments under 0.1 % of their object's faces join a neighbour.
-    let crumbs = [
-        mesh_core::labels::CrumbOptions::PAPER,
-        mesh_core::labels::CrumbOptions::DEFAULT,
-    ];
-    let tidy = mesh_core::labels::tidy(
-        mesh,
-        topo,
-        &mut labels,
-        num_labels,
-        &crumbs[usize::from(params.labels.merge_fragments)],
-    );
-    results
-        .iter_mut()
-        .for_each(|r| r.label = r.label.and_then(|l| tidy.map(l)));
-    results
-        .iter_mut()
-        .flat_map(|r| &mut r.outer)
-        .for_each(|o| o.label = o.label.and_then(|l| tidy.map(l)));
-    let num_labels = tidy.num_labels;
-    // [end wild meshes]
+    // Duplicates take their twin's label, crumbs merge ([`crate::wild`]).
+    let num_labels =
+        crate::wild::tidy_labels(mesh, topo, &mut labels, num_labels, &mut results, params);
     Ok(Segmentation {
         labels,
         num_labels,

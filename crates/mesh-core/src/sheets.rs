@@ -1,0 +1,283 @@
+//! A mesh as the segmentation sees it: its duplicate faces dropped and its faces split at
+//! non-manifold edges into manifold sheets.
+//!
+//! **Duplicates.** A face that repeats an earlier face's three vertices (in any order and
+//! orientation, [`crate::labels::duplicate_faces`]) is dropped; its twin (the first face with
+//! those vertices) stays.
+//!
+//! **Sheets.** The remaining faces are joined across every edge with exactly two of them; an
+//! edge with three faces or more (non-manifold) joins none. A sheet is a connected component of
+//! that relation, so every edge of a sheet has one or two faces. Sheets are numbered in the
+//! order of their lowest face. A vertex at an end of a non-manifold edge is shared by the sheets
+//! that meet there; each sheet but the lowest gets a copy of it (appended after the mesh's own
+//! vertices, in the order of the vertex, then of the sheet), so the sheets touch nowhere there
+//! and a walk on the surface (a geodesic, a cross-section) stays on its sheet. Vertices shared
+//! only at a corner (not on a non-manifold edge) are left as they are, as in [`crate::Topology`].
+//!
+//! [`split`] returns `None` when there is nothing to do: no duplicate face and no non-manifold
+//! edge. Otherwise [`Sheets::mesh`] keeps the mesh's vertices with their ids (copies come after
+//! them) and its faces in their order (without the duplicates), and [`Sheets::to_original`] maps
+//! per-face labels back, a duplicate taking its twin's label. Deterministic (sorts, does not
+//! hash).
+//!
+//! ```
+//! use mesh_core::{TriMesh, sheets};
+//!
+//! // Three triangles on the edge (0, 1): a fan, one non-manifold edge.
+//! let mesh = TriMesh::from_arrays(
+//!     &[[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.5, 1.0, 0.0], [0.5, -1.0, 0.0], [0.5, 0.0, 1.0]],
+//!     &[[0, 1, 2], [1, 0, 3], [0, 1, 4]],
+//! )?;
+//! let s = sheets::split(&mesh).expect("a non-manifold edge");
+//! assert_eq!((s.num_sheets, s.non_manifold_edges), (3, 1));
+//! // Vertices 0 and 1 are copied for the second and third sheets.
+//! assert_eq!(s.mesh.num_vertices(), 5 + 4);
+//! assert_eq!(s.mesh.faces()[0], [0, 1, 2]);
+//! assert_eq!(s.to_original(&[7, 8, 9]), [7, 8, 9]);
+//! # Ok::<(), mesh_core::MeshError>(())
+//! ```
+
+use crate::ids::FaceId;
+use crate::labels::duplicate_faces;
+use crate::mesh::TriMesh;
+
+/// A mesh without its duplicate faces, split at its non-manifold edges (module docs).
+#[derive(Clone, Debug, PartialEq)]
+#[non_exhaustive]
+pub struct Sheets {
+    /// The split mesh: the given mesh's vertices (same ids), then the copies; its faces in
+    /// their order without the duplicates, each on its sheet's vertices.
+    pub mesh: TriMesh,
+    /// For each face of [`Self::mesh`], the face of the given mesh it is.
+    pub face_origin: Vec<u32>,
+    /// For each vertex of [`Self::mesh`], the vertex of the given mesh it copies (itself for
+    /// the given mesh's own vertices).
+    pub vertex_origin: Vec<u32>,
+    /// The dropped duplicate faces of the given mesh, each with its twin, in face order.
+    pub duplicates: Vec<(FaceId, FaceId)>,
+    /// Number of non-manifold edges (after dropping the duplicates).
+    pub non_manifold_edges: usize,
+    /// Number of sheets.
+    pub num_sheets: usize,
+    /// For each face of [`Self::mesh`], its sheet.
+    pub sheet: Vec<u32>,
+}
+
+impl Sheets {
+    /// Labels of the given mesh's faces from labels of [`Self::mesh`]'s faces: each face its
+    /// own, each duplicate its twin's.
+    ///
+    /// # Panics
+    /// When `labels` does not have one entry per face of [`Self::mesh`].
+    pub fn to_original(&self, labels: &[u32]) -> Vec<u32> {
+        assert_eq!(labels.len(), self.face_origin.len(), "one label per face");
+        let n = self.face_origin.len() + self.duplicates.len();
+        let mut out = vec![0; n];
+        for (&f, &l) in self.face_origin.iter().zip(labels) {
+            out[f as usize] = l;
+        }
+        for &(dup, twin) in &self.duplicates {
+            out[dup.to_usize()] = out[twin.to_usize()];
+        }
+        out
+    }
+}
+
+fn find(parent: &mut [u32], mut x: u32) -> u32 {
+    while parent[x as usize] != x {
+        let p = parent[parent[x as usize] as usize];
+        parent[x as usize] = p;
+        x = p;
+    }
+    x
+}
+
+/// The mesh without duplicates, split into manifold sheets (module docs); `None` when it has
+/// no duplicate face and no non-manifold edge.
+pub fn split(mesh: &TriMesh) -> Option<Sheets> {
+    let duplicates = duplicate_faces(mesh);
+    let mut dropped = vec![false; mesh.num_faces()];
+    for &(d, _) in &duplicates {
+        dropped[d.to_usize()] = true;
+    }
+    let face_origin: Vec<u32> = (0..mesh.num_faces() as u32)
+        .filter(|&f| !dropped[f as usize])
+        .collect();
+    let faces: Vec<[u32; 3]> = face_origin
+        .iter()
+        .map(|&f| mesh.faces()[f as usize])
+        .collect();
+    // Every (edge, face), sorted by edge.
+    let mut half: Vec<([u32; 2], u32)> = Vec::with_capacity(3 * faces.len());
+    for (f, t) in faces.iter().enumerate() {
+        for k in 0..3 {
+            let (a, b) = (t[k], t[(k + 1) % 3]);
+            if a != b {
+                half.push(([a.min(b), a.max(b)], f as u32));
+            }
+        }
+    }
+    half.sort_unstable();
+    half.dedup();
+    let mut parent: Vec<u32> = (0..faces.len() as u32).collect();
+    let mut non_manifold: Vec<[u32; 2]> = Vec::new();
+    let mut i = 0;
+    while i < half.len() {
+        let mut j = i + 1;
+        while j < half.len() && half[j].0 == half[i].0 {
+            j += 1;
+        }
+        match j - i {
+            2 => {
+                let (x, y) = (
+                    find(&mut parent, half[i].1),
+                    find(&mut parent, half[i + 1].1),
+                );
+                let (lo, hi) = (x.min(y), x.max(y));
+                parent[hi as usize] = lo;
+            }
+            n if n > 2 => non_manifold.push(half[i].0),
+            _ => {}
+        }
+        i = j;
+    }
+    if duplicates.is_empty() && non_manifold.is_empty() {
+        return None;
+    }
+    // Sheets numbered by their lowest face (roots are the lowest face of their set).
+    let mut sheet = vec![u32::MAX; faces.len()];
+    let mut num_sheets = 0u32;
+    for f in 0..faces.len() {
+        let r = find(&mut parent, f as u32) as usize;
+        if sheet[r] == u32::MAX {
+            sheet[r] = num_sheets;
+            num_sheets += 1;
+        }
+        sheet[f] = sheet[r];
+    }
+    // Vertices at the ends of non-manifold edges: one copy per sheet but the lowest.
+    let mut on_edge = vec![false; mesh.num_vertices()];
+    for e in &non_manifold {
+        on_edge[e[0] as usize] = true;
+        on_edge[e[1] as usize] = true;
+    }
+    let mut uses: Vec<(u32, u32)> = Vec::new(); // (vertex, sheet)
+    for (f, t) in faces.iter().enumerate() {
+        for &v in t {
+            if on_edge[v as usize] {
+                uses.push((v, sheet[f]));
+            }
+        }
+    }
+    uses.sort_unstable();
+    uses.dedup();
+    let mut positions = mesh.positions().to_vec();
+    let mut vertex_origin: Vec<u32> = (0..mesh.num_vertices() as u32).collect();
+    let mut copy: Vec<((u32, u32), u32)> = Vec::new(); // ((vertex, sheet), new vertex)
+    for (k, &(v, s)) in uses.iter().enumerate() {
+        if k > 0 && uses[k - 1].0 == v {
+            copy.push(((v, s), positions.len() as u32));
+            positions.push(mesh.positions()[v as usize]);
+            vertex_origin.push(v);
+        }
+    }
+    let faces: Vec<[u32; 3]> = faces
+        .iter()
+        .zip(&sheet)
+        .map(|(t, &s)| {
+            t.map(|v| {
+                if on_edge[v as usize]
+                    && let Ok(k) = copy.binary_search_by_key(&(v, s), |c| c.0)
+                {
+                    copy[k].1
+                } else {
+                    v
+                }
+            })
+        })
+        .collect();
+    let mesh = TriMesh::new(positions, faces).expect("the positions are the mesh's own");
+    tracing::debug!(
+        duplicates = duplicates.len(),
+        non_manifold = non_manifold.len(),
+        sheets = num_sheets,
+        "split into sheets"
+    );
+    Some(Sheets {
+        mesh,
+        face_origin,
+        vertex_origin,
+        duplicates,
+        non_manifold_edges: non_manifold.len(),
+        num_sheets: num_sheets as usize,
+        sheet,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Two unit squares (four triangles) meeting at the edge (0, 1), and a third square on the
+    /// same edge.
+    fn book(pages: usize) -> TriMesh {
+        let mut p = vec![[0.0, 0.0, 0.0], [0.0, 0.0, 1.0]];
+        let mut f = Vec::new();
+        for k in 0..pages {
+            let a = k as f64 * std::f64::consts::TAU / pages as f64;
+            let n = p.len() as u32;
+            p.push([a.cos(), a.sin(), 0.0]);
+            p.push([a.cos(), a.sin(), 1.0]);
+            f.push([0, n, n + 1]);
+            f.push([0, n + 1, 1]);
+        }
+        TriMesh::from_arrays(&p, &f).unwrap()
+    }
+
+    #[test]
+    fn a_manifold_mesh_needs_nothing() {
+        assert!(split(&book(2)).is_none());
+    }
+
+    #[test]
+    fn three_pages_on_one_edge_are_three_sheets() {
+        let m = book(3);
+        let s = split(&m).unwrap();
+        assert_eq!((s.num_sheets, s.non_manifold_edges), (3, 1));
+        assert_eq!(s.sheet, [0, 0, 1, 1, 2, 2]);
+        // Each sheet has its own copy of vertices 0 and 1.
+        assert_eq!(s.mesh.num_vertices(), m.num_vertices() + 4);
+        assert_eq!(&s.vertex_origin[m.num_vertices()..], [0, 0, 1, 1]);
+        for (f, t) in s.mesh.faces().iter().enumerate() {
+            let o = m.faces()[s.face_origin[f] as usize];
+            for k in 0..3 {
+                assert_eq!(s.vertex_origin[t[k] as usize], o[k]);
+            }
+        }
+        // No vertex is used by two sheets.
+        let mut owner = vec![u32::MAX; s.mesh.num_vertices()];
+        for (t, &sh) in s.mesh.faces().iter().zip(&s.sheet) {
+            for &v in t {
+                assert!(owner[v as usize] == u32::MAX || owner[v as usize] == sh);
+                owner[v as usize] = sh;
+            }
+        }
+        assert!(split(&s.mesh).is_none());
+    }
+
+    #[test]
+    fn duplicates_are_dropped_and_take_their_twin_s_label() {
+        let m = book(2);
+        let mut f = m.faces().to_vec();
+        f.insert(1, [f[0][1], f[0][2], f[0][0]]); // face 1 repeats face 0
+        f.push([f[3][2], f[3][1], f[3][0]]); // face 5 repeats face 3, reversed
+        let p: Vec<[f64; 3]> = m.positions().iter().map(|v| v.to_array()).collect();
+        let d = TriMesh::from_arrays(&p, &f).unwrap();
+        let s = split(&d).unwrap();
+        assert_eq!(s.face_origin, [0, 2, 3, 4]);
+        assert_eq!(s.non_manifold_edges, 0);
+        assert_eq!(s.num_sheets, 1);
+        assert_eq!(s.mesh.num_vertices(), d.num_vertices());
+        assert_eq!(s.to_original(&[1, 2, 3, 4]), [1, 1, 2, 3, 4, 3]);
+    }
+}
