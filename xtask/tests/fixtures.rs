@@ -199,3 +199,37 @@ fn committed_fixtures_are_valid() {
         );
     }
 }
+
+/// The README's table of `wild/` names every file of the folder once, and each file loads
+/// with exactly the one read warning the table gives it.
+#[test]
+fn the_readme_describes_every_wild_file() {
+    let dir = fixtures_dir();
+    let readme = std::fs::read_to_string(dir.join("README.md")).unwrap();
+    let rows: Vec<(String, String)> = readme
+        .lines()
+        .filter_map(|l| {
+            let cells: Vec<&str> = l.split('|').map(str::trim).collect();
+            let file = cells.get(1)?.strip_prefix("`wild/")?.strip_suffix('`')?;
+            let kind = cells.get(3)?.trim_matches('`');
+            Some((file.to_string(), kind.to_string()))
+        })
+        .collect();
+    let mut files: Vec<String> = std::fs::read_dir(dir.join("wild"))
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    files.sort();
+    let mut listed: Vec<String> = rows.iter().map(|(f, _)| f.clone()).collect();
+    listed.sort();
+    assert_eq!(listed, files, "README.md's wild/ table against the folder");
+    for (file, kind) in &rows {
+        let (_, report) = mesh_core::read_mesh_with(
+            dir.join("wild").join(file),
+            &mesh_core::ReadOptions::DEFAULT,
+        )
+        .unwrap_or_else(|e| panic!("{file}: {e}"));
+        let kinds: Vec<&str> = report.warnings.iter().map(|w| w.kind.name()).collect();
+        assert_eq!(kinds, [kind.as_str()], "{file}");
+    }
+}
