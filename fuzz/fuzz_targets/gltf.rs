@@ -1,11 +1,11 @@
 #![no_main]
-//! Fuzzes the gltf reader; whatever parses is also validated (topology, validation report).
+//! Fuzzes the glTF and GLB reader (lenient and strict; both share a parser); whatever parses
+//! is also validated and its labels tidied (see `common.rs`).
 
 use libfuzzer_sys::fuzz_target;
-use mesh_core::io::{Format, ReadOptions, parse_mesh};
+use mesh_core::io::Format;
 
-fuzz_target!(|data: &[u8]| {
-    if let Ok((mesh, _)) = parse_mesh(data, Format::Glb, &ReadOptions::DEFAULT) {
-        let _ = mesh_core::validate(&mesh);
-    }
-});
+#[path = "common.rs"]
+mod common;
+
+fuzz_target!(|data: &[u8]| common::check(data, Format::Glb));

@@ -1,11 +1,11 @@
 #![no_main]
-//! Fuzzes the stl reader; whatever parses is also validated (topology, validation report).
+//! Fuzzes the stl reader (lenient and strict); whatever parses is also validated and its labels
+//! tidied (see `common.rs`).
 
 use libfuzzer_sys::fuzz_target;
-use mesh_core::io::{Format, ReadOptions, parse_mesh};
+use mesh_core::io::Format;
 
-fuzz_target!(|data: &[u8]| {
-    if let Ok((mesh, _)) = parse_mesh(data, Format::Stl, &ReadOptions::DEFAULT) {
-        let _ = mesh_core::validate(&mesh);
-    }
-});
+#[path = "common.rs"]
+mod common;
+
+fuzz_target!(|data: &[u8]| common::check(data, Format::Stl));
