@@ -151,7 +151,8 @@ pub fn run(args: Args) -> Result<()> {
             "edge-manifold".to_string()
         } else {
             format!(
-                "{} non-manifold edges (segmented as one object across them)",
+                "{} non-manifold edges (segmented as the manifold sheets they join, one object \
+                 for the crumbs rule)",
                 report.non_manifold_edges()
             )
         }
@@ -164,7 +165,15 @@ pub fn run(args: Args) -> Result<()> {
         }
     );
     println!("degenerate:    {} faces", report.degenerate_faces().len());
-    println!("duplicates:    {} faces", report.duplicate_faces());
+    println!(
+        "duplicates:    {} faces{}",
+        report.duplicate_faces(),
+        if report.duplicate_faces() > 0 {
+            " (segmented without them; each takes its twin's label)"
+        } else {
+            ""
+        }
+    );
     println!("euler char.:   {}", report.euler_characteristic);
     for w in &read.warnings {
         println!("read warning:  {w}");
