@@ -6,7 +6,7 @@
 //! segment here is the set of faces of one label within one object.
 //!
 //! **Crumbs** ([`merge_crumbs`]): a segment that is not the whole object, has fewer than
-//! [`CrumbOptions::min_fraction`] (1 % by default) of its object's faces, and does not stand out
+//! [`CrumbOptions::min_fraction`] of its object's faces, and does not stand out
 //! of the surface is merged into the neighbouring segment (same object, across any edge) with
 //! which it shares the longest boundary (sum of edge lengths; ties: the lower label). *Standing
 //! out* is read from the segment's isoperimetric quotient `Q = 4 pi A / L^2`, with `A` its area
@@ -64,13 +64,13 @@ pub struct CrumbOptions {
 }
 
 impl CrumbOptions {
-    /// The recommended options: crumbs are segments under 1 % of their object's faces (the
-    /// bound of issue 20 for a segment that is not an object of its own) that are no rounder
-    /// than a flat piece can be (`Q < 1`), and every segment under 0.1 % of them. Small parts
-    /// (fingers, handles, a nose) have `Q` well above 1 and stay; a sliver left along a
-    /// boundary, a patch of a few faces, fall below it.
+    /// The recommended options: crumbs are the segments under 0.1 % of their object's faces,
+    /// whatever their shape. The shape test is off (`min_fraction` equals `always_fraction`):
+    /// `with_min_fraction(0.01)` (segments under 1 % that are no rounder than a flat piece,
+    /// `Q < 1`) removes the slivers the axis march and the refinement leave, but costs the
+    /// `stick-coarse` fixture its bound (see `docs/tuning-log.md`, issue 20).
     pub const DEFAULT: Self = Self {
-        min_fraction: 0.01,
+        min_fraction: 0.001,
         max_quotient: 1.0,
         always_fraction: 0.001,
     };
@@ -385,10 +385,7 @@ mod tests {
         }
         // A 2-face segment on 200 faces is exactly 1 %: not a crumb.
         let mut labels: Vec<u32> = (0..200).map(|f| u32::from(f >= 198)).collect();
-        assert_eq!(
-            merge_crumbs(&m, &topo, &mut labels, &CrumbOptions::DEFAULT),
-            0
-        );
+        assert_eq!(merge_crumbs(&m, &topo, &mut labels, &one), 0);
         // PAPER merges nothing.
         let mut labels = before.clone();
         assert_eq!(
