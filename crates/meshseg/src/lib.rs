@@ -39,6 +39,7 @@ pub mod params;
 mod paths;
 pub mod proxy;
 pub mod segment;
+mod wild;
 
 pub use mesh_render as render;
 pub use params::{Extension, Params, Preset, PresetError, UnknownExtension};
