@@ -111,10 +111,13 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             })
             .collect::<Vec<_>>()
     });
+    let mut handles = stage(&mut rows, "handles", || {
+        meshseg::segment::find_handles(&mesh, &topo, &solver, &params)
+    });
     drop(solver);
     breakdown(&results, nf);
     let labels = stage(&mut rows, "labels", || {
-        meshseg::assign_labels(&mesh, &topo, &mut results, &params)
+        meshseg::assign_labels(&mesh, &topo, &mut results, &mut handles, &params)
     });
     println!(
         "{path}: {nf} faces, {} vertices, {} feature points, {} labels",

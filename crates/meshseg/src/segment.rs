@@ -346,8 +346,9 @@ pub fn segment_with_global(
     })
 }
 
-/// The handles of [`Params::handles`], none when it is off. Serial and in a fixed order.
-fn find_handles(
+/// The handles of [`Params::handles`], none when it is off. Serial and in a fixed order;
+/// `solver` is the pipeline's fast-marching solver on `mesh`.
+pub fn find_handles(
     mesh: &TriMesh,
     topo: &Topology,
     solver: &geodesic::FmmSolver<'_>,

@@ -604,12 +604,14 @@ mod tests {
     fn extra_parts_are_laid_after_the_proposals_on_free_faces_or_dropped() {
         let mesh = strip(10);
         let topo = Topology::new(&mesh).unwrap();
-        let cand = |f: &[FaceId], compactness: f64| Candidate {
-            faces: f,
-            area: 0.5 * f.len() as f64,
-            section_area: 0.0,
-            section_compactness: compactness,
-        };
+        fn cand(f: &[FaceId], compactness: f64) -> Candidate<'_> {
+            Candidate {
+                faces: f,
+                area: 0.5 * f.len() as f64,
+                section_area: 0.0,
+                section_compactness: compactness,
+            }
+        }
         let (own, free, covered, large, flat) = (
             faces(0..4),
             faces(12..16),
