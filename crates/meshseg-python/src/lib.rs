@@ -2,7 +2,7 @@
 //!
 //! The public functions, with their docs and the handling of mesh objects (`trimesh.Trimesh`),
 //! are in `python/meshseg/__init__.py`; this module converts numpy arrays to meshes and label
-//! arrays, calls [`engine`] (the only module that calls into the meshseg libraries) with the
+//! arrays, calls `engine` (the only module that calls into the meshseg libraries) with the
 //! GIL released, and maps errors to Python exceptions:
 //!
 //! - a bad array (shape, dtype, an index out of range, a NaN or infinite coordinate, no faces)

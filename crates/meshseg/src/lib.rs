@@ -38,6 +38,7 @@ pub mod explain;
 pub mod params;
 mod paths;
 pub mod proxy;
+mod results;
 pub mod segment;
 mod wild;
 

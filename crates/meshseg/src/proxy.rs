@@ -4,7 +4,7 @@
 //! paths to the other feature points, or the farthest vertex for a lone one) are computed on
 //! a simplification of the mesh of about [`ProxyOptions::target_faces`] faces; the march,
 //! the cut, the ring-like loop, the labels and the refinement then run on the full mesh
-//! ([`crate::segment`]).
+//! ([`crate::segment()`]).
 //!
 //! ## Why
 //! The feature points and the targets describe the shape, not its triangles: which tips
@@ -48,7 +48,7 @@ use rayon::prelude::*;
 use crate::params::Params;
 use crate::segment::{Feature, GlobalStages, SegmentError, choose_target};
 
-/// When and how much [`crate::segment`] simplifies for the global stages ([`crate::Params::proxy`]).
+/// When and how much [`crate::segment()`] simplifies for the global stages ([`crate::Params::proxy`]).
 #[derive(Copy, Clone, Debug, PartialEq, Eq)]
 pub struct ProxyOptions {
     /// Meshes of more faces than this use a proxy.
@@ -155,7 +155,7 @@ pub fn simplify(mesh: &TriMesh, target_faces: usize) -> Proxy {
     Proxy { mesh, to_full }
 }
 
-/// The global stages of [`crate::segment`] on a proxy of `mesh` (module docs): the feature
+/// The global stages of [`crate::segment()`] on a proxy of `mesh` (module docs): the feature
 /// points and each one's marching target, as vertices of `mesh`. `None` when the simplifier
 /// left no face (the caller then uses the full mesh).
 ///

@@ -6,9 +6,7 @@
 //! 2. Feature points (§3.1): [`mds_features::feature_points`].
 //! 3. Per feature point, in parallel ([`march_feature`]): a geodesic distance field from it
 //!    ([`geodesic::FmmSolver`]) and paths to the other feature points of its component; the
-//!    target among them by §3.2 ([`plane_march::path`]: [`plane_march::far_targets`],
-//!    [`plane_march::select_path`], [`plane_march::farthest_vertex`] for a lone feature
-//!    point); the march, the boundary and the cut, repeated for ring-like parts (§3.3–3.6,
+//!    target among them by §3.2 ([`plane_march::choose_target`]); the march, the boundary and the cut, repeated for ring-like parts (§3.3–3.6,
 //!    [`ring_parts::extract_part_in_field`]); and the outer parts further along the same
 //!    march ([`plane_march::outer_parts`]). Beside them, with [`Params::handles`], the
 //!    handles found from the topology ([`ring_parts::handles::find_handles`]), each cut at
@@ -24,15 +22,18 @@
 //! and [`march_feature`] and [`assign_labels`] are the two steps after it, each with a result
 //! a caller can keep ([`FeatureResult`], [`Segmentation`]). Feature points are processed
 //! independently; the result does not depend on the thread count. The parameters are
-//! [`Params`], one options struct per stage.
+//! [`Params`], one options struct per stage. The result types and how they are handed to the
+//! label rules are in `results.rs`.
 
 use mesh_core::{DVec3, Topology, TopologyOptions, TriMesh, VertexId};
 use part_labels::{Candidate, Proposal, Rejection};
-use plane_march::{far_targets, farthest_vertex, select_path};
+pub use plane_march::TargetChoice;
 use rayon::prelude::*;
-use ring_parts::{Extraction, Outcome, extract_part_in_field};
+use ring_parts::{Outcome, extract_part_in_field};
 
 use crate::params::Params;
+pub use crate::results::{Dropped, Feature, FeatureResult, HandleResult, OuterPart, Segmentation};
+use crate::results::{compact_part, drop_contours, own_candidate, proposal};
 
 /// Errors of [`segment`].
 #[derive(Debug, thiserror::Error)]
@@ -57,125 +58,6 @@ pub enum SegmentError {
     /// The mesh has no face: there is nothing to segment.
     #[error("the mesh has no faces")]
     EmptyMesh,
-}
-
-/// A feature point given to [`segment_with_features`].
-#[derive(Copy, Clone, Debug, PartialEq)]
-pub struct Feature {
-    /// The mesh vertex.
-    pub vertex: VertexId,
-    /// Its position.
-    pub position: DVec3,
-    /// Its prominence score (from the feature stage; only reported).
-    pub score: f64,
-}
-
-/// What happened at one feature point.
-#[derive(Clone, Debug, PartialEq)]
-pub struct FeatureResult {
-    /// Index of the feature point in [`Segmentation::features`].
-    pub feature: usize,
-    /// The other feature point the marching path leads to, if there was one.
-    pub target: Option<usize>,
-    /// The vertex the marching path leads to: the target feature point's, or the vertex
-    /// farthest from a feature point alone on its component ([`plane_march::TargetOptions::lone_target`]).
-    pub target_vertex: Option<VertexId>,
-    /// Eq. (1) straightness `D` of the path to each other feature point of the component
-    /// (`(feature index, D)`), in feature order.
-    pub candidates: Vec<(usize, f64)>,
-    /// The marches and the cut (absent when the component has no other feature point). Of
-    /// the marches' cross-sections only the boundaries keep their contours (points, edges,
-    /// faces); the others keep their area and whether they closed. The part keeps its faces
-    /// and area; its per-face mask is emptied once it is cut.
-    pub extraction: Option<Extraction>,
-    /// Why this feature point gave no label of its own, if it did not.
-    pub dropped: Option<Dropped>,
-    /// The label of the part in the final labelling (`None` if it has none).
-    pub label: Option<u32>,
-    /// The outer parts ([`plane_march::outer_parts`]), innermost first.
-    pub outer: Vec<OuterPart>,
-}
-
-/// A part cut at a later boundary along the same march ([`plane_march::outer_parts`]); it
-/// holds the first part, which keeps its own label.
-#[derive(Clone, Debug, PartialEq)]
-pub struct OuterPart {
-    /// The section index of the second boundary on the first march.
-    pub boundary: usize,
-    /// Everything on the feature point's side of the second boundary (its faces and area;
-    /// its mask is emptied once it is cut, as for [`FeatureResult::extraction`]'s part).
-    pub part: plane_march::Part,
-    /// The area of the boundary's cross-section.
-    pub section_area: f64,
-    /// The isoperimetric quotient of the boundary's cross-section
-    /// ([`plane_march::CrossSection::compactness`]).
-    pub section_compactness: f64,
-    /// Why it is not in the labelling, if it is not.
-    pub dropped: Option<Dropped>,
-    /// Its label (of the faces outside the first part), if it has one.
-    pub label: Option<u32>,
-}
-
-/// Why a feature point's part is not in the final labelling.
-#[derive(Copy, Clone, Debug, PartialEq, Eq)]
-#[non_exhaustive]
-pub enum Dropped {
-    /// No other feature point on its component: no marching path.
-    NoTarget,
-    /// The march or cut gave no part (see the extraction's outcome).
-    NoPart(Outcome),
-    /// The part is larger than [`part_labels::LabelOptions::max_part_fraction`] of the component.
-    TooLarge,
-    /// Most of the part lies in smaller parts; it merged into one of them.
-    Merged,
-    /// It was cut along a long thin section ([`part_labels::LabelOptions::min_compactness`]).
-    FlatSection,
-}
-
-impl Dropped {
-    /// A short lowercase name for reports.
-    pub fn name(self) -> &'static str {
-        match self {
-            Dropped::NoTarget => "no-target",
-            Dropped::NoPart(o) => o.name(),
-            Dropped::TooLarge => "part-too-large",
-            Dropped::Merged => "merged",
-            Dropped::FlatSection => "flat-section",
-        }
-    }
-}
-
-/// A segmentation: one label per face and how it was found.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Segmentation {
-    /// One label per face: 0 for the body, `1..num_labels` for the parts.
-    pub labels: Vec<u32>,
-    /// Number of distinct labels (the body and the parts).
-    pub num_labels: u32,
-    /// The mesh's total area.
-    pub area: f64,
-    /// The feature points used.
-    pub features: Vec<Feature>,
-    /// One entry per feature point, in feature order.
-    pub results: Vec<FeatureResult>,
-    /// The face count of the proxy the feature points and their targets were found on
-    /// ([`crate::proxy`]), when one was used.
-    pub proxy_faces: Option<usize>,
-    /// The handles found from the topology ([`Params::handles`]), by component, then by
-    /// loop length.
-    pub handles: Vec<HandleResult>,
-}
-
-/// A handle found from the topology ([`ring_parts::handles::find_handles`]), cut at both ends
-/// without a feature point.
-#[derive(Clone, Debug, PartialEq)]
-pub struct HandleResult {
-    /// The loop around it and its extraction.
-    pub handle: ring_parts::handles::Handle,
-    /// Why it is not in the labelling, if it is not.
-    pub dropped: Option<Dropped>,
-    /// Its label, if it has one.
-    pub label: Option<u32>,
 }
 
 /// Segments a mesh: feature points by `mds-features`, then [`segment_with_features`].
@@ -404,23 +286,8 @@ pub fn march_feature_with(
     march_feature_from(mesh, topo, solver, &global.features, i, chosen, params)
 }
 
-/// The marching target of a feature point (§3.2), chosen from its distance field.
-#[derive(Clone, Debug, PartialEq)]
-pub struct TargetChoice {
-    /// The other feature point the marching path leads to, if there is one.
-    pub target: Option<usize>,
-    /// The vertex the path leads to: the target feature point's, or the farthest vertex for a
-    /// lone feature point; `None` when there is no marching path.
-    pub target_vertex: Option<VertexId>,
-    /// Eq. (1) straightness `D` of the path to each other (far enough) feature point of the
-    /// component, in feature order.
-    pub candidates: Vec<(usize, f64)>,
-}
-
-/// §3.2 for feature point `i` of `features` on `mesh`, from its distance field `dist`: the
-/// geodesic paths to the other feature points of its component, the far ones kept
-/// ([`far_targets`]), the straightest ([`select_path`]), or the farthest vertex for a lone
-/// feature point. Returns the choice and the path to the target (from the feature point).
+/// [`plane_march::choose_target`] for feature point `i` of `features` on `mesh`, from its
+/// distance field `dist`, with paths traced down `dist`.
 pub(crate) fn choose_target(
     mesh: &TriMesh,
     topo: &Topology,
@@ -429,57 +296,10 @@ pub(crate) fn choose_target(
     i: usize,
     params: &Params,
 ) -> (TargetChoice, Option<Vec<DVec3>>) {
+    let vertices: Vec<VertexId> = features.iter().map(|f| f.vertex).collect();
+    let path_to = |v| crate::paths::path_from(mesh, topo, dist, v);
     let step = params.ring.march.step(mesh.total_area());
-    let src = features[i].vertex;
-    let mut cands: Vec<(usize, Vec<DVec3>)> = Vec::new();
-    for (j, g) in features.iter().enumerate() {
-        if j == i || g.vertex == src || !dist[g.vertex.to_usize()].is_finite() {
-            continue;
-        }
-        if let Some(p) = crate::paths::path_from(mesh, topo, dist, g.vertex) {
-            cands.push((j, p));
-        }
-    }
-    let target_dist: Vec<f64> = cands
-        .iter()
-        .map(|(j, _)| dist[features[*j].vertex.to_usize()])
-        .collect();
-    let far = far_targets(&target_dist, params.targets.min_fraction);
-    let mut far = far.into_iter();
-    cands.retain(|_| far.next().unwrap_or(false));
-    let paths: Vec<&[DVec3]> = cands.iter().map(|(_, p)| p.as_slice()).collect();
-    let candidates: Vec<(usize, f64)> = cands
-        .iter()
-        .map(|(j, p)| {
-            (
-                *j,
-                plane_march::straightness(&plane_march::resample(p, step)),
-            )
-        })
-        .collect();
-    let (target, target_vertex, path) = match select_path(&paths, step) {
-        Some(best) => {
-            let (j, path) = &cands[best];
-            (Some(*j), Some(features[*j].vertex), Some(path.clone()))
-        }
-        None => {
-            let lone = (params.targets.lone_target && cands.is_empty())
-                .then(|| farthest_vertex(dist, src))
-                .flatten()
-                .and_then(|far| Some((far, crate::paths::path_from(mesh, topo, dist, far)?)))
-                .filter(|(_, p)| p.len() >= 2);
-            match lone {
-                Some((far, p)) => (None, Some(far), Some(p)),
-                None => (None, None, None),
-            }
-        }
-    };
-    let choice = TargetChoice {
-        target,
-        target_vertex,
-        candidates,
-    };
-    (choice, path)
+    plane_march::choose_target(dist, &vertices, i, path_to, step, &params.targets)
 }
 
 fn march_feature_from(
@@ -579,33 +399,6 @@ fn march_feature_from(
     }
 }
 
-/// Frees the contours (points, edges, faces) of every section of `ex`'s marches but their
-/// boundaries', keeping each section's area and closedness: the contours of the other
-/// sections are only needed while marching, and on a large mesh they are most of a
-/// feature point's result (a few thousand crossings for each of a hundred planes).
-fn drop_contours(ex: &mut Extraction) {
-    if let Some(p) = ex.part.as_mut() {
-        compact_part(p);
-    }
-    for m in &mut ex.marches {
-        let boundary = m.march.boundary;
-        for (k, s) in m.march.samples.iter_mut().enumerate() {
-            if let Some(c) = s.section.as_mut().filter(|_| Some(k) != boundary) {
-                c.points = Vec::new();
-                c.edges = Vec::new();
-                c.faces = Vec::new();
-            }
-        }
-    }
-}
-
-/// Frees what a part holds beyond its face list and area once it is cut: its per-face mask
-/// (a byte per face of the mesh, for every part) and the face list's spare capacity.
-fn compact_part(part: &mut plane_march::Part) {
-    part.mask = Vec::new();
-    part.faces.shrink_to_fit();
-}
-
 /// Step 4 of the module docs: the parts of `results` and `handles` merged into one label per
 /// face by [`part_labels::assign_labels_with`]; records each part's label or why it has none
 /// in `results` and `handles`. Returns the labels and their count.
@@ -650,45 +443,4 @@ pub fn assign_labels(
         h.dropped = v.rejected.map(dropped);
     }
     (labelling.labels, labelling.num_labels)
-}
-
-/// A feature point's parts as `part-labels` takes them: its own part with the sections it was
-/// cut along (one per march of a ring-like part), and its outer parts.
-fn proposal(res: &FeatureResult) -> Proposal<'_> {
-    let Some(own) = res.extraction.as_ref().and_then(own_candidate) else {
-        return Proposal::default();
-    };
-    Proposal {
-        own: Some(own),
-        outer: res
-            .outer
-            .iter()
-            .map(|o| Candidate {
-                faces: &o.part.faces,
-                area: o.part.area,
-                section_area: o.section_area,
-                section_compactness: o.section_compactness,
-            })
-            .collect(),
-    }
-}
-
-/// An extraction's part with the sections it was cut along (one per march of a ring-like
-/// part), if it cut one.
-fn own_candidate(ex: &Extraction) -> Option<Candidate<'_>> {
-    let part = ex.part.as_ref()?;
-    let sections: Vec<&plane_march::CrossSection> = ex
-        .marches
-        .iter()
-        .filter_map(|m| m.march.boundary_sample()?.section.as_ref())
-        .collect();
-    Some(Candidate {
-        faces: &part.faces,
-        area: part.area,
-        section_area: sections.iter().map(|s| s.area).fold(0.0, f64::max),
-        section_compactness: sections
-            .iter()
-            .map(|s| s.compactness())
-            .fold(f64::INFINITY, f64::min),
-    })
 }

@@ -91,8 +91,8 @@ pub use cut::{Cut, Part, cut_part, flood};
 pub use march::{CircleNormals, March, MarchOptions, Marcher, Sample, Skip, locate, marching_step};
 pub use outer::{OuterCut, OuterOptions, outer_parts};
 pub use path::{
-    NormalMode, TargetOptions, far_targets, farthest_vertex, marching_normals, normals_with,
-    polyline_length, resample, straightness,
+    NormalMode, TargetChoice, TargetOptions, choose_target, far_targets, farthest_vertex,
+    marching_normals, normals_with, polyline_length, resample, straightness,
 };
 pub use section::{CrossSection, LevelLoop, Plane, SectionTracer, polygon_area, vector_area};
 

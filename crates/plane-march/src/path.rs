@@ -5,7 +5,8 @@
 //! [`resample`]d every step) is the marching path ([`crate::select_path`]). Two choices go
 //! beyond the paper ([`TargetOptions`]): only far feature points are targets
 //! ([`far_targets`]), and a feature point alone on its component marches to the vertex
-//! farthest from it ([`farthest_vertex`]).
+//! farthest from it ([`farthest_vertex`]). [`choose_target`] is the whole choice, given the
+//! feature point's distance field and a way to trace paths down it.
 
 use mesh_core::{DVec3, VertexId};
 
@@ -67,6 +68,81 @@ pub fn farthest_vertex(dist: &[f64], src: VertexId) -> Option<VertexId> {
         }
     }
     best.map(|(_, v)| VertexId::new(v))
+}
+
+/// The marching target of a feature point (§3.2), chosen by [`choose_target`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct TargetChoice {
+    /// The other feature point (its index in the list given) the marching path leads to, if
+    /// there is one.
+    pub target: Option<usize>,
+    /// The vertex the path leads to: the target feature point's, or the farthest vertex for a
+    /// lone feature point; `None` when there is no marching path.
+    pub target_vertex: Option<VertexId>,
+    /// Eq. (1) straightness `D` of the path to each other (far enough) feature point of the
+    /// component, in feature order.
+    pub candidates: Vec<(usize, f64)>,
+}
+
+/// §3.2 for feature point `i` of `features` (their vertices), from its geodesic distance field
+/// `dist`: the paths to the other feature points of its component (those `dist` reaches;
+/// `path_to(v)` traces the path from the feature point to `v` down `dist`), the far ones kept
+/// ([`far_targets`]), the straightest of them by eq. (1) on paths resampled every `step`
+/// ([`crate::select_path`]); or, for a feature point alone on its component and with
+/// [`TargetOptions::lone_target`], the path to the farthest vertex ([`farthest_vertex`]).
+/// Returns the choice and the path to the target, `None` when there is no marching path.
+pub fn choose_target(
+    dist: &[f64],
+    features: &[VertexId],
+    i: usize,
+    mut path_to: impl FnMut(VertexId) -> Option<Vec<DVec3>>,
+    step: f64,
+    options: &TargetOptions,
+) -> (TargetChoice, Option<Vec<DVec3>>) {
+    let src = features[i];
+    let mut cands: Vec<(usize, Vec<DVec3>)> = Vec::new();
+    for (j, &g) in features.iter().enumerate() {
+        if j == i || g == src || !dist[g.to_usize()].is_finite() {
+            continue;
+        }
+        if let Some(p) = path_to(g) {
+            cands.push((j, p));
+        }
+    }
+    let target_dist: Vec<f64> = cands
+        .iter()
+        .map(|(j, _)| dist[features[*j].to_usize()])
+        .collect();
+    let mut far = far_targets(&target_dist, options.min_fraction).into_iter();
+    cands.retain(|_| far.next().unwrap_or(false));
+    let candidates: Vec<(usize, f64)> = cands
+        .iter()
+        .map(|(j, p)| (*j, straightness(&resample(p, step))))
+        .collect();
+    let paths: Vec<&[DVec3]> = cands.iter().map(|(_, p)| p.as_slice()).collect();
+    let (target, target_vertex, path) = match crate::select_path(&paths, step) {
+        Some(best) => {
+            let (j, path) = &cands[best];
+            (Some(*j), Some(features[*j]), Some(path.clone()))
+        }
+        None => {
+            let lone = (options.lone_target && cands.is_empty())
+                .then(|| farthest_vertex(dist, src))
+                .flatten()
+                .and_then(|far| Some((far, path_to(far)?)))
+                .filter(|(_, p)| p.len() >= 2);
+            match lone {
+                Some((far, p)) => (None, Some(far), Some(p)),
+                None => (None, None, None),
+            }
+        }
+    };
+    let choice = TargetChoice {
+        target,
+        target_vertex,
+        candidates,
+    };
+    (choice, path)
 }
 
 /// Straightness `D` of a path (eq. 1): the mean distance of the path's points from the straight
@@ -230,6 +306,59 @@ mod tests {
             Some(VertexId::new(1))
         );
         assert_eq!(farthest_vertex(&[0.0], VertexId::new(0)), None);
+    }
+
+    #[test]
+    fn choose_target_takes_the_straightest_far_path_or_the_farthest_vertex() {
+        // Vertices 0..5; feature points at 0 (the source), 1 (near), 2 (far, bent path),
+        // 3 (far, straight path), 4 (unreachable).
+        let dist = [0.0, 1.0, 4.0, 3.5, f64::INFINITY];
+        let v = VertexId::new;
+        let features = [v(0), v(1), v(2), v(3), v(4)];
+        let straight =
+            |n: usize| -> Vec<DVec3> { (0..=n).map(|k| DVec3::new(k as f64, 0.0, 0.0)).collect() };
+        let mut traced = Vec::new();
+        let mut path_to = |t: VertexId| {
+            traced.push(t.to_usize());
+            Some(match t.to_usize() {
+                2 => vec![
+                    DVec3::ZERO,
+                    DVec3::new(2.0, 2.0, 0.0),
+                    DVec3::new(4.0, 0.0, 0.0),
+                ],
+                k => straight(k),
+            })
+        };
+        let options = TargetOptions::DEFAULT;
+        let (c, path) = choose_target(&dist, &features, 0, &mut path_to, 0.5, &options);
+        // The near feature point 1 is below 0.75 of the farthest (4.0); 4 is not reached.
+        assert_eq!(traced, [1, 2, 3]);
+        assert_eq!(c.target, Some(3));
+        assert_eq!(c.target_vertex, Some(v(3)));
+        assert_eq!(c.candidates.iter().map(|c| c.0).collect::<Vec<_>>(), [2, 3]);
+        assert!(c.candidates[1].1 < c.candidates[0].1);
+        assert_eq!(path, Some(straight(3)));
+        // Alone on its component (nothing else reached): the farthest vertex, if asked for.
+        let alone = [0.0, 1.0, 2.0];
+        let (c, path) = choose_target(
+            &alone,
+            &[v(0)],
+            0,
+            |t| Some(straight(t.to_usize())),
+            0.5,
+            &options,
+        );
+        assert_eq!((c.target, c.target_vertex), (None, Some(v(2))));
+        assert_eq!(path, Some(straight(2)));
+        let (c, path) = choose_target(
+            &alone,
+            &[v(0)],
+            0,
+            |t| Some(straight(t.to_usize())),
+            0.5,
+            &TargetOptions::PAPER,
+        );
+        assert_eq!((c.target, c.target_vertex, path), (None, None, None));
     }
 
     #[test]

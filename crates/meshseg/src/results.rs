@@ -1,0 +1,194 @@
+//! What a segmentation keeps of each stage ([`Segmentation`], [`FeatureResult`],
+//! [`HandleResult`]), how a result is slimmed once its part is cut, and how results are handed
+//! to the label rules of `part-labels` ([`part_labels::Proposal`], [`part_labels::Candidate`]).
+
+use mesh_core::{DVec3, VertexId};
+use part_labels::{Candidate, Proposal};
+use ring_parts::{Extraction, Outcome};
+
+/// A feature point given to [`crate::segment_with_features`].
+#[derive(Copy, Clone, Debug, PartialEq)]
+pub struct Feature {
+    /// The mesh vertex.
+    pub vertex: VertexId,
+    /// Its position.
+    pub position: DVec3,
+    /// Its prominence score (from the feature stage; only reported).
+    pub score: f64,
+}
+
+/// What happened at one feature point.
+#[derive(Clone, Debug, PartialEq)]
+pub struct FeatureResult {
+    /// Index of the feature point in [`Segmentation::features`].
+    pub feature: usize,
+    /// The other feature point the marching path leads to, if there was one.
+    pub target: Option<usize>,
+    /// The vertex the marching path leads to: the target feature point's, or the vertex
+    /// farthest from a feature point alone on its component ([`plane_march::TargetOptions::lone_target`]).
+    pub target_vertex: Option<VertexId>,
+    /// Eq. (1) straightness `D` of the path to each other feature point of the component
+    /// (`(feature index, D)`), in feature order.
+    pub candidates: Vec<(usize, f64)>,
+    /// The marches and the cut (absent when the component has no other feature point). Of
+    /// the marches' cross-sections only the boundaries keep their contours (points, edges,
+    /// faces); the others keep their area and whether they closed. The part keeps its faces
+    /// and area; its per-face mask is emptied once it is cut.
+    pub extraction: Option<Extraction>,
+    /// Why this feature point gave no label of its own, if it did not.
+    pub dropped: Option<Dropped>,
+    /// The label of the part in the final labelling (`None` if it has none).
+    pub label: Option<u32>,
+    /// The outer parts ([`plane_march::outer_parts`]), innermost first.
+    pub outer: Vec<OuterPart>,
+}
+
+/// A part cut at a later boundary along the same march ([`plane_march::outer_parts`]); it
+/// holds the first part, which keeps its own label.
+#[derive(Clone, Debug, PartialEq)]
+pub struct OuterPart {
+    /// The section index of the second boundary on the first march.
+    pub boundary: usize,
+    /// Everything on the feature point's side of the second boundary (its faces and area;
+    /// its mask is emptied once it is cut, as for [`FeatureResult::extraction`]'s part).
+    pub part: plane_march::Part,
+    /// The area of the boundary's cross-section.
+    pub section_area: f64,
+    /// The isoperimetric quotient of the boundary's cross-section
+    /// ([`plane_march::CrossSection::compactness`]).
+    pub section_compactness: f64,
+    /// Why it is not in the labelling, if it is not.
+    pub dropped: Option<Dropped>,
+    /// Its label (of the faces outside the first part), if it has one.
+    pub label: Option<u32>,
+}
+
+/// Why a feature point's part is not in the final labelling.
+#[derive(Copy, Clone, Debug, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum Dropped {
+    /// No other feature point on its component: no marching path.
+    NoTarget,
+    /// The march or cut gave no part (see the extraction's outcome).
+    NoPart(Outcome),
+    /// The part is larger than [`part_labels::LabelOptions::max_part_fraction`] of the component.
+    TooLarge,
+    /// Most of the part lies in smaller parts; it merged into one of them.
+    Merged,
+    /// It was cut along a long thin section ([`part_labels::LabelOptions::min_compactness`]).
+    FlatSection,
+}
+
+impl Dropped {
+    /// A short lowercase name for reports.
+    pub fn name(self) -> &'static str {
+        match self {
+            Dropped::NoTarget => "no-target",
+            Dropped::NoPart(o) => o.name(),
+            Dropped::TooLarge => "part-too-large",
+            Dropped::Merged => "merged",
+            Dropped::FlatSection => "flat-section",
+        }
+    }
+}
+
+/// A segmentation: one label per face and how it was found.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Segmentation {
+    /// One label per face: 0 for the body, `1..num_labels` for the parts.
+    pub labels: Vec<u32>,
+    /// Number of distinct labels (the body and the parts).
+    pub num_labels: u32,
+    /// The mesh's total area.
+    pub area: f64,
+    /// The feature points used.
+    pub features: Vec<Feature>,
+    /// One entry per feature point, in feature order.
+    pub results: Vec<FeatureResult>,
+    /// The face count of the proxy the feature points and their targets were found on
+    /// ([`crate::proxy`]), when one was used.
+    pub proxy_faces: Option<usize>,
+    /// The handles found from the topology ([`crate::Params::handles`]), by component, then by
+    /// loop length.
+    pub handles: Vec<HandleResult>,
+}
+
+/// A handle found from the topology ([`ring_parts::handles::find_handles`]), cut at both ends
+/// without a feature point.
+#[derive(Clone, Debug, PartialEq)]
+pub struct HandleResult {
+    /// The loop around it and its extraction.
+    pub handle: ring_parts::handles::Handle,
+    /// Why it is not in the labelling, if it is not.
+    pub dropped: Option<Dropped>,
+    /// Its label, if it has one.
+    pub label: Option<u32>,
+}
+
+/// Frees the contours (points, edges, faces) of every section of `ex`'s marches but their
+/// boundaries', keeping each section's area and closedness: the contours of the other
+/// sections are only needed while marching, and on a large mesh they are most of a
+/// feature point's result (a few thousand crossings for each of a hundred planes).
+pub(crate) fn drop_contours(ex: &mut Extraction) {
+    if let Some(p) = ex.part.as_mut() {
+        compact_part(p);
+    }
+    for m in &mut ex.marches {
+        let boundary = m.march.boundary;
+        for (k, s) in m.march.samples.iter_mut().enumerate() {
+            if let Some(c) = s.section.as_mut().filter(|_| Some(k) != boundary) {
+                c.points = Vec::new();
+                c.edges = Vec::new();
+                c.faces = Vec::new();
+            }
+        }
+    }
+}
+
+/// Frees what a part holds beyond its face list and area once it is cut: its per-face mask
+/// (a byte per face of the mesh, for every part) and the face list's spare capacity.
+pub(crate) fn compact_part(part: &mut plane_march::Part) {
+    part.mask = Vec::new();
+    part.faces.shrink_to_fit();
+}
+
+/// A feature point's parts as `part-labels` takes them: its own part with the sections it was
+/// cut along (one per march of a ring-like part), and its outer parts.
+pub(crate) fn proposal(res: &FeatureResult) -> Proposal<'_> {
+    let Some(own) = res.extraction.as_ref().and_then(own_candidate) else {
+        return Proposal::default();
+    };
+    Proposal {
+        own: Some(own),
+        outer: res
+            .outer
+            .iter()
+            .map(|o| Candidate {
+                faces: &o.part.faces,
+                area: o.part.area,
+                section_area: o.section_area,
+                section_compactness: o.section_compactness,
+            })
+            .collect(),
+    }
+}
+
+/// An extraction's part with the sections it was cut along (one per march of a ring-like
+/// part), if it cut one.
+pub(crate) fn own_candidate(ex: &Extraction) -> Option<Candidate<'_>> {
+    let part = ex.part.as_ref()?;
+    let sections: Vec<&plane_march::CrossSection> = ex
+        .marches
+        .iter()
+        .filter_map(|m| m.march.boundary_sample()?.section.as_ref())
+        .collect();
+    Some(Candidate {
+        faces: &part.faces,
+        area: part.area,
+        section_area: sections.iter().map(|s| s.area).fold(0.0, f64::max),
+        section_compactness: sections
+            .iter()
+            .map(|s| s.compactness())
+            .fold(f64::INFINITY, f64::min),
+    })
+}
