@@ -126,12 +126,6 @@ impl FeatureOptions {
         self
     }
 
-    /// Sets [`Self::selection`].
-    pub const fn with_selection(mut self, selection: Selection) -> Self {
-        self.selection = selection;
-        self
-    }
-
     /// Sets [`Self::min_protrusion`].
     pub const fn with_min_protrusion(mut self, min: f64) -> Self {
         self.min_protrusion = min;

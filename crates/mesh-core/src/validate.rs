@@ -44,12 +44,6 @@ impl ValidationOptions {
         allow_non_manifold: false,
     };
 
-    /// Sets [`Self::degenerate_epsilon`].
-    pub const fn with_degenerate_epsilon(mut self, eps: f64) -> Self {
-        self.degenerate_epsilon = eps;
-        self
-    }
-
     /// Sets [`Self::allow_non_manifold`].
     pub const fn with_allow_non_manifold(mut self, allow: bool) -> Self {
         self.allow_non_manifold = allow;

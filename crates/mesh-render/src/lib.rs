@@ -339,45 +339,15 @@ impl RenderOptions {
         self
     }
 
-    /// Sets the background colour.
-    pub const fn with_background(mut self, background: [u8; 3]) -> Self {
-        self.background = background;
-        self
-    }
-
-    /// Sets the ambient fraction.
-    pub const fn with_ambient(mut self, ambient: f64) -> Self {
-        self.ambient = ambient;
-        self
-    }
-
-    /// Sets the light direction (camera space).
-    pub const fn with_light(mut self, light: [f64; 3]) -> Self {
-        self.light = light;
-        self
-    }
-
     /// Turns outlines on or off.
     pub const fn with_outlines(mut self, outlines: bool) -> Self {
         self.outlines = outlines;
         self
     }
 
-    /// Sets the outlined depth jump (fraction of the bounding-box diagonal).
-    pub const fn with_depth_jump(mut self, depth_jump: f64) -> Self {
-        self.depth_jump = depth_jump;
-        self
-    }
-
     /// Sets the orientation of the views on the model.
     pub const fn with_orientation(mut self, orientation: Orientation) -> Self {
         self.orientation = orientation;
-        self
-    }
-
-    /// Sets the tile margin fraction.
-    pub const fn with_margin(mut self, margin: f64) -> Self {
-        self.margin = margin;
         self
     }
 }

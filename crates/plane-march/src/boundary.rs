@@ -150,11 +150,6 @@ impl BoundaryOptions {
         ..Self::PAPER
     };
 
-    /// Sets [`Self::t`].
-    pub const fn with_t(mut self, t: usize) -> Self {
-        self.t = t;
-        self
-    }
     /// Sets [`Self::threshold`].
     pub const fn with_threshold(mut self, threshold: f64) -> Self {
         self.threshold = threshold;
@@ -173,11 +168,6 @@ impl BoundaryOptions {
     /// Sets [`Self::neck`].
     pub const fn with_neck(mut self, neck: Option<Neck>) -> Self {
         self.neck = neck;
-        self
-    }
-    /// Sets [`Self::median`].
-    pub const fn with_median(mut self, on: bool) -> Self {
-        self.median = on;
         self
     }
     /// Sets [`Self::first_k`].
@@ -330,16 +320,6 @@ impl Neck {
     /// Sets [`Self::window`].
     pub const fn with_window(mut self, window: usize) -> Self {
         self.window = window;
-        self
-    }
-    /// Sets [`Self::before`].
-    pub const fn with_before(mut self, before: f64) -> Self {
-        self.before = before;
-        self
-    }
-    /// Sets [`Self::after`].
-    pub const fn with_after(mut self, after: f64) -> Self {
-        self.after = after;
         self
     }
     /// Sets [`Self::fallback`].

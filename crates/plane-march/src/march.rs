@@ -97,16 +97,6 @@ impl MarchOptions {
         marching_step(self.step_factor, mesh_area)
     }
 
-    /// Sets [`Self::step_factor`].
-    pub const fn with_step_factor(mut self, f: f64) -> Self {
-        self.step_factor = f;
-        self
-    }
-    /// Sets [`Self::normal_t`].
-    pub const fn with_normal_t(mut self, t: usize) -> Self {
-        self.normal_t = t;
-        self
-    }
     /// Sets [`Self::normal_mode`].
     pub const fn with_normal_mode(mut self, m: NormalMode) -> Self {
         self.normal_mode = m;
@@ -117,19 +107,9 @@ impl MarchOptions {
         self.boundary = b;
         self
     }
-    /// Sets [`Self::level_set_normals`].
-    pub const fn with_level_set_normals(mut self, on: bool) -> Self {
-        self.level_set_normals = on;
-        self
-    }
     /// Sets [`Self::circle_normals`].
     pub const fn with_circle_normals(mut self, c: Option<CircleNormals>) -> Self {
         self.circle_normals = c;
-        self
-    }
-    /// Sets [`Self::first_area_samples`].
-    pub const fn with_first_area_samples(mut self, n: usize) -> Self {
-        self.first_area_samples = n;
         self
     }
     /// Sets [`Self::max_first_area`].
@@ -210,22 +190,6 @@ impl CircleNormals {
         guard: 2,
         only_if_skipped: true,
     };
-
-    /// Sets [`Self::switch_ratio`].
-    pub const fn with_switch_ratio(mut self, r: f64) -> Self {
-        self.switch_ratio = r;
-        self
-    }
-    /// Sets [`Self::guard`].
-    pub const fn with_guard(mut self, g: usize) -> Self {
-        self.guard = g;
-        self
-    }
-    /// Sets [`Self::only_if_skipped`].
-    pub const fn with_only_if_skipped(mut self, on: bool) -> Self {
-        self.only_if_skipped = on;
-        self
-    }
 }
 
 impl Default for CircleNormals {

@@ -107,11 +107,6 @@ impl RingOptions {
         ..Self::PAPER
     };
 
-    /// Sets [`Self::march`].
-    pub const fn with_march(mut self, march: MarchOptions) -> Self {
-        self.march = march;
-        self
-    }
     /// Sets [`Self::max_cuts`].
     pub const fn with_max_cuts(mut self, n: usize) -> Self {
         self.max_cuts = n;
@@ -120,11 +115,6 @@ impl RingOptions {
     /// Sets [`Self::rings`].
     pub const fn with_rings(mut self, rings: bool) -> Self {
         self.rings = rings;
-        self
-    }
-    /// Sets [`Self::tilt`].
-    pub const fn with_tilt(mut self, tilt: Option<Tilt>) -> Self {
-        self.tilt = tilt;
         self
     }
 }

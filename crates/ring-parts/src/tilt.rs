@@ -67,11 +67,6 @@ impl Tilt {
         self.max_degrees = d;
         self
     }
-    /// Sets [`Self::step_degrees`].
-    pub const fn with_step_degrees(mut self, d: f64) -> Self {
-        self.step_degrees = d;
-        self
-    }
     /// Sets [`Self::area_slack`].
     pub const fn with_area_slack(mut self, s: f64) -> Self {
         self.area_slack = s;
