@@ -45,9 +45,10 @@ pub struct BoundaryOptions {
     ///
     /// Default value: `Some(Growth::DEFAULT)` (paper: `None`, eq. 3).
     pub growth: Option<Growth>,
-    /// The neck rule ([`Neck`]) beside the others (the earliest boundary wins), if set.
+    /// The neck rule ([`Neck`]) beside the others (the earliest boundary wins, or, with
+    /// [`Neck::fallback`], only where they find none), if set.
     ///
-    /// Default value: a [`Neck`] with window 12 used as a fallback (paper: `None`).
+    /// Default value: `Some(`[`Neck::FALLBACK`]`)`, window 12, as a fallback (paper: `None`).
     pub neck: Option<Neck>,
     /// Detect the boundary on the running median of three sections ([`median3`]) instead of
     /// the raw areas, so that one odd section neither makes nor hides a jump.
@@ -142,11 +143,7 @@ impl BoundaryOptions {
     pub const DEFAULT: Self = Self {
         first_k: 4,
         growth: Some(Growth::DEFAULT),
-        neck: Some(Neck {
-            window: 12,
-            fallback: true,
-            ..Neck::DEFAULT
-        }),
+        neck: Some(Neck::FALLBACK),
         ..Self::PAPER
     };
 
@@ -308,8 +305,16 @@ pub struct Neck {
 }
 
 impl Neck {
-    /// The values measured in `meshseg`'s module docs.
-    pub const DEFAULT: Self = Self {
+    /// The neck of [`BoundaryOptions::DEFAULT`], the first boundary's: tried only where the
+    /// other rules find none, with the body up to 12 sections past the minimum.
+    pub const FALLBACK: Self = Self {
+        window: 12,
+        fallback: true,
+        ..Self::OUTER
+    };
+    /// The neck of [`crate::OuterOptions::DEFAULT`], for the boundaries past a cut: the
+    /// earliest of the rules, with a shorter window (the next widening past a cut is near).
+    pub const OUTER: Self = Self {
         window: 8,
         before: 1.5,
         after: 2.5,
@@ -615,10 +620,10 @@ mod tests {
         let a = [
             0.5, 2.0, 3.5, 4.0, 3.0, 2.0, 1.2, 1.0, 1.1, 2.0, 6.0, 6.0, 6.0,
         ];
-        assert_eq!(neck_boundary(&a, 1, &Neck::DEFAULT), Some(7));
+        assert_eq!(neck_boundary(&a, 1, &Neck::OUTER), Some(7));
         let opts = BoundaryOptions::PAPER
             .with_first_k(4)
-            .with_neck(Some(Neck::DEFAULT));
+            .with_neck(Some(Neck::OUTER));
         // Eq. (3) fires later, at the body (k = 9); the neck comes first.
         assert_eq!(
             detect_boundary(&a, &BoundaryOptions::PAPER.with_first_k(4)),
@@ -627,14 +632,14 @@ mod tests {
         assert_eq!(detect_boundary(&a, &opts), Some(7));
         // No wider section before the minimum (a plain part widening into the body): no neck.
         let b = [1.0, 1.0, 1.0, 1.0, 1.0, 6.0, 6.0, 6.0];
-        assert_eq!(neck_boundary(&b, 1, &Neck::DEFAULT), None);
+        assert_eq!(neck_boundary(&b, 1, &Neck::OUTER), None);
         // A body too far past the minimum is not this neck's.
         let mut c = vec![4.0, 1.0];
         c.extend((1..12).map(|i| 1.0 + 0.02 * i as f64));
         c.extend([6.0; 3]);
-        assert_eq!(neck_boundary(&c, 1, &Neck::DEFAULT), None);
-        assert_eq!(neck_boundary(&[], 1, &Neck::DEFAULT), None);
-        assert_eq!(neck_boundary(&[f64::NAN, 1.0], 1, &Neck::DEFAULT), None);
+        assert_eq!(neck_boundary(&c, 1, &Neck::OUTER), None);
+        assert_eq!(neck_boundary(&[], 1, &Neck::OUTER), None);
+        assert_eq!(neck_boundary(&[f64::NAN, 1.0], 1, &Neck::OUTER), None);
     }
 
     #[test]
@@ -646,20 +651,20 @@ mod tests {
         a.extend([6.0, 6.0, 6.0]);
         // Without `flat`, the first cylinder section within the window of the body, and the
         // next search cuts again two sections on: slivers of the cylinder.
-        let plain = Neck::DEFAULT.with_flat(0.0);
+        let plain = Neck::OUTER.with_flat(0.0);
         assert_eq!(neck_boundary(&a, 1, &plain), Some(8));
         assert_eq!(neck_boundary(&a, 10, &plain), Some(10));
         // With it, the plateau's last section before the body.
-        assert_eq!(neck_boundary(&a, 1, &Neck::DEFAULT), Some(13));
+        assert_eq!(neck_boundary(&a, 1, &Neck::OUTER), Some(13));
         // A true neck is not moved past its minimum's neighbours outside the tolerance.
         let n = [
             0.5, 2.0, 3.5, 4.0, 3.0, 2.0, 1.2, 1.0, 1.1, 2.0, 6.0, 6.0, 6.0,
         ];
-        assert_eq!(neck_boundary(&n, 1, &Neck::DEFAULT), Some(7));
+        assert_eq!(neck_boundary(&n, 1, &Neck::OUTER), Some(7));
         // A plateau running to the end of the march has no body after it.
         let mut e = vec![0.5, 4.0, 4.0];
         e.extend([1.0; 12]);
-        assert_eq!(neck_boundary(&e, 1, &Neck::DEFAULT), None);
+        assert_eq!(neck_boundary(&e, 1, &Neck::OUTER), None);
     }
 
     #[test]
@@ -672,7 +677,7 @@ mod tests {
             .with_first_k(4)
             .with_growth(Some(Growth::DEFAULT));
         assert_eq!(detect_boundary(&a, &growth), None);
-        let fallback = growth.with_neck(Some(Neck::DEFAULT.with_window(12).with_fallback(true)));
+        let fallback = growth.with_neck(Some(Neck::OUTER.with_window(12).with_fallback(true)));
         assert_eq!(detect_boundary(&a, &fallback), Some(8));
         // Where the growth rule cuts, the fallback changes nothing, even with a neck before.
         let mut b = a[..10].to_vec();

@@ -28,9 +28,9 @@ pub struct OuterOptions {
     /// Outer parts are also cut at a neck when one comes before the next growth boundary: a
     /// fish's tail narrows to the peduncle before the body widens smoothly, without a jump.
     ///
-    /// Default value: `Some` neck with `window` 8, `before` 1.5, `after` 2.5, `flat` 0.01 (a
-    /// shorter window than the first boundary's neck: the next widening past a cut is near)
-    /// (in [`OuterOptions::PAPER`]: `None`).
+    /// Default value: `Some(`[`Neck::OUTER`]`)`: `window` 8, `before` 1.5, `after` 2.5, `flat`
+    /// 0.01 (a shorter window than the first boundary's neck: the next widening past a cut is
+    /// near) (in [`OuterOptions::PAPER`]: `None`).
     pub neck: Option<Neck>,
 }
 
@@ -43,13 +43,7 @@ impl OuterOptions {
     /// The recommended values.
     pub const DEFAULT: Self = Self {
         max_parts: 4,
-        neck: Some(Neck {
-            window: 8,
-            before: 1.5,
-            after: 2.5,
-            fallback: false,
-            flat: 0.01,
-        }),
+        neck: Some(Neck::OUTER),
     };
 }
 
