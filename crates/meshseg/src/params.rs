@@ -113,6 +113,7 @@ impl Params {
             Extension::Refine => labels.refine = paper.labels.refine,
             Extension::AxisMarch => self.axis = paper.axis,
             Extension::Handles => self.handles = paper.handles,
+            Extension::CreaseParts => labels.creases = paper.labels.creases,
             Extension::Proxy => self.proxy = paper.proxy,
         }
         self
@@ -194,6 +195,9 @@ pub enum Extension {
     AxisMarch,
     /// Handles found from the topology and cut at both ends ([`Params::handles`]).
     Handles,
+    /// Pieces cut off by closed loops of sharp concave edges laid as parts
+    /// ([`LabelOptions::creases`], `part_labels::creases`).
+    CreaseParts,
     /// Feature points and marching targets of meshes above 100,000 faces computed on a
     /// simplified proxy of 40,000 ([`Params::proxy`], [`crate::proxy`]).
     Proxy,
@@ -223,6 +227,7 @@ impl Extension {
         Extension::Refine,
         Extension::AxisMarch,
         Extension::Handles,
+        Extension::CreaseParts,
         Extension::Proxy,
     ];
 
@@ -250,6 +255,7 @@ impl Extension {
             Extension::Refine => "refine",
             Extension::AxisMarch => "axis-march",
             Extension::Handles => "handles",
+            Extension::CreaseParts => "crease-parts",
             Extension::Proxy => "proxy",
         }
     }

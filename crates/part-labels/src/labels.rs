@@ -45,6 +45,7 @@ use std::collections::BTreeMap;
 
 use mesh_core::{FaceId, Topology, TriMesh};
 
+use crate::creases::{CreaseOptions, CreasePart, crease_parts};
 use crate::refine::{Refine, refine_labels};
 
 /// Options of [`assign_labels`] (see the module docs).
@@ -86,6 +87,11 @@ pub struct LabelOptions {
     ///
     /// Default value: `Some(Refine::DEFAULT)` (in [`LabelOptions::PAPER`]: `None`).
     pub refine: Option<Refine>,
+    /// Crease-loop parts ([`crate::creases`]), laid with the `extra` parts of
+    /// [`assign_labels_with`], if set.
+    ///
+    /// Default value: `Some(CreaseOptions::DEFAULT)` (in [`LabelOptions::PAPER`]: `None`).
+    pub creases: Option<CreaseOptions>,
 }
 
 impl LabelOptions {
@@ -100,6 +106,7 @@ impl LabelOptions {
         large_part_section: 0.01,
         min_compactness: 0.0,
         refine: None,
+        creases: None,
     };
 
     /// The recommended values.
@@ -112,6 +119,7 @@ impl LabelOptions {
         large_part_section: 0.02,
         min_compactness: 0.2,
         refine: Some(Refine::DEFAULT),
+        creases: Some(CreaseOptions::DEFAULT),
     };
 }
 
@@ -177,7 +185,7 @@ pub struct ProposalVerdict {
 }
 
 /// A labelling: one label per face, `0..num_labels`, 0 the body.
-#[derive(Clone, Debug, PartialEq, Eq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct Labelling {
     /// One label per face.
     pub labels: Vec<u32>,
@@ -187,6 +195,8 @@ pub struct Labelling {
     pub verdicts: Vec<ProposalVerdict>,
     /// One entry per part of [`assign_labels_with`]'s `extra`, in order.
     pub extra: Vec<Verdict>,
+    /// The crease-loop parts ([`LabelOptions::creases`]) with their verdicts.
+    pub creases: Vec<(CreasePart, Verdict)>,
 }
 
 /// The label rules of the module docs, applied to one proposal per feature point (in feature
@@ -352,11 +362,26 @@ pub fn assign_labels_with(
             }
         })
         .collect();
-    let mut extra_verdicts = vec![Verdict::default(); extra.len()];
-    let mut order: Vec<usize> = (0..extra.len()).collect();
-    order.sort_by(|&a, &b| extra[a].area.total_cmp(&extra[b].area).then(a.cmp(&b)));
+    // The parts found without a feature point: `extra`, then the crease-loop parts.
+    let crease_list = match &options.creases {
+        Some(c) => crease_parts(mesh, topo, c),
+        None => Vec::new(),
+    };
+    let laid: Vec<Candidate<'_>> = extra
+        .iter()
+        .copied()
+        .chain(crease_list.iter().map(|c| Candidate {
+            faces: &c.faces,
+            area: c.area,
+            section_area: 0.0,
+            section_compactness: f64::INFINITY,
+        }))
+        .collect();
+    let mut extra_verdicts = vec![Verdict::default(); laid.len()];
+    let mut order: Vec<usize> = (0..laid.len()).collect();
+    order.sort_by(|&a, &b| laid[a].area.total_cmp(&laid[b].area).then(a.cmp(&b)));
     for i in order {
-        let p = &extra[i];
+        let p = &laid[i];
         let c = p.faces.first().map_or(0, |f| comp[f.to_usize()] as usize);
         if p.area > options.max_first_part_fraction * comp_area[c] {
             extra_verdicts[i].rejected = Some(Rejection::TooLarge);
@@ -400,11 +425,13 @@ pub fn assign_labels_with(
         );
     }
     tracing::debug!(parts = parts.len(), labels = next, "labels assigned");
+    let crease_verdicts = extra_verdicts.split_off(extra.len());
     Labelling {
         labels,
         num_labels: next,
         verdicts,
         extra: extra_verdicts,
+        creases: crease_list.into_iter().zip(crease_verdicts).collect(),
     }
 }
 

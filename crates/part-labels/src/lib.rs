@@ -4,7 +4,9 @@
 //! paper leaves open ([`labels`]: nesting, size limits, flat sections, merged parts, several
 //! components, fragments, the body is 0) and the boundary refinement that moves every
 //! boundary between two labels onto the concave crease next to it ([`refine`], by a minimum
-//! cut with this crate's own Boykov-Kolmogorov maximum flow). None of this is in the paper;
+//! cut with this crate's own Boykov-Kolmogorov maximum flow), and the parts that closed loops
+//! of sharp concave creases cut off without any feature point ([`creases`]). None of this is
+//! in the paper;
 //! each rule is switchable, and [`LabelOptions::PAPER`] switches them off.
 //!
 //! The crate depends on `mesh-core` only: parts come in as face lists with their areas and
@@ -31,6 +33,7 @@
 //! # Ok::<(), mesh_core::MeshError>(())
 //! ```
 
+pub mod creases;
 pub mod labels;
 mod maxflow;
 pub mod refine;
@@ -38,6 +41,7 @@ pub mod refine;
 #[cfg(test)]
 mod test_meshes;
 
+pub use creases::{CreaseOptions, CreasePart, crease_parts};
 pub use labels::{
     Candidate, LabelOptions, Labelling, Proposal, ProposalVerdict, Rejection, Verdict,
     assign_labels, assign_labels_with, merge_fragments,
