@@ -35,23 +35,33 @@ fn a_handle_without_a_feature_point_becomes_a_label() {
     let (rings, seg) = (96, 24);
     let m = handle_on_body(rings, seg);
     let t = topology(&m).unwrap();
-    // No feature point at all: only the handles module can find the part.
-    let off_params = Params::DEFAULT.without(Extension::Handles);
-    let off = segment_with_features(&m, &t, &[], &off_params).unwrap();
+    // No feature point at all: only the handles module (or, here, the concave step where the
+    // thin tube meets the thick one, a closed crease loop) can find the part.
+    let base = Params::DEFAULT.without(Extension::CreaseParts);
+    let off =
+        segment_with_features(&m, &t, &[], &base.clone().without(Extension::Handles)).unwrap();
     assert_eq!(off.num_labels, 1, "no feature point, no part");
     assert!(off.handles.is_empty());
-    let on = segment_with_features(&m, &t, &[], &Params::DEFAULT).unwrap();
+    let on = segment_with_features(&m, &t, &[], &base).unwrap();
     assert_eq!(on.num_labels, 2, "the body and the handle");
     assert_eq!(on.handles.len(), 1, "{:?}", on.handles.len());
     assert_eq!(on.handles[0].label, Some(1));
     assert_eq!(on.handles[0].dropped, None);
-    for f in 0..m.num_faces() {
-        let th = TAU * ((f / (2 * seg)) as f64 + 0.5) / rings as f64;
-        let w = if th > PI { th - TAU } else { th };
-        if w.abs() < 2.0 {
-            assert_eq!(on.labels[f], 0, "body face {f}");
-        } else if w.abs() > 2.7 {
-            assert_eq!(on.labels[f], 1, "handle face {f}");
+    let creases = Params::DEFAULT.without(Extension::Handles);
+    let by_creases = segment_with_features(&m, &t, &[], &creases).unwrap();
+    assert_eq!(
+        by_creases.num_labels, 2,
+        "the crease loops cut the same handle"
+    );
+    for labels in [&on.labels, &by_creases.labels] {
+        for (f, &l) in labels.iter().enumerate() {
+            let th = TAU * ((f / (2 * seg)) as f64 + 0.5) / rings as f64;
+            let w = if th > PI { th - TAU } else { th };
+            if w.abs() < 2.0 {
+                assert_eq!(l, 0, "body face {f}");
+            } else if w.abs() > 2.7 {
+                assert_eq!(l, 1, "handle face {f}");
+            }
         }
     }
 }

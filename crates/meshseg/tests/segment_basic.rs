@@ -238,20 +238,19 @@ fn large_part_behind_a_thin_section_is_kept() {
         position: m.positions()[0],
         score: 1.0,
     }];
-    // Without the axis march (this body of revolution has more steps along its axis).
+    // Without the axis march and the crease parts (this body of revolution has more steps
+    // along its axis, and the neck meets the balls along concave creases).
+    let plain = Params::DEFAULT
+        .without(meshseg::Extension::AxisMarch)
+        .without(meshseg::Extension::CreaseParts);
     assert_eq!(
-        meshseg::segment_with_features(
-            &m,
-            &topo,
-            &lone,
-            &Params::DEFAULT.without(meshseg::Extension::AxisMarch)
-        )
-        .unwrap()
-        .num_labels,
+        meshseg::segment_with_features(&m, &topo, &lone, &plain)
+            .unwrap()
+            .num_labels,
         2
     );
     // The large-part rule alone.
-    let mut large = Params::DEFAULT.without(meshseg::Extension::AxisMarch);
+    let mut large = plain.clone();
     large.labels.max_first_part_fraction = 0.5;
     let s = meshseg::segment_with_features(&m, &topo, &lone, &large).unwrap();
     assert_eq!(s.num_labels, 2, "{:?}", s.results[0].dropped);
@@ -314,8 +313,11 @@ fn a_head_larger_than_the_body_is_still_a_part() {
             .map(|f| areas[f])
             .sum()
     };
-    // Without the axis march (the drum steps to the neck along the axis).
-    let no_axis = Params::DEFAULT.without(meshseg::Extension::AxisMarch);
+    // Without the axis march (the drum steps to the neck along the axis) and the crease
+    // parts (the drum's flat top meets the neck at a right angle, a concave crease loop).
+    let no_axis = Params::DEFAULT
+        .without(meshseg::Extension::AxisMarch)
+        .without(meshseg::Extension::CreaseParts);
     let s = meshseg::segment_with_features(&m, &topo, &features, &no_axis).unwrap();
     let frac = head_area(&s) / total;
     assert_eq!(s.num_labels, 2);
