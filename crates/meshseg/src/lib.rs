@@ -35,6 +35,7 @@ pub use plane_march;
 pub use ring_parts;
 
 pub mod explain;
+mod march;
 pub mod params;
 mod paths;
 pub mod proxy;

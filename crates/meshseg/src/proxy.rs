@@ -45,8 +45,9 @@
 use mesh_core::{Topology, TriMesh, VertexId};
 use rayon::prelude::*;
 
+use crate::march::choose_target;
 use crate::params::Params;
-use crate::segment::{Feature, GlobalStages, SegmentError, choose_target};
+use crate::segment::{Feature, GlobalStages, SegmentError};
 
 /// When and how much [`crate::segment()`] simplifies for the global stages ([`crate::Params::proxy`]).
 #[derive(Copy, Clone, Debug, PartialEq, Eq)]

@@ -6,14 +6,17 @@
 //! 2. Feature points (§3.1): [`mds_features::feature_points`].
 //! 3. Per feature point, in parallel ([`march_feature`]): a geodesic distance field from it
 //!    ([`geodesic::FmmSolver`]) and paths to the other feature points of its component; the
-//!    target among them by §3.2 ([`plane_march::choose_target`]); the march, the boundary and the cut, repeated for ring-like parts (§3.3–3.6,
+//!    target among them by §3.2 ([`plane_march::choose_target`]); the march, the boundary
+//!    and the cut, repeated for ring-like parts (§3.3–3.6,
 //!    [`ring_parts::extract_part_in_field`]); and the outer parts further along the same
 //!    march ([`plane_march::outer_parts`]). Beside them, with [`Params::handles`], the
 //!    handles found from the topology ([`ring_parts::handles::find_handles`]), each cut at
 //!    both ends by the §3.6 loop without a feature point. **New kinds of parts are found
 //!    here.**
 //! 4. Labels ([`assign_labels`], [`part_labels::assign_labels`]): the parts are merged into
-//!    one label per face by the label rules, then refined onto creases; last, duplicate faces
+//!    one label per face by the label rules, with the pieces closed loops of concave creases
+//!    cut off ([`part_labels::creases`], [`part_labels::LabelOptions::creases`]) laid beside
+//!    the handles, then refined onto creases; last, duplicate faces
 //!    take their twin's label and crumbs join a neighbour ([`mesh_core::labels::tidy`]).
 //!    **Parts become labels here.**
 //!
@@ -23,17 +26,17 @@
 //! a caller can keep ([`FeatureResult`], [`Segmentation`]). Feature points are processed
 //! independently; the result does not depend on the thread count. The parameters are
 //! [`Params`], one options struct per stage. The result types and how they are handed to the
-//! label rules are in `results.rs`.
+//! label rules are in `results.rs`, the steps of one feature point in `march.rs`.
 
-use mesh_core::{DVec3, Topology, TopologyOptions, TriMesh, VertexId};
+use mesh_core::{Topology, TopologyOptions, TriMesh, VertexId};
 use part_labels::{Candidate, Proposal, Rejection};
 pub use plane_march::TargetChoice;
 use rayon::prelude::*;
-use ring_parts::{Outcome, extract_part_in_field};
 
+pub use crate::march::{march_feature, march_feature_with};
 use crate::params::Params;
 pub use crate::results::{Dropped, Feature, FeatureResult, HandleResult, OuterPart, Segmentation};
-use crate::results::{compact_part, drop_contours, own_candidate, proposal};
+use crate::results::{own_candidate, proposal};
 
 /// Errors of [`segment`].
 #[derive(Debug, thiserror::Error)]
@@ -257,146 +260,6 @@ pub fn find_handles(
             label: None,
         })
         .collect()
-}
-
-/// Step 3 of the module docs for feature point `i` of `features`: its target, its marches
-/// and cuts, its outer parts. The result has no label yet ([`assign_labels`]).
-pub fn march_feature(
-    mesh: &TriMesh,
-    topo: &Topology,
-    solver: &geodesic::FmmSolver<'_>,
-    features: &[Feature],
-    i: usize,
-    params: &Params,
-) -> FeatureResult {
-    march_feature_from(mesh, topo, solver, features, i, None, params)
-}
-
-/// [`march_feature`] for feature point `i` of `global`, with its target as chosen there
-/// ([`GlobalStages::targets`]) when it was chosen on a proxy.
-pub fn march_feature_with(
-    mesh: &TriMesh,
-    topo: &Topology,
-    solver: &geodesic::FmmSolver<'_>,
-    global: &GlobalStages,
-    i: usize,
-    params: &Params,
-) -> FeatureResult {
-    let chosen = global.targets.as_ref().and_then(|t| t.get(i));
-    march_feature_from(mesh, topo, solver, &global.features, i, chosen, params)
-}
-
-/// [`plane_march::choose_target`] for feature point `i` of `features` on `mesh`, from its
-/// distance field `dist`, with paths traced down `dist`.
-pub(crate) fn choose_target(
-    mesh: &TriMesh,
-    topo: &Topology,
-    dist: &[f64],
-    features: &[Feature],
-    i: usize,
-    params: &Params,
-) -> (TargetChoice, Option<Vec<DVec3>>) {
-    let vertices: Vec<VertexId> = features.iter().map(|f| f.vertex).collect();
-    let path_to = |v| crate::paths::path_from(mesh, topo, dist, v);
-    let step = params.ring.march.step(mesh.total_area());
-    plane_march::choose_target(dist, &vertices, i, path_to, step, &params.targets)
-}
-
-fn march_feature_from(
-    mesh: &TriMesh,
-    topo: &Topology,
-    solver: &geodesic::FmmSolver<'_>,
-    features: &[Feature],
-    i: usize,
-    chosen: Option<&TargetChoice>,
-    params: &Params,
-) -> FeatureResult {
-    let src = features[i].vertex;
-    let dist = crate::paths::field(solver, src);
-    let (choice, path) = match chosen {
-        None => choose_target(mesh, topo, &dist, features, i, params),
-        // Chosen on a proxy: the path to the same target on the full mesh.
-        Some(c) => {
-            let path = c
-                .target_vertex
-                .and_then(|t| crate::paths::path_from(mesh, topo, &dist, t))
-                .filter(|p| p.len() >= 2);
-            (c.clone(), path)
-        }
-    };
-    let TargetChoice {
-        target: target_feature,
-        target_vertex,
-        candidates,
-    } = choice;
-    let (Some(target), Some(path)) = (target_vertex, path) else {
-        return FeatureResult {
-            feature: i,
-            target: None,
-            target_vertex: None,
-            candidates,
-            extraction: None,
-            dropped: Some(Dropped::NoTarget),
-            label: None,
-            outer: Vec::new(),
-        };
-    };
-    let mut find = |m: &TriMesh, t: &Topology, from: VertexId, to: VertexId| {
-        crate::paths::path_between(m, t, from, to)
-    };
-    let mut ex = extract_part_in_field(
-        mesh,
-        topo,
-        src,
-        target,
-        &path,
-        Some(&dist),
-        &mut find,
-        &params.ring,
-    );
-    drop(dist);
-    let dropped = ex.part.is_none().then_some(Dropped::NoPart(ex.outcome));
-    let mut outer = Vec::new();
-    if ex.outcome == Outcome::Separated
-        && ex.marches.len() == 1
-        && let Some(inner) = ex.part.as_ref()
-    {
-        let cuts = plane_march::outer_parts(
-            mesh,
-            topo,
-            &ex.marches[0].march,
-            src,
-            target,
-            inner.area,
-            &params.ring.march.boundary,
-            &params.outer,
-        );
-        outer = cuts
-            .into_iter()
-            .map(|mut c| OuterPart {
-                boundary: c.boundary,
-                part: {
-                    compact_part(&mut c.part);
-                    c.part
-                },
-                section_area: c.section_area,
-                section_compactness: c.section_compactness,
-                dropped: None,
-                label: None,
-            })
-            .collect();
-    }
-    drop_contours(&mut ex);
-    FeatureResult {
-        feature: i,
-        target: target_feature,
-        target_vertex: Some(target),
-        candidates,
-        extraction: Some(ex),
-        dropped,
-        label: None,
-        outer,
-    }
 }
 
 /// Step 4 of the module docs: the parts of `results` and `handles` merged into one label per
