@@ -98,10 +98,11 @@
 //!   meshes.
 //!
 //! ## Speed
-//! `cargo bench -p mds-features --bench features` on PSB model 390 (18,474 faces, one thread):
-//! the default preset takes 115 ms (fields 94 ms, MDS 3.5 ms, candidates 1.4 ms of which the
-//! hull 1.0 ms, filter 8.2 ms); the paper preset 331 ms (fast-marching fields 338 ms measured
-//! alone; the machine's noise is about 10 %). The paper's radius test runs one
+//! `cargo bench -p mds-features --bench features` on PSB model 390 (18,474 faces, one thread;
+//! 2026-12-20, after the one-pass landmark sampling and the geodesic crate's indexed heap):
+//! the default preset takes 62 ms (fields 52 ms, MDS 4.1 ms, hull 1.0 ms, candidates 1.2 ms,
+//! filter 5.7 ms); the paper preset 183 ms (its fast-marching fields 153 ms; the machine's
+//! noise is about 10 %). The paper's radius test runs one
 //! truncated fast-marching search per uncovered candidate, each allocating a full-length
 //! field: on round meshes with thousands of hull corners (busts, vases, mechanical parts) it
 //! takes seconds to tens of seconds per mesh; the default's prominence floods do not.
@@ -112,7 +113,7 @@
 //! ([`FeatureOptions::DEFAULT`]). Edge paths overestimate surface distances by a few percent
 //! depending on edge directions, which moves neither the hull's extreme points nor the
 //! maxima of the mean distance much, and a field costs less than half as much (measured on
-//! PSB model 390 in one run: 3.9 ms against 8.9 ms per field, `cargo run --release -p
+//! PSB model 390 in one run, 2026-12-20: 0.96 ms against 2.07 ms per field, `cargo run --release -p
 //! mds-features --example fmm_vs_dijkstra -- 390.off`); the landmark fields are most of the
 //! stage's time. On the development meshes (hull candidates only) the per-category feature
 //! counts of the two metrics agree to within 0.5 (all categories: 4.8 features per model with either; 29 of 190
