@@ -48,6 +48,8 @@
 //!     section index; `label`, `dropped` as above), innermost first.
 //! - `handles`: the handles found from the topology (`start`, `target`: vertices; `cycle`:
 //!   the loop's vertices; `length`: its length; `boundaries`: each march's cut; `label`, `dropped` as above).
+//! - `creases`: the pieces closed loops of concave creases cut off (`faces`: their face count;
+//!   `area`; `label`, `dropped` as above), by component, largest first.
 //! - `labels_count`: the number of labels in the output (body included).
 
 use serde::{Deserialize, Serialize};
@@ -79,6 +81,9 @@ pub struct Explain {
     /// The handles found from the topology ([`crate::Params::handles`]).
     #[serde(default)]
     pub handles: Vec<ExplainHandle>,
+    /// The crease-loop parts ([`part_labels::LabelOptions::creases`]).
+    #[serde(default)]
+    pub creases: Vec<ExplainCrease>,
     /// Number of labels in the output, the body included.
     pub labels_count: u32,
 }
@@ -96,6 +101,19 @@ pub struct ExplainHandle {
     pub length: f64,
     /// The section index of the cut on each march.
     pub boundaries: Vec<Option<usize>>,
+    /// Its label, if it has one.
+    pub label: Option<u32>,
+    /// Why it is not in the labelling, if it is not.
+    pub dropped: Option<String>,
+}
+
+/// A piece cut off by closed loops of concave creases, laid as a part without a feature point.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ExplainCrease {
+    /// Its face count.
+    pub faces: usize,
+    /// Its area.
+    pub area: f64,
     /// Its label, if it has one.
     pub label: Option<u32>,
     /// Why it is not in the labelling, if it is not.
@@ -271,6 +289,16 @@ impl Explain {
                 dropped: h.dropped.map(|d| d.name().to_string()),
             })
             .collect();
+        let creases = seg
+            .creases
+            .iter()
+            .map(|c| ExplainCrease {
+                faces: c.part.faces.len(),
+                area: c.part.area,
+                label: c.label,
+                dropped: c.dropped.map(|d| d.name().to_string()),
+            })
+            .collect();
         Self {
             mesh: mesh.to_string(),
             preset: preset.to_string(),
@@ -282,6 +310,7 @@ impl Explain {
             paths,
             unmarched,
             handles,
+            creases,
             labels_count: seg.num_labels,
         }
     }

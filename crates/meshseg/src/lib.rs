@@ -46,7 +46,7 @@ mod wild;
 pub use mesh_render as render;
 pub use params::{Extension, Params, Preset, PresetError, UnknownExtension};
 pub use segment::{
-    GlobalStages, HandleResult, SegmentError, Segmentation, TargetChoice, assign_labels,
-    global_stages, march_feature, march_feature_with, segment, segment_with_features,
-    segment_with_global,
+    CreaseResult, GlobalStages, HandleResult, SegmentError, Segmentation, TargetChoice,
+    assign_labels, global_stages, march_feature, march_feature_with, segment,
+    segment_with_features, segment_with_global,
 };

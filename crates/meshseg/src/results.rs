@@ -111,6 +111,21 @@ pub struct Segmentation {
     /// The handles found from the topology ([`crate::Params::handles`]), by component, then by
     /// loop length.
     pub handles: Vec<HandleResult>,
+    /// The pieces closed loops of concave creases cut off ([`part_labels::LabelOptions::creases`]),
+    /// by component, then largest first.
+    pub creases: Vec<CreaseResult>,
+}
+
+/// A piece cut off by closed loops of concave creases ([`part_labels::creases`]), laid as a
+/// part without a feature point.
+#[derive(Clone, Debug, PartialEq)]
+pub struct CreaseResult {
+    /// Its faces and area.
+    pub part: part_labels::CreasePart,
+    /// Why it is not in the labelling, if it is not.
+    pub dropped: Option<Dropped>,
+    /// Its label, if it has one.
+    pub label: Option<u32>,
 }
 
 /// A handle found from the topology ([`ring_parts::handles::find_handles`]), cut at both ends

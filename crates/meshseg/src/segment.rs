@@ -35,7 +35,9 @@ use rayon::prelude::*;
 
 pub use crate::march::{march_feature, march_feature_with};
 use crate::params::Params;
-pub use crate::results::{Dropped, Feature, FeatureResult, HandleResult, OuterPart, Segmentation};
+pub use crate::results::{
+    CreaseResult, Dropped, Feature, FeatureResult, HandleResult, OuterPart, Segmentation,
+};
 use crate::results::{own_candidate, proposal};
 
 /// Errors of [`segment`].
@@ -209,26 +211,21 @@ pub fn segment_with_global(
         .collect();
     let mut handles = find_handles(mesh, topo, &solver, params);
     drop(solver);
-    let (mut labels, num_labels) = assign_labels(mesh, topo, &mut results, &mut handles, params);
-    // Duplicates take their twin's label, crumbs merge ([`crate::wild`]).
-    let num_labels = crate::wild::tidy_labels(
-        mesh,
-        topo,
-        &mut labels,
-        num_labels,
-        &mut results,
-        &mut handles,
-        params,
-    );
-    Ok(Segmentation {
+    let (labels, num_labels, creases) =
+        assign_labels(mesh, topo, &mut results, &mut handles, params);
+    let mut seg = Segmentation {
         labels,
         num_labels,
         area: mesh.total_area(),
         features: features.to_vec(),
         results,
         handles,
+        creases,
         proxy_faces: global.proxy_faces,
-    })
+    };
+    // Duplicates take their twin's label, crumbs merge ([`crate::wild`]).
+    crate::wild::tidy_labels(mesh, topo, &mut seg, params);
+    Ok(seg)
 }
 
 /// The handles of [`Params::handles`], none when it is off. Serial and in a fixed order;
@@ -264,14 +261,15 @@ pub fn find_handles(
 
 /// Step 4 of the module docs: the parts of `results` and `handles` merged into one label per
 /// face by [`part_labels::assign_labels_with`]; records each part's label or why it has none
-/// in `results` and `handles`. Returns the labels and their count.
+/// in `results` and `handles`. Returns the labels, their count, and the crease-loop parts
+/// ([`part_labels::LabelOptions::creases`]) with their labels.
 pub fn assign_labels(
     mesh: &TriMesh,
     topo: &Topology,
     results: &mut [FeatureResult],
     handles: &mut [HandleResult],
     params: &Params,
-) -> (Vec<u32>, u32) {
+) -> (Vec<u32>, u32, Vec<CreaseResult>) {
     let proposals: Vec<Proposal<'_>> = results.iter().map(proposal).collect();
     let extra: Vec<Candidate<'_>> = handles
         .iter()
@@ -305,5 +303,14 @@ pub fn assign_labels(
         h.label = v.label;
         h.dropped = v.rejected.map(dropped);
     }
-    (labelling.labels, labelling.num_labels)
+    let creases = labelling
+        .creases
+        .into_iter()
+        .map(|(part, v)| CreaseResult {
+            part,
+            label: v.label,
+            dropped: v.rejected.map(dropped),
+        })
+        .collect();
+    (labelling.labels, labelling.num_labels, creases)
 }

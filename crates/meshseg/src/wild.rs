@@ -15,8 +15,8 @@
 //!
 //! For a split mesh, [`Segmentation::labels`] and the feature points' vertices
 //! ([`Segmentation::features`]) are the given mesh's; the per-feature results
-//! ([`Segmentation::results`]: faces, edges and vertices of the marches and parts) are those
-//! of the split mesh, `mesh_core::sheets::split(mesh)`'s [`mesh_core::sheets::Sheets::mesh`]
+//! ([`Segmentation::results`]: faces, edges and vertices of the marches and parts), like the
+//! handles' and the crease parts', are those of the split mesh, `mesh_core::sheets::split(mesh)`'s [`mesh_core::sheets::Sheets::mesh`]
 //! (its vertices keep their ids, its faces their order without the duplicates).
 
 use mesh_core::labels::{CrumbOptions, tidy};
@@ -25,8 +25,7 @@ use mesh_core::{Topology, TriMesh, VertexId};
 
 use crate::params::Params;
 use crate::segment::{
-    Feature, FeatureResult, HandleResult, SegmentError, Segmentation, segment,
-    segment_with_features, topology,
+    Feature, SegmentError, Segmentation, segment, segment_with_features, topology,
 };
 
 /// Step 1 of the module docs: `mesh` segmented on its sheets `sheets`, from `features` (in the
@@ -43,49 +42,41 @@ pub(crate) fn segment_sheets(
         Some(f) => segment_with_features(&sheets.mesh, &split_topo, f, params)?,
         None => segment(&sheets.mesh, params)?,
     };
-    let mut labels = sheets.to_original(&seg.labels);
-    seg.num_labels = tidy_labels(
-        mesh,
-        topo,
-        &mut labels,
-        seg.num_labels,
-        &mut seg.results,
-        &mut seg.handles,
-        params,
-    );
-    seg.labels = labels;
+    seg.labels = sheets.to_original(&seg.labels);
+    tidy_labels(mesh, topo, &mut seg, params);
     for f in &mut seg.features {
         f.vertex = VertexId::new(sheets.vertex_origin[f.vertex.to_usize()] as usize);
     }
     Ok(seg)
 }
 
-/// Step 2 of the module docs on `labels` (with `num_labels` labels); the labels recorded in
-/// `results` and `handles` follow. Returns the number of labels after. Crumbs merge only with
+/// Step 2 of the module docs on `seg`'s labels (of `mesh`'s faces); the labels recorded in
+/// its results, handles and crease parts follow. Crumbs merge only with
 /// [`part_labels::LabelOptions::merge_fragments`] (the default preset's, not the paper's).
 pub(crate) fn tidy_labels(
     mesh: &TriMesh,
     topo: &Topology,
-    labels: &mut [u32],
-    num_labels: u32,
-    results: &mut [FeatureResult],
-    handles: &mut [HandleResult],
+    seg: &mut Segmentation,
     params: &Params,
-) -> u32 {
+) {
     let crumbs = if params.labels.merge_fragments {
         CrumbOptions::DEFAULT
     } else {
         CrumbOptions::PAPER
     };
-    let report = tidy(mesh, topo, labels, num_labels, &crumbs);
-    for r in results.iter_mut() {
-        r.label = r.label.and_then(|l| report.map(l));
+    let report = tidy(mesh, topo, &mut seg.labels, seg.num_labels, &crumbs);
+    let map = |l: &mut Option<u32>| *l = l.and_then(|l| report.map(l));
+    for r in &mut seg.results {
+        map(&mut r.label);
         for o in &mut r.outer {
-            o.label = o.label.and_then(|l| report.map(l));
+            map(&mut o.label);
         }
     }
-    for h in handles.iter_mut() {
-        h.label = h.label.and_then(|l| report.map(l));
+    for h in &mut seg.handles {
+        map(&mut h.label);
     }
-    report.num_labels
+    for c in &mut seg.creases {
+        map(&mut c.label);
+    }
+    seg.num_labels = report.num_labels;
 }

@@ -42,6 +42,8 @@ fn crease_loops_cut_the_parts_of_a_machined_part_and_a_bearing() {
             with.num_labels, plain.num_labels
         );
         assert!(with.num_labels > plain.num_labels, "{id}");
+        assert!(with.creases.iter().any(|c| c.label.is_some()), "{id}");
+        assert!(plain.creases.is_empty(), "{id}");
         assert!(a < 0.1 && b > 0.2, "{id}: {a:.4} with, {b:.4} without");
     }
 }

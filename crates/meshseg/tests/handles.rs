@@ -53,6 +53,14 @@ fn a_handle_without_a_feature_point_becomes_a_label() {
         by_creases.num_labels, 2,
         "the crease loops cut the same handle"
     );
+    let kept: Vec<_> = by_creases
+        .creases
+        .iter()
+        .filter(|c| c.label.is_some())
+        .collect();
+    assert_eq!(kept.len(), 1, "{:?}", by_creases.creases.len());
+    assert_eq!((kept[0].label, kept[0].dropped), (Some(1), None));
+    assert!(on.creases.is_empty(), "crease parts off");
     for labels in [&on.labels, &by_creases.labels] {
         for (f, &l) in labels.iter().enumerate() {
             let th = TAU * ((f / (2 * seg)) as f64 + 0.5) / rings as f64;
