@@ -8,7 +8,10 @@
 //! **Crumbs** ([`merge_crumbs`]): a segment that is not the whole object, has fewer than
 //! [`CrumbOptions::min_fraction`] of its object's faces, and does not stand out
 //! of the surface is merged into the neighbouring segment (same object, across any edge) with
-//! which it shares the longest boundary (sum of edge lengths; ties: the lower label). *Standing
+//! which it shares the longest boundary, each edge's length weighted by how flat the surface
+//! is across it (`(1 + n_f . n_g) / 2` of the two faces' normals: 1 where they are coplanar,
+//! 1/2 across a right angle), so that a crumb next to a crease joins the side it lies flat
+//! with rather than crossing the crease (ties: the lower label). *Standing
 //! out* is read from the segment's isoperimetric quotient `Q = 4 pi A / L^2`, with `A` its area
 //! and `L` its perimeter (its boundary with the other segments and its edges on the mesh's own
 //! boundary): no flat piece of surface has `Q` above 1 (the isoperimetric inequality; a flat
@@ -64,13 +67,12 @@ pub struct CrumbOptions {
 }
 
 impl CrumbOptions {
-    /// The recommended options: crumbs are the segments under 0.1 % of their object's faces,
-    /// whatever their shape. The shape test is off (`min_fraction` equals `always_fraction`):
-    /// `with_min_fraction(0.01)` (segments under 1 % that are no rounder than a flat piece,
-    /// `Q < 1`) removes the slivers the axis march and the refinement leave, but costs the
-    /// `stick-coarse` fixture its bound (see `docs/tuning-log.md`, issue 20).
+    /// The recommended options: crumbs are the segments under 1 % of their object's faces that
+    /// are no rounder than a flat piece (`Q < 1`), and every segment under 0.1 % whatever its
+    /// shape (issue 20: no segment of a few faces that is not an object of its own; the
+    /// slivers the axis march and the refinement leave are such segments).
     pub const DEFAULT: Self = Self {
-        min_fraction: 0.001,
+        min_fraction: 0.01,
         max_quotient: 1.0,
         always_fraction: 0.001,
     };
@@ -182,6 +184,7 @@ pub fn merge_crumbs(
         }
     }
     let face_area = mesh.face_areas();
+    let normals = mesh.face_normals();
     let edge_len: Vec<f64> = topo
         .edges()
         .iter()
@@ -213,6 +216,10 @@ pub fn merge_crumbs(
         }
         let members = segments.remove(&(c, l)).unwrap_or_default();
         let mut boundary: BTreeMap<u32, f64> = BTreeMap::new();
+        // The boundary with each neighbour, each edge weighted by how flat the surface is
+        // across it: a crumb joins the neighbour it meets across the smoothest edges, not
+        // across a crease.
+        let mut joint: BTreeMap<u32, f64> = BTreeMap::new();
         let mut open = 0.0;
         for &f in &members {
             for &e in &topo.face_edges_raw()[f as usize] {
@@ -224,6 +231,8 @@ pub fn merge_crumbs(
                     let lg = labels[g as usize];
                     if lg != l {
                         *boundary.entry(lg).or_default() += edge_len[e as usize];
+                        let flat = 0.5 * (1.0 + normals[f as usize].dot(normals[g as usize]));
+                        *joint.entry(lg).or_default() += edge_len[e as usize] * flat;
                     }
                 }
             }
@@ -233,7 +242,7 @@ pub fn merge_crumbs(
         let length: f64 = boundary.values().sum::<f64>() + open;
         let quotient = 4.0 * std::f64::consts::PI * area / (length * length);
         // Longest shared boundary; ties to the lower label.
-        let into = boundary
+        let into = joint
             .iter()
             .max_by(|a, b| a.1.total_cmp(b.1).then(b.0.cmp(a.0)))
             .map(|(&into, _)| into);
@@ -363,6 +372,30 @@ mod tests {
         let mut labels = vec![5, 6, 0, 1, 2];
         assert_eq!(copy_twin_labels(&d, &mut labels), 3);
         assert_eq!(labels, [5, 6, 5, 5, 6]);
+    }
+
+    #[test]
+    fn a_crumb_at_a_crease_joins_the_side_it_lies_flat_with() {
+        // 150 squares (300 faces) folded by 90 degrees at x = 75: label 1 before the fold,
+        // 2 after it, and the first square after the fold (2 faces, under 1 %) labelled 3. It
+        // shares one unit edge with each side: a tie by length, but across the fold the
+        // surface turns, so it joins label 2, which it lies flat with.
+        let mut m = strip(150);
+        for q in m.positions_mut() {
+            if q.x > 75.0 {
+                *q = crate::DVec3::new(75.0, q.y, q.x - 75.0);
+            }
+        }
+        let topo = Topology::new(&m).unwrap();
+        let mut labels: Vec<u32> = (0..300).map(|f| if f < 150 { 1 } else { 2 }).collect();
+        labels[150] = 3;
+        labels[151] = 3;
+        assert_eq!(
+            merge_crumbs(&m, &topo, &mut labels, &CrumbOptions::DEFAULT),
+            1
+        );
+        assert_eq!((labels[150], labels[151]), (2, 2));
+        assert!(labels[..150].iter().all(|&l| l == 1));
     }
 
     #[test]

@@ -116,18 +116,14 @@ fn a_triangle_soup_segments_as_the_indexed_mesh() {
         let e = ri_error(&a, &b);
         eprintln!("{name}: soup vs indexed RI error {e:.4}");
         assert!(e < 0.01, "{name}: {e}");
-        if name == "mug.off" {
-            assert_no_crumbs(&soup, &b, name);
-        }
+        assert_no_crumbs(&soup, &b, name);
     }
 }
 
 /// On the stick figure the axis march splits a piece of 173 faces off the body, which the
 /// boundary refinement then shrinks to a sliver of 23 (0.4 % of the 5,958 faces, isoperimetric
-/// quotient 0.36). The crumbs rule merges it with `CrumbOptions::with_min_fraction(0.01)`,
-/// which is not the default: it costs `stick-coarse` its bound in `meshseg`'s fixture test.
+/// quotient 0.36): the crumbs rule (under 1 % and flat) merges it.
 #[test]
-#[ignore = "needs CrumbOptions::DEFAULT.with_min_fraction(0.01), which breaks stick-coarse's bound"]
 fn the_stick_has_no_crumbs() {
     let mesh = fixture("stick.off");
     assert_no_crumbs(&mesh, &labels(&mesh), "stick.off");
@@ -260,8 +256,9 @@ fn duplicate_faces_take_their_twin_s_label() {
         twins.len()
     );
     assert!(e < 0.05, "{e}");
-    // The stick's own segments, exactly (the stick keeps a sliver under 1 %, see above).
+    // The stick's own segments, exactly.
     assert_eq!(l[..nf], clean[..]);
+    assert_no_crumbs(&dup, &l, "stick with duplicates");
 }
 
 #[test]

@@ -68,7 +68,7 @@ fn fixtures_match_their_ground_truth() {
 /// What is met of the target: every fixture under 0.05 except starfish-coarse (0.078 when
 /// this was written). Its bound of 0.08 is a regression guard, not a target (settled in issue
 /// 17: the coarse facets smear the crease the refinement follows, see above); the fixture
-/// nearest to its bound of 0.05 is stick-coarse (0.048), the next to break.
+/// nearest to its bound of 0.05 is stick-coarse (0.0479), the next to break.
 #[test]
 fn every_fixture_but_the_coarse_starfish_matches() {
     let bad = over_bound(|name| {
