@@ -112,6 +112,27 @@ pub fn run(args: Args) -> Result<()> {
             bail!("output {} would overwrite the input mesh", out.display());
         }
     }
+    // Every output's folder must exist before anything is written.
+    for out in [
+        &args.output,
+        &args.explain,
+        &args.png,
+        &args.html,
+        &args.ply,
+        &args.glb,
+    ]
+    .into_iter()
+    .flatten()
+    {
+        let dir = out.parent().filter(|d| !d.as_os_str().is_empty());
+        if let Some(d) = dir.filter(|d| !d.is_dir()) {
+            bail!(
+                "{}: the folder {} does not exist (nothing was written)",
+                out.display(),
+                d.display()
+            );
+        }
+    }
     for (p, ext) in [(&args.ply, "ply"), (&args.glb, "glb")] {
         if let Some(p) = p
             && p.extension()

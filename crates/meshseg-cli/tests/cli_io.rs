@@ -107,3 +107,18 @@ fn convert_with_seg_and_errors() {
     run_ok("convert", &[&misnamed, &out, &"--from", &"ply"]);
     assert_eq!(read_mesh(&out).unwrap(), orig);
 }
+
+/// An output in a folder that does not exist is refused before anything is written, so the
+/// other outputs of the same command are not left behind.
+#[test]
+fn segment_refuses_an_output_folder_that_does_not_exist() {
+    let dir = tempfile::tempdir().unwrap();
+    let seg = dir.path().join("mug.seg");
+    let html = dir.path().join("missing/mug.html");
+    let out = run(
+        "segment",
+        &[&common::fixture("mug.off"), &"-o", &seg, &"--html", &html],
+    );
+    assert_fails_with(&out, &["missing", "does not exist"]);
+    assert!(!seg.exists(), "the .seg was written before the error");
+}
