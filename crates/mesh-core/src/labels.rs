@@ -241,7 +241,7 @@ pub fn merge_crumbs(
         let area: f64 = members.iter().map(|&f| face_area[f as usize]).sum();
         let length: f64 = boundary.values().sum::<f64>() + open;
         let quotient = 4.0 * std::f64::consts::PI * area / (length * length);
-        // Longest shared boundary; ties to the lower label.
+        // Longest shared boundary weighted by flatness; ties to the lower label.
         let into = joint
             .iter()
             .max_by(|a, b| a.1.total_cmp(b.1).then(b.0.cmp(a.0)))

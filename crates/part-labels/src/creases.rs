@@ -63,11 +63,6 @@ pub fn crease_parts(mesh: &TriMesh, topo: &Topology, options: &CreaseOptions) ->
     let nf = mesh.num_faces();
     let normals = mesh.face_normals();
     let areas = mesh.face_areas();
-    let centroid = |f: u32| {
-        let [a, b, c] = mesh.faces()[f as usize];
-        let p = mesh.positions();
-        (p[a as usize] + p[b as usize] + p[c as usize]) / 3.0
-    };
     let cos_max = options.min_angle.to_radians().cos();
     let crease: Vec<bool> = topo
         .edge_faces_raw()
@@ -80,22 +75,22 @@ pub fn crease_parts(mesh: &TriMesh, topo: &Topology, options: &CreaseOptions) ->
             if nf_ == mesh_core::DVec3::ZERO || ng == mesh_core::DVec3::ZERO {
                 return false;
             }
-            let concave = (centroid(g) - centroid(f)).dot(nf_) > 0.0;
+            let (cf, cg) = (mesh.face_centroid(FaceId(f)), mesh.face_centroid(FaceId(g)));
+            let concave = (cg - cf).dot(nf_) > 0.0;
             concave && nf_.dot(ng) < cos_max
         })
         .collect();
     // Flood the faces across the edges that are no crease.
     const NONE: u32 = u32::MAX;
-    let mut piece = vec![NONE; nf];
+    let mut seen = vec![false; nf];
     let mut pieces: Vec<(u32, Vec<FaceId>, f64)> = Vec::new(); // (component, faces, area)
     let comp = topo.face_components();
     let mut stack = Vec::new();
     for seed in 0..nf {
-        if piece[seed] != NONE {
+        if seen[seed] {
             continue;
         }
-        let id = pieces.len() as u32;
-        piece[seed] = id;
+        seen[seed] = true;
         stack.push(seed as u32);
         let (mut faces, mut area) = (Vec::new(), 0.0);
         while let Some(f) = stack.pop() {
@@ -108,8 +103,8 @@ pub fn crease_parts(mesh: &TriMesh, topo: &Topology, options: &CreaseOptions) ->
                 }
                 let [a, b] = topo.edge_faces_raw()[e as usize];
                 let g = if a == f { b } else { a };
-                if g != NONE && piece[g as usize] == NONE {
-                    piece[g as usize] = id;
+                if g != NONE && !seen[g as usize] {
+                    seen[g as usize] = true;
                     stack.push(g);
                 }
             }
@@ -121,7 +116,7 @@ pub fn crease_parts(mesh: &TriMesh, topo: &Topology, options: &CreaseOptions) ->
     for f in 0..nf {
         comp_area[comp[f] as usize] += areas[f];
     }
-    // Pieces are numbered by their lowest face, so by component order within a component.
+    // By component, largest first (ties: the lowest face), so a component's body leads.
     pieces.sort_by(|a, b| {
         a.0.cmp(&b.0)
             .then(b.2.total_cmp(&a.2))
