@@ -43,6 +43,10 @@ pub struct Args {
     /// Parameter preset passed to `meshseg segment`.
     #[arg(long, default_value = "default")]
     preset: String,
+    /// Extensions of the default preset switched off, passed to `meshseg segment --without`
+    /// (comma-separated names, e.g. `refine,crease-parts`).
+    #[arg(long)]
+    without: Option<String>,
     /// Output folder.
     #[arg(long, default_value = "target/scale")]
     out_dir: PathBuf,
@@ -209,7 +213,8 @@ pub fn run(args: Args) -> Result<()> {
                 .arg(&file)
                 .arg("-o")
                 .arg(&seg)
-                .args(["--preset", &args.preset]),
+                .args(["--preset", &args.preset])
+                .args(args.without.iter().flat_map(|w| ["--without", w.as_str()])),
         )?;
         eprintln!("level {level}: info");
         let info = measure(Command::new(&bin).arg("info").arg(&file))?;
@@ -237,7 +242,11 @@ pub fn run(args: Args) -> Result<()> {
             let _ = std::fs::remove_file(&file);
         }
     }
-    let md = table(&mesh_path, &args.preset, &rows);
+    let preset = match &args.without {
+        Some(w) => format!("{} without {w}", args.preset),
+        None => args.preset.clone(),
+    };
+    let md = table(&mesh_path, &preset, &rows);
     print!("{md}");
     let base = args.out_dir.join(&stem);
     write(&base.with_extension("md"), &md)?;

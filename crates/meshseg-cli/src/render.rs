@@ -108,7 +108,9 @@ pub fn write_png(
     }
     let (cols, rows) = tile_grid(views, width, height);
     let tile = (width / cols).min(height / rows) as f64;
-    let mut overlay = explain.map(|e| overlay_of(e, tile)).unwrap_or_default();
+    let mut overlay = explain
+        .map(|e| overlay_of(mesh, e, tile))
+        .unwrap_or_default();
     if on_top {
         overlay.depth = OverlayDepth::OnTop;
     }
@@ -125,11 +127,43 @@ pub fn write_png(
     Ok(())
 }
 
-/// Feature points as red dots, marching paths as thin dark lines, cut contours as black
-/// closed lines; sizes scale with the tile.
-fn overlay_of(e: &Explain, tile: f64) -> Overlay {
+/// The cuts made without a feature point: each handle's cut contours (closed) and each
+/// crease-loop part's crease edges (as two-point lines).
+fn other_cuts(mesh: &TriMesh, e: &Explain) -> Vec<(Vec<DVec3>, bool)> {
+    let v = |p: &[f64; 3]| DVec3::from_array(*p);
+    let n = mesh.num_vertices();
+    let mut out: Vec<(Vec<DVec3>, bool)> = e
+        .handles
+        .iter()
+        .flat_map(|h| h.contours.iter())
+        .filter(|c| !c.is_empty())
+        .map(|c| (c.iter().map(v).collect(), true))
+        .collect();
+    for c in &e.creases {
+        for &[a, b] in &c.edges {
+            // An explain file of another mesh may name vertices this one lacks.
+            if (a as usize) < n && (b as usize) < n {
+                let p = |i: u32| mesh.position(meshseg::mesh::VertexId(i));
+                out.push((vec![p(a), p(b)], false));
+            }
+        }
+    }
+    out
+}
+
+/// Feature points as red dots, marching paths as thin dark lines, cut contours (those of the
+/// feature points' marches, the handles' and the crease loops) as black lines; sizes scale
+/// with the tile.
+fn overlay_of(mesh: &TriMesh, e: &Explain, tile: f64) -> Overlay {
     let v = |p: &[f64; 3]| DVec3::from_array(*p);
     let mut o = Overlay::default();
+    for (points, closed) in other_cuts(mesh, e) {
+        o.polylines.push(
+            OverlayPolyline::new(points, [20, 20, 20])
+                .with_width((tile / 128.0).max(1.5))
+                .with_closed(closed),
+        );
+    }
     for path in &e.paths {
         if path.points.len() > 1 {
             o.polylines.push(
@@ -177,6 +211,11 @@ pub fn write_html(
             .collect();
         let mut contours = ViewerLayer::new("cut contours");
         let mut paths = ViewerLayer::new("marching paths").with_visible(false);
+        for (points, closed) in other_cuts(mesh, e) {
+            contours
+                .polylines
+                .push(OverlayPolyline::new(points, [20, 20, 20]).with_closed(closed));
+        }
         for path in &e.paths {
             if !path.contour.is_empty() {
                 contours.polylines.push(

@@ -146,6 +146,60 @@ fn render_draws_explain_overlays() {
     assert_fails_with(&st, &["broken.json"]);
 }
 
+/// The cuts made without a feature point: a handle's cut contour (a ring at z = 2) and a
+/// crease-loop part's edges (the outline of the front face, y = 0), each alone.
+#[test]
+fn render_draws_handle_and_crease_cuts() {
+    let dir = tempfile::tempdir().unwrap();
+    let (mesh, _) = write_box(dir.path());
+    let head = r#"{"mesh": "box.off", "preset": "default", "area": 28.0, "faces": 12,
+        "step": 0.5, "threshold": 1.0, "features": [], "paths": [], "unmarched": [],
+        "labels_count": 2, "#;
+    let handle = r#""handles": [{"start": 0, "target": 7, "cycle": [0, 1, 3, 2],
+        "length": 6.0, "boundaries": [4, 4],
+        "contours": [[[0,0,2],[2,0,2],[2,1,2],[0,1,2]]], "label": 1, "dropped": null}],
+        "creases": []}"#;
+    let crease = r#""handles": [], "creases": [{"faces": 2, "area": 8.0,
+        "edges": [[0, 1], [1, 5], [4, 5], [0, 4]], "label": 1, "dropped": null}]}"#;
+    let black = |c: [u8; 3]| c == [20, 20, 20];
+    for (name, tail) in [
+        ("handle", handle),
+        ("crease", crease),
+        ("none", r#""handles": []}"#),
+    ] {
+        let explain = write(
+            dir.path(),
+            &format!("{name}.json"),
+            &format!("{head}{tail}"),
+        );
+        let out = dir.path().join(format!("{name}.png"));
+        run_ok(
+            "render",
+            &[
+                &mesh,
+                &"--size",
+                &"200x100",
+                &"--views",
+                &"1",
+                &"--explain",
+                &explain,
+                &"-o",
+                &out,
+            ],
+        );
+        let img = RgbImage::from_png(&std::fs::read(&out).unwrap()).unwrap();
+        let n = (0..img.height())
+            .flat_map(|y| (0..img.width()).map(move |x| (x, y)))
+            .filter(|&(x, y)| black(img.get(x, y).unwrap()))
+            .count();
+        if name == "none" {
+            assert_eq!(n, 0, "nothing to draw");
+        } else {
+            assert!(n > 20, "the {name}'s cut is drawn ({n} pixels)");
+        }
+    }
+}
+
 #[test]
 fn plot_marks_threshold_and_boundary() {
     let dir = tempfile::tempdir().unwrap();

@@ -47,9 +47,12 @@
 //!   - `outer` (round 0 only): the outer parts cut further along the march (`boundary`: its
 //!     section index; `label`, `dropped` as above), innermost first.
 //! - `handles`: the handles found from the topology (`start`, `target`: vertices; `cycle`:
-//!   the loop's vertices; `length`: its length; `boundaries`: each march's cut; `label`, `dropped` as above).
+//!   the loop's vertices; `length`: its length; `boundaries`: each march's cut; `contours`:
+//!   the cut contours' points, one per march that found a boundary; `label`, `dropped` as
+//!   above).
 //! - `creases`: the pieces closed loops of concave creases cut off (`faces`: their face count;
-//!   `area`; `label`, `dropped` as above), by component, largest first.
+//!   `area`; `edges`: the crease edges that cut them off, as vertex id pairs; `label`,
+//!   `dropped` as above), by component, largest first.
 //! - `labels_count`: the number of labels in the output (body included).
 
 use serde::{Deserialize, Serialize};
@@ -101,6 +104,10 @@ pub struct ExplainHandle {
     pub length: f64,
     /// The section index of the cut on each march.
     pub boundaries: Vec<Option<usize>>,
+    /// The cut contour of each march that found a boundary (the points of its boundary
+    /// cross-section, the tilted cut's on the first march when it was tilted).
+    #[serde(default)]
+    pub contours: Vec<Vec<[f64; 3]>>,
     /// Its label, if it has one.
     pub label: Option<u32>,
     /// Why it is not in the labelling, if it is not.
@@ -114,6 +121,9 @@ pub struct ExplainCrease {
     pub faces: usize,
     /// Its area.
     pub area: f64,
+    /// The crease edges that cut it off, as vertex id pairs.
+    #[serde(default)]
+    pub edges: Vec<[u32; 2]>,
     /// Its label, if it has one.
     pub label: Option<u32>,
     /// Why it is not in the labelling, if it is not.
@@ -285,6 +295,20 @@ impl Explain {
                     .iter()
                     .map(|m| m.march.boundary)
                     .collect(),
+                contours: {
+                    let ex = &h.handle.extraction;
+                    ex.marches
+                        .iter()
+                        .enumerate()
+                        .filter_map(|(round, m)| {
+                            let tilt = ex.tilt.as_ref().filter(|_| round == 0);
+                            tilt.map(|t| &t.section).or_else(|| {
+                                m.march.boundary_sample().and_then(|s| s.section.as_ref())
+                            })
+                        })
+                        .map(|s| s.points.iter().map(|p| p.to_array()).collect())
+                        .collect()
+                },
                 label: h.label,
                 dropped: h.dropped.map(|d| d.name().to_string()),
             })
@@ -295,6 +319,7 @@ impl Explain {
             .map(|c| ExplainCrease {
                 faces: c.part.faces.len(),
                 area: c.part.area,
+                edges: c.part.boundary.iter().map(|[a, b]| [a.0, b.0]).collect(),
                 label: c.label,
                 dropped: c.dropped.map(|d| d.name().to_string()),
             })

@@ -15,7 +15,7 @@
 //! lays the crease parts beside the handles, on the faces the feature points' parts left in
 //! a body, under the same size and overlap rules.
 
-use mesh_core::{FaceId, Topology, TriMesh};
+use mesh_core::{EdgeId, FaceId, Topology, TriMesh, VertexId};
 
 /// Options of [`crease_parts`].
 #[derive(Copy, Clone, Debug, PartialEq)]
@@ -55,6 +55,9 @@ pub struct CreasePart {
     pub faces: Vec<FaceId>,
     /// Its area.
     pub area: f64,
+    /// The crease edges between it and the rest of its component (the loops that cut it
+    /// off), each as its two vertices, in edge order.
+    pub boundary: Vec<[VertexId; 2]>,
 }
 
 /// The crease-loop parts of `mesh` (module docs): by component, then largest first (ties to
@@ -124,6 +127,7 @@ pub fn crease_parts(mesh: &TriMesh, topo: &Topology, options: &CreaseOptions) ->
     });
     let mut out = Vec::new();
     let mut last_comp = None;
+    let mut inside = vec![false; nf];
     for (c, faces, area) in pieces {
         // The first (largest) piece of each component is its body.
         if last_comp != Some(c) {
@@ -131,7 +135,33 @@ pub fn crease_parts(mesh: &TriMesh, topo: &Topology, options: &CreaseOptions) ->
             continue;
         }
         if area >= options.min_fraction * comp_area[c as usize] {
-            out.push(CreasePart { faces, area });
+            for f in &faces {
+                inside[f.to_usize()] = true;
+            }
+            let mut edges: Vec<u32> = Vec::new();
+            for f in &faces {
+                for e in topo.face_edges_raw()[f.to_usize()] {
+                    let [a, b] = topo.edge_faces_raw()[e as usize];
+                    let outside = |g: u32| g != NONE && !inside[g as usize];
+                    if crease[e as usize] && (outside(a) || outside(b)) {
+                        edges.push(e);
+                    }
+                }
+            }
+            for f in &faces {
+                inside[f.to_usize()] = false;
+            }
+            edges.sort_unstable();
+            edges.dedup();
+            let boundary = edges
+                .into_iter()
+                .map(|e| topo.edge_vertices(EdgeId(e)))
+                .collect();
+            out.push(CreasePart {
+                faces,
+                area,
+                boundary,
+            });
         }
     }
     tracing::debug!(parts = out.len(), "crease-loop parts");
@@ -186,6 +216,19 @@ mod tests {
             })
             .collect();
         assert_eq!(parts[0].faces, raised);
+        // Its boundary is the foot's loop round the square |x|, |y| <= 1.5 (24 cell sides,
+        // two corners cut by the grid's diagonals), every vertex on two of its edges.
+        let b = &parts[0].boundary;
+        assert_eq!(b.len(), 22, "{b:?}");
+        let mut degree = std::collections::BTreeMap::<u32, usize>::new();
+        for [u, v] in b {
+            for w in [u, v] {
+                let q = mesh.position(*w);
+                assert_eq!((q.x.abs().max(q.y.abs()), q.z), (1.5, 0.0), "{q:?}");
+                *degree.entry(w.0).or_default() += 1;
+            }
+        }
+        assert!(degree.values().all(|&d| d == 2), "{degree:?}");
         // A low step (a bevel of under 40 degrees) is no crease.
         let low = plate_with_boss(0.2);
         let topo = Topology::new(&low).unwrap();
