@@ -341,45 +341,66 @@ impl<'a> FmmSolver<'a> {
         let ff = topo.face_neighbors_raw();
         let mut recs = vec![FaceRec::default(); faces.len()];
         // (c, first, second, frame, unfolded |first second|)
-        let mut virt_list: Vec<(u32, u32, u32, [f32; 3], f32)> = Vec::new();
-        let mut obtuse_corners = 0;
-        let mut unfolded_corners = 0;
-        for (f, tri) in faces.iter().enumerate() {
-            let rec = &mut recs[f];
-            rec.v = *tri;
-            for k in 0..3 {
-                let (c, a, b) = (tri[k], tri[(k + 1) % 3], tri[(k + 2) % 3]);
-                rec.len[k] = (pos[a as usize] - pos[c as usize]).length() as f32;
-                let ea = pos[a as usize] - pos[c as usize];
-                let eb = pos[b as usize] - pos[c as usize];
-                let la = ea.length();
-                let lb = eb.length();
-                let cos = ea.dot(eb) / (la * lb);
-                let sin = (1.0 - cos * cos).max(0.0).sqrt();
-                let a2 = [la, 0.0];
-                let b2 = [lb * cos, lb * sin];
-                let Some(fr) = frame_2d(a2, b2).filter(|_| c != a && c != b && a != b) else {
-                    rec.skip |= 1 << k;
-                    continue;
-                };
-                rec.frame[k] = fr;
-                if cos < 0.0 {
-                    obtuse_corners += 1;
-                    if let Some((d, d2)) = unfold(pos, faces, ff, f, k) {
-                        let f1 = frame_2d(a2, d2);
-                        let f2 = frame_2d(d2, b2);
-                        if let (Some(f1), Some(f2)) = (f1, f2) {
-                            let dist2 = |x: [f64; 2], y: [f64; 2]| {
-                                ((x[0] - y[0]).powi(2) + (x[1] - y[1]).powi(2)).sqrt() as f32
-                            };
-                            unfolded_corners += 1;
+        type VirtTri = (u32, u32, u32, [f32; 3], f32);
+        // Faces are independent: chunks in parallel, their virtual triangles concatenated in
+        // face order.
+        const CHUNK: usize = 4096;
+        let chunks: Vec<(Vec<VirtTri>, usize, usize)> = recs
+            .par_chunks_mut(CHUNK)
+            .enumerate()
+            .map(|(ci, chunk)| {
+                let mut virt_list: Vec<VirtTri> = Vec::new();
+                let mut obtuse_corners = 0;
+                let mut unfolded_corners = 0;
+                for (j, rec) in chunk.iter_mut().enumerate() {
+                    let f = ci * CHUNK + j;
+                    let tri = &faces[f];
+                    rec.v = *tri;
+                    for k in 0..3 {
+                        let (c, a, b) = (tri[k], tri[(k + 1) % 3], tri[(k + 2) % 3]);
+                        rec.len[k] = (pos[a as usize] - pos[c as usize]).length() as f32;
+                        let ea = pos[a as usize] - pos[c as usize];
+                        let eb = pos[b as usize] - pos[c as usize];
+                        let la = ea.length();
+                        let lb = eb.length();
+                        let cos = ea.dot(eb) / (la * lb);
+                        let sin = (1.0 - cos * cos).max(0.0).sqrt();
+                        let a2 = [la, 0.0];
+                        let b2 = [lb * cos, lb * sin];
+                        let Some(fr) = frame_2d(a2, b2).filter(|_| c != a && c != b && a != b)
+                        else {
                             rec.skip |= 1 << k;
-                            virt_list.push((c, a, d, f1, dist2(a2, d2)));
-                            virt_list.push((c, d, b, f2, dist2(d2, b2)));
+                            continue;
+                        };
+                        rec.frame[k] = fr;
+                        if cos < 0.0 {
+                            obtuse_corners += 1;
+                            if let Some((d, d2)) = unfold(pos, faces, ff, f, k) {
+                                let f1 = frame_2d(a2, d2);
+                                let f2 = frame_2d(d2, b2);
+                                if let (Some(f1), Some(f2)) = (f1, f2) {
+                                    let dist2 = |x: [f64; 2], y: [f64; 2]| {
+                                        ((x[0] - y[0]).powi(2) + (x[1] - y[1]).powi(2)).sqrt()
+                                            as f32
+                                    };
+                                    unfolded_corners += 1;
+                                    rec.skip |= 1 << k;
+                                    virt_list.push((c, a, d, f1, dist2(a2, d2)));
+                                    virt_list.push((c, d, b, f2, dist2(d2, b2)));
+                                }
+                            }
                         }
                     }
                 }
-            }
+                (virt_list, obtuse_corners, unfolded_corners)
+            })
+            .collect();
+        let obtuse_corners = chunks.iter().map(|c| c.1).sum();
+        let unfolded_corners = chunks.iter().map(|c| c.2).sum();
+        let mut virt_list: Vec<VirtTri> =
+            Vec::with_capacity(chunks.iter().map(|c| c.0.len()).sum());
+        for (v, _, _) in chunks {
+            virt_list.extend(v);
         }
         let (old_of_new, new_of_old) = morton_order(pos);
         let new = |v: u32| new_of_old[v as usize];

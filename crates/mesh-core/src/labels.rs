@@ -113,6 +113,10 @@ impl Default for CrumbOptions {
 /// Faces that repeat an earlier face's three vertices (in any order and orientation), each
 /// with its twin: the first face (lowest index) with those vertices. In face order.
 /// Deterministic (sorts, does not hash).
+///
+/// The faces are bucketed by their smallest vertex (a counting sort, faces ascending within
+/// a bucket); only the faces of one bucket can repeat each other, and a bucket is sorted by
+/// the two other vertices.
 pub fn duplicate_faces(mesh: &TriMesh) -> Vec<(FaceId, FaceId)> {
     let key = |f: &[u32; 3]| {
         let mut k = *f;
@@ -120,22 +124,54 @@ pub fn duplicate_faces(mesh: &TriMesh) -> Vec<(FaceId, FaceId)> {
         k
     };
     let faces = mesh.faces();
-    let mut order: Vec<u32> = (0..faces.len() as u32).collect();
-    order.sort_unstable_by_key(|&f| (key(&faces[f as usize]), f));
+    let (order, start) = faces_by_min_vertex(faces, mesh.num_vertices());
     let mut out = Vec::new();
-    let mut i = 0;
-    while i < order.len() {
-        let twin = order[i];
-        let k = key(&faces[twin as usize]);
-        let mut j = i + 1;
-        while j < order.len() && key(&faces[order[j] as usize]) == k {
-            out.push((FaceId(order[j]), FaceId(twin)));
-            j += 1;
+    let mut bucket: Vec<([u32; 2], u32)> = Vec::new();
+    for b in start.windows(2) {
+        let (lo, hi) = (b[0] as usize, b[1] as usize);
+        if hi - lo < 2 {
+            continue;
         }
-        i = j;
+        bucket.clear();
+        bucket.extend(order[lo..hi].iter().map(|&f| {
+            let k = key(&faces[f as usize]);
+            ([k[1], k[2]], f)
+        }));
+        bucket.sort_unstable();
+        let mut i = 0;
+        while i < bucket.len() {
+            let (k, twin) = bucket[i];
+            let mut j = i + 1;
+            while j < bucket.len() && bucket[j].0 == k {
+                out.push((FaceId(bucket[j].1), FaceId(twin)));
+                j += 1;
+            }
+            i = j;
+        }
     }
     out.sort_unstable();
     out
+}
+
+/// The faces in ascending order of their smallest vertex, faces ascending among equals (a
+/// counting sort), and the start of each vertex's run (`num_vertices + 1` offsets).
+fn faces_by_min_vertex(faces: &[[u32; 3]], num_vertices: usize) -> (Vec<u32>, Vec<u32>) {
+    let min = |f: &[u32; 3]| f[0].min(f[1]).min(f[2]) as usize;
+    let mut start = vec![0u32; num_vertices + 1];
+    for f in faces {
+        start[min(f) + 1] += 1;
+    }
+    for v in 0..num_vertices {
+        start[v + 1] += start[v];
+    }
+    let mut fill = start.clone();
+    let mut order = vec![0u32; faces.len()];
+    for (i, f) in faces.iter().enumerate() {
+        let slot = &mut fill[min(f)];
+        order[*slot as usize] = i as u32;
+        *slot += 1;
+    }
+    (order, start)
 }
 
 /// Gives each duplicate face (from [`duplicate_faces`]) its twin's label; returns how many

@@ -92,6 +92,40 @@ fn find(parent: &mut [u32], mut x: u32) -> u32 {
     x
 }
 
+/// Every (edge, face) of `faces` (edges as `[low, high]` vertex pairs, degenerate edges
+/// left out), sorted: bucketed by the edge's low vertex (a counting sort), each bucket
+/// sorted.
+fn edge_faces_sorted(faces: &[[u32; 3]], num_vertices: usize) -> Vec<([u32; 2], u32)> {
+    let edges = |t: [u32; 3]| {
+        (0..3).filter_map(move |k| {
+            let (a, b) = (t[k], t[(k + 1) % 3]);
+            (a != b).then(|| [a.min(b), a.max(b)])
+        })
+    };
+    let mut start = vec![0u32; num_vertices + 1];
+    for &t in faces {
+        for e in edges(t) {
+            start[e[0] as usize + 1] += 1;
+        }
+    }
+    for v in 0..num_vertices {
+        start[v + 1] += start[v];
+    }
+    let mut fill = start.clone();
+    let mut half = vec![([0u32; 2], 0u32); start[num_vertices] as usize];
+    for (f, &t) in faces.iter().enumerate() {
+        for e in edges(t) {
+            let slot = &mut fill[e[0] as usize];
+            half[*slot as usize] = (e, f as u32);
+            *slot += 1;
+        }
+    }
+    for b in start.windows(2) {
+        half[b[0] as usize..b[1] as usize].sort_unstable();
+    }
+    half
+}
+
 /// The mesh without duplicates, split into manifold sheets (module docs); `None` when it has
 /// no duplicate face and no non-manifold edge.
 pub fn split(mesh: &TriMesh) -> Option<Sheets> {
@@ -107,17 +141,7 @@ pub fn split(mesh: &TriMesh) -> Option<Sheets> {
         .iter()
         .map(|&f| mesh.faces()[f as usize])
         .collect();
-    // Every (edge, face), sorted by edge.
-    let mut half: Vec<([u32; 2], u32)> = Vec::with_capacity(3 * faces.len());
-    for (f, t) in faces.iter().enumerate() {
-        for k in 0..3 {
-            let (a, b) = (t[k], t[(k + 1) % 3]);
-            if a != b {
-                half.push(([a.min(b), a.max(b)], f as u32));
-            }
-        }
-    }
-    half.sort_unstable();
+    let mut half = edge_faces_sorted(&faces, mesh.num_vertices());
     half.dedup();
     let mut parent: Vec<u32> = (0..faces.len() as u32).collect();
     let mut non_manifold: Vec<[u32; 2]> = Vec::new();

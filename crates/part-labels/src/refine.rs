@@ -35,8 +35,9 @@
 
 use crate::maxflow::Network;
 use mesh_core::{FaceId, Topology, TriMesh};
+use rayon::prelude::*;
 use std::cmp::Ordering;
-use std::collections::{BTreeMap, BTreeSet, BinaryHeap};
+use std::collections::{BTreeSet, BinaryHeap};
 
 /// Options of [`refine_labels`].
 #[derive(Copy, Clone, Debug, PartialEq)]
@@ -143,8 +144,9 @@ pub fn refine_labels(
         }
     }
     let mut changed = 0;
+    let mut scratch = Scratch::new(labels.len());
     for (l, m) in pairs {
-        if refine_pair(
+        let refined = refine_pair(
             mesh,
             topo,
             labels,
@@ -153,11 +155,49 @@ pub fn refine_labels(
             &centroids,
             &areas,
             options,
-        ) {
+            &mut scratch,
+        );
+        scratch.reset();
+        if refined {
             changed += 1;
         }
     }
     changed
+}
+
+/// Per-face working arrays of [`refine_pair`], kept from pair to pair: each pair touches
+/// only its band, and [`Scratch::reset`] clears what it touched.
+struct Scratch {
+    /// Distance from the boundary along face centroids; `INFINITY` when not reached.
+    dist: Vec<f64>,
+    /// The faces whose `dist` is set.
+    reached: Vec<u32>,
+    /// A band face's index in the (ascending) band; `u32::MAX` outside the band.
+    index: Vec<u32>,
+    /// The band's faces.
+    band: Vec<u32>,
+}
+
+impl Scratch {
+    fn new(num_faces: usize) -> Self {
+        Self {
+            dist: vec![f64::INFINITY; num_faces],
+            reached: Vec::new(),
+            index: vec![u32::MAX; num_faces],
+            band: Vec::new(),
+        }
+    }
+
+    fn reset(&mut self) {
+        for &f in &self.reached {
+            self.dist[f as usize] = f64::INFINITY;
+        }
+        for &f in &self.band {
+            self.index[f as usize] = u32::MAX;
+        }
+        self.reached.clear();
+        self.band.clear();
+    }
 }
 
 /// A face in the Dijkstra queue (smallest distance first, then lowest face).
@@ -185,7 +225,14 @@ fn refine_pair(
     centroids: &[mesh_core::DVec3],
     areas: &[f64],
     options: &Refine,
+    scratch: &mut Scratch,
 ) -> bool {
+    let Scratch {
+        dist,
+        reached,
+        index,
+        band,
+    } = scratch;
     let in_pair = |f: u32| f != u32::MAX && (labels[f as usize] == l || labels[f as usize] == m);
     let edge_len = |e: usize| {
         let [a, b] = topo.edges()[e];
@@ -193,16 +240,16 @@ fn refine_pair(
     };
     // The boundary: its faces (distance 0) and length.
     let mut length = 0.0;
-    let mut dist: BTreeMap<u32, f64> = BTreeMap::new();
     let mut heap = BinaryHeap::new();
-    for e in 0..topo.num_edges() {
-        let [f, g] = topo.edge_faces_raw()[e];
+    for (e, &[f, g]) in topo.edge_faces_raw().iter().enumerate() {
         if !in_pair(f) || !in_pair(g) || labels[f as usize] == labels[g as usize] {
             continue;
         }
         length += edge_len(e);
         for x in [f, g] {
-            if dist.insert(x, 0.0).is_none() {
+            if dist[x as usize] == f64::INFINITY {
+                dist[x as usize] = 0.0;
+                reached.push(x);
                 heap.push(Queued(0.0, x));
             }
         }
@@ -229,24 +276,35 @@ fn refine_pair(
                 options.band
             }
     };
-    let mut band: BTreeSet<u32> = BTreeSet::new();
+    // `index` marks the band's faces while it grows (any value but `u32::MAX`), then holds
+    // their indices in the ascending band.
     while let Some(Queued(d, f)) = heap.pop() {
-        if d > dist[&f] || !band.insert(f) {
+        if d > dist[f as usize] || index[f as usize] != u32::MAX {
             continue;
         }
+        index[f as usize] = 0;
+        band.push(f);
         for g in topo.face_neighbors(FaceId(f)) {
             if !in_pair(g.0) {
                 continue;
             }
             let nd = d + (centroids[f as usize] - centroids[g.to_usize()]).length();
-            if nd <= width(g.to_usize()) && dist.get(&g.0).is_none_or(|&od| nd < od) {
-                dist.insert(g.0, nd);
+            // `nd` is finite here, so `nd < INFINITY` stands for "not reached yet".
+            if nd <= width(g.to_usize()) && nd < dist[g.to_usize()] {
+                if dist[g.to_usize()] == f64::INFINITY {
+                    reached.push(g.0);
+                }
+                dist[g.to_usize()] = nd;
                 heap.push(Queued(nd, g.0));
             }
         }
     }
-    let band: Vec<u32> = band.into_iter().collect();
-    let index: BTreeMap<u32, usize> = band.iter().enumerate().map(|(i, &f)| (f, i)).collect();
+    band.sort_unstable();
+    for (i, &f) in band.iter().enumerate() {
+        index[f as usize] = i as u32;
+    }
+    let band: &[u32] = band;
+    let index: &[u32] = index;
     // Edge angles: d = eta (1 - cos) per dual edge touching the band.
     let angular = |f: u32, g: u32| {
         let (nf, ng) = (normals[f as usize], normals[g as usize]);
@@ -266,14 +324,14 @@ fn refine_pair(
             }
             let e = topo.face_edges(FaceId(f))[k].to_usize();
             let (len, d) = (edge_len(e), angular(f, g.0));
-            match index.get(&g.0) {
-                Some(&j) if i < j => arcs.push((i, j, len, d)),
-                Some(_) => {}
-                None if labels[g.to_usize()] == l => {
+            match index[g.to_usize()] {
+                j if j != u32::MAX && i < j as usize => arcs.push((i, j as usize, len, d)),
+                j if j != u32::MAX => {}
+                _ if labels[g.to_usize()] == l => {
                     to_source = true;
                     arcs.push((source, i, len, d));
                 }
-                None => {
+                _ => {
                     to_sink = true;
                     arcs.push((i, sink, len, d));
                 }
@@ -365,20 +423,25 @@ fn smoothed_normals(mesh: &TriMesh, topo: &Topology, smoothing: f64) -> Vec<mesh
     }
     let (off, nbr, _) = topo.vertex_graph();
     let mut next = pos.clone();
+    // Each vertex's new position depends on the old ones only: the vertices are updated in
+    // parallel, each by the same sums as alone.
     for _ in 0..passes {
         for factor in [LAMBDA, MU] {
-            for (u, out) in next.iter_mut().enumerate() {
-                let ring = &nbr[off[u] as usize..off[u + 1] as usize];
-                *out = if ring.is_empty() {
-                    pos[u]
-                } else {
-                    let mean = ring
-                        .iter()
-                        .fold(mesh_core::DVec3::ZERO, |a, &w| a + pos[w as usize])
-                        / ring.len() as f64;
-                    pos[u] + factor * (mean - pos[u])
-                };
-            }
+            next.par_iter_mut()
+                .enumerate()
+                .with_min_len(4096)
+                .for_each(|(u, out)| {
+                    let ring = &nbr[off[u] as usize..off[u + 1] as usize];
+                    *out = if ring.is_empty() {
+                        pos[u]
+                    } else {
+                        let mean = ring
+                            .iter()
+                            .fold(mesh_core::DVec3::ZERO, |a, &w| a + pos[w as usize])
+                            / ring.len() as f64;
+                        pos[u] + factor * (mean - pos[u])
+                    };
+                });
             std::mem::swap(&mut pos, &mut next);
         }
     }
