@@ -49,7 +49,7 @@
 //! each vertex, and the virtual triangles) is computed once by [`FmmSolver::new`] and stored
 //! per vertex (24 bytes per face corner, `f32`), so that the loop reads memory sequentially.
 //! The solver numbers the vertices internally along a Morton curve of their positions
-//! (`order.rs`), so that the rows and distances of vertices frozen one after the other are
+//! ([`mesh_core::order`]), so that the rows and distances of vertices frozen one after the other are
 //! near each other in memory whatever the order of the mesh file; sources, targets and the
 //! output are translated, and ties still go to the smaller id of the input mesh. Frozen
 //! vertices are marked by the sign bit of their distance. A query allocates its working
@@ -61,7 +61,7 @@ use rayon::prelude::*;
 
 use crate::error::GeodesicError;
 use crate::heap::IndexedHeap;
-use crate::order::morton_order;
+use mesh_core::order::morton_order;
 
 /// Maximum number of faces unfolded when looking for the virtual vertex of an obtuse corner.
 pub const MAX_UNFOLD: usize = 16;
@@ -291,7 +291,7 @@ struct Virt {
 #[derive(Clone, Debug)]
 pub struct FmmSolver<'a> {
     mesh: &'a TriMesh,
-    /// The internal vertex order ([`crate::order`]): every array below is indexed by the
+    /// The internal vertex order ([`mesh_core::order`]): every array below is indexed by the
     /// internal id and holds internal ids.
     old_of_new: Vec<u32>,
     new_of_old: Vec<u32>,

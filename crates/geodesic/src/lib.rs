@@ -97,7 +97,6 @@ mod dijkstra;
 mod error;
 pub mod fmm;
 mod heap;
-mod order;
 mod path;
 
 pub use dijkstra::{DijkstraSolver, dijkstra};

@@ -67,6 +67,7 @@ pub mod ids;
 pub mod io;
 pub mod labels;
 pub mod mesh;
+pub mod order;
 pub mod palette;
 pub mod seg;
 pub mod sheets;

@@ -421,33 +421,53 @@ fn smoothed_normals(mesh: &TriMesh, topo: &Topology, smoothing: f64) -> Vec<mesh
     if passes == 0 {
         return mesh.face_normals();
     }
+    // The passes run on the vertices renumbered along a Morton curve (each ring read in its
+    // own order, so every sum is the one of the mesh's own numbering), which keeps the
+    // neighbours' positions in cache; each vertex's new position depends on the old ones
+    // only, so the vertices are updated in parallel.
     let (off, nbr, _) = topo.vertex_graph();
-    let mut next = pos.clone();
-    // Each vertex's new position depends on the old ones only: the vertices are updated in
-    // parallel, each by the same sums as alone.
+    let (old_of_new, new_of_old) = mesh_core::order::morton_order(&pos);
+    let mut ring_off: Vec<u32> = Vec::with_capacity(pos.len() + 1);
+    let mut ring: Vec<u32> = Vec::with_capacity(nbr.len());
+    ring_off.push(0);
+    for &u in &old_of_new {
+        let r = &nbr[off[u as usize] as usize..off[u as usize + 1] as usize];
+        ring.extend(r.iter().map(|&w| new_of_old[w as usize]));
+        ring_off.push(ring.len() as u32);
+    }
+    let mut cur: Vec<mesh_core::DVec3> = old_of_new.iter().map(|&u| pos[u as usize]).collect();
+    let mut next = cur.clone();
     for _ in 0..passes {
         for factor in [LAMBDA, MU] {
             next.par_iter_mut()
                 .enumerate()
                 .with_min_len(4096)
                 .for_each(|(u, out)| {
-                    let ring = &nbr[off[u] as usize..off[u + 1] as usize];
+                    let ring = &ring[ring_off[u] as usize..ring_off[u + 1] as usize];
                     *out = if ring.is_empty() {
-                        pos[u]
+                        cur[u]
                     } else {
                         let mean = ring
                             .iter()
-                            .fold(mesh_core::DVec3::ZERO, |a, &w| a + pos[w as usize])
+                            .fold(mesh_core::DVec3::ZERO, |a, &w| a + cur[w as usize])
                             / ring.len() as f64;
-                        pos[u] + factor * (mean - pos[u])
+                        cur[u] + factor * (mean - cur[u])
                     };
                 });
-            std::mem::swap(&mut pos, &mut next);
+            std::mem::swap(&mut cur, &mut next);
         }
+    }
+    drop(next);
+    for (&u, p) in old_of_new.iter().zip(&cur) {
+        pos[u as usize] = *p;
     }
     let mut smooth = mesh.clone();
     smooth.positions_mut().copy_from_slice(&pos);
-    smooth.face_normals()
+    (0..smooth.num_faces())
+        .into_par_iter()
+        .with_min_len(4096)
+        .map(|f| smooth.face_normal(FaceId::new(f)))
+        .collect()
 }
 
 #[cfg(test)]

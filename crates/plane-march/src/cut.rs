@@ -32,26 +32,7 @@ pub struct Part {
 
 /// Marks the faces reachable from `seeds` by shared edges without entering a `blocked` face.
 pub fn flood(topo: &Topology, seeds: &[FaceId], blocked: &[bool]) -> Vec<bool> {
-    let nf = topo.num_faces();
-    let mut seen = vec![false; nf];
-    let mut stack: Vec<u32> = Vec::new();
-    for &s in seeds {
-        let i = s.to_usize();
-        if i < nf && !blocked[i] && !seen[i] {
-            seen[i] = true;
-            stack.push(s.0);
-        }
-    }
-    let nbr = topo.face_neighbors_raw();
-    while let Some(f) = stack.pop() {
-        for &g in &nbr[f as usize] {
-            if g != u32::MAX && !blocked[g as usize] && !seen[g as usize] {
-                seen[g as usize] = true;
-                stack.push(g);
-            }
-        }
-    }
-    seen
+    flood_with(topo, seeds, |f| blocked[f]).0
 }
 
 /// Area of the part of triangle `tri` on the negative side of `plane`.
@@ -87,11 +68,14 @@ pub fn negative_area(tri: [DVec3; 3], plane: &Plane) -> f64 {
 /// (every face around `seed` is crossed) or the whole rest of the mesh (the cuts do not
 /// separate `seed`); callers decide what to keep.
 pub fn cut_part(mesh: &TriMesh, topo: &Topology, seed: VertexId, cuts: &[Cut<'_>]) -> Part {
+    const FREE: u8 = 0;
+    const CROSSED: u8 = 1;
+    const DECIDED: u8 = 2;
     let nf = mesh.num_faces();
-    let mut blocked = vec![false; nf];
+    let mut crossed = vec![FREE; nf];
     for c in cuts {
         for f in &c.section.faces {
-            blocked[f.to_usize()] = true;
+            crossed[f.to_usize()] = CROSSED;
         }
     }
     let seeds: Vec<FaceId> = if seed.to_usize() < mesh.num_vertices() {
@@ -99,16 +83,15 @@ pub fn cut_part(mesh: &TriMesh, topo: &Topology, seed: VertexId, cuts: &[Cut<'_>
     } else {
         Vec::new()
     };
-    let mut mask = flood(topo, &seeds, &blocked);
-    let mut decided = vec![false; nf];
-    if mask.iter().any(|&m| m) {
+    let (mut mask, reached) = flood_with(topo, &seeds, |f| crossed[f] != FREE);
+    if reached > 0 {
         for c in cuts {
             for &f in &c.section.faces {
                 let i = f.to_usize();
-                if decided[i] {
+                if crossed[i] == DECIDED {
                     continue;
                 }
-                decided[i] = true;
+                crossed[i] = DECIDED;
                 let tri = mesh.triangle(f);
                 let total = mesh.face_area(f);
                 if negative_area(tri, &c.plane) > 0.5 * total {
@@ -117,9 +100,64 @@ pub fn cut_part(mesh: &TriMesh, topo: &Topology, seed: VertexId, cuts: &[Cut<'_>
             }
         }
     }
-    let faces: Vec<FaceId> = (0..nf).filter(|&f| mask[f]).map(FaceId::new).collect();
+    let faces = marked(&mask);
     let area = faces.iter().map(|&f| mesh.face_area(f)).sum();
     Part { mask, faces, area }
+}
+
+/// [`flood`] with the blocked faces given by a predicate; also returns how many faces it
+/// reached.
+fn flood_with(
+    topo: &Topology,
+    seeds: &[FaceId],
+    blocked: impl Fn(usize) -> bool,
+) -> (Vec<bool>, usize) {
+    let nf = topo.num_faces();
+    let mut seen = vec![false; nf];
+    let mut stack: Vec<u32> = Vec::new();
+    let mut reached = 0;
+    for &s in seeds {
+        let i = s.to_usize();
+        if i < nf && !blocked(i) && !seen[i] {
+            seen[i] = true;
+            reached += 1;
+            stack.push(s.0);
+        }
+    }
+    let nbr = topo.face_neighbors_raw();
+    while let Some(f) = stack.pop() {
+        for &g in &nbr[f as usize] {
+            if g != u32::MAX && !blocked(g as usize) && !seen[g as usize] {
+                seen[g as usize] = true;
+                reached += 1;
+                stack.push(g);
+            }
+        }
+    }
+    (seen, reached)
+}
+
+/// The faces marked in `mask`, ascending. Runs of eight unmarked faces are skipped at once.
+fn marked(mask: &[bool]) -> Vec<FaceId> {
+    let mut faces = Vec::new();
+    let mut chunks = mask.chunks_exact(8);
+    let mut base = 0;
+    for chunk in &mut chunks {
+        if chunk.iter().any(|&m| m) {
+            for (k, &m) in chunk.iter().enumerate() {
+                if m {
+                    faces.push(FaceId::new(base + k));
+                }
+            }
+        }
+        base += 8;
+    }
+    for (k, &m) in chunks.remainder().iter().enumerate() {
+        if m {
+            faces.push(FaceId::new(base + k));
+        }
+    }
+    faces
 }
 
 #[cfg(test)]

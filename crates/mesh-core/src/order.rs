@@ -1,12 +1,13 @@
-//! The solvers' internal vertex order: vertices sorted along a Morton (Z-order) curve of their
+//! A vertex order for memory locality: vertices sorted along a Morton (Z-order) curve of their
 //! positions, so that vertices near each other on the surface are near each other in memory.
 //!
-//! A marching front freezes vertices that are close in space one after the other; in this
-//! order their per-vertex rows and distances share cache lines, whatever order the mesh file
-//! lists them in. The solvers translate ids at their borders (sources in, distances out), and
-//! break ties between equal distances by the original id, so results do not depend on it.
+//! Loops that visit vertices one after the other and read their neighbours' rows (a fast
+//! marching front, which freezes vertices close in space one after the other; a smoothing
+//! pass over the vertex graph) then share cache lines whatever order the mesh file lists the
+//! vertices in. Their users translate ids at their borders, so their results do not depend
+//! on it (`geodesic`'s fast marching breaks ties by the original id).
 
-use mesh_core::DVec3;
+use glam::DVec3;
 
 /// Spreads the low 21 bits of `x` to every third bit.
 fn spread(x: u64) -> u64 {
@@ -21,7 +22,7 @@ fn spread(x: u64) -> u64 {
 
 /// The vertex permutation: `(old_of_new, new_of_old)`. Ties (equal codes) keep the original
 /// order, so the permutation is a function of the positions alone.
-pub(crate) fn morton_order(pos: &[DVec3]) -> (Vec<u32>, Vec<u32>) {
+pub fn morton_order(pos: &[DVec3]) -> (Vec<u32>, Vec<u32>) {
     let n = pos.len();
     let (mut lo, mut hi) = (DVec3::splat(f64::INFINITY), DVec3::splat(f64::NEG_INFINITY));
     for p in pos.iter().filter(|p| p.is_finite()) {
