@@ -209,23 +209,6 @@ pub fn merge_crumbs(
     for &c in comp {
         object_faces[c as usize] += 1;
     }
-    // Faces of every edge (all of them, also beyond two at a non-manifold edge).
-    let mut edge_faces: Vec<Vec<u32>> = vec![Vec::new(); topo.num_edges()];
-    for (f, es) in topo.face_edges_raw().iter().enumerate() {
-        for &e in es {
-            let list = &mut edge_faces[e as usize];
-            if list.last() != Some(&(f as u32)) {
-                list.push(f as u32);
-            }
-        }
-    }
-    let face_area = mesh.face_areas();
-    let normals = mesh.face_normals();
-    let edge_len: Vec<f64> = topo
-        .edges()
-        .iter()
-        .map(|&[a, b]| mesh.positions()[a as usize].distance(mesh.positions()[b as usize]))
-        .collect();
     // Segments' faces, keyed (object, label).
     let mut segments: BTreeMap<(u32, u32), Vec<u32>> = BTreeMap::new();
     for (f, (&c, &l)) in comp.iter().zip(labels.iter()).enumerate() {
@@ -243,6 +226,17 @@ pub fn merge_crumbs(
         .map(|(&(c, l), s)| (s.len(), l, c))
         .collect();
     order.sort_unstable();
+    if order.is_empty() {
+        return 0;
+    }
+    let (edge_off, edge_faces) = faces_of_edges(topo);
+    let face_area = mesh.face_areas();
+    let normals = mesh.face_normals();
+    let edge_len: Vec<f64> = topo
+        .edges()
+        .iter()
+        .map(|&[a, b]| mesh.positions()[a as usize].distance(mesh.positions()[b as usize]))
+        .collect();
     let mut merged = 0;
     for (_, l, c) in order {
         // Measured now: it may have grown by absorbing crumbs, or have been absorbed.
@@ -259,7 +253,8 @@ pub fn merge_crumbs(
         let mut open = 0.0;
         for &f in &members {
             for &e in &topo.face_edges_raw()[f as usize] {
-                let faces = &edge_faces[e as usize];
+                let faces =
+                    &edge_faces[edge_off[e as usize] as usize..edge_off[e as usize + 1] as usize];
                 if faces.len() == 1 {
                     open += edge_len[e as usize];
                 }
@@ -294,6 +289,37 @@ pub fn merge_crumbs(
         merged += 1;
     }
     merged
+}
+
+/// The faces of every edge (all of them, also beyond two at a non-manifold edge), ascending,
+/// as offsets (one more than there are edges) into one list.
+fn faces_of_edges(topo: &Topology) -> (Vec<u32>, Vec<u32>) {
+    let ne = topo.num_edges();
+    // A face that lists an edge twice (a degenerate face) counts once.
+    let each = |visit: &mut dyn FnMut(usize, u32)| {
+        let mut last = vec![u32::MAX; ne];
+        for (f, es) in topo.face_edges_raw().iter().enumerate() {
+            for &e in es {
+                let e = e as usize;
+                if last[e] != f as u32 {
+                    last[e] = f as u32;
+                    visit(e, f as u32);
+                }
+            }
+        }
+    };
+    let mut off = vec![0u32; ne + 1];
+    each(&mut |e, _| off[e + 1] += 1);
+    for e in 0..ne {
+        off[e + 1] += off[e];
+    }
+    let mut fill = off.clone();
+    let mut faces = vec![0u32; off[ne] as usize];
+    each(&mut |e, f| {
+        faces[fill[e] as usize] = f;
+        fill[e] += 1;
+    });
+    (off, faces)
 }
 
 /// Renumbers labels to `0..n` keeping their order (labels that no face has any more are
