@@ -113,6 +113,10 @@ impl Default for CrumbOptions {
 /// Faces that repeat an earlier face's three vertices (in any order and orientation), each
 /// with its twin: the first face (lowest index) with those vertices. In face order.
 /// Deterministic (sorts, does not hash).
+///
+/// The faces are bucketed by their smallest vertex (a counting sort, faces ascending within
+/// a bucket); only the faces of one bucket can repeat each other, and a bucket is sorted by
+/// the two other vertices.
 pub fn duplicate_faces(mesh: &TriMesh) -> Vec<(FaceId, FaceId)> {
     let key = |f: &[u32; 3]| {
         let mut k = *f;
@@ -120,22 +124,54 @@ pub fn duplicate_faces(mesh: &TriMesh) -> Vec<(FaceId, FaceId)> {
         k
     };
     let faces = mesh.faces();
-    let mut order: Vec<u32> = (0..faces.len() as u32).collect();
-    order.sort_unstable_by_key(|&f| (key(&faces[f as usize]), f));
+    let (order, start) = faces_by_min_vertex(faces, mesh.num_vertices());
     let mut out = Vec::new();
-    let mut i = 0;
-    while i < order.len() {
-        let twin = order[i];
-        let k = key(&faces[twin as usize]);
-        let mut j = i + 1;
-        while j < order.len() && key(&faces[order[j] as usize]) == k {
-            out.push((FaceId(order[j]), FaceId(twin)));
-            j += 1;
+    let mut bucket: Vec<([u32; 2], u32)> = Vec::new();
+    for b in start.windows(2) {
+        let (lo, hi) = (b[0] as usize, b[1] as usize);
+        if hi - lo < 2 {
+            continue;
         }
-        i = j;
+        bucket.clear();
+        bucket.extend(order[lo..hi].iter().map(|&f| {
+            let k = key(&faces[f as usize]);
+            ([k[1], k[2]], f)
+        }));
+        bucket.sort_unstable();
+        let mut i = 0;
+        while i < bucket.len() {
+            let (k, twin) = bucket[i];
+            let mut j = i + 1;
+            while j < bucket.len() && bucket[j].0 == k {
+                out.push((FaceId(bucket[j].1), FaceId(twin)));
+                j += 1;
+            }
+            i = j;
+        }
     }
     out.sort_unstable();
     out
+}
+
+/// The faces in ascending order of their smallest vertex, faces ascending among equals (a
+/// counting sort), and the start of each vertex's run (`num_vertices + 1` offsets).
+fn faces_by_min_vertex(faces: &[[u32; 3]], num_vertices: usize) -> (Vec<u32>, Vec<u32>) {
+    let min = |f: &[u32; 3]| f[0].min(f[1]).min(f[2]) as usize;
+    let mut start = vec![0u32; num_vertices + 1];
+    for f in faces {
+        start[min(f) + 1] += 1;
+    }
+    for v in 0..num_vertices {
+        start[v + 1] += start[v];
+    }
+    let mut fill = start.clone();
+    let mut order = vec![0u32; faces.len()];
+    for (i, f) in faces.iter().enumerate() {
+        let slot = &mut fill[min(f)];
+        order[*slot as usize] = i as u32;
+        *slot += 1;
+    }
+    (order, start)
 }
 
 /// Gives each duplicate face (from [`duplicate_faces`]) its twin's label; returns how many
@@ -173,23 +209,6 @@ pub fn merge_crumbs(
     for &c in comp {
         object_faces[c as usize] += 1;
     }
-    // Faces of every edge (all of them, also beyond two at a non-manifold edge).
-    let mut edge_faces: Vec<Vec<u32>> = vec![Vec::new(); topo.num_edges()];
-    for (f, es) in topo.face_edges_raw().iter().enumerate() {
-        for &e in es {
-            let list = &mut edge_faces[e as usize];
-            if list.last() != Some(&(f as u32)) {
-                list.push(f as u32);
-            }
-        }
-    }
-    let face_area = mesh.face_areas();
-    let normals = mesh.face_normals();
-    let edge_len: Vec<f64> = topo
-        .edges()
-        .iter()
-        .map(|&[a, b]| mesh.positions()[a as usize].distance(mesh.positions()[b as usize]))
-        .collect();
     // Segments' faces, keyed (object, label).
     let mut segments: BTreeMap<(u32, u32), Vec<u32>> = BTreeMap::new();
     for (f, (&c, &l)) in comp.iter().zip(labels.iter()).enumerate() {
@@ -207,6 +226,17 @@ pub fn merge_crumbs(
         .map(|(&(c, l), s)| (s.len(), l, c))
         .collect();
     order.sort_unstable();
+    if order.is_empty() {
+        return 0;
+    }
+    let (edge_off, edge_faces) = faces_of_edges(topo);
+    let face_area = mesh.face_areas();
+    let normals = mesh.face_normals();
+    let edge_len: Vec<f64> = topo
+        .edges()
+        .iter()
+        .map(|&[a, b]| mesh.positions()[a as usize].distance(mesh.positions()[b as usize]))
+        .collect();
     let mut merged = 0;
     for (_, l, c) in order {
         // Measured now: it may have grown by absorbing crumbs, or have been absorbed.
@@ -223,7 +253,8 @@ pub fn merge_crumbs(
         let mut open = 0.0;
         for &f in &members {
             for &e in &topo.face_edges_raw()[f as usize] {
-                let faces = &edge_faces[e as usize];
+                let faces =
+                    &edge_faces[edge_off[e as usize] as usize..edge_off[e as usize + 1] as usize];
                 if faces.len() == 1 {
                     open += edge_len[e as usize];
                 }
@@ -258,6 +289,37 @@ pub fn merge_crumbs(
         merged += 1;
     }
     merged
+}
+
+/// The faces of every edge (all of them, also beyond two at a non-manifold edge), ascending,
+/// as offsets (one more than there are edges) into one list.
+fn faces_of_edges(topo: &Topology) -> (Vec<u32>, Vec<u32>) {
+    let ne = topo.num_edges();
+    // A face that lists an edge twice (a degenerate face) counts once.
+    let each = |visit: &mut dyn FnMut(usize, u32)| {
+        let mut last = vec![u32::MAX; ne];
+        for (f, es) in topo.face_edges_raw().iter().enumerate() {
+            for &e in es {
+                let e = e as usize;
+                if last[e] != f as u32 {
+                    last[e] = f as u32;
+                    visit(e, f as u32);
+                }
+            }
+        }
+    };
+    let mut off = vec![0u32; ne + 1];
+    each(&mut |e, _| off[e + 1] += 1);
+    for e in 0..ne {
+        off[e + 1] += off[e];
+    }
+    let mut fill = off.clone();
+    let mut faces = vec![0u32; off[ne] as usize];
+    each(&mut |e, f| {
+        faces[fill[e] as usize] = f;
+        fill[e] += 1;
+    });
+    (off, faces)
 }
 
 /// Renumbers labels to `0..n` keeping their order (labels that no face has any more are
