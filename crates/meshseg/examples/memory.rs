@@ -104,15 +104,16 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let solver = stage(&mut rows, "fmm solver", || {
         meshseg::geodesic::FmmSolver::new(&mesh, &topo)
     });
+    // In the order `meshseg::segment` runs them: the handles, then the marches.
+    let mut handles = stage(&mut rows, "handles", || {
+        meshseg::segment::find_handles(&mesh, &topo, &solver, &params)
+    });
     let mut results = stage(&mut rows, "marches (all features)", || {
         (0..features.features.len())
             .map(|i| {
                 meshseg::segment::march_feature_with(&mesh, &topo, &solver, &features, i, &params)
             })
             .collect::<Vec<_>>()
-    });
-    let mut handles = stage(&mut rows, "handles", || {
-        meshseg::segment::find_handles(&mesh, &topo, &solver, &params)
     });
     drop(solver);
     breakdown(&results, nf);

@@ -205,11 +205,13 @@ pub fn segment_with_global(
         return crate::wild::segment_sheets(mesh, topo, &sheets, Some(features), params);
     }
     let solver = geodesic::FmmSolver::new(mesh, topo);
+    // The handles before the marches: the two are independent, and the handle search's
+    // scratch then comes and goes before the marches' results are held (the lower peak).
+    let mut handles = find_handles(mesh, topo, &solver, params);
     let mut results: Vec<FeatureResult> = (0..features.len())
         .into_par_iter()
         .map(|i| march_feature_with(mesh, topo, &solver, global, i, params))
         .collect();
-    let mut handles = find_handles(mesh, topo, &solver, params);
     drop(solver);
     let (labels, num_labels, creases) =
         assign_labels(mesh, topo, &mut results, &mut handles, params);
