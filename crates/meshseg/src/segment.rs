@@ -3,16 +3,19 @@
 //! 1. [`topology`]: the mesh's connectivity (non-manifold edges accepted). A mesh with
 //!    duplicate faces or non-manifold edges is segmented on its manifold sheets instead, the
 //!    duplicates dropped (`crate::wild`, [`mesh_core::sheets`]).
-//! 2. Feature points (§3.1): [`mds_features::feature_points`].
+//! 2. Feature points (§3.1): [`mds_features::feature_points`] (on a proxy for a large mesh,
+//!    [`crate::proxy`]). On the full mesh this stage is mostly serial, so the marches'
+//!    fast-marching solver is built beside it.
 //! 3. Per feature point, in parallel ([`march_feature`]): a geodesic distance field from it
 //!    ([`geodesic::FmmSolver`]) and paths to the other feature points of its component; the
 //!    target among them by §3.2 ([`plane_march::choose_target`]); the march, the boundary
 //!    and the cut, repeated for ring-like parts (§3.3–3.6,
 //!    [`ring_parts::extract_part_in_field`]); and the outer parts further along the same
-//!    march ([`plane_march::outer_parts`]). Beside them, with [`Params::handles`], the
+//!    march ([`plane_march::outer_parts`]). Before them, with [`Params::handles`], the
 //!    handles found from the topology ([`ring_parts::handles::find_handles`]), each cut at
-//!    both ends by the §3.6 loop without a feature point. **New kinds of parts are found
-//!    here.**
+//!    both ends by the §3.6 loop without a feature point (independent of the marches; first,
+//!    so that the search's scratch is freed before the marches' results are held). **New
+//!    kinds of parts are found here.**
 //! 4. Labels ([`assign_labels`], [`part_labels::assign_labels`]): the parts are merged into
 //!    one label per face by the label rules, with the pieces closed loops of concave creases
 //!    cut off ([`part_labels::creases`], [`part_labels::LabelOptions::creases`]) laid beside
@@ -89,8 +92,21 @@ pub fn segment(mesh: &TriMesh, params: &Params) -> Result<Segmentation, SegmentE
     if let Some(sheets) = mesh_core::sheets::split(mesh) {
         return crate::wild::segment_sheets(mesh, &topo, &sheets, None, params);
     }
-    let global = global_stages(mesh, &topo, params)?;
-    segment_with_global(mesh, &topo, &global, params)
+    // The feature stage on the full mesh is mostly serial (farthest-point sampling): the
+    // fast-marching solver of the marches is built beside it. Not beside a proxy's (a large
+    // mesh), where the two at once would raise the peak memory by a quarter.
+    let proxied = params.proxy.is_some_and(|p| p.applies(mesh.num_faces()));
+    let (global, solver) = if proxied {
+        let global = global_stages(mesh, &topo, params)?;
+        (global, geodesic::FmmSolver::new(mesh, &topo))
+    } else {
+        let (global, solver) = rayon::join(
+            || global_stages(mesh, &topo, params),
+            || geodesic::FmmSolver::new(mesh, &topo),
+        );
+        (global?, solver)
+    };
+    marches_and_labels(mesh, &topo, &global, solver, params)
 }
 
 /// The results of the resolution-independent stages: the feature points (§3.1) and, when
@@ -205,6 +221,19 @@ pub fn segment_with_global(
         return crate::wild::segment_sheets(mesh, topo, &sheets, Some(features), params);
     }
     let solver = geodesic::FmmSolver::new(mesh, topo);
+    marches_and_labels(mesh, topo, global, solver, params)
+}
+
+/// [`segment_with_global`]'s steps after its checks, on a mesh of manifold sheets, with the
+/// fast-marching solver of `mesh` (dropped once the marches are done).
+fn marches_and_labels(
+    mesh: &TriMesh,
+    topo: &Topology,
+    global: &GlobalStages,
+    solver: geodesic::FmmSolver<'_>,
+    params: &Params,
+) -> Result<Segmentation, SegmentError> {
+    let features = global.features.as_slice();
     // The handles before the marches: the two are independent, and the handle search's
     // scratch then comes and goes before the marches' results are held (the lower peak).
     let mut handles = find_handles(mesh, topo, &solver, params);
