@@ -359,14 +359,7 @@ impl<'a> FmmSolver<'a> {
                     for k in 0..3 {
                         let (c, a, b) = (tri[k], tri[(k + 1) % 3], tri[(k + 2) % 3]);
                         rec.len[k] = (pos[a as usize] - pos[c as usize]).length() as f32;
-                        let ea = pos[a as usize] - pos[c as usize];
-                        let eb = pos[b as usize] - pos[c as usize];
-                        let la = ea.length();
-                        let lb = eb.length();
-                        let cos = ea.dot(eb) / (la * lb);
-                        let sin = (1.0 - cos * cos).max(0.0).sqrt();
-                        let a2 = [la, 0.0];
-                        let b2 = [lb * cos, lb * sin];
+                        let (a2, b2, cos, _) = corner_2d(pos, c, a, b);
                         let Some(fr) = frame_2d(a2, b2).filter(|_| c != a && c != b && a != b)
                         else {
                             rec.skip |= 1 << k;
@@ -845,6 +838,20 @@ fn two_point(ta: f64, tb: f64, lca: f64, lcb: f64, lab: f64, area2: f64, planar:
     }
 }
 
+/// The triangle `c, a, b` laid flat with `c` at the origin, `a` on the positive x axis and `b`
+/// in the upper half plane: the 2D positions of `a` and `b`, and the cosine and sine of the
+/// angle at `c`.
+fn corner_2d(pos: &[DVec3], c: u32, a: u32, b: u32) -> ([f64; 2], [f64; 2], f64, f64) {
+    let pc = pos[c as usize];
+    let ea = pos[a as usize] - pc;
+    let eb = pos[b as usize] - pc;
+    let la = ea.length();
+    let lb = eb.length();
+    let cos = ea.dot(eb) / (la * lb);
+    let sin = (1.0 - cos * cos).max(0.0).sqrt();
+    ([la, 0.0], [lb * cos, lb * sin], cos, sin)
+}
+
 /// Finds the virtual vertex of the obtuse corner `k` of face `f` by unfolding the faces across
 /// its opposite edge (Kimmel & Sethian's splitting section). Returns the vertex and its
 /// position in the 2D frame with the corner at the origin and the corner's first edge
@@ -858,15 +865,7 @@ fn unfold(
 ) -> Option<(u32, [f64; 2])> {
     let tri = faces[f];
     let (c, a, b) = (tri[k], tri[(k + 1) % 3], tri[(k + 2) % 3]);
-    let pc = pos[c as usize];
-    let ea = pos[a as usize] - pc;
-    let eb = pos[b as usize] - pc;
-    let la = ea.length();
-    let lb = eb.length();
-    let cos = ea.dot(eb) / (la * lb);
-    let sin = (1.0 - cos * cos).max(0.0).sqrt();
-    let a2 = [la, 0.0];
-    let b2 = [lb * cos, lb * sin];
+    let (a2, b2, cos, sin) = corner_2d(pos, c, a, b);
     let dot = |x: [f64; 2], y: [f64; 2]| x[0] * y[0] + x[1] * y[1];
     let cross = |x: [f64; 2], y: [f64; 2]| x[0] * y[1] - x[1] * y[0];
     // Bisector of the section (between the perpendiculars to CA and CB).
