@@ -64,8 +64,8 @@ pub struct CreasePart {
 /// the lowest face).
 pub fn crease_parts(mesh: &TriMesh, topo: &Topology, options: &CreaseOptions) -> Vec<CreasePart> {
     let nf = mesh.num_faces();
-    // Normals and areas are computed where needed rather than kept for every face (on a
-    // mesh of a million faces the arrays would add 32 bytes a face to the labelling's peak).
+    let normals = mesh.face_normals();
+    let areas = mesh.face_areas();
     let cos_max = options.min_angle.to_radians().cos();
     let crease: Vec<bool> = topo
         .edge_faces_raw()
@@ -74,7 +74,7 @@ pub fn crease_parts(mesh: &TriMesh, topo: &Topology, options: &CreaseOptions) ->
             if g == u32::MAX {
                 return false;
             }
-            let (nf_, ng) = (mesh.face_normal(FaceId(f)), mesh.face_normal(FaceId(g)));
+            let (nf_, ng) = (normals[f as usize], normals[g as usize]);
             if nf_ == mesh_core::DVec3::ZERO || ng == mesh_core::DVec3::ZERO {
                 return false;
             }
@@ -98,7 +98,7 @@ pub fn crease_parts(mesh: &TriMesh, topo: &Topology, options: &CreaseOptions) ->
         let (mut faces, mut area) = (Vec::new(), 0.0);
         while let Some(f) = stack.pop() {
             faces.push(FaceId(f));
-            area += mesh.face_area(FaceId(f));
+            area += areas[f as usize];
             let fe = topo.face_edges_raw()[f as usize];
             for e in fe {
                 if crease[e as usize] {
@@ -117,7 +117,7 @@ pub fn crease_parts(mesh: &TriMesh, topo: &Topology, options: &CreaseOptions) ->
     }
     let mut comp_area = vec![0.0; topo.num_components()];
     for f in 0..nf {
-        comp_area[comp[f] as usize] += mesh.face_area(FaceId::new(f));
+        comp_area[comp[f] as usize] += areas[f];
     }
     // By component, largest first (ties: the lowest face), so a component's body leads.
     pieces.sort_by(|a, b| {
