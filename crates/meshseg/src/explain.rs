@@ -231,11 +231,8 @@ impl Explain {
             };
             for (round, pm) in ex.marches.iter().enumerate() {
                 let m = &pm.march;
-                // The cut actually made: the tilted one on the first round, if tilted.
                 let tilt = ex.tilt.as_ref().filter(|_| round == 0);
-                let bs = tilt
-                    .map(|t| &t.section)
-                    .or_else(|| m.boundary_sample().and_then(|s| s.section.as_ref()));
+                let bs = cut_section(ex, round);
                 paths.push(ExplainPath {
                     feature: r.feature,
                     vertex: seg.features[r.feature].vertex.0,
@@ -297,15 +294,8 @@ impl Explain {
                     .collect(),
                 contours: {
                     let ex = &h.handle.extraction;
-                    ex.marches
-                        .iter()
-                        .enumerate()
-                        .filter_map(|(round, m)| {
-                            let tilt = ex.tilt.as_ref().filter(|_| round == 0);
-                            tilt.map(|t| &t.section).or_else(|| {
-                                m.march.boundary_sample().and_then(|s| s.section.as_ref())
-                            })
-                        })
+                    (0..ex.marches.len())
+                        .filter_map(|round| cut_section(ex, round))
                         .map(|s| s.points.iter().map(|p| p.to_array()).collect())
                         .collect()
                 },
@@ -338,5 +328,17 @@ impl Explain {
             creases,
             labels_count: seg.num_labels,
         }
+    }
+}
+
+/// The section march `round` of `ex` actually cut along: the tilted cut on the first round
+/// when it was tilted, else the march's boundary section (`None` without a boundary).
+fn cut_section(ex: &ring_parts::Extraction, round: usize) -> Option<&plane_march::CrossSection> {
+    match &ex.tilt {
+        Some(t) if round == 0 => Some(&t.section),
+        _ => ex.marches[round]
+            .march
+            .boundary_sample()
+            .and_then(|s| s.section.as_ref()),
     }
 }
