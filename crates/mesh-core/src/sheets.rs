@@ -8,9 +8,12 @@
 //! **Sheets.** The remaining faces are joined across every edge with exactly two of them; an
 //! edge with three faces or more (non-manifold) joins none. A sheet is a connected component of
 //! that relation, so every edge of a sheet has one or two faces. Sheets are numbered in the
-//! order of their lowest face. A vertex at an end of a non-manifold edge is shared by the sheets
-//! that meet there; each sheet but the lowest gets a copy of it (appended after the mesh's own
-//! vertices, in the order of the vertex, then of the sheet), so the sheets touch nowhere there
+//! order of their lowest face. A vertex at an end of a non-manifold edge is shared by the fans
+//! that meet there (a fan: the vertex's faces joined across its manifold edges; usually each
+//! sheet meets it in one fan, but a sheet that comes back to the edge, such as a surface pinched
+//! along it, meets it in several); each fan but the lowest gets a copy of it (appended after
+//! the mesh's own vertices, in the order of the vertex, then of the fan's sheet and lowest
+//! face), so no edge of the split mesh has more than two faces, the sheets touch nowhere there
 //! and a walk on the surface (a geodesic, a cross-section) stays on its sheet. Vertices shared
 //! only at a corner (not on a non-manifold edge) are left as they are, as in [`crate::Topology`].
 //!
@@ -179,47 +182,90 @@ pub fn split(mesh: &TriMesh) -> Option<Sheets> {
         }
         sheet[f] = sheet[r];
     }
-    // Vertices at the ends of non-manifold edges: one copy per sheet but the lowest.
+    // Vertices at the ends of non-manifold edges: one copy per fan but the lowest (a fan: the
+    // vertex's faces joined across its manifold edges; normally one per sheet there).
     let mut on_edge = vec![false; mesh.num_vertices()];
     for e in &non_manifold {
         on_edge[e[0] as usize] = true;
         on_edge[e[1] as usize] = true;
     }
-    let mut uses: Vec<(u32, u32)> = Vec::new(); // (vertex, sheet)
+    let mut uses: Vec<(u32, u32)> = Vec::new(); // (vertex, face)
     for (f, t) in faces.iter().enumerate() {
         for &v in t {
             if on_edge[v as usize] {
-                uses.push((v, sheet[f]));
+                uses.push((v, f as u32));
             }
         }
     }
     uses.sort_unstable();
     uses.dedup();
+    // Whether the edge (v, w) has exactly two faces (`half` is sorted by edge, then face).
+    let manifold = |v: u32, w: u32| {
+        let e = [v.min(w), v.max(w)];
+        let lo = half.partition_point(|h| h.0 < e);
+        let hi = half.partition_point(|h| h.0 <= e);
+        hi - lo == 2
+    };
+    // For each use, its fan's key (sheet, lowest face of the fan), then one copy per key of a
+    // vertex but its first (in the order of the vertex, then of the key).
+    let mut fan_of: Vec<(u32, u32)> = vec![(0, 0); uses.len()];
+    let mut start = 0;
+    while start < uses.len() {
+        let v = uses[start].0;
+        let end = start + uses[start..].partition_point(|u| u.0 == v);
+        let local = &uses[start..end];
+        let mut root: Vec<usize> = (0..local.len()).collect();
+        fn top(root: &mut [usize], mut x: usize) -> usize {
+            while root[x] != x {
+                root[x] = root[root[x]];
+                x = root[x];
+            }
+            x
+        }
+        for i in 0..local.len() {
+            for j in i + 1..local.len() {
+                let (fi, fj) = (faces[local[i].1 as usize], faces[local[j].1 as usize]);
+                let joined = fi
+                    .iter()
+                    .any(|&w| w != v && fj.contains(&w) && manifold(v, w));
+                if joined {
+                    let (x, y) = (top(&mut root, i), top(&mut root, j));
+                    // Local indices follow the face order: the root is the fan's lowest face.
+                    root[x.max(y)] = x.min(y);
+                }
+            }
+        }
+        for i in 0..local.len() {
+            let r = top(&mut root, i);
+            fan_of[start + i] = (sheet[local[r].1 as usize], local[r].1);
+        }
+        start = end;
+    }
+    let mut keys: Vec<(u32, (u32, u32))> = uses
+        .iter()
+        .zip(&fan_of)
+        .map(|(&(v, _), &k)| (v, k))
+        .collect();
+    keys.sort_unstable();
+    keys.dedup();
     let mut positions = mesh.positions().to_vec();
     let mut vertex_origin: Vec<u32> = (0..mesh.num_vertices() as u32).collect();
-    let mut copy: Vec<((u32, u32), u32)> = Vec::new(); // ((vertex, sheet), new vertex)
-    for (k, &(v, s)) in uses.iter().enumerate() {
-        if k > 0 && uses[k - 1].0 == v {
-            copy.push(((v, s), positions.len() as u32));
+    let mut copy: Vec<((u32, (u32, u32)), u32)> = Vec::new(); // ((vertex, fan), new vertex)
+    for (k, &(v, fan)) in keys.iter().enumerate() {
+        if k > 0 && keys[k - 1].0 == v {
+            copy.push(((v, fan), positions.len() as u32));
             positions.push(mesh.positions()[v as usize]);
             vertex_origin.push(v);
         }
     }
-    let faces: Vec<[u32; 3]> = faces
-        .iter()
-        .zip(&sheet)
-        .map(|(t, &s)| {
-            t.map(|v| {
-                if on_edge[v as usize]
-                    && let Ok(k) = copy.binary_search_by_key(&(v, s), |c| c.0)
-                {
-                    copy[k].1
-                } else {
-                    v
-                }
-            })
-        })
-        .collect();
+    let mut faces = faces;
+    for (&(v, f), &fan) in uses.iter().zip(&fan_of) {
+        if let Ok(k) = copy.binary_search_by_key(&(v, fan), |c| c.0) {
+            for x in faces[f as usize].iter_mut().filter(|x| **x == v) {
+                *x = copy[k].1;
+            }
+        }
+    }
     let mesh = TriMesh::new(positions, faces).expect("the positions are the mesh's own");
     tracing::debug!(
         duplicates = duplicates.len(),
@@ -303,5 +349,54 @@ mod tests {
         assert_eq!(s.num_sheets, 1);
         assert_eq!(s.mesh.num_vertices(), d.num_vertices());
         assert_eq!(s.to_original(&[1, 2, 3, 4]), [1, 1, 2, 3, 4, 3]);
+    }
+
+    /// A flat grid of 3 x 8 vertices (two triangles a cell) with its inner edge (13, 14)
+    /// glued onto the inner edge (9, 10): four faces of one connected sheet meet on the edge
+    /// (9, 10), as where a simplifier pinches a surface. Vertices 13 and 14 are left unused.
+    fn pinched_grid() -> TriMesh {
+        let id = |r: u32, c: u32| match r * 8 + c {
+            13 => 9,
+            14 => 10,
+            v => v,
+        };
+        let mut p = Vec::new();
+        for r in 0..3 {
+            for c in 0..8 {
+                p.push([c as f64, r as f64, 0.0]);
+            }
+        }
+        let mut f = Vec::new();
+        for r in 0..2 {
+            for c in 0..7 {
+                let (a, b, cc, d) = (id(r, c), id(r, c + 1), id(r + 1, c + 1), id(r + 1, c));
+                f.push([a, b, cc]);
+                f.push([a, cc, d]);
+            }
+        }
+        TriMesh::from_arrays(&p, &f).unwrap()
+    }
+
+    #[test]
+    fn a_sheet_pinched_along_an_edge_is_cut_apart_there() {
+        let m = pinched_grid();
+        let on_rung = |mesh: &TriMesh| {
+            mesh.faces()
+                .iter()
+                .filter(|t| t.contains(&9) && t.contains(&10))
+                .count()
+        };
+        assert_eq!(on_rung(&m), 4);
+        let s = split(&m).expect("a non-manifold edge");
+        assert_eq!((s.num_sheets, s.non_manifold_edges), (1, 1));
+        // Each end of the rung gets one copy, for the second fan.
+        assert_eq!(s.mesh.num_vertices(), m.num_vertices() + 2);
+        assert_eq!(on_rung(&s.mesh), 2);
+        // Nothing left to split: segmenting the split mesh does not split it again.
+        assert!(split(&s.mesh).is_none());
+        assert_eq!(
+            s.to_original(&vec![3; s.mesh.num_faces()]).len(),
+            m.num_faces()
+        );
     }
 }

@@ -331,3 +331,31 @@ fn a_head_larger_than_the_body_is_still_a_part() {
         Some(meshseg::segment::Dropped::TooLarge)
     );
 }
+
+/// A surface pinched along an edge (four faces of one connected sheet on it, as a simplifier
+/// can leave): split once into a manifold mesh and segmented, where it used to split into the
+/// same mesh again and again until the stack overflowed.
+#[test]
+fn a_surface_pinched_along_an_edge_segments() {
+    // A flat grid of 3 x 8 vertices, its inner edge (13, 14) glued onto the inner edge (9, 10).
+    let id = |r: u32, c: u32| match r * 8 + c {
+        13 => 9,
+        14 => 10,
+        v => v,
+    };
+    let positions: Vec<[f64; 3]> = (0..24)
+        .map(|v| [(v % 8) as f64, (v / 8) as f64, 0.0])
+        .collect();
+    let mut faces = Vec::new();
+    for r in 0..2 {
+        for c in 0..7 {
+            let (a, b, cc, d) = (id(r, c), id(r, c + 1), id(r + 1, c + 1), id(r + 1, c));
+            faces.push([a, b, cc]);
+            faces.push([a, cc, d]);
+        }
+    }
+    let mesh = meshseg::mesh::TriMesh::from_arrays(&positions, &faces).unwrap();
+    let seg = meshseg::segment(&mesh, &meshseg::Params::DEFAULT).unwrap();
+    assert_eq!(seg.labels.len(), mesh.num_faces());
+    assert!(seg.labels.iter().all(|&l| l < seg.num_labels));
+}
