@@ -86,6 +86,9 @@ impl Sheets {
     }
 }
 
+/// A fan of faces around a vertex, by its sheet and its lowest face.
+type Fan = (u32, u32);
+
 fn find(parent: &mut [u32], mut x: u32) -> u32 {
     while parent[x as usize] != x {
         let p = parent[parent[x as usize] as usize];
@@ -208,7 +211,7 @@ pub fn split(mesh: &TriMesh) -> Option<Sheets> {
     };
     // For each use, its fan's key (sheet, lowest face of the fan), then one copy per key of a
     // vertex but its first (in the order of the vertex, then of the key).
-    let mut fan_of: Vec<(u32, u32)> = vec![(0, 0); uses.len()];
+    let mut fan_of: Vec<Fan> = vec![(0, 0); uses.len()];
     let mut start = 0;
     while start < uses.len() {
         let v = uses[start].0;
@@ -241,7 +244,7 @@ pub fn split(mesh: &TriMesh) -> Option<Sheets> {
         }
         start = end;
     }
-    let mut keys: Vec<(u32, (u32, u32))> = uses
+    let mut keys: Vec<(u32, Fan)> = uses
         .iter()
         .zip(&fan_of)
         .map(|(&(v, _), &k)| (v, k))
@@ -250,7 +253,7 @@ pub fn split(mesh: &TriMesh) -> Option<Sheets> {
     keys.dedup();
     let mut positions = mesh.positions().to_vec();
     let mut vertex_origin: Vec<u32> = (0..mesh.num_vertices() as u32).collect();
-    let mut copy: Vec<((u32, (u32, u32)), u32)> = Vec::new(); // ((vertex, fan), new vertex)
+    let mut copy: Vec<((u32, Fan), u32)> = Vec::new(); // ((vertex, fan), new vertex)
     for (k, &(v, fan)) in keys.iter().enumerate() {
         if k > 0 && keys[k - 1].0 == v {
             copy.push(((v, fan), positions.len() as u32));
