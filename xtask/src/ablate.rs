@@ -128,7 +128,7 @@ pub fn run(args: Args) -> Result<()> {
             eprintln!("ablate: the paper preset, for the results page");
         }
         let pb = bench_psb::progress_bar(args.quiet);
-        let paper = method::run_preset(&data, &models, method::Preset::Paper, &[], &pb)?;
+        let paper = method::run_preset(&data, &models, method::Preset::Paper, &[], None, &pb)?;
         pb.finish_and_clear();
         let page = results_page(&Measured {
             date,
@@ -187,7 +187,7 @@ pub fn ablate(
         }
         let pb = bench_psb::progress_bar(quiet);
         let off: Vec<Extension> = without.into_iter().collect();
-        let r = method::run_preset(data, models, method::Preset::Default, &off, &pb)?;
+        let r = method::run_preset(data, models, method::Preset::Default, &off, None, &pb)?;
         pb.finish_and_clear();
         runs.push(Run::of(without, &r));
     }
@@ -547,8 +547,8 @@ mod tests {
         for r in &runs {
             let off: Vec<Extension> = r.without.into_iter().collect();
             let pb = bench_psb::progress_bar(true);
-            let b =
-                method::run_preset(&data, &[1, 21], method::Preset::Default, &off, &pb).unwrap();
+            let b = method::run_preset(&data, &[1, 21], method::Preset::Default, &off, None, &pb)
+                .unwrap();
             assert_eq!(r.overall, b.overall.ri);
         }
         // The refinement moves the mug's handle cuts onto its creases (see the fixture test).

@@ -33,20 +33,34 @@ pub fn extension_parser() -> impl clap::builder::TypedValueParser<Value = meshse
 }
 
 /// Segments and scores every model with the preset, with the extensions of `without`
-/// switched off (the method is then named `marching-plane-default without a,b`).
+/// switched off (the method is then named `marching-plane-default without a,b`). With
+/// `coarse`, each model is segmented on its simplification to about that many faces and the
+/// labels are carried back to its faces ([`super::coarse`]; the name ends in `at N faces`).
 pub fn run_preset(
     data: &PsbDataset,
     models: &[u32],
     preset: Preset,
     without: &[meshseg::Extension],
+    coarse: Option<usize>,
     progress: &ProgressBar,
 ) -> Result<BenchResults> {
     let params = preset.params_without(without)?;
-    let name = format!("marching-plane-{}", preset.label(without));
+    let mut name = format!("marching-plane-{}", preset.label(without));
+    if let Some(n) = coarse {
+        let _ = write!(name, " at {n} faces");
+    }
     runner::run_segmenter_with_id(data, models, &name, progress, |id, mesh| {
-        let seg =
-            meshseg::segment(mesh, &params).map_err(|e| anyhow::anyhow!("model {id}: {e}"))?;
-        Ok(seg.labels)
+        let run = |m: &meshseg::mesh::TriMesh| {
+            meshseg::segment(m, &params).map_err(|e| anyhow::anyhow!("model {id}: {e}"))
+        };
+        match coarse {
+            None => Ok(run(mesh)?.labels),
+            Some(n) => {
+                let proxy = meshseg::proxy::simplify(mesh, n);
+                let seg = run(&proxy.mesh)?;
+                Ok(super::coarse::carry_back(mesh, &proxy.mesh, &seg.labels))
+            }
+        }
     })
 }
 

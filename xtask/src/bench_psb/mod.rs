@@ -49,6 +49,7 @@
 //!   per model in [`runner::ModelResult::labels`], mesh and human paths come from
 //!   [`benchmark_eval::PsbDataset`].
 
+pub mod coarse;
 pub mod method;
 pub mod output;
 pub mod runner;
@@ -104,6 +105,12 @@ pub struct Args {
         conflicts_with_all = ["segs", "baseline"]
     )]
     pub without: Vec<meshseg::Extension>,
+    /// Segment each model's simplification to about this many faces (meshoptimizer's edge
+    /// collapse, as the library's proxy) and carry the labels back to its faces by nearest
+    /// face: how the method does on coarse meshes such as other benchmarks' (about 1,000
+    /// faces), scored against the same references.
+    #[arg(long, value_name = "FACES", conflicts_with_all = ["segs", "baseline"])]
+    pub coarse: Option<usize>,
     /// Output folder (default: target/bench-psb in the workspace).
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
@@ -210,7 +217,7 @@ pub fn run(args: Args) -> Result<()> {
         (None, Some(Baseline::None)) => runner::run_none_baseline(&data, &models, &pb)?,
         (None, None) => {
             let preset = args.preset.unwrap_or(method::Preset::Default);
-            method::run_preset(&data, &models, preset, &args.without, &pb)?
+            method::run_preset(&data, &models, preset, &args.without, args.coarse, &pb)?
         }
     };
     // The method mode also measures the None baseline in the same run, for comparison.

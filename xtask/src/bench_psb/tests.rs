@@ -293,6 +293,7 @@ fn bench_psb_runs_on_the_distributed_archive_layout() {
         baseline: Some(super::Baseline::None),
         preset: None,
         without: Vec::new(),
+        coarse: None,
         out: Some(out.clone()),
         models: None,
         name: None,
@@ -311,4 +312,37 @@ fn bench_psb_runs_on_the_distributed_archive_layout() {
         let ri = summary["per_model"][id]["ri"].as_f64().unwrap();
         assert!(ri > 0.0 && ri < 1.0, "model {id}: {ri}");
     }
+}
+
+/// `--coarse`: the mug fixture segmented on a simplification to a third of its faces, the
+/// labels carried back to its own faces, still matches its ground truth (the handle is found
+/// on the coarse mesh too), and the run is named after the face count.
+#[test]
+fn the_coarse_mode_scores_on_the_original_faces() {
+    let d = tempfile::tempdir().unwrap();
+    let seg = d.path().join("seg/Benchmark/21");
+    std::fs::create_dir_all(&seg).unwrap();
+    std::fs::create_dir_all(d.path().join("off")).unwrap();
+    std::fs::copy(test_meshes::fixture("mug.off"), d.path().join("off/21.off")).unwrap();
+    std::fs::copy(test_meshes::fixture("mug.seg"), seg.join("21_0.seg")).unwrap();
+    let data = PsbDataset::open(d.path()).unwrap();
+    let faces = data.load_model(21).unwrap().mesh.num_faces();
+    let pb = super::progress_bar(true);
+    let r = super::method::run_preset(
+        &data,
+        &[21],
+        super::method::Preset::Default,
+        &[],
+        Some(faces / 3),
+        &pb,
+    )
+    .unwrap();
+    assert_eq!(
+        r.method,
+        format!("marching-plane-default at {} faces", faces / 3)
+    );
+    let model = &r.models[0];
+    assert_eq!(model.labels.as_ref().unwrap().len(), faces);
+    assert!(model.segments >= 2.0, "{} segments", model.segments);
+    assert!(model.scores.ri < 0.1, "RI error {:.4}", model.scores.ri);
 }
