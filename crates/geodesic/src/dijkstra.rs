@@ -105,52 +105,73 @@ fn run(
 #[derive(Clone, Debug)]
 pub struct DijkstraSolver<'a> {
     offsets: &'a [u32],
-    /// Per entry of the vertex graph: the neighbour and the edge's length.
-    adjacency: Vec<(u32, f64)>,
-    /// The width of a bucket of [`Self::solve`]'s queue (the mean edge length), or 0 when
-    /// the graph has no edge of positive finite length (the heap is used then).
+    /// Per entry of the vertex graph: the neighbour (the topology's array) ...
+    neighbors: &'a [u32],
+    /// ... and the edge's length (two arrays: the loop reads 12 bytes per entry, not 16).
+    lengths: Vec<f64>,
+    /// The width of a bucket of [`Self::solve`]'s queue ([`BUCKET_FRACTION`] of the mean edge
+    /// length), or 0 when the graph has no edge of positive finite length (the heap is used
+    /// then).
     width: f64,
-    /// The number of buckets, enough for every pending distance (see [`Self::solve`]).
+    /// The number of buckets, a power of two, enough for every pending distance (see
+    /// [`Self::solve`]).
     slots: usize,
 }
+
+/// The bucket width of [`DijkstraSolver::solve`] as a fraction of the mean edge length.
+///
+/// Narrower buckets hold fewer superseded entries (vertices whose distance fell after they
+/// were queued): on benchmark meshes a width of one mean edge pops 1.5 entries per vertex,
+/// half of it 1.3-1.4, a quarter 1.2-1.3, each a little faster; with the prefetch of
+/// [`PREFETCH_AHEAD`] a quarter and a half were within the noise of each other. The
+/// results do not depend on the width (see [`DijkstraSolver::solve`]).
+const BUCKET_FRACTION: f64 = 0.5;
+
+/// How many entries of the bucket being emptied ahead of the one popped the search
+/// prefetches the adjacency of (its rows are the loop's main cache misses: the bucket's
+/// vertices lie anywhere in memory). 4 to 8 were best on benchmark meshes, the search about
+/// twice as fast as without with a cold cache; 16 was slower again.
+const PREFETCH_AHEAD: usize = 8;
 
 impl<'a> DijkstraSolver<'a> {
     /// The vertex graph of `topo` (which must belong to `mesh`) with `mesh`'s edge lengths.
     pub fn new(mesh: &TriMesh, topo: &'a Topology) -> Self {
         let pos = mesh.positions();
-        let (offsets, nbr, _) = topo.vertex_graph();
+        let (offsets, neighbors, _) = topo.vertex_graph();
         let n = offsets.len().saturating_sub(1);
-        let mut adjacency = Vec::with_capacity(nbr.len());
+        let mut lengths = Vec::with_capacity(neighbors.len());
         for u in 0..n {
             let pu = pos[u];
-            for &w in &nbr[offsets[u] as usize..offsets[u + 1] as usize] {
-                adjacency.push((w, (pos[w as usize] - pu).length()));
+            for &w in &neighbors[offsets[u] as usize..offsets[u + 1] as usize] {
+                lengths.push((pos[w as usize] - pu).length());
             }
         }
         let (mut sum, mut max, mut count) = (0.0, 0.0f64, 0usize);
-        for &(_, l) in &adjacency {
+        for &l in &lengths {
             if l.is_finite() && l > 0.0 {
                 sum += l;
                 max = max.max(l);
                 count += 1;
             }
         }
-        let all_finite = adjacency.iter().all(|&(_, l)| l.is_finite() && l >= 0.0);
+        let all_finite = lengths.iter().all(|&l| l.is_finite() && l >= 0.0);
         let width = if count > 0 && all_finite {
-            sum / count as f64
+            BUCKET_FRACTION * sum / count as f64
         } else {
             0.0
         };
         // Pending distances lie within [b w, (b + 1) w + max) of the bucket b being emptied;
-        // one more slot covers rounding in the bucket index.
+        // one more slot covers rounding in the bucket index. A power of two, so that the
+        // ring index is a mask.
         let slots = if width > 0.0 {
-            (max / width) as usize + 3
+            ((max / width) as usize + 3).next_power_of_two()
         } else {
             0
         };
         Self {
             offsets,
-            adjacency,
+            neighbors,
+            lengths,
             width,
             slots,
         }
@@ -163,9 +184,9 @@ impl<'a> DijkstraSolver<'a> {
 
     /// Distances from the nearest of `sources` (see [`dijkstra`]; the same bits).
     ///
-    /// The queue is a ring of buckets of width `w` (the mean edge length), emptied in order
-    /// of distance: Dial's bucket queue with buckets wider than the shortest edge, as in
-    /// delta-stepping (Meyer & Sanders, 2003). A vertex whose distance falls while its bucket
+    /// The queue is a ring of buckets of width `w` ([`BUCKET_FRACTION`] of the mean edge
+    /// length), emptied in order of distance: Dial's bucket queue with buckets that may be
+    /// wider than the shortest edge, as in delta-stepping (Meyer & Sanders, 2003). A vertex whose distance falls while its bucket
     /// is being emptied is processed again, so the search is label-correcting within a
     /// bucket; it stops when every vertex's last value has been propagated, i.e. when
     /// `d(v) <= d(u) + |uv|` (as rounded) on every edge. That fixed point is the minimum over
@@ -175,10 +196,13 @@ impl<'a> DijkstraSolver<'a> {
     pub fn solve(&self, sources: &[VertexId]) -> Vec<f64> {
         let n = self.num_vertices();
         if self.width <= 0.0 {
-            return run(self.offsets, n, sources, |_, k| self.adjacency[k]);
+            return run(self.offsets, n, sources, |_, k| {
+                (self.neighbors[k], self.lengths[k])
+            });
         }
         let inv = 1.0 / self.width;
         let slots = self.slots;
+        let mask = slots - 1;
         let mut dist = vec![f64::INFINITY; n];
         let mut ring: Vec<Vec<(u32, f64)>> = (0..slots).map(|_| Vec::new()).collect();
         let mut pending = 0usize;
@@ -191,22 +215,29 @@ impl<'a> DijkstraSolver<'a> {
         }
         let mut bucket = 0usize;
         while pending > 0 {
-            let slot = bucket % slots;
+            let slot = bucket & mask;
             while let Some((u, d)) = ring[slot].pop() {
                 pending -= 1;
+                // Prefetching never changes a result.
+                let left = &ring[slot];
+                if let Some(&(next, _)) = left.get(left.len().saturating_sub(PREFETCH_AHEAD)) {
+                    let lo = self.offsets[next as usize] as usize;
+                    prefetch(self.neighbors.as_ptr().wrapping_add(lo));
+                    prefetch(self.lengths.as_ptr().wrapping_add(lo));
+                    prefetch(self.lengths.as_ptr().wrapping_add(lo + 7));
+                }
                 let u = u as usize;
                 if d > dist[u] {
                     continue; // superseded by a smaller value, pushed later
                 }
-                for &(w, len) in
-                    &self.adjacency[self.offsets[u] as usize..self.offsets[u + 1] as usize]
-                {
+                let (lo, hi) = (self.offsets[u] as usize, self.offsets[u + 1] as usize);
+                for (&w, &len) in self.neighbors[lo..hi].iter().zip(&self.lengths[lo..hi]) {
                     let nd = d + len;
                     if nd < dist[w as usize] {
                         dist[w as usize] = nd;
                         // `nd >= d`, so its bucket is this one or a later one.
                         let b = ((nd * inv) as usize).max(bucket);
-                        ring[b % slots].push((w, nd));
+                        ring[b & mask].push((w, nd));
                         pending += 1;
                     }
                 }
@@ -215,6 +246,20 @@ impl<'a> DijkstraSolver<'a> {
         }
         dist
     }
+}
+
+/// A cache prefetch hint for the line holding `p` (no effect on results; a no-op off
+/// x86-64).
+#[inline(always)]
+fn prefetch<T>(p: *const T) {
+    #[cfg(target_arch = "x86_64")]
+    {
+        use std::arch::x86_64::{_MM_HINT_T0, _mm_prefetch};
+        // SAFETY: prefetching never faults, whatever the address; SSE is part of x86-64.
+        unsafe { _mm_prefetch::<_MM_HINT_T0>(p.cast::<i8>()) };
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    let _ = p;
 }
 
 #[cfg(test)]
