@@ -69,12 +69,21 @@ fn climb(topo: &Topology, comp: &ComponentFields, local_of: &[u32], start: usize
 /// from `m` to any vertex with a higher score must go through (the minimax path found by a
 /// max-heap flood), or `s(m) - min s` for the component's maximum. Zero if `m` is not a local
 /// maximum.
-fn prominence(topo: &Topology, comp: &ComponentFields, local_of: &[u32], m: usize) -> f64 {
+///
+/// `seen` (one entry per local vertex) marks the flood's vertices with `stamp`, which must
+/// differ from every value in it: one array serves all the floods of a component.
+fn prominence(
+    topo: &Topology,
+    comp: &ComponentFields,
+    local_of: &[u32],
+    m: usize,
+    seen: &mut [u32],
+    stamp: u32,
+) -> f64 {
     let s = &comp.mean_distance;
     let vm = comp.vertices[m].0;
-    let mut seen = std::collections::HashSet::new();
     let mut heap = BinaryHeap::new();
-    seen.insert(m);
+    seen[m] = stamp;
     heap.push(Peak(s[m], comp.vertices[m].0, m));
     let mut saddle = s[m];
     while let Some(Peak(sv, v, lv)) = heap.pop() {
@@ -84,7 +93,8 @@ fn prominence(topo: &Topology, comp: &ComponentFields, local_of: &[u32], m: usiz
         saddle = saddle.min(sv);
         for &w in topo.vertex_neighbors(comp.vertices[lv]) {
             let lw = local_of[w as usize];
-            if lw != u32::MAX && seen.insert(lw as usize) {
+            if lw != u32::MAX && seen[lw as usize] != stamp {
+                seen[lw as usize] = stamp;
                 heap.push(Peak(s[lw as usize], w, lw as usize));
             }
         }
@@ -150,6 +160,12 @@ fn filter_component(
         s[b.0].total_cmp(&s[a.0]).then(va.cmp(&vb))
     });
     let mut covered = vec![false; comp.vertices.len()];
+    // The prominence floods' marks (see [`prominence`]).
+    let mut seen = match options.selection {
+        Selection::Prominence => vec![0u32; comp.vertices.len()],
+        Selection::RadiusMaximum => Vec::new(),
+    };
+    let mut stamp = 0u32;
     let mut out = Vec::new();
     for &(c, from) in &cand {
         if covered[c] {
@@ -187,7 +203,10 @@ fn filter_component(
                 }
                 ((sc - min_s) / r).clamp(0.0, 1.0)
             }
-            Selection::Prominence => prominence(topo, comp, local_of, c) / r,
+            Selection::Prominence => {
+                stamp += 1;
+                prominence(topo, comp, local_of, c, &mut seen, stamp) / r
+            }
         };
         if protrusion >= options.min_protrusion {
             out.push(FeaturePoint {
