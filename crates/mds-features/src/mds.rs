@@ -93,17 +93,34 @@ pub fn embed_component(fields: &ComponentFields, dim: usize) -> ComponentEmbeddi
             r.iter_mut().for_each(|x| *x = -*x);
         }
     }
-    // Landmark-major loop: each field is read once, sequentially.
-    for (j, f) in fields.fields.iter().enumerate() {
+    match rows.len() {
+        0 => {}
+        1 => place::<1>(&mut out.points, &fields.fields, &col_mean, &rows),
+        2 => place::<2>(&mut out.points, &fields.fields, &col_mean, &rows),
+        _ => place::<3>(&mut out.points, &fields.fields, &col_mean, &rows),
+    }
+    out
+}
+
+/// The landmark triangulation of every vertex: `p[c] += rows[c][j] * t_j(p)` over the
+/// landmarks `j` in order, for the first `K` coordinates (at most 3). Landmark-major: each
+/// field is read once, sequentially; the row values are hoisted out of the vertex loop.
+fn place<const K: usize>(
+    points: &mut [DVec3],
+    fields: &[Vec<f64>],
+    col_mean: &[f64],
+    rows: &[Vec<f64>],
+) {
+    for (j, f) in fields.iter().enumerate() {
         let m = col_mean[j];
-        for (p, &dx) in out.points.iter_mut().zip(f) {
+        let r: [f64; K] = std::array::from_fn(|c| rows[c][j]);
+        for (p, &dx) in points.iter_mut().zip(f) {
             let t = -0.5 * (dx * dx - m);
-            for (c, r) in rows.iter().enumerate() {
-                p[c] += r[j] * t;
+            for c in 0..K {
+                p[c] += r[c] * t;
             }
         }
     }
-    out
 }
 
 /// Stage 2 for every component.
