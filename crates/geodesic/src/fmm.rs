@@ -400,7 +400,15 @@ impl<'a> FmmSolver<'a> {
         let mut wedge_off = Vec::with_capacity(n + 1);
         wedge_off.push(0u32);
         let mut wedges = Vec::with_capacity(3 * faces.len());
-        for &v in &old_of_new {
+        // The faces of a vertex lie anywhere in `recs`: their records are fetched a few
+        // vertices ahead (prefetching changes no result).
+        const AHEAD: usize = 4;
+        for (i, &v) in old_of_new.iter().enumerate() {
+            if let Some(&ahead) = old_of_new.get(i + AHEAD) {
+                for &f in topo.vertex_faces(VertexId(ahead)) {
+                    prefetch_line(recs.as_ptr().wrapping_add(f as usize));
+                }
+            }
             let v = v as usize;
             for &f in topo.vertex_faces(VertexId::new(v)) {
                 let rec = &recs[f as usize];
@@ -751,6 +759,19 @@ fn prefetch<T>(p: *const T) {
         unsafe { _mm_prefetch::<_MM_HINT_T0>(p.cast::<i8>()) };
         unsafe { _mm_prefetch::<_MM_HINT_T0>(p.cast::<i8>().wrapping_add(64)) };
         unsafe { _mm_prefetch::<_MM_HINT_T0>(p.cast::<i8>().wrapping_add(128)) };
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    let _ = p;
+}
+
+/// A cache prefetch hint for one line (see [`prefetch`]).
+#[inline(always)]
+fn prefetch_line<T>(p: *const T) {
+    #[cfg(target_arch = "x86_64")]
+    {
+        use std::arch::x86_64::{_MM_HINT_T0, _mm_prefetch};
+        // SAFETY: prefetching never faults, whatever the address; SSE is part of x86-64.
+        unsafe { _mm_prefetch::<_MM_HINT_T0>(p.cast::<i8>()) };
     }
     #[cfg(not(target_arch = "x86_64"))]
     let _ = p;
