@@ -40,6 +40,7 @@
 use crate::ids::FaceId;
 use crate::labels::duplicate_faces;
 use crate::mesh::TriMesh;
+use crate::topology::Topology;
 
 /// A mesh without its duplicate faces, split at its non-manifold edges (module docs).
 #[derive(Clone, Debug, PartialEq)]
@@ -238,6 +239,27 @@ pub fn split(mesh: &TriMesh) -> Option<Sheets> {
     })
 }
 
+/// [`split`] for a mesh whose [`Topology`] is at hand (built on `mesh` with non-manifold
+/// edges allowed): the same result, found without [`split`]'s edge sort when the topology has
+/// no non-manifold edge and the mesh no duplicate face. (An edge of [`split`] is an edge of
+/// the topology, and its faces, counted once each, are at most the topology's half-edges
+/// along it: with no edge of three half-edges there is no non-manifold edge, and only a
+/// duplicate could call for a split.)
+///
+/// # Panics
+/// When `topo` is not of a mesh with `mesh`'s face count.
+pub fn split_with_topology(mesh: &TriMesh, topo: &Topology) -> Option<Sheets> {
+    assert_eq!(
+        topo.num_faces(),
+        mesh.num_faces(),
+        "the mesh's own topology"
+    );
+    if topo.non_manifold_edges().is_empty() && duplicate_faces(mesh).is_empty() {
+        return None;
+    }
+    split(mesh)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -261,6 +283,39 @@ mod tests {
     #[test]
     fn a_manifold_mesh_needs_nothing() {
         assert!(split(&book(2)).is_none());
+    }
+
+    #[test]
+    fn the_topology_shortcut_splits_as_split_does() {
+        let topo = |m: &TriMesh| {
+            Topology::with_options(
+                m,
+                crate::TopologyOptions::DEFAULT.with_allow_non_manifold(true),
+            )
+            .unwrap()
+        };
+        let p = [
+            [0.0, 0.0, 0.0],
+            [1.0, 0.0, 0.0],
+            [0.0, 1.0, 0.0],
+            [1.0, 1.0, 0.0],
+        ];
+        let meshes = [
+            book(2),
+            book(3),
+            book(5),
+            // A duplicate face (reversed), no non-manifold edge.
+            TriMesh::from_arrays(&p, &[[0, 1, 2], [2, 1, 0]]).unwrap(),
+            // A duplicate beside a neighbour: the edge (1, 2) has three faces in the topology.
+            TriMesh::from_arrays(&p, &[[0, 1, 2], [1, 3, 2], [0, 2, 1]]).unwrap(),
+            // A degenerate face along the edge (1, 2): three half-edges, two faces.
+            TriMesh::from_arrays(&p, &[[0, 1, 2], [1, 3, 2], [1, 2, 2]]).unwrap(),
+        ];
+        for m in &meshes {
+            assert_eq!(split_with_topology(m, &topo(m)), split(m));
+        }
+        assert!(split_with_topology(&meshes[0], &topo(&meshes[0])).is_none());
+        assert!(split_with_topology(&meshes[3], &topo(&meshes[3])).is_some());
     }
 
     #[test]

@@ -89,7 +89,7 @@ pub enum SegmentError {
 pub fn segment(mesh: &TriMesh, params: &Params) -> Result<Segmentation, SegmentError> {
     let topo = topology(mesh)?;
     // Duplicate faces, non-manifold edges: segmented on the manifold sheets ([`crate::wild`]).
-    if let Some(sheets) = mesh_core::sheets::split(mesh) {
+    if let Some(sheets) = mesh_core::sheets::split_with_topology(mesh, &topo) {
         return crate::wild::segment_sheets(mesh, &topo, &sheets, None, params);
     }
     // The feature stage on the full mesh is mostly serial (farthest-point sampling): the
@@ -217,7 +217,7 @@ pub fn segment_with_global(
         }
     }
     // Duplicate faces, non-manifold edges: segmented on the manifold sheets ([`crate::wild`]).
-    if let Some(sheets) = mesh_core::sheets::split(mesh) {
+    if let Some(sheets) = mesh_core::sheets::split_with_topology(mesh, topo) {
         return crate::wild::segment_sheets(mesh, topo, &sheets, Some(features), params);
     }
     let solver = geodesic::FmmSolver::new(mesh, topo);
