@@ -81,6 +81,13 @@ impl Default for ProxyOptions {
     }
 }
 
+/// The proxy options that apply to `mesh` under `params`: [`Params::proxy`] when the mesh has
+/// more faces than its bound, else `None` (the one test of [`crate::segment()`] and
+/// [`crate::segment::global_stages`]).
+pub fn applicable(mesh: &TriMesh, params: &Params) -> Option<ProxyOptions> {
+    params.proxy.filter(|p| p.applies(mesh.num_faces()))
+}
+
 /// The first error limit of the simplifier, relative to the mesh's extent (module docs).
 pub const SIMPLIFY_ERROR: f32 = 0.01;
 

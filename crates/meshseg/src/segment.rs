@@ -95,7 +95,7 @@ pub fn segment(mesh: &TriMesh, params: &Params) -> Result<Segmentation, SegmentE
     // The feature stage on the full mesh is mostly serial (farthest-point sampling): the
     // fast-marching solver of the marches is built beside it. Not beside a proxy's (a large
     // mesh), where the two at once would raise the peak memory by a quarter.
-    let proxied = params.proxy.is_some_and(|p| p.applies(mesh.num_faces()));
+    let proxied = crate::proxy::applicable(mesh, params).is_some();
     let (global, solver) = if proxied {
         let global = global_stages(mesh, &topo, params)?;
         (global, geodesic::FmmSolver::new(mesh, &topo))
@@ -135,7 +135,7 @@ pub fn global_stages(
     topo: &Topology,
     params: &Params,
 ) -> Result<GlobalStages, SegmentError> {
-    if let Some(proxy) = params.proxy.filter(|p| p.applies(mesh.num_faces()))
+    if let Some(proxy) = crate::proxy::applicable(mesh, params)
         && let Some(global) = crate::proxy::global_stages(mesh, params, &proxy)?
     {
         return Ok(global);
