@@ -156,22 +156,11 @@ pub fn duplicate_faces(mesh: &TriMesh) -> Vec<(FaceId, FaceId)> {
 /// The faces in ascending order of their smallest vertex, faces ascending among equals (a
 /// counting sort), and the start of each vertex's run (`num_vertices + 1` offsets).
 fn faces_by_min_vertex(faces: &[[u32; 3]], num_vertices: usize) -> (Vec<u32>, Vec<u32>) {
-    let min = |f: &[u32; 3]| f[0].min(f[1]).min(f[2]) as usize;
-    let mut start = vec![0u32; num_vertices + 1];
-    for f in faces {
-        start[min(f) + 1] += 1;
-    }
-    for v in 0..num_vertices {
-        start[v + 1] += start[v];
-    }
-    let mut fill = start.clone();
-    let mut order = vec![0u32; faces.len()];
-    for (i, f) in faces.iter().enumerate() {
-        let slot = &mut fill[min(f)];
-        order[*slot as usize] = i as u32;
-        *slot += 1;
-    }
-    (order, start)
+    crate::bucket::bucket_by_key(num_vertices, |visit| {
+        for (i, f) in faces.iter().enumerate() {
+            visit(f[0].min(f[1]).min(f[2]) as usize, i as u32);
+        }
+    })
 }
 
 /// Gives each duplicate face (from [`duplicate_faces`]) its twin's label; returns how many
@@ -296,7 +285,7 @@ pub fn merge_crumbs(
 fn faces_of_edges(topo: &Topology) -> (Vec<u32>, Vec<u32>) {
     let ne = topo.num_edges();
     // A face that lists an edge twice (a degenerate face) counts once.
-    let each = |visit: &mut dyn FnMut(usize, u32)| {
+    let (faces, off) = crate::bucket::bucket_by_key(ne, |visit| {
         let mut last = vec![u32::MAX; ne];
         for (f, es) in topo.face_edges_raw().iter().enumerate() {
             for &e in es {
@@ -307,17 +296,6 @@ fn faces_of_edges(topo: &Topology) -> (Vec<u32>, Vec<u32>) {
                 }
             }
         }
-    };
-    let mut off = vec![0u32; ne + 1];
-    each(&mut |e, _| off[e + 1] += 1);
-    for e in 0..ne {
-        off[e + 1] += off[e];
-    }
-    let mut fill = off.clone();
-    let mut faces = vec![0u32; off[ne] as usize];
-    each(&mut |e, f| {
-        faces[fill[e] as usize] = f;
-        fill[e] += 1;
     });
     (off, faces)
 }

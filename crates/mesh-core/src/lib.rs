@@ -62,6 +62,7 @@
 //!   unmaintained or need a newer compiler, and none reports byte offsets or lines) and STL
 //!   (tiny, and `stl_io` reports no positions either).
 
+mod bucket;
 pub mod error;
 pub mod ids;
 pub mod io;

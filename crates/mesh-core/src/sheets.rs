@@ -103,24 +103,13 @@ fn edge_faces_sorted(faces: &[[u32; 3]], num_vertices: usize) -> Vec<([u32; 2], 
             (a != b).then(|| [a.min(b), a.max(b)])
         })
     };
-    let mut start = vec![0u32; num_vertices + 1];
-    for &t in faces {
-        for e in edges(t) {
-            start[e[0] as usize + 1] += 1;
+    let (mut half, start) = crate::bucket::bucket_by_key(num_vertices, |visit| {
+        for (f, &t) in faces.iter().enumerate() {
+            for e in edges(t) {
+                visit(e[0] as usize, (e, f as u32));
+            }
         }
-    }
-    for v in 0..num_vertices {
-        start[v + 1] += start[v];
-    }
-    let mut fill = start.clone();
-    let mut half = vec![([0u32; 2], 0u32); start[num_vertices] as usize];
-    for (f, &t) in faces.iter().enumerate() {
-        for e in edges(t) {
-            let slot = &mut fill[e[0] as usize];
-            half[*slot as usize] = (e, f as u32);
-            *slot += 1;
-        }
-    }
+    });
     for b in start.windows(2) {
         half[b[0] as usize..b[1] as usize].sort_unstable();
     }
