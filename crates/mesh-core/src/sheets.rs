@@ -43,6 +43,7 @@
 use crate::ids::FaceId;
 use crate::labels::duplicate_faces;
 use crate::mesh::TriMesh;
+use crate::topology::Topology;
 
 /// A mesh without its duplicate faces, split at its non-manifold edges (module docs).
 #[derive(Clone, Debug, PartialEq)]
@@ -108,24 +109,13 @@ fn edge_faces_sorted(faces: &[[u32; 3]], num_vertices: usize) -> Vec<([u32; 2], 
             (a != b).then(|| [a.min(b), a.max(b)])
         })
     };
-    let mut start = vec![0u32; num_vertices + 1];
-    for &t in faces {
-        for e in edges(t) {
-            start[e[0] as usize + 1] += 1;
+    let (mut half, start) = crate::bucket::bucket_by_key(num_vertices, |visit| {
+        for (f, &t) in faces.iter().enumerate() {
+            for e in edges(t) {
+                visit(e[0] as usize, (e, f as u32));
+            }
         }
-    }
-    for v in 0..num_vertices {
-        start[v + 1] += start[v];
-    }
-    let mut fill = start.clone();
-    let mut half = vec![([0u32; 2], 0u32); start[num_vertices] as usize];
-    for (f, &t) in faces.iter().enumerate() {
-        for e in edges(t) {
-            let slot = &mut fill[e[0] as usize];
-            half[*slot as usize] = (e, f as u32);
-            *slot += 1;
-        }
-    }
+    });
     for b in start.windows(2) {
         half[b[0] as usize..b[1] as usize].sort_unstable();
     }
@@ -287,6 +277,27 @@ pub fn split(mesh: &TriMesh) -> Option<Sheets> {
     })
 }
 
+/// [`split`] for a mesh whose [`Topology`] is at hand (built on `mesh` with non-manifold
+/// edges allowed): the same result, found without [`split`]'s edge sort when the topology has
+/// no non-manifold edge and the mesh no duplicate face. (An edge of [`split`] is an edge of
+/// the topology, and its faces, counted once each, are at most the topology's half-edges
+/// along it: with no edge of three half-edges there is no non-manifold edge, and only a
+/// duplicate could call for a split.)
+///
+/// # Panics
+/// When `topo` is not of a mesh with `mesh`'s face count.
+pub fn split_with_topology(mesh: &TriMesh, topo: &Topology) -> Option<Sheets> {
+    assert_eq!(
+        topo.num_faces(),
+        mesh.num_faces(),
+        "the mesh's own topology"
+    );
+    if topo.non_manifold_edges().is_empty() && duplicate_faces(mesh).is_empty() {
+        return None;
+    }
+    split(mesh)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -310,6 +321,39 @@ mod tests {
     #[test]
     fn a_manifold_mesh_needs_nothing() {
         assert!(split(&book(2)).is_none());
+    }
+
+    #[test]
+    fn the_topology_shortcut_splits_as_split_does() {
+        let topo = |m: &TriMesh| {
+            Topology::with_options(
+                m,
+                crate::TopologyOptions::DEFAULT.with_allow_non_manifold(true),
+            )
+            .unwrap()
+        };
+        let p = [
+            [0.0, 0.0, 0.0],
+            [1.0, 0.0, 0.0],
+            [0.0, 1.0, 0.0],
+            [1.0, 1.0, 0.0],
+        ];
+        let meshes = [
+            book(2),
+            book(3),
+            book(5),
+            // A duplicate face (reversed), no non-manifold edge.
+            TriMesh::from_arrays(&p, &[[0, 1, 2], [2, 1, 0]]).unwrap(),
+            // A duplicate beside a neighbour: the edge (1, 2) has three faces in the topology.
+            TriMesh::from_arrays(&p, &[[0, 1, 2], [1, 3, 2], [0, 2, 1]]).unwrap(),
+            // A degenerate face along the edge (1, 2): three half-edges, two faces.
+            TriMesh::from_arrays(&p, &[[0, 1, 2], [1, 3, 2], [1, 2, 2]]).unwrap(),
+        ];
+        for m in &meshes {
+            assert_eq!(split_with_topology(m, &topo(m)), split(m));
+        }
+        assert!(split_with_topology(&meshes[0], &topo(&meshes[0])).is_none());
+        assert!(split_with_topology(&meshes[3], &topo(&meshes[3])).is_some());
     }
 
     #[test]
