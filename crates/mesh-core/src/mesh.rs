@@ -1,5 +1,7 @@
 //! The indexed triangle mesh.
 
+use std::sync::OnceLock;
+
 use glam::DVec3;
 
 use crate::error::MeshError;
@@ -32,10 +34,21 @@ impl Aabb {
 /// [`crate::Topology::new`]. A `TriMesh` always has finite coordinates and in-range indices
 /// (checked by [`TriMesh::new`]); it may have degenerate, duplicate or non-manifold faces, which
 /// [`crate::validate()`] reports.
-#[derive(Clone, Debug, PartialEq, Default)]
+#[derive(Clone, Debug, Default)]
 pub struct TriMesh {
     positions: Vec<DVec3>,
     faces: Vec<[u32; 3]>,
+    /// [`Self::total_area`], summed on its first call (the stages ask for it once per march,
+    /// target and tilted cut); [`Self::positions_mut`] forgets it.
+    area: OnceLock<f64>,
+}
+
+/// Two meshes are equal when their positions and faces are (whether their area has been
+/// summed yet does not matter).
+impl PartialEq for TriMesh {
+    fn eq(&self, other: &Self) -> bool {
+        self.positions == other.positions && self.faces == other.faces
+    }
 }
 
 impl TriMesh {
@@ -66,7 +79,11 @@ impl TriMesh {
                 });
             }
         }
-        Ok(Self { positions, faces })
+        Ok(Self {
+            positions,
+            faces,
+            area: OnceLock::new(),
+        })
     }
 
     /// Builds a mesh from plain arrays (convenience for tests and examples).
@@ -132,6 +149,7 @@ impl TriMesh {
     ///
     /// The caller must keep coordinates finite.
     pub fn positions_mut(&mut self) -> &mut [DVec3] {
+        self.area = OnceLock::new();
         &mut self.positions
     }
 
@@ -160,11 +178,13 @@ impl TriMesh {
             .collect()
     }
 
-    /// Total surface area.
+    /// Total surface area (summed over the faces in order on the first call, then kept).
     pub fn total_area(&self) -> f64 {
-        (0..self.num_faces())
-            .map(|f| self.face_area(FaceId::new(f)))
-            .sum()
+        *self.area.get_or_init(|| {
+            (0..self.num_faces())
+                .map(|f| self.face_area(FaceId::new(f)))
+                .sum()
+        })
     }
 
     /// Unit normal of face `f` (right-hand rule over its corners), or zero for a degenerate face.
@@ -271,6 +291,20 @@ mod tests {
         let n = m.vertex_normals()[0];
         assert!(n.x < 0.0 && n.y < 0.0 && n.z < 0.0);
         assert!((m.face_centroid(FaceId(3)) - DVec3::splat(1.0 / 3.0)).length() < 1e-12);
+    }
+
+    /// The kept area follows the positions: moving them forgets it, and a clone equals its
+    /// original whether or not either has summed its area.
+    #[test]
+    fn the_kept_area_follows_the_positions() {
+        let mut m = tetra();
+        let fresh = m.clone();
+        let a = m.total_area();
+        assert_eq!(m, fresh);
+        for p in m.positions_mut() {
+            *p *= 2.0;
+        }
+        assert!((m.total_area() - 4.0 * a).abs() < 1e-12 * a);
     }
 
     #[test]
