@@ -222,9 +222,9 @@ impl<'a> DijkstraSolver<'a> {
                 let left = &ring[slot];
                 if let Some(&(next, _)) = left.get(left.len().saturating_sub(PREFETCH_AHEAD)) {
                     let lo = self.offsets[next as usize] as usize;
-                    prefetch(self.neighbors.as_ptr().wrapping_add(lo));
-                    prefetch(self.lengths.as_ptr().wrapping_add(lo));
-                    prefetch(self.lengths.as_ptr().wrapping_add(lo + 7));
+                    crate::prefetch::line(self.neighbors.as_ptr().wrapping_add(lo));
+                    crate::prefetch::line(self.lengths.as_ptr().wrapping_add(lo));
+                    crate::prefetch::line(self.lengths.as_ptr().wrapping_add(lo + 7));
                 }
                 let u = u as usize;
                 if d > dist[u] {
@@ -246,20 +246,6 @@ impl<'a> DijkstraSolver<'a> {
         }
         dist
     }
-}
-
-/// A cache prefetch hint for the line holding `p` (no effect on results; a no-op off
-/// x86-64).
-#[inline(always)]
-fn prefetch<T>(p: *const T) {
-    #[cfg(target_arch = "x86_64")]
-    {
-        use std::arch::x86_64::{_MM_HINT_T0, _mm_prefetch};
-        // SAFETY: prefetching never faults, whatever the address; SSE is part of x86-64.
-        unsafe { _mm_prefetch::<_MM_HINT_T0>(p.cast::<i8>()) };
-    }
-    #[cfg(not(target_arch = "x86_64"))]
-    let _ = p;
 }
 
 #[cfg(test)]

@@ -406,7 +406,7 @@ impl<'a> FmmSolver<'a> {
         for (i, &v) in old_of_new.iter().enumerate() {
             if let Some(&ahead) = old_of_new.get(i + AHEAD) {
                 for &f in topo.vertex_faces(VertexId(ahead)) {
-                    prefetch_line(recs.as_ptr().wrapping_add(f as usize));
+                    crate::prefetch::line(recs.as_ptr().wrapping_add(f as usize));
                 }
             }
             let v = v as usize;
@@ -749,32 +749,13 @@ impl<'a> FmmSolver<'a> {
 
 const NEXT: [usize; 3] = [1, 2, 0];
 
-/// A cache prefetch hint (no effect on results; a no-op off x86-64).
+/// Cache prefetch hints for the three lines from `p` on (see [`crate::prefetch::line`]).
 #[inline(always)]
 fn prefetch<T>(p: *const T) {
-    #[cfg(target_arch = "x86_64")]
-    {
-        use std::arch::x86_64::{_MM_HINT_T0, _mm_prefetch};
-        // SAFETY: prefetching never faults, whatever the address; SSE is part of x86-64.
-        unsafe { _mm_prefetch::<_MM_HINT_T0>(p.cast::<i8>()) };
-        unsafe { _mm_prefetch::<_MM_HINT_T0>(p.cast::<i8>().wrapping_add(64)) };
-        unsafe { _mm_prefetch::<_MM_HINT_T0>(p.cast::<i8>().wrapping_add(128)) };
-    }
-    #[cfg(not(target_arch = "x86_64"))]
-    let _ = p;
-}
-
-/// A cache prefetch hint for one line (see [`prefetch`]).
-#[inline(always)]
-fn prefetch_line<T>(p: *const T) {
-    #[cfg(target_arch = "x86_64")]
-    {
-        use std::arch::x86_64::{_MM_HINT_T0, _mm_prefetch};
-        // SAFETY: prefetching never faults, whatever the address; SSE is part of x86-64.
-        unsafe { _mm_prefetch::<_MM_HINT_T0>(p.cast::<i8>()) };
-    }
-    #[cfg(not(target_arch = "x86_64"))]
-    let _ = p;
+    let p = p.cast::<u8>();
+    crate::prefetch::line(p);
+    crate::prefetch::line(p.wrapping_add(64));
+    crate::prefetch::line(p.wrapping_add(128));
 }
 
 /// The state of one marching run.

@@ -98,6 +98,7 @@ mod error;
 pub mod fmm;
 mod heap;
 mod path;
+mod prefetch;
 
 pub use dijkstra::{DijkstraSolver, dijkstra};
 pub use error::GeodesicError;
