@@ -184,7 +184,7 @@ impl<'a> DijkstraSolver<'a> {
 
     /// Distances from the nearest of `sources` (see [`dijkstra`]; the same bits).
     ///
-    /// The queue is a ring of buckets of width `w` ([`BUCKET_FRACTION`] of the mean edge
+    /// The queue is a ring of buckets of width `w` (`BUCKET_FRACTION`, half of the mean edge
     /// length), emptied in order of distance: Dial's bucket queue with buckets that may be
     /// wider than the shortest edge, as in delta-stepping (Meyer & Sanders, 2003). A vertex whose distance falls while its bucket
     /// is being emptied is processed again, so the search is label-correcting within a
