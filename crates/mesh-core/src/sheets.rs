@@ -125,7 +125,11 @@ fn edge_faces_sorted(faces: &[[u32; 3]], num_vertices: usize) -> Vec<([u32; 2], 
 /// The mesh without duplicates, split into manifold sheets (module docs); `None` when it has
 /// no duplicate face and no non-manifold edge.
 pub fn split(mesh: &TriMesh) -> Option<Sheets> {
-    let duplicates = duplicate_faces(mesh);
+    split_given(mesh, duplicate_faces(mesh))
+}
+
+/// [`split`] with the mesh's [`duplicate_faces`] already found.
+fn split_given(mesh: &TriMesh, duplicates: Vec<(FaceId, FaceId)>) -> Option<Sheets> {
     let mut dropped = vec![false; mesh.num_faces()];
     for &(d, _) in &duplicates {
         dropped[d.to_usize()] = true;
@@ -207,14 +211,8 @@ pub fn split(mesh: &TriMesh) -> Option<Sheets> {
         let v = uses[start].0;
         let end = start + uses[start..].partition_point(|u| u.0 == v);
         let local = &uses[start..end];
-        let mut root: Vec<usize> = (0..local.len()).collect();
-        fn top(root: &mut [usize], mut x: usize) -> usize {
-            while root[x] != x {
-                root[x] = root[root[x]];
-                x = root[x];
-            }
-            x
-        }
+        // Union-find over the local indices, which follow the face order.
+        let mut root: Vec<u32> = (0..local.len() as u32).collect();
         for i in 0..local.len() {
             for j in i + 1..local.len() {
                 let (fi, fj) = (faces[local[i].1 as usize], faces[local[j].1 as usize]);
@@ -222,14 +220,14 @@ pub fn split(mesh: &TriMesh) -> Option<Sheets> {
                     .iter()
                     .any(|&w| w != v && fj.contains(&w) && manifold(v, w));
                 if joined {
-                    let (x, y) = (top(&mut root, i), top(&mut root, j));
-                    // Local indices follow the face order: the root is the fan's lowest face.
-                    root[x.max(y)] = x.min(y);
+                    let (x, y) = (find(&mut root, i as u32), find(&mut root, j as u32));
+                    // The root stays the lower index: the fan's lowest face.
+                    root[x.max(y) as usize] = x.min(y);
                 }
             }
         }
         for i in 0..local.len() {
-            let r = top(&mut root, i);
+            let r = find(&mut root, i as u32) as usize;
             fan_of[start + i] = (sheet[local[r].1 as usize], local[r].1);
         }
         start = end;
@@ -292,10 +290,11 @@ pub fn split_with_topology(mesh: &TriMesh, topo: &Topology) -> Option<Sheets> {
         mesh.num_faces(),
         "the mesh's own topology"
     );
-    if topo.non_manifold_edges().is_empty() && duplicate_faces(mesh).is_empty() {
+    let duplicates = duplicate_faces(mesh);
+    if topo.non_manifold_edges().is_empty() && duplicates.is_empty() {
         return None;
     }
-    split(mesh)
+    split_given(mesh, duplicates)
 }
 
 #[cfg(test)]
