@@ -186,13 +186,14 @@ impl<'a> DijkstraSolver<'a> {
     ///
     /// The queue is a ring of buckets of width `w` (`BUCKET_FRACTION`, half of the mean edge
     /// length), emptied in order of distance: Dial's bucket queue with buckets that may be
-    /// wider than the shortest edge, as in delta-stepping (Meyer & Sanders, 2003). A vertex whose distance falls while its bucket
-    /// is being emptied is processed again, so the search is label-correcting within a
-    /// bucket; it stops when every vertex's last value has been propagated, i.e. when
-    /// `d(v) <= d(u) + |uv|` (as rounded) on every edge. That fixed point is the minimum over
-    /// edge paths of the path's rounded left-to-right length sum, whatever the processing
-    /// order (rounding is monotone), which is also what the heap-ordered search of
-    /// [`dijkstra`] returns: the results are bit-identical, with O(1) queue operations.
+    /// wider than the shortest edge, as in delta-stepping (Meyer & Sanders, 2003). A vertex
+    /// whose distance falls while its bucket is being emptied is processed again, so the
+    /// search is label-correcting within a bucket; it stops when every vertex's last value
+    /// has been propagated, i.e. when `d(v) <= d(u) + |uv|` (as rounded) on every edge. That
+    /// fixed point is the minimum over edge paths of the path's rounded left-to-right length
+    /// sum, whatever the processing order (rounding is monotone), which is also what the
+    /// heap-ordered search of [`dijkstra`] returns: the results are bit-identical, with O(1)
+    /// queue operations.
     pub fn solve(&self, sources: &[VertexId]) -> Vec<f64> {
         let n = self.num_vertices();
         if self.width <= 0.0 {
