@@ -55,6 +55,8 @@ pub fn run_preset(
         };
         match coarse {
             None => Ok(run(mesh)?.labels),
+            // A mesh no larger than the bound is its own simplification.
+            Some(n) if mesh.num_faces() <= n => Ok(run(mesh)?.labels),
             Some(n) => {
                 let proxy = meshseg::proxy::simplify(mesh, n);
                 let seg = run(&proxy.mesh)?;
