@@ -124,7 +124,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         "{path}: {nf} faces, {} vertices, {} feature points, {} labels",
         mesh.num_vertices(),
         features.features.len(),
-        labels.1
+        labels.num_labels
     );
     println!(
         "| stage | heap before (B/face) | peak (B/face) | stage's own peak (B/face) | after (B/face) |"

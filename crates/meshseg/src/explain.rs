@@ -57,7 +57,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::segment::Segmentation;
+use crate::results::Segmentation;
 
 /// The whole report.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]

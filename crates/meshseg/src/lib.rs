@@ -34,19 +34,27 @@ pub use part_labels;
 pub use plane_march;
 pub use ring_parts;
 
+// Layers, each calling only those above it: leaves (`params`, `results`, `input`), the
+// helpers of the stages (`paths`, `targets`), the global stages (`proxy`, `global`), the parts
+// (`march`, `handles`), the labels and the tree (`labels`), and on top `segment`.
 pub mod explain;
+mod global;
+mod handles;
+mod input;
+mod labels;
 mod march;
 pub mod params;
 mod paths;
 pub mod proxy;
 mod results;
 pub mod segment;
-mod wild;
+mod targets;
 
 pub use mesh_render as render;
 pub use params::{Extension, Params, Preset, PresetError, UnknownExtension};
+pub use part_labels::{Cut, NodeKind, PartNode, PartTree};
 pub use segment::{
-    CreaseResult, GlobalStages, HandleResult, SegmentError, Segmentation, TargetChoice,
+    Assigned, CreaseResult, GlobalStages, HandleResult, SegmentError, Segmentation, TargetChoice,
     assign_labels, global_stages, march_feature, march_feature_with, segment,
     segment_with_features, segment_with_global,
 };

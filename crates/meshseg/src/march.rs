@@ -1,16 +1,18 @@
-//! Step 3 of [`crate::segment`](mod@crate::segment)'s module docs for one feature point: its
+//! One feature point's march (step 3 of [`crate::segment`](mod@crate::segment)'s module docs): its
 //! distance field, its marching target (§3.2, [`plane_march::choose_target`]), the marches and
 //! cuts of the §3.6 loop ([`ring_parts::extract_part_in_field`]) and the outer parts further
 //! along the march ([`plane_march::outer_parts`]); the result keeps only what the labels and
 //! the reports need.
 
-use mesh_core::{DVec3, Topology, TriMesh, VertexId};
+use mesh_core::{Topology, TriMesh, VertexId};
 use plane_march::TargetChoice;
 use ring_parts::{Outcome, extract_part_in_field};
 
 use crate::params::Params;
-use crate::results::{Dropped, Feature, FeatureResult, OuterPart, compact_part, drop_contours};
-use crate::segment::GlobalStages;
+use crate::results::{
+    Dropped, Feature, FeatureResult, GlobalStages, OuterPart, compact_part, drop_contours,
+};
+use crate::targets::choose_target;
 
 /// Step 3 of the module docs for feature point `i` of `features`: its target, its marches
 /// and cuts, its outer parts. The result has no label yet ([`crate::assign_labels`]).
@@ -37,22 +39,6 @@ pub fn march_feature_with(
 ) -> FeatureResult {
     let chosen = global.targets.as_ref().and_then(|t| t.get(i));
     march_feature_from(mesh, topo, solver, &global.features, i, chosen, params)
-}
-
-/// [`plane_march::choose_target`] for feature point `i` of `features` on `mesh`, from its
-/// distance field `dist`, with paths traced down `dist`.
-pub(crate) fn choose_target(
-    mesh: &TriMesh,
-    topo: &Topology,
-    dist: &[f64],
-    features: &[Feature],
-    i: usize,
-    params: &Params,
-) -> (TargetChoice, Option<Vec<DVec3>>) {
-    let vertices: Vec<VertexId> = features.iter().map(|f| f.vertex).collect();
-    let path_to = |v| crate::paths::path_from(mesh, topo, dist, v);
-    let step = params.ring.march.step(mesh.total_area());
-    plane_march::choose_target(dist, &vertices, i, path_to, step, &params.targets)
 }
 
 fn march_feature_from(

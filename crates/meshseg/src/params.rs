@@ -13,8 +13,6 @@ use plane_march::{AxisMarch, OuterOptions, TargetOptions};
 use ring_parts::RingOptions;
 use ring_parts::handles::HandleOptions;
 
-use crate::proxy::ProxyOptions;
-
 /// Parameters of [`crate::segment()`]: one options struct per stage.
 #[derive(Clone, Debug, PartialEq)]
 #[non_exhaustive]
@@ -394,6 +392,38 @@ impl std::str::FromStr for Preset {
             .copied()
             .find(|p| p.name() == s)
             .ok_or_else(|| PresetError::Unknown(s.to_owned()))
+    }
+}
+
+/// When and how much [`crate::segment()`] simplifies (module [`crate::proxy`]) for the global stages ([`crate::Params::proxy`]).
+#[derive(Copy, Clone, Debug, PartialEq, Eq)]
+pub struct ProxyOptions {
+    /// Meshes of more faces than this use a proxy.
+    ///
+    /// Default value: 100,000 (no mesh of the Princeton benchmark has more than 56,000).
+    pub max_faces: usize,
+    /// The proxy's face count (the simplifier's target; it may stop a little above or below).
+    ///
+    /// Default value: 40,000.
+    pub target_faces: usize,
+}
+
+impl ProxyOptions {
+    /// The recommended bound and proxy size (module docs).
+    pub const DEFAULT: Self = Self {
+        max_faces: 100_000,
+        target_faces: 40_000,
+    };
+
+    /// Whether a mesh of `num_faces` faces uses the proxy.
+    pub const fn applies(&self, num_faces: usize) -> bool {
+        num_faces > self.max_faces
+    }
+}
+
+impl Default for ProxyOptions {
+    fn default() -> Self {
+        Self::DEFAULT
     }
 }
 

@@ -45,45 +45,15 @@
 use mesh_core::{Topology, TriMesh, VertexId};
 use rayon::prelude::*;
 
-use crate::march::choose_target;
+use crate::input::{SegmentError, topology};
 use crate::params::Params;
-use crate::segment::{Feature, GlobalStages, SegmentError};
-
-/// When and how much [`crate::segment()`] simplifies for the global stages ([`crate::Params::proxy`]).
-#[derive(Copy, Clone, Debug, PartialEq, Eq)]
-pub struct ProxyOptions {
-    /// Meshes of more faces than this use a proxy.
-    ///
-    /// Default value: 100,000 (no mesh of the Princeton benchmark has more than 56,000).
-    pub max_faces: usize,
-    /// The proxy's face count (the simplifier's target; it may stop a little above or below).
-    ///
-    /// Default value: 40,000.
-    pub target_faces: usize,
-}
-
-impl ProxyOptions {
-    /// The recommended bound and proxy size (module docs).
-    pub const DEFAULT: Self = Self {
-        max_faces: 100_000,
-        target_faces: 40_000,
-    };
-
-    /// Whether a mesh of `num_faces` faces uses the proxy.
-    pub const fn applies(&self, num_faces: usize) -> bool {
-        num_faces > self.max_faces
-    }
-}
-
-impl Default for ProxyOptions {
-    fn default() -> Self {
-        Self::DEFAULT
-    }
-}
+pub use crate::params::ProxyOptions;
+use crate::results::{Feature, GlobalStages};
+use crate::targets::choose_target;
 
 /// The proxy options that apply to `mesh` under `params`: [`Params::proxy`] when the mesh has
 /// more faces than its bound, else `None` (the one test of [`crate::segment()`] and
-/// [`crate::segment::global_stages`]).
+/// [`crate::global_stages`]).
 pub fn applicable(mesh: &TriMesh, params: &Params) -> Option<ProxyOptions> {
     params.proxy.filter(|p| p.applies(mesh.num_faces()))
 }
@@ -180,7 +150,7 @@ pub fn global_stages(
         tracing::warn!("the proxy has no face left; the global stages use the full mesh");
         return Ok(None);
     }
-    let ptopo: Topology = crate::segment::topology(pm)?;
+    let ptopo: Topology = topology(pm)?;
     tracing::debug!(
         faces = mesh.num_faces(),
         proxy_faces = pm.num_faces(),

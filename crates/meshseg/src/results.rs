@@ -3,7 +3,8 @@
 //! to the label rules of `part-labels` ([`part_labels::Proposal`], [`part_labels::Candidate`]).
 
 use mesh_core::{DVec3, VertexId};
-use part_labels::{Candidate, Proposal};
+use part_labels::{Candidate, Cut, PartTree, Proposal};
+pub use plane_march::TargetChoice;
 use ring_parts::{Extraction, Outcome};
 
 /// A feature point given to [`crate::segment_with_features`].
@@ -15,6 +16,20 @@ pub struct Feature {
     pub position: DVec3,
     /// Its prominence score (from the feature stage; only reported).
     pub score: f64,
+}
+
+/// The results of the resolution-independent stages: the feature points (§3.1) and, when
+/// they were computed on a proxy ([`crate::proxy`]), each one's marching target (§3.2).
+#[derive(Clone, Debug, PartialEq)]
+pub struct GlobalStages {
+    /// The feature points, as vertices of the full mesh.
+    pub features: Vec<Feature>,
+    /// The target of each feature point (parallel to [`Self::features`]) when it was chosen
+    /// on a proxy; `None` when [`crate::march_feature`] chooses it on the full mesh. A feature
+    /// point without an entry here has its target chosen on the full mesh.
+    pub targets: Option<Vec<TargetChoice>>,
+    /// The proxy's face count, when there was one.
+    pub proxy_faces: Option<usize>,
 }
 
 /// What happened at one feature point.
@@ -114,6 +129,26 @@ pub struct Segmentation {
     /// The pieces closed loops of concave creases cut off ([`part_labels::LabelOptions::creases`]),
     /// by component, then largest first.
     pub creases: Vec<CreaseResult>,
+    /// The part tree ([`part_labels::tree`]) on the given mesh's faces: every candidate part
+    /// as a node, [`Self::labels`] its automatic level, every other part count cut from it
+    /// ([`Self::labels_with_parts`]). Its nodes' `origin`s index [`Self::results`] (proposals),
+    /// [`Self::handles`] (extra parts) and [`Self::creases`].
+    pub tree: PartTree,
+}
+
+impl Segmentation {
+    /// The part tree ([`Self::tree`]).
+    pub fn tree(&self) -> &PartTree {
+        &self.tree
+    }
+
+    /// The labelling with `n` segments cut from the part tree: exactly `n` where the tree holds
+    /// that many ([`PartTree::min_parts`]`..=`[`PartTree::max_parts`]), else the nearest count
+    /// it holds. At the automatic count it is [`Self::labels`], and the labelling with `n + 1`
+    /// segments refines the one with `n`.
+    pub fn labels_with_parts(&self, n: usize) -> Vec<u32> {
+        self.tree.labels(Cut::Parts(n))
+    }
 }
 
 /// A piece cut off by closed loops of concave creases ([`part_labels::creases`]), laid as a

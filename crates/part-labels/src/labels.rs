@@ -47,6 +47,7 @@ use mesh_core::{FaceId, Topology, TriMesh};
 
 use crate::creases::{CreaseOptions, CreasePart, crease_parts};
 use crate::refine::{Refine, refine_labels};
+use crate::tree::{Laid, Origin};
 
 /// Options of [`assign_labels`] (see the module docs).
 #[derive(Copy, Clone, Debug, PartialEq)]
@@ -197,6 +198,10 @@ pub struct Labelling {
     pub extra: Vec<Verdict>,
     /// The crease-loop parts ([`LabelOptions::creases`]) with their verdicts.
     pub creases: Vec<(CreasePart, Verdict)>,
+    /// The labels as the rules laid them, before fragments merged and boundaries were
+    /// refined, with their origins and nesting: the skeleton of the part tree
+    /// ([`crate::tree`]).
+    pub laid: Laid,
 }
 
 /// The label rules of the module docs, applied to one proposal per feature point (in feature
@@ -286,6 +291,10 @@ pub fn assign_labels_with(
     const FREE: u32 = u32::MAX;
     let mut owner = vec![FREE; nf];
     let mut merged_into: Vec<Option<usize>> = vec![None; parts.len()];
+    // For the part tree: each laid part's area on its own faces, and the smallest later part
+    // that holds most of it.
+    let mut own_area = vec![0.0; parts.len()];
+    let mut parent_part: Vec<Option<usize>> = vec![None; parts.len()];
     for (pi, &(r, outer, area)) in parts.iter().enumerate() {
         let part = candidate(r, outer);
         let own: f64 = part
@@ -314,14 +323,26 @@ pub fn assign_labels_with(
                 for f in part.faces {
                     if owner[f.to_usize()] == FREE {
                         owner[f.to_usize()] = into as u32;
+                        own_area[into] += face_area[f.to_usize()];
                     }
                 }
             }
             verdict_mut(&mut verdicts, r, outer).rejected = Some(Rejection::Merged);
         } else {
+            let mut cover: BTreeMap<u32, f64> = BTreeMap::new();
             for f in part.faces {
-                if owner[f.to_usize()] == FREE {
+                let o = owner[f.to_usize()];
+                if o == FREE {
                     owner[f.to_usize()] = pi as u32;
+                    own_area[pi] += face_area[f.to_usize()];
+                } else {
+                    *cover.entry(o).or_default() += face_area[f.to_usize()];
+                }
+            }
+            for (o, a) in cover {
+                let o = o as usize;
+                if parent_part[o].is_none() && a >= 0.5 * own_area[o] {
+                    parent_part[o] = Some(pi);
                 }
             }
         }
@@ -336,6 +357,8 @@ pub fn assign_labels_with(
         .collect();
     kept.sort();
     let mut label_of_part = vec![0u32; parts.len()];
+    // The laid labels' origins (label 0, the first body, is filled in below).
+    let mut origins: Vec<Option<Origin>> = vec![None];
     let mut next = 1u32;
     for &(r, outer, pi) in &kept {
         // A kept part may have lost every face to smaller ones only if min_own_fraction is 0.
@@ -345,7 +368,33 @@ pub fn assign_labels_with(
         }
         label_of_part[pi] = next;
         verdict_mut(&mut verdicts, r, outer).label = Some(next);
+        origins.push(Some(Origin::Proposal {
+            index: r,
+            outer: outer.checked_sub(1),
+        }));
         next += 1;
+    }
+    // Each part's laid parent: the label of the smallest part holding most of it that kept
+    // one, else (resolved below) its component's body.
+    let mut part_parent: Vec<(u32, Option<u32>, usize)> = Vec::new();
+    for &(r, outer, pi) in &kept {
+        let l = label_of_part[pi];
+        if l == 0 {
+            continue;
+        }
+        let mut q = parent_part[pi];
+        while let Some(p) = q {
+            if merged_into[p].is_none() && label_of_part[p] != 0 {
+                break;
+            }
+            q = parent_part[p];
+        }
+        let part = candidate(r, outer);
+        let c = part
+            .faces
+            .first()
+            .map_or(0, |f| comp[f.to_usize()] as usize);
+        part_parent.push((l, q.map(|p| label_of_part[p]), c));
     }
     for (pi, m) in merged_into.iter().enumerate() {
         if let Some(into) = m {
@@ -402,10 +451,65 @@ pub fn assign_labels_with(
             labels[f.to_usize()] = next;
         }
         extra_verdicts[i].label = Some(next);
+        origins.push(Some(if i < extra.len() {
+            Origin::Extra(i)
+        } else {
+            Origin::Crease(i - extra.len())
+        }));
+        part_parent.push((next, None, c));
         next += 1;
     }
-    next = label_other_bodies(topo, comp, &mut labels, next);
+    let (after_bodies, body_of) = label_other_bodies(topo, comp, &mut labels, next);
+    let mut other_bodies: Vec<(u32, usize)> = body_of
+        .iter()
+        .enumerate()
+        .filter_map(|(c, l)| l.filter(|&l| l > 0).map(|l| (l, c)))
+        .collect();
+    other_bodies.sort_unstable();
+    for (l, c) in other_bodies {
+        debug_assert_eq!(origins.len(), l as usize);
+        origins.push(Some(Origin::Body {
+            component: c as u32,
+        }));
+    }
+    if let Some(c) = body_of.iter().position(|&l| l == Some(0)) {
+        origins[0] = Some(Origin::Body {
+            component: c as u32,
+        });
+    }
+    next = after_bodies;
+    let before_split = labels.clone();
+    let split_from = next;
     next = split(&mut labels, next);
+    let mut parents: Vec<Option<u32>> = vec![None; next as usize];
+    origins.resize(next as usize, None);
+    for (l, p, c) in part_parent {
+        parents[l as usize] = p.or(body_of[c]);
+    }
+    if next > split_from {
+        let mut from: Vec<BTreeMap<u32, usize>> =
+            vec![BTreeMap::new(); (next - split_from) as usize];
+        for (f, &l) in labels.iter().enumerate() {
+            if l >= split_from {
+                *from[(l - split_from) as usize]
+                    .entry(before_split[f])
+                    .or_default() += 1;
+            }
+        }
+        for (k, votes) in from.iter().enumerate() {
+            if let Some((&p, _)) = votes.iter().max_by(|a, b| a.1.cmp(b.1).then(b.0.cmp(a.0))) {
+                let l = split_from as usize + k;
+                origins[l] = Some(Origin::Axis { from: p });
+                parents[l] = Some(p);
+            }
+        }
+    }
+    drop(before_split);
+    let laid = Laid {
+        labels: labels.clone(),
+        origins,
+        parents,
+    };
     if options.merge_fragments {
         merge_fragments(topo, &face_area, &mut labels);
     }
@@ -432,6 +536,7 @@ pub fn assign_labels_with(
         verdicts,
         extra: extra_verdicts,
         creases: crease_list.into_iter().zip(crease_verdicts).collect(),
+        laid,
     }
 }
 
@@ -444,8 +549,15 @@ fn verdict_mut(verdicts: &mut [ProposalVerdict], r: usize, outer: usize) -> &mut
 }
 
 /// The body of every connected component after the first with a body face gets its own
-/// label from `next` on, in component order of their lowest face. Returns the next free label.
-fn label_other_bodies(topo: &Topology, comp: &[u32], labels: &mut [u32], mut next: u32) -> u32 {
+/// label from `next` on, in component order of their lowest face. Returns the next free label
+/// and each component's body label (0 for the first; `None` for a component without body
+/// faces).
+fn label_other_bodies(
+    topo: &Topology,
+    comp: &[u32],
+    labels: &mut [u32],
+    mut next: u32,
+) -> (u32, Vec<Option<u32>>) {
     let mut body_label: Vec<Option<u32>> = vec![None; topo.num_components()];
     let mut first_body = None;
     for f in 0..labels.len() {
@@ -467,7 +579,10 @@ fn label_other_bodies(topo: &Topology, comp: &[u32], labels: &mut [u32], mut nex
             labels[f] = l;
         }
     }
-    next
+    if let Some(b) = first_body {
+        body_label[b] = Some(0);
+    }
+    (next, body_label)
 }
 
 /// Where the parts cover the whole mesh (no face is left in label 0), the largest segment by

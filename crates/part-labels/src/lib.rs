@@ -37,6 +37,7 @@ pub mod creases;
 pub mod labels;
 mod maxflow;
 pub mod refine;
+pub mod tree;
 
 #[cfg(test)]
 mod test_meshes;
@@ -47,3 +48,4 @@ pub use labels::{
     assign_labels, assign_labels_with, merge_fragments,
 };
 pub use refine::{Refine, refine_labels};
+pub use tree::{Cut, DroppedPart, Laid, NodeKind, Origin, PartNode, PartTree, Reason};

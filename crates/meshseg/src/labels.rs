@@ -1,0 +1,215 @@
+//! Parts become labels, in one place: the parts of the marches, the handles and the crease
+//! loops merged into one label per face by the label rules ([`assign_labels`],
+//! [`part_labels::assign_labels_with`], with the axis marches splitting segments), tidied
+//! once on the given mesh (duplicate faces take their twin's label, crumbs merge:
+//! [`mesh_core::labels::tidy`]), and the part tree built from them ([`build_tree`],
+//! [`part_labels::tree`]), from which every labelling is cut.
+
+use mesh_core::labels::{CrumbOptions, tidy};
+use mesh_core::{FaceId, Topology, TriMesh};
+use part_labels::{Candidate, DroppedPart, Laid, NodeKind, Origin, PartTree, Proposal, Rejection};
+
+use crate::params::Params;
+use crate::results::{
+    CreaseResult, Dropped, FeatureResult, HandleResult, Segmentation, own_candidate, proposal,
+};
+
+/// What [`assign_labels`] returns.
+#[derive(Clone, Debug, PartialEq)]
+#[non_exhaustive]
+pub struct Assigned {
+    /// One label per face (`0..num_labels`, 0 the body).
+    pub labels: Vec<u32>,
+    /// The number of labels.
+    pub num_labels: u32,
+    /// The crease-loop parts ([`part_labels::LabelOptions::creases`]) with their labels.
+    pub creases: Vec<CreaseResult>,
+    /// The labels as the rules laid them, the part tree's skeleton ([`part_labels::Laid`]).
+    pub laid: Laid,
+}
+
+/// The parts of `results` and `handles` merged into one label per face by
+/// [`part_labels::assign_labels_with`]; records each part's label or why it has none in
+/// `results` and `handles`.
+pub fn assign_labels(
+    mesh: &TriMesh,
+    topo: &Topology,
+    results: &mut [FeatureResult],
+    handles: &mut [HandleResult],
+    params: &Params,
+) -> Assigned {
+    let proposals: Vec<Proposal<'_>> = results.iter().map(proposal).collect();
+    let extra: Vec<Candidate<'_>> = handles
+        .iter()
+        .filter_map(|h| own_candidate(&h.handle.extraction))
+        .collect();
+    // Axis marches split the segments once the parts and bodies are labelled.
+    let split = |labels: &mut Vec<u32>, next: u32| match &params.axis {
+        Some(a) => plane_march::axis_split(mesh, labels, &(0..next).collect::<Vec<_>>(), next, a),
+        None => next,
+    };
+    let labelling =
+        part_labels::assign_labels_with(mesh, topo, &proposals, &extra, &params.labels, split);
+    drop((proposals, extra));
+    let dropped = |r: Rejection| match r {
+        Rejection::TooLarge => Dropped::TooLarge,
+        Rejection::FlatSection => Dropped::FlatSection,
+        _ => Dropped::Merged,
+    };
+    for (res, v) in results.iter_mut().zip(&labelling.verdicts) {
+        res.label = v.own.label;
+        if let Some(r) = v.own.rejected {
+            res.dropped = Some(dropped(r));
+        }
+        for (o, w) in res.outer.iter_mut().zip(&v.outer) {
+            o.label = w.label;
+            o.dropped = w.rejected.map(dropped);
+        }
+    }
+    // `extra` is aligned with `handles`: every handle kept by `find_handles` has a part.
+    for (h, v) in handles.iter_mut().zip(&labelling.extra) {
+        h.label = v.label;
+        h.dropped = v.rejected.map(dropped);
+    }
+    let creases = labelling
+        .creases
+        .into_iter()
+        .map(|(part, v)| CreaseResult {
+            part,
+            label: v.label,
+            dropped: v.rejected.map(dropped),
+        })
+        .collect();
+    Assigned {
+        labels: labelling.labels,
+        num_labels: labelling.num_labels,
+        creases,
+        laid: labelling.laid,
+    }
+}
+
+/// The last label step on the given mesh: duplicates take their twin's label, crumbs (segments
+/// too small to be parts, see [`mesh_core::labels`]) join the neighbour they share the longest
+/// boundary with, objects being the mesh's components joined across non-manifold edges. The
+/// labels recorded in `seg`'s results, handles and crease parts follow. Crumbs merge only with
+/// [`part_labels::LabelOptions::merge_fragments`] (the default preset's, not the paper's).
+pub(crate) fn tidy_labels(
+    mesh: &TriMesh,
+    topo: &Topology,
+    seg: &mut Segmentation,
+    params: &Params,
+) {
+    let crumbs = if params.labels.merge_fragments {
+        CrumbOptions::DEFAULT
+    } else {
+        CrumbOptions::PAPER
+    };
+    let report = tidy(mesh, topo, &mut seg.labels, seg.num_labels, &crumbs);
+    let map = |l: &mut Option<u32>| *l = l.and_then(|l| report.map(l));
+    for r in &mut seg.results {
+        map(&mut r.label);
+        for o in &mut r.outer {
+            map(&mut o.label);
+        }
+    }
+    for h in &mut seg.handles {
+        map(&mut h.label);
+    }
+    for c in &mut seg.creases {
+        map(&mut c.label);
+    }
+    seg.num_labels = report.num_labels;
+}
+
+/// The kind of rule a laid label's origin names, given the results it indexes.
+fn kind_of(seg: &Segmentation, origin: Origin) -> NodeKind {
+    match origin {
+        Origin::Body { .. } => NodeKind::Body,
+        Origin::Proposal { outer: Some(_), .. } => NodeKind::Outer,
+        Origin::Proposal { index, outer: None } => {
+            let ring = seg.results.get(index).and_then(|r| r.extraction.as_ref());
+            if ring.is_some_and(|e| e.marches.len() > 1) {
+                NodeKind::Ring
+            } else {
+                NodeKind::Feature
+            }
+        }
+        Origin::Extra(_) => NodeKind::Handle,
+        Origin::Crease(_) => NodeKind::Crease,
+        Origin::Axis { .. } => NodeKind::Axis,
+        _ => NodeKind::Body,
+    }
+}
+
+/// The part tree of `seg` on `mesh`'s faces ([`part_labels::PartTree::build`]), from its
+/// (tidied) labels, the laid labels `laid` and the candidates the rules dropped. `face_of`
+/// maps a face of the mesh the parts were found on to `mesh`'s (the sheets' split,
+/// [`mesh_core::sheets::Sheets::face_origin`]), `None` when they are the same mesh.
+pub(crate) fn build_tree(
+    mesh: &TriMesh,
+    topo: &Topology,
+    seg: &Segmentation,
+    laid: &Laid,
+    face_of: Option<&[u32]>,
+) -> PartTree {
+    let map = |faces: &[FaceId]| -> Vec<FaceId> {
+        match face_of {
+            Some(m) => faces.iter().map(|f| FaceId(m[f.to_usize()])).collect(),
+            None => faces.to_vec(),
+        }
+    };
+    let reason = |d: Option<Dropped>| match d {
+        Some(Dropped::TooLarge) => Some(part_labels::Reason::TooLarge),
+        Some(Dropped::FlatSection) => Some(part_labels::Reason::FlatSection),
+        Some(Dropped::Merged) => Some(part_labels::Reason::Merged),
+        _ => None,
+    };
+    // (kind, origin, faces, reason) of every dropped candidate, in result order.
+    let mut dropped: Vec<(NodeKind, Origin, Vec<FaceId>, part_labels::Reason)> = Vec::new();
+    for (index, r) in seg.results.iter().enumerate() {
+        if let (Some(why), Some(part)) = (
+            reason(r.dropped),
+            r.extraction.as_ref().and_then(|e| e.part.as_ref()),
+        ) {
+            let origin = Origin::Proposal { index, outer: None };
+            dropped.push((kind_of(seg, origin), origin, map(&part.faces), why));
+        }
+        for (o, outer) in r.outer.iter().enumerate() {
+            if let Some(why) = reason(outer.dropped) {
+                let origin = Origin::Proposal {
+                    index,
+                    outer: Some(o),
+                };
+                dropped.push((NodeKind::Outer, origin, map(&outer.part.faces), why));
+            }
+        }
+    }
+    for (i, h) in seg.handles.iter().enumerate() {
+        if let (Some(why), Some(part)) = (reason(h.dropped), h.handle.extraction.part.as_ref()) {
+            dropped.push((NodeKind::Handle, Origin::Extra(i), map(&part.faces), why));
+        }
+    }
+    for (i, c) in seg.creases.iter().enumerate() {
+        if let Some(why) = reason(c.dropped) {
+            dropped.push((NodeKind::Crease, Origin::Crease(i), map(&c.part.faces), why));
+        }
+    }
+    let parts: Vec<DroppedPart<'_>> = dropped
+        .iter()
+        .map(|(kind, origin, faces, reason)| DroppedPart {
+            kind: *kind,
+            origin: *origin,
+            faces,
+            reason: *reason,
+        })
+        .collect();
+    PartTree::build(
+        &seg.labels,
+        seg.num_labels,
+        &mesh.face_areas(),
+        topo.face_components(),
+        laid,
+        |o| kind_of(seg, o),
+        &parts,
+    )
+}

@@ -1,0 +1,826 @@
+//! The part tree: every candidate part of a segmentation as a node of one hierarchy, from
+//! which every labelling is cut (the hierarchical segmentation the paper leaves for future
+//! work).
+//!
+//! **Nodes.** The tree is built from a finished automatic labelling and from what the label
+//! rules laid down before fragments merged and boundaries moved ([`Laid`], recorded by
+//! [`crate::assign_labels_with`]):
+//!
+//! - every segment of the automatic labelling is a node (node `l` is label `l`), its *own
+//!   faces* the segment's faces. Its parent is the segment of the smallest laid part that held
+//!   most of its part when it was laid (a hand inside an arm), else the body of its connected
+//!   component. The body of each component is a root; in a component without a body (parts
+//!   covering all of it) the segment with label 0, else the largest, is its root;
+//! - every candidate the rules dropped ([`Dropped`]: too large, cut along a flat section,
+//!   merged into a smaller one) is a leaf below the automatic level, with the reason: it
+//!   takes, from the node that holds most of its faces at that level, the faces of its own
+//!   that node holds. A candidate that would take none of them, or all, cannot add a segment
+//!   and has no level.
+//!
+//! A node's *region* is its own faces and its descendants'. **Score**: higher is a stronger
+//! part. This first score is the region's share of the mesh's area, plus 1 for the segments of
+//! the automatic labelling ([`PartTree::THRESHOLD`]); a dropped candidate scores its area's
+//! share alone, below 1. So a parent scores at least as much as its children, and the
+//! automatic level is exactly the nodes at or above the threshold.
+//!
+//! **Levels.** The roots are the coarsest labelling (one segment per component). Nodes are then
+//! added one at a time, the highest score first among those whose parent is in (ties: the
+//! lower node id); each addition splits one segment in two, so the labelling with `n + 1`
+//! segments refines the one with `n` exactly, and [`PartNode::level`] is the segment count at
+//! which a node first appears. A face belongs to the nearest ancestor of its node that is in.
+//! Labels are numbered as in the automatic labelling, compacted (the automatic labelling's
+//! label order, 0 first), the dropped candidates after them in level order; so the labels at
+//! the automatic level are the automatic labelling's, bit for bit. Below it the boundaries are
+//! the automatic labelling's (refined); above it a dropped candidate's cut is its own,
+//! unrefined.
+//!
+//! Everything is ordered by labels, face ids and candidate order: the tree does not depend on
+//! the thread count.
+
+use std::cmp::Ordering;
+use std::collections::BinaryHeap;
+
+use mesh_core::FaceId;
+
+use crate::labels::Rejection;
+
+/// What kind of rule found a node.
+#[derive(Copy, Clone, Debug, PartialEq, Eq, Hash)]
+#[non_exhaustive]
+pub enum NodeKind {
+    /// The body of a connected component (what no part took).
+    Body,
+    /// A feature point's own part, cut at the first boundary of its march (§3.3–3.5).
+    Feature,
+    /// A ring-like part, cut at both ends (§3.6).
+    Ring,
+    /// A part cut at a later boundary of a feature point's march (an outer part).
+    Outer,
+    /// A handle found from the topology, cut at both ends.
+    Handle,
+    /// A piece cut off by a closed loop of concave creases.
+    Crease,
+    /// A step of a march along a segment's own axis.
+    Axis,
+}
+
+impl NodeKind {
+    /// A short lowercase name for reports (`body`, `feature`, `ring`, `outer`, `handle`,
+    /// `crease`, `axis`).
+    pub fn name(self) -> &'static str {
+        match self {
+            NodeKind::Body => "body",
+            NodeKind::Feature => "feature",
+            NodeKind::Ring => "ring",
+            NodeKind::Outer => "outer",
+            NodeKind::Handle => "handle",
+            NodeKind::Crease => "crease",
+            NodeKind::Axis => "axis",
+        }
+    }
+}
+
+/// Where a label laid by the rules came from.
+#[derive(Copy, Clone, Debug, PartialEq, Eq, Hash)]
+#[non_exhaustive]
+pub enum Origin {
+    /// The body of connected component `component`.
+    Body {
+        /// The component (in [`mesh_core::Topology::face_components`]'s numbering).
+        component: u32,
+    },
+    /// Proposal `index`'s own part (`outer: None`) or its outer part `outer`.
+    Proposal {
+        /// Index of the proposal (the feature point).
+        index: usize,
+        /// Index of the outer part, `None` for the own part.
+        outer: Option<usize>,
+    },
+    /// Part `index` of [`crate::assign_labels_with`]'s `extra` (a handle).
+    Extra(usize),
+    /// Crease-loop part `index` ([`crate::Labelling::creases`]).
+    Crease(usize),
+    /// A step split off laid label `from` by the axis march.
+    Axis {
+        /// The laid label it was split from.
+        from: u32,
+    },
+}
+
+/// The labels as the rules laid them, before fragments merged and boundaries were refined:
+/// the skeleton of the part tree.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Laid {
+    /// One laid label per face.
+    pub labels: Vec<u32>,
+    /// The origin of each laid label (`None` for a label no face holds).
+    pub origins: Vec<Option<Origin>>,
+    /// The laid label each one lies in (the smallest part holding most of it, or its
+    /// component's body); `None` for a body.
+    pub parents: Vec<Option<u32>>,
+}
+
+/// Why a node is not in the automatic labelling.
+#[derive(Copy, Clone, Debug, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum Reason {
+    /// Larger than the size rules allow.
+    TooLarge,
+    /// Cut along a flat section.
+    FlatSection,
+    /// Most of it lay in smaller parts; it merged into one of them.
+    Merged,
+}
+
+impl Reason {
+    /// A short lowercase name for reports.
+    pub fn name(self) -> &'static str {
+        match self {
+            Reason::TooLarge => "part-too-large",
+            Reason::FlatSection => "flat-section",
+            Reason::Merged => "merged",
+        }
+    }
+}
+
+impl From<Rejection> for Reason {
+    fn from(r: Rejection) -> Self {
+        match r {
+            Rejection::TooLarge => Reason::TooLarge,
+            Rejection::FlatSection => Reason::FlatSection,
+            Rejection::Merged => Reason::Merged,
+        }
+    }
+}
+
+/// A candidate the label rules dropped, as [`PartTree::build`] takes it.
+#[derive(Copy, Clone, Debug, PartialEq)]
+pub struct DroppedPart<'a> {
+    /// What found it.
+    pub kind: NodeKind,
+    /// Where it came from.
+    pub origin: Origin,
+    /// Its faces (in the numbering of the labelling's faces).
+    pub faces: &'a [FaceId],
+    /// Why the rules dropped it.
+    pub reason: Reason,
+}
+
+/// One node of a [`PartTree`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct PartNode {
+    /// Its parent (`None` for a root).
+    pub parent: Option<usize>,
+    /// Its children, by node id.
+    pub children: Vec<usize>,
+    /// What found it.
+    pub kind: NodeKind,
+    /// Where it came from (`None` for a segment no laid label explains).
+    pub origin: Option<Origin>,
+    /// Its score (higher is stronger; see the module docs).
+    pub score: f64,
+    /// The faces of its region at the level it appears.
+    pub faces: usize,
+    /// Its region's share of the mesh's area at the level it appears.
+    pub area: f64,
+    /// The segment count at which it first appears (`None`: it can add no segment).
+    pub level: Option<usize>,
+    /// Why the automatic labelling leaves it out (`None` for its segments).
+    pub reason: Option<Reason>,
+    /// Its label in the automatic labelling (its segments only).
+    pub auto_label: Option<u32>,
+}
+
+/// Which labelling to cut from a [`PartTree`].
+#[derive(Copy, Clone, Debug, PartialEq, Eq)]
+pub enum Cut {
+    /// The automatic level: the nodes scoring at least [`PartTree::THRESHOLD`].
+    Auto,
+    /// A segment count, clamped to [`PartTree::min_parts`]`..=`[`PartTree::max_parts`].
+    Parts(usize),
+}
+
+/// The part tree of a segmentation (see the module docs). The default is the tree of nothing.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct PartTree {
+    nodes: Vec<PartNode>,
+    /// The automatic labelling.
+    auto_labels: Vec<u32>,
+    /// The faces each dropped node takes at its level (empty for the segments).
+    taken: Vec<Vec<FaceId>>,
+    /// Node ids in level order (roots first).
+    order: Vec<usize>,
+    roots: usize,
+}
+
+/// A score with a total order, for the level heap: the highest score first, then the lowest id.
+#[derive(PartialEq)]
+struct Ready(f64, usize);
+
+impl Eq for Ready {}
+
+impl PartialOrd for Ready {
+    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
+        Some(self.cmp(other))
+    }
+}
+
+impl Ord for Ready {
+    fn cmp(&self, other: &Self) -> Ordering {
+        self.0.total_cmp(&other.0).then(other.1.cmp(&self.1))
+    }
+}
+
+impl PartTree {
+    /// The score at and above which a node is in the automatic labelling.
+    pub const THRESHOLD: f64 = 1.0;
+
+    /// Builds the tree of the automatic labelling `labels` (`0..num_labels`, one per face)
+    /// from what the rules laid (`laid`, on the same faces) and the candidates they dropped.
+    /// `face_area` and `component` (one per face) are the mesh's face areas and connected
+    /// components; `kind_of` names the kind of a laid part from its origin.
+    pub fn build(
+        labels: &[u32],
+        num_labels: u32,
+        face_area: &[f64],
+        component: &[u32],
+        laid: &Laid,
+        kind_of: impl Fn(Origin) -> NodeKind,
+        dropped: &[DroppedPart<'_>],
+    ) -> PartTree {
+        let nf = labels.len();
+        let nl = num_labels as usize;
+        let total: f64 = face_area.iter().sum();
+        let share = |a: f64| if total > 0.0 { a / total } else { 0.0 };
+        // Each segment's laid label: the one most of its faces had (ties: the lower label).
+        let nlaid = laid.origins.len();
+        let mut seg_area = vec![0.0; nl];
+        let mut seg_faces = vec![0usize; nl];
+        let mut votes: Vec<std::collections::BTreeMap<u32, usize>> = vec![Default::default(); nl];
+        let mut comp_votes: Vec<std::collections::BTreeMap<u32, f64>> =
+            vec![Default::default(); nl];
+        for f in 0..nf {
+            let l = labels[f] as usize;
+            seg_area[l] += face_area[f];
+            seg_faces[l] += 1;
+            if let Some(&p) = laid.labels.get(f) {
+                *votes[l].entry(p).or_default() += 1;
+            }
+            *comp_votes[l].entry(component[f]).or_default() += face_area[f];
+        }
+        let laid_of: Vec<Option<u32>> = votes
+            .iter()
+            .map(|v| {
+                v.iter()
+                    .max_by(|a, b| a.1.cmp(b.1).then(b.0.cmp(a.0)))
+                    .map(|(&p, _)| p)
+            })
+            .collect();
+        let comp_of: Vec<u32> = comp_votes
+            .iter()
+            .map(|v| {
+                v.iter()
+                    .max_by(|a, b| a.1.total_cmp(b.1).then(b.0.cmp(a.0)))
+                    .map_or(0, |(&c, _)| c)
+            })
+            .collect();
+        // The segment standing for each laid label: the one with most of the label's faces.
+        let mut rep: Vec<Option<usize>> = vec![None; nlaid];
+        for l in 0..nl {
+            let Some(p) = laid_of[l] else { continue };
+            let p = p as usize;
+            if p >= nlaid {
+                continue;
+            }
+            let count = |s: usize| votes[s].get(&(p as u32)).copied().unwrap_or(0);
+            match rep[p] {
+                Some(s) if count(s) >= count(l) => {}
+                _ => rep[p] = Some(l),
+            }
+        }
+        let origin_of = |l: usize| {
+            laid_of[l]
+                .and_then(|p| laid.origins.get(p as usize).copied())
+                .flatten()
+        };
+        let mut nodes: Vec<PartNode> = (0..nl)
+            .map(|l| {
+                let origin = origin_of(l);
+                PartNode {
+                    parent: None,
+                    children: Vec::new(),
+                    kind: origin.map_or(NodeKind::Body, &kind_of),
+                    origin,
+                    score: 0.0,
+                    faces: seg_faces[l],
+                    area: 0.0,
+                    level: None,
+                    reason: None,
+                    auto_label: Some(l as u32),
+                }
+            })
+            .collect();
+        // Parents: the segment of the nearest laid ancestor that has one.
+        let mut top: Vec<usize> = Vec::new();
+        for l in 0..nl {
+            if seg_faces[l] == 0 {
+                continue;
+            }
+            let mut parent = None;
+            if let Some(p) = laid_of[l].map(|p| p as usize).filter(|&p| p < nlaid) {
+                if rep[p] != Some(l) {
+                    parent = rep[p];
+                } else {
+                    let mut q = laid.parents[p];
+                    let mut steps = 0;
+                    while let Some(a) = q.map(|a| a as usize).filter(|&a| a < nlaid) {
+                        if let Some(s) = rep[a].filter(|&s| s != l) {
+                            parent = Some(s);
+                            break;
+                        }
+                        q = laid.parents[a];
+                        steps += 1;
+                        if steps > nlaid {
+                            break;
+                        }
+                    }
+                }
+            }
+            match parent {
+                Some(p) if seg_faces[p] > 0 => nodes[l].parent = Some(p),
+                _ => top.push(l),
+            }
+        }
+        // One root per component: its body, else label 0, else the largest segment.
+        let mut by_comp: std::collections::BTreeMap<u32, Vec<usize>> = Default::default();
+        for &l in &top {
+            by_comp.entry(comp_of[l]).or_default().push(l);
+        }
+        let mut roots = Vec::new();
+        for ls in by_comp.values() {
+            let pick = |pred: &dyn Fn(usize) -> bool| {
+                ls.iter()
+                    .copied()
+                    .filter(|&l| pred(l))
+                    .max_by(|&a, &b| seg_area[a].total_cmp(&seg_area[b]).then(b.cmp(&a)))
+            };
+            let root = pick(&|l| nodes[l].kind == NodeKind::Body)
+                .or_else(|| ls.iter().copied().find(|&l| l == 0))
+                .or_else(|| pick(&|_| true))
+                .expect("a component with segments");
+            roots.push(root);
+            for &l in ls {
+                if l != root {
+                    nodes[l].parent = Some(root);
+                }
+            }
+        }
+        // Break any cycle (a guard: the laid parents form a forest).
+        for l in 0..nl {
+            let mut seen = 0;
+            let mut a = nodes[l].parent;
+            while let Some(p) = a {
+                if p == l || seen > nl {
+                    nodes[l].parent = None;
+                    roots.push(l);
+                    break;
+                }
+                a = nodes[p].parent;
+                seen += 1;
+            }
+        }
+        roots.sort_unstable();
+        roots.dedup();
+        // Regions and scores, children before parents.
+        let mut region = seg_area.clone();
+        let mut region_faces = seg_faces.clone();
+        let depth = |mut l: usize, nodes: &[PartNode]| {
+            let mut d = 0;
+            while let Some(p) = nodes[l].parent {
+                l = p;
+                d += 1;
+            }
+            d
+        };
+        let mut by_depth: Vec<(usize, usize)> = (0..nl)
+            .filter(|&l| seg_faces[l] > 0)
+            .map(|l| (depth(l, &nodes), l))
+            .collect();
+        by_depth.sort_unstable_by(|a, b| b.cmp(a));
+        for &(_, l) in &by_depth {
+            if let Some(p) = nodes[l].parent {
+                region[p] += region[l];
+                region_faces[p] += region_faces[l];
+                nodes[p].children.push(l);
+            }
+        }
+        for n in nodes.iter_mut() {
+            n.children.sort_unstable();
+        }
+        for l in 0..nl {
+            nodes[l].area = share(region[l]);
+            nodes[l].faces = region_faces[l];
+            nodes[l].score = Self::THRESHOLD + nodes[l].area;
+        }
+        // Levels of the segments: roots, then the strongest ready node.
+        let mut order: Vec<usize> = Vec::new();
+        for &r in &roots {
+            order.push(r);
+        }
+        let mut count = roots.len();
+        for &r in &roots {
+            nodes[r].level = Some(count);
+        }
+        let mut heap = BinaryHeap::new();
+        for &r in &roots {
+            for &c in &nodes[r].children {
+                heap.push(Ready(nodes[c].score, c));
+            }
+        }
+        while let Some(Ready(_, n)) = heap.pop() {
+            count += 1;
+            nodes[n].level = Some(count);
+            order.push(n);
+            for &c in &nodes[n].children {
+                heap.push(Ready(nodes[c].score, c));
+            }
+        }
+        // The dropped candidates, largest first: each takes from the node holding most of it.
+        let mut taken: Vec<Vec<FaceId>> = vec![Vec::new(); nl];
+        let mut holder: Vec<usize> = labels.iter().map(|&l| l as usize).collect();
+        let mut held: Vec<usize> = seg_faces.clone();
+        let mut cands: Vec<(f64, usize)> = dropped
+            .iter()
+            .enumerate()
+            .map(|(i, d)| {
+                let a: f64 = d
+                    .faces
+                    .iter()
+                    .filter(|f| f.to_usize() < nf)
+                    .map(|f| face_area[f.to_usize()])
+                    .sum();
+                (share(a).min(1.0 - 1e-9), i)
+            })
+            .collect();
+        cands.sort_by(|a, b| b.0.total_cmp(&a.0).then(a.1.cmp(&b.1)));
+        let mut dropped_nodes = vec![0usize; dropped.len()];
+        for &(score, i) in &cands {
+            let d = &dropped[i];
+            let mut cover: std::collections::BTreeMap<usize, f64> = Default::default();
+            for f in d.faces.iter().filter(|f| f.to_usize() < nf) {
+                *cover.entry(holder[f.to_usize()]).or_default() += face_area[f.to_usize()];
+            }
+            let host = cover
+                .iter()
+                .max_by(|a, b| a.1.total_cmp(b.1).then(b.0.cmp(a.0)))
+                .map(|(&h, _)| h);
+            let id = nodes.len();
+            dropped_nodes[i] = id;
+            let mut node = PartNode {
+                parent: host,
+                children: Vec::new(),
+                kind: d.kind,
+                origin: Some(d.origin),
+                score,
+                faces: 0,
+                area: 0.0,
+                level: None,
+                reason: Some(d.reason),
+                auto_label: None,
+            };
+            let mut mine: Vec<FaceId> = Vec::new();
+            if let Some(h) = host {
+                let mut seen = std::collections::BTreeSet::new();
+                mine = d
+                    .faces
+                    .iter()
+                    .copied()
+                    .filter(|f| f.to_usize() < nf && holder[f.to_usize()] == h)
+                    .filter(|f| seen.insert(f.0))
+                    .collect();
+                mine.sort_unstable();
+                if !mine.is_empty() && mine.len() < held[h] {
+                    for f in &mine {
+                        holder[f.to_usize()] = id;
+                    }
+                    held[h] -= mine.len();
+                    held.push(mine.len());
+                    count += 1;
+                    node.level = Some(count);
+                    node.faces = mine.len();
+                    node.area = share(mine.iter().map(|f| face_area[f.to_usize()]).sum());
+                    order.push(id);
+                    nodes[h].children.push(id);
+                } else {
+                    mine.clear();
+                    held.push(0);
+                }
+            } else {
+                held.push(0);
+            }
+            nodes.push(node);
+            taken.push(mine);
+        }
+        // Node ids of the dropped candidates follow the candidates' order.
+        let mut tree = PartTree {
+            nodes,
+            auto_labels: labels.to_vec(),
+            taken,
+            order,
+            roots: roots.len(),
+        };
+        tree.renumber_dropped(nl, &dropped_nodes);
+        tree
+    }
+
+    /// Moves the dropped nodes (built largest first) to ids in candidate order.
+    fn renumber_dropped(&mut self, first: usize, built: &[usize]) {
+        if built.is_empty() {
+            return;
+        }
+        // built[i] = id given to candidate i; want id first + i.
+        let mut new_of = (0..self.nodes.len()).collect::<Vec<_>>();
+        for (i, &b) in built.iter().enumerate() {
+            new_of[b] = first + i;
+        }
+        let mut nodes = vec![None; self.nodes.len()];
+        let mut taken = vec![Vec::new(); self.nodes.len()];
+        for (old, mut n) in std::mem::take(&mut self.nodes).into_iter().enumerate() {
+            n.parent = n.parent.map(|p| new_of[p]);
+            for c in &mut n.children {
+                *c = new_of[*c];
+            }
+            n.children.sort_unstable();
+            taken[new_of[old]] = std::mem::take(&mut self.taken[old]);
+            nodes[new_of[old]] = Some(n);
+        }
+        self.nodes = nodes
+            .into_iter()
+            .map(|n| n.expect("a permutation"))
+            .collect();
+        self.taken = taken;
+        for o in &mut self.order {
+            *o = new_of[*o];
+        }
+    }
+
+    /// The nodes, by id: the automatic labelling's segments first (node `l` is label `l`),
+    /// then the dropped candidates in the order given.
+    pub fn nodes(&self) -> &[PartNode] {
+        &self.nodes
+    }
+
+    /// Node ids in the order they are added (roots first).
+    pub fn level_order(&self) -> &[usize] {
+        &self.order
+    }
+
+    /// The fewest segments a labelling of the tree has (its roots: one per component).
+    pub fn min_parts(&self) -> usize {
+        self.roots
+    }
+
+    /// The most segments a labelling of the tree has.
+    pub fn max_parts(&self) -> usize {
+        self.order.len()
+    }
+
+    /// The segment count of the automatic labelling.
+    pub fn auto_parts(&self) -> usize {
+        self.nodes
+            .iter()
+            .filter(|n| n.level.is_some() && n.score >= Self::THRESHOLD)
+            .count()
+    }
+
+    /// The automatic labelling the tree was built from.
+    pub fn auto_labels(&self) -> &[u32] {
+        &self.auto_labels
+    }
+
+    /// The faces of node `id`'s region at its level (it and its descendants), in face order.
+    pub fn node_faces(&self, id: usize) -> Vec<FaceId> {
+        let Some(node) = self.nodes.get(id) else {
+            return Vec::new();
+        };
+        let Some(level) = node.level else {
+            return Vec::new();
+        };
+        let one = match node.auto_label {
+            Some(l) => self.auto_labels.iter().position(|&x| x == l),
+            None => self.taken[id].first().map(|f| f.to_usize()),
+        };
+        let Some(one) = one else {
+            return Vec::new();
+        };
+        // At its level a node's region is one segment: its descendants come later.
+        let labels = self.labels(Cut::Parts(level));
+        let want = labels[one];
+        (0..labels.len() as u32)
+            .map(FaceId)
+            .filter(|f| labels[f.to_usize()] == want)
+            .collect()
+    }
+
+    /// The labelling at `cut`: one label per face, `0..n`, nested across counts (see the module
+    /// docs).
+    pub fn labels(&self, cut: Cut) -> Vec<u32> {
+        let n = match cut {
+            Cut::Auto => self.auto_parts(),
+            Cut::Parts(n) => n,
+        }
+        .clamp(self.min_parts(), self.max_parts().max(self.min_parts()));
+        let selected = self.selected(n);
+        // The nearest selected ancestor-or-self of every node.
+        let mut up: Vec<usize> = (0..self.nodes.len()).collect();
+        for (id, slot) in up.iter_mut().enumerate() {
+            let mut a = id;
+            while !selected[a] {
+                match self.nodes[a].parent {
+                    Some(p) => a = p,
+                    None => break,
+                }
+            }
+            *slot = a;
+        }
+        // Label numbers: the selected segments in label order, then the dropped in level order.
+        let mut number = vec![u32::MAX; self.nodes.len()];
+        let mut next = 0u32;
+        for (id, node) in self.nodes.iter().enumerate() {
+            if selected[id] && node.auto_label.is_some() {
+                number[id] = next;
+                next += 1;
+            }
+        }
+        let mut holder: Vec<usize> = self.auto_labels.iter().map(|&l| l as usize).collect();
+        for &id in self.order.iter().take(n) {
+            if self.nodes[id].auto_label.is_none() {
+                number[id] = next;
+                next += 1;
+                for f in &self.taken[id] {
+                    holder[f.to_usize()] = id;
+                }
+            }
+        }
+        holder.iter().map(|&h| number[up[h]]).collect()
+    }
+
+    /// Which nodes are in the labelling with `n` segments.
+    fn selected(&self, n: usize) -> Vec<bool> {
+        let mut s = vec![false; self.nodes.len()];
+        for &id in self.order.iter().take(n) {
+            s[id] = true;
+        }
+        s
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Whether every segment of `fine` lies inside one segment of `coarse`.
+    fn nests(coarse: &[u32], fine: &[u32]) -> bool {
+        let mut into = std::collections::BTreeMap::new();
+        coarse
+            .iter()
+            .zip(fine)
+            .all(|(&c, &f)| *into.entry(f).or_insert(c) == c)
+    }
+
+    fn count(labels: &[u32]) -> usize {
+        labels
+            .iter()
+            .collect::<std::collections::BTreeSet<_>>()
+            .len()
+    }
+
+    fn kind(o: Origin) -> NodeKind {
+        match o {
+            Origin::Body { .. } => NodeKind::Body,
+            _ => NodeKind::Feature,
+        }
+    }
+
+    /// 20 faces of one component: body 0..8, an arm 8..14 holding a hand 14..18 holding a
+    /// finger 18..20; laid as the rules would (the finger inside the hand inside the arm).
+    fn arm() -> (Vec<u32>, Laid) {
+        let labels: Vec<u32> = (0..20)
+            .map(|f| match f {
+                0..8 => 0,
+                8..14 => 1,
+                14..18 => 2,
+                _ => 3,
+            })
+            .collect();
+        let p = |index| Some(Origin::Proposal { index, outer: None });
+        let laid = Laid {
+            labels: labels.clone(),
+            origins: vec![Some(Origin::Body { component: 0 }), p(0), p(1), p(2)],
+            parents: vec![None, Some(0), Some(1), Some(2)],
+        };
+        (labels, laid)
+    }
+
+    #[test]
+    fn a_finger_in_a_hand_in_an_arm_nests_and_counts_exactly() {
+        let (labels, laid) = arm();
+        let area = vec![1.0; 20];
+        let comp = vec![0; 20];
+        let tree = PartTree::build(&labels, 4, &area, &comp, &laid, kind, &[]);
+        let parents: Vec<Option<usize>> = tree.nodes().iter().map(|n| n.parent).collect();
+        assert_eq!(parents, [None, Some(0), Some(1), Some(2)]);
+        assert_eq!(tree.nodes()[1].faces, 12);
+        assert_eq!(tree.nodes()[1].children, [2]);
+        assert_eq!(
+            (tree.min_parts(), tree.auto_parts(), tree.max_parts()),
+            (1, 4, 4)
+        );
+        assert_eq!(tree.labels(Cut::Auto), labels);
+        let levels: Vec<Vec<u32>> = (1..=4).map(|n| tree.labels(Cut::Parts(n))).collect();
+        for (n, l) in levels.iter().enumerate() {
+            assert_eq!(count(l), n + 1);
+        }
+        for w in levels.windows(2) {
+            assert!(nests(&w[0], &w[1]));
+        }
+        // Two segments: the body, and the arm with its hand and finger.
+        assert!(levels[1][8..].iter().all(|&l| l == 1) && levels[1][..8].iter().all(|&l| l == 0));
+        // Counts outside the tree's range are clamped.
+        assert_eq!(tree.labels(Cut::Parts(0)), levels[0]);
+        assert_eq!(tree.labels(Cut::Parts(9)), labels);
+        assert_eq!(tree.node_faces(1).len(), 12);
+    }
+
+    #[test]
+    fn dropped_candidates_add_segments_below_the_automatic_level() {
+        let (labels, laid) = arm();
+        let area = vec![1.0; 20];
+        let comp = vec![0; 20];
+        let big: Vec<FaceId> = (0..4).map(FaceId).collect();
+        let all_of_finger: Vec<FaceId> = (18..20).map(FaceId).collect();
+        let half_hand: Vec<FaceId> = (14..16).map(FaceId).collect();
+        let d = |faces, reason| DroppedPart {
+            kind: NodeKind::Outer,
+            origin: Origin::Extra(0),
+            faces,
+            reason,
+        };
+        let dropped = [
+            d(&big, Reason::TooLarge),
+            d(&all_of_finger, Reason::Merged),
+            d(&half_hand, Reason::FlatSection),
+        ];
+        let tree = PartTree::build(&labels, 4, &area, &comp, &laid, kind, &dropped);
+        assert_eq!(tree.nodes().len(), 7);
+        // The candidates keep their order as node ids 4, 5, 6.
+        assert_eq!(tree.nodes()[4].reason, Some(Reason::TooLarge));
+        assert_eq!(tree.nodes()[4].parent, Some(0));
+        assert!(tree.nodes()[4].score < PartTree::THRESHOLD);
+        // The finger's copy would take the whole finger: it adds no segment.
+        assert_eq!(tree.nodes()[5].level, None);
+        assert_eq!(tree.nodes()[6].parent, Some(2));
+        assert_eq!(tree.max_parts(), 6);
+        assert_eq!(tree.auto_parts(), 4);
+        assert_eq!(tree.labels(Cut::Auto), labels);
+        let l5 = tree.labels(Cut::Parts(5));
+        let l6 = tree.labels(Cut::Parts(6));
+        assert_eq!((count(&l5), count(&l6)), (5, 6));
+        assert!(nests(&labels, &l5) && nests(&l5, &l6));
+        // The largest first: the body's quarter, then half the hand.
+        assert!(l5[..4].iter().all(|&l| l == 4));
+        assert!(l6[14..16].iter().all(|&l| l == 5));
+    }
+
+    #[test]
+    fn two_components_are_two_roots_and_a_part_may_hold_a_whole_component() {
+        // Component 0: faces 0..6 (body 0..4, part 4..6); component 1: faces 6..10, all in one
+        // part (label 2, no body there); the rules laid it without a parent.
+        let labels = vec![0, 0, 0, 0, 1, 1, 2, 2, 2, 2];
+        let comp = vec![0, 0, 0, 0, 0, 0, 1, 1, 1, 1];
+        let p = |index| Some(Origin::Proposal { index, outer: None });
+        let laid = Laid {
+            labels: labels.clone(),
+            origins: vec![Some(Origin::Body { component: 0 }), p(0), p(1)],
+            parents: vec![None, Some(0), None],
+        };
+        let tree = PartTree::build(&labels, 3, &[1.0; 10], &comp, &laid, kind, &[]);
+        assert_eq!(tree.min_parts(), 2);
+        assert_eq!(tree.nodes()[2].parent, None);
+        assert_eq!(tree.labels(Cut::Parts(1)), [0, 0, 0, 0, 0, 0, 1, 1, 1, 1]);
+        assert_eq!(tree.labels(Cut::Parts(3)), labels);
+    }
+
+    #[test]
+    fn refined_labels_find_their_laid_label_by_majority() {
+        // The refinement moved the boundary by one face and fragments renumbered nothing.
+        let (laid_labels, laid) = arm();
+        let mut labels = laid_labels.clone();
+        labels[8] = 0;
+        labels[17] = 3;
+        let tree = PartTree::build(&labels, 4, &[1.0; 20], &[0; 20], &laid, kind, &[]);
+        assert_eq!(tree.nodes()[3].parent, Some(2));
+        assert_eq!(tree.labels(Cut::Auto), labels);
+        assert_eq!(tree.nodes()[1].faces, 11);
+    }
+}
