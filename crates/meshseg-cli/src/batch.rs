@@ -50,6 +50,14 @@ pub struct Args {
     /// Number of worker threads (default: one per core). The labels do not depend on it.
     #[arg(short = 'j', long, value_name = "N")]
     jobs: Option<usize>,
+    /// Write the labelling with N segments cut from the part tree instead of the automatic
+    /// one (as `meshseg segment --parts`).
+    #[arg(long, value_name = "N", value_parser = crate::segment::parts_parser)]
+    parts: Option<usize>,
+    /// Also write the part tree of each mesh as `OUT/<stem>.tree.json` (as `meshseg segment
+    /// --tree`).
+    #[arg(long)]
+    tree: bool,
     /// Print a JSON list of the results on stdout (in input order) instead of text.
     #[arg(long)]
     json: bool,
@@ -256,26 +264,30 @@ fn one(args: &Args, params: &Params, mesh_path: &Path, seg_path: &Path) -> Resul
     let seconds = t.elapsed().as_secs_f64();
     let out = |ext: &str| seg_path.with_extension(ext);
     let name = mesh_path.display().to_string();
+    let (labels, num_labels) = crate::segment::labels_of(&seg, args.parts, mesh_path);
+    if args.tree {
+        crate::segment::write_tree(&out("tree.json"), &seg, &name)?;
+    }
     if args.explain || args.png {
         let ex = explain_of(&seg, &name, &args.method, params);
         if args.explain {
             write_explain(&out("json"), &ex)?;
         }
         if args.png {
-            write_preview(&mesh, &seg.labels, &ex, &out("png"))?;
+            write_preview(&mesh, &labels, &ex, &out("png"))?;
         }
     }
     if args.ply {
-        write_mesh_with_labels(out("ply"), &mesh, Some(&seg.labels))?;
+        write_mesh_with_labels(out("ply"), &mesh, Some(&labels))?;
     }
     if args.glb {
-        write_mesh_with_labels(out("glb"), &mesh, Some(&seg.labels))?;
+        write_mesh_with_labels(out("glb"), &mesh, Some(&labels))?;
     }
     // The labels last: with `--skip-existing`, a mesh whose `.seg` exists has all its files.
-    write_seg(seg_path, &seg.labels)?;
+    write_seg(seg_path, &labels)?;
     Ok(Done::Segmented {
         faces: mesh.num_faces(),
-        labels: seg.num_labels,
+        labels: num_labels,
         seconds,
     })
 }

@@ -93,6 +93,15 @@ pub struct Args {
     /// A reference segmentation (.seg, e.g. a human one) shown beside ours in `--html`.
     #[arg(long, value_name = "SEG", requires = "html")]
     reference: Option<PathBuf>,
+    /// Cut the labelling with N segments from the part tree (the body and N - 1 parts)
+    /// instead of the automatic one; where the tree holds fewer (or needs more), the nearest
+    /// count it holds, with a warning. Applies to every output.
+    #[arg(long, value_name = "N", value_parser = parts_parser)]
+    parts: Option<usize>,
+    /// Write the part tree as JSON: every candidate part with its parent, kind, score, size
+    /// and the part count at which it appears (see `meshseg::explain` for the fields).
+    #[arg(long, value_name = "FILE.json")]
+    tree: Option<PathBuf>,
     /// Print a JSON summary on stdout instead of text.
     #[arg(long)]
     json: bool,
@@ -104,9 +113,15 @@ pub struct Args {
 
 pub fn run(args: Args) -> Result<()> {
     let t0 = Instant::now();
-    for out in [&args.output, &args.explain, &args.png, &args.html]
-        .into_iter()
-        .flatten()
+    for out in [
+        &args.output,
+        &args.explain,
+        &args.png,
+        &args.html,
+        &args.tree,
+    ]
+    .into_iter()
+    .flatten()
     {
         if out == &args.mesh {
             bail!("output {} would overwrite the input mesh", out.display());
@@ -118,6 +133,7 @@ pub fn run(args: Args) -> Result<()> {
         &args.explain,
         &args.png,
         &args.html,
+        &args.tree,
         &args.ply,
         &args.glb,
     ]
@@ -168,8 +184,17 @@ pub fn run(args: Args) -> Result<()> {
         seg.features.len(),
         seg.num_labels
     );
+    let (labels, num_labels) = labels_of(&seg, args.parts, &args.mesh);
+    if let Some(path) = &args.tree {
+        write_tree(path, &seg, &args.mesh.display().to_string())?;
+        eprintln!(
+            "[{:6.2}s] wrote {}",
+            t0.elapsed().as_secs_f64(),
+            path.display()
+        );
+    }
     if let Some(out) = &args.output {
-        write_seg(out, &seg.labels)?;
+        write_seg(out, &labels)?;
         eprintln!(
             "[{:6.2}s] wrote {}",
             t0.elapsed().as_secs_f64(),
@@ -177,7 +202,7 @@ pub fn run(args: Args) -> Result<()> {
         );
     }
     for p in [&args.ply, &args.glb].into_iter().flatten() {
-        write_mesh_with_labels(p, &mesh, Some(&seg.labels))?;
+        write_mesh_with_labels(p, &mesh, Some(&labels))?;
         eprintln!(
             "[{:6.2}s] wrote {}",
             t0.elapsed().as_secs_f64(),
@@ -190,8 +215,8 @@ pub fn run(args: Args) -> Result<()> {
             .mesh
             .file_stem()
             .map_or("mesh".into(), |s| s.to_string_lossy().into_owned());
-        for label in 0..seg.num_labels {
-            let part = submesh(&mesh, &seg.labels, label)?;
+        for label in 0..num_labels {
+            let part = submesh(&mesh, &labels, label)?;
             if part.num_faces() == 0 {
                 continue;
             }
@@ -201,7 +226,7 @@ pub fn run(args: Args) -> Result<()> {
         eprintln!(
             "[{:6.2}s] wrote {} parts into {}",
             t0.elapsed().as_secs_f64(),
-            seg.num_labels,
+            num_labels,
             dir.display()
         );
     }
@@ -223,7 +248,7 @@ pub fn run(args: Args) -> Result<()> {
         );
     }
     if let (Some(png), Some(ex)) = (&args.png, &ex) {
-        write_preview(&mesh, &seg.labels, ex, png)?;
+        write_preview(&mesh, &labels, ex, png)?;
         eprintln!(
             "[{:6.2}s] wrote {}",
             t0.elapsed().as_secs_f64(),
@@ -243,7 +268,7 @@ pub fn run(args: Args) -> Result<()> {
             });
         crate::render::write_html(
             &mesh,
-            &seg.labels,
+            &labels,
             reference.as_ref().map(|(n, r)| (n.as_ref(), *r)),
             ex.as_ref(),
             &args.mesh.display().to_string(),
@@ -255,8 +280,8 @@ pub fn run(args: Args) -> Result<()> {
             html.display()
         );
     }
-    let mut sizes = vec![0usize; seg.num_labels as usize];
-    for &l in &seg.labels {
+    let mut sizes = vec![0usize; num_labels as usize];
+    for &l in &labels {
         sizes[l as usize] += 1;
     }
     if args.json {
@@ -265,7 +290,7 @@ pub fn run(args: Args) -> Result<()> {
             "preset": args.method.name(),
             "faces": mesh.num_faces(),
             "features": seg.features.len(),
-            "labels_count": seg.num_labels,
+            "labels_count": num_labels,
             "faces_per_label": sizes,
             "seconds": t0.elapsed().as_secs_f64(),
         });
@@ -274,10 +299,10 @@ pub fn run(args: Args) -> Result<()> {
         println!("mesh:      {}", args.mesh.display());
         println!("preset:    {}", args.method.name());
         println!("features:  {}", seg.features.len());
-        let parts = seg.num_labels.saturating_sub(1);
+        let parts = num_labels.saturating_sub(1);
         println!(
             "labels:    {} (body + {parts} part{})",
-            seg.num_labels,
+            num_labels,
             if parts == 1 { "" } else { "s" }
         );
         for (l, n) in sizes.iter().enumerate() {
@@ -344,4 +369,47 @@ fn submesh(mesh: &TriMesh, labels: &[u32], label: u32) -> Result<TriMesh> {
         faces.push(t);
     }
     Ok(TriMesh::new(pos, faces)?)
+}
+
+/// Parses `--parts`: a whole number of at least 1.
+pub fn parts_parser(s: &str) -> Result<usize, String> {
+    match s.trim().parse::<usize>() {
+        Ok(0) => Err("the part count must be at least 1 (the body alone)".into()),
+        Ok(n) => Ok(n),
+        Err(_) => Err(format!(
+            "'{s}' is not a part count: give a whole number of at least 1"
+        )),
+    }
+}
+
+/// The labels to write: the automatic ones, or with `--parts N` the labelling with `N`
+/// segments cut from the part tree (the nearest count it holds, with a warning).
+pub fn labels_of(
+    seg: &meshseg::Segmentation,
+    parts: Option<usize>,
+    mesh: &std::path::Path,
+) -> (Vec<u32>, u32) {
+    let Some(n) = parts else {
+        return (seg.labels.clone(), seg.num_labels);
+    };
+    let tree = seg.tree();
+    let (lo, hi) = (tree.min_parts(), tree.max_parts());
+    if n < lo || n > hi {
+        let got = n.clamp(lo, hi.max(lo));
+        eprintln!(
+            "warning: {}: --parts {n}: the part tree holds {lo} to {hi} segments; writing {got}",
+            mesh.display()
+        );
+    }
+    let labels = seg.labels_with_parts(n);
+    let count = labels.iter().copied().max().map_or(0, |m| m + 1);
+    (labels, count)
+}
+
+/// Writes the `--tree` report as JSON (atomically).
+pub fn write_tree(path: &std::path::Path, seg: &meshseg::Segmentation, mesh: &str) -> Result<()> {
+    let report = meshseg::explain::TreeReport::new(seg, mesh);
+    let text = serde_json::to_string_pretty(&report)?;
+    meshseg::mesh::io::write_atomic(path, |w| w.write_all(text.as_bytes()))?;
+    Ok(())
 }

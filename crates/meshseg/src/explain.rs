@@ -54,6 +54,46 @@
 //!   `area`; `edges`: the crease edges that cut them off, as vertex id pairs; `label`,
 //!   `dropped` as above), by component, largest first.
 //! - `labels_count`: the number of labels in the output (body included).
+//!
+//! ## The part tree (`--tree FILE.json`)
+//!
+//! [`TreeReport::new`] turns a segmentation's part tree ([`crate::Segmentation::tree`],
+//! [`part_labels::tree`]) into plain serde structs; `meshseg segment --tree FILE.json` writes
+//! them as JSON:
+//!
+//! ```json
+//! {
+//!   "mesh": "fixtures/mug.off", "faces": 4000, "threshold": 1.0,
+//!   "min_parts": 1, "auto_parts": 3, "max_parts": 5,
+//!   "nodes": [
+//!     {"id": 0, "parent": null, "kind": "body", "score": 2.0, "faces": 4000, "area": 1.0,
+//!      "level": 1, "reason": null, "label": 0, "feature": null, "children": [1, 2]},
+//!     {"id": 3, "parent": 0, "kind": "outer", "score": 0.41, "faces": 900, "area": 0.41,
+//!      "level": 4, "reason": "part-too-large", "label": null, "feature": 2, "children": []}
+//!   ]
+//! }
+//! ```
+//!
+//! - `nodes`, by `id`: the automatic labelling's segments first (`id` = its `label`), then
+//!   the candidates the rules dropped, in the order of the feature points, handles and crease
+//!   parts they came from.
+//!   - `parent`: the smallest node holding it (`null` for a root: the body of a connected
+//!     component); `children`: the nodes it holds.
+//!   - `kind`: the rule that found it: `"body"`, `"feature"` (a feature point's own part),
+//!     `"ring"` (a ring-like part, cut at both ends), `"outer"` (cut at a later boundary of a
+//!     feature point's march), `"handle"`, `"crease"`, `"axis"` (a step of an axis march).
+//!   - `score`: higher is a stronger part; the automatic labelling is the nodes at or above
+//!     `threshold`. `faces`, `area`: its region (it and the nodes it holds) at the level it
+//!     appears, as a face count and a fraction of the mesh's area.
+//!   - `level`: the part count at which it first appears (`meshseg segment --parts N` shows
+//!     the nodes of level at most `N`); `null` for a dropped candidate that can add no segment
+//!     (all its faces are already in one part, or none are).
+//!   - `reason`: why the automatic labelling leaves it out (`"part-too-large"`,
+//!     `"flat-section"`, `"merged"`), `null` for its segments; `label`: its label in the
+//!     automatic labelling, `null` for the dropped; `feature`: the feature point it was
+//!     marched from (an index of the explain report's `features`), else `null`.
+//! - `min_parts`, `max_parts`: the fewest (one per component) and most segments a labelling
+//!   of the tree has; `auto_parts`: the automatic labelling's count.
 
 use serde::{Deserialize, Serialize};
 
@@ -340,5 +380,90 @@ fn cut_section(ex: &ring_parts::Extraction, round: usize) -> Option<&plane_march
             .march
             .boundary_sample()
             .and_then(|s| s.section.as_ref()),
+    }
+}
+
+/// The part tree as the `--tree` report (module docs).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct TreeReport {
+    /// The mesh file (as given by the user).
+    pub mesh: String,
+    /// The mesh's face count.
+    pub faces: usize,
+    /// The score at and above which a node is in the automatic labelling.
+    pub threshold: f64,
+    /// The fewest segments a labelling of the tree has.
+    pub min_parts: usize,
+    /// The automatic labelling's segment count.
+    pub auto_parts: usize,
+    /// The most segments a labelling of the tree has.
+    pub max_parts: usize,
+    /// The nodes, by id.
+    pub nodes: Vec<TreeNode>,
+}
+
+/// One node of a [`TreeReport`].
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct TreeNode {
+    /// Its id (its index in [`TreeReport::nodes`]).
+    pub id: usize,
+    /// The node holding it, `None` for a root.
+    pub parent: Option<usize>,
+    /// The kind of rule that found it.
+    pub kind: String,
+    /// Its score (higher is stronger).
+    pub score: f64,
+    /// Its region's face count at its level.
+    pub faces: usize,
+    /// Its region's fraction of the mesh's area at its level.
+    pub area: f64,
+    /// The part count at which it first appears.
+    pub level: Option<usize>,
+    /// Why the automatic labelling leaves it out.
+    pub reason: Option<String>,
+    /// Its automatic label.
+    pub label: Option<u32>,
+    /// The feature point it was marched from.
+    pub feature: Option<usize>,
+    /// The nodes it holds.
+    pub children: Vec<usize>,
+}
+
+impl TreeReport {
+    /// The report of `seg`'s part tree, for the mesh file `mesh_name`.
+    pub fn new(seg: &Segmentation, mesh_name: &str) -> Self {
+        let tree = seg.tree();
+        let nodes = tree
+            .nodes()
+            .iter()
+            .enumerate()
+            .map(|(id, n)| TreeNode {
+                id,
+                parent: n.parent,
+                kind: n.kind.name().to_string(),
+                score: n.score,
+                faces: n.faces,
+                area: n.area,
+                level: n.level,
+                reason: n.reason.map(|r| r.name().to_string()),
+                label: n.auto_label,
+                feature: match n.origin {
+                    Some(part_labels::Origin::Proposal { index, .. }) => {
+                        seg.results.get(index).map(|r| r.feature)
+                    }
+                    _ => None,
+                },
+                children: n.children.clone(),
+            })
+            .collect();
+        TreeReport {
+            mesh: mesh_name.to_string(),
+            faces: seg.labels.len(),
+            threshold: part_labels::PartTree::THRESHOLD,
+            min_parts: tree.min_parts(),
+            auto_parts: tree.auto_parts(),
+            max_parts: tree.max_parts(),
+            nodes,
+        }
     }
 }

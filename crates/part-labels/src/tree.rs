@@ -251,7 +251,13 @@ impl PartTree {
         let nf = labels.len();
         let nl = num_labels as usize;
         let total: f64 = face_area.iter().sum();
-        let share = |a: f64| if total > 0.0 { a / total } else { 0.0 };
+        let share = |a: f64| {
+            if total > 0.0 {
+                (a / total).min(1.0)
+            } else {
+                0.0
+            }
+        };
         // Each segment's laid label: the one most of its faces had (ties: the lower label).
         let nlaid = laid.origins.len();
         let mut seg_area = vec![0.0; nl];
