@@ -60,7 +60,34 @@ pub fn segment(
     params: &Params,
     threads: Option<usize>,
 ) -> Result<Vec<u32>, String> {
-    let run = || meshseg::segment(mesh, params).map(|s| s.labels);
+    segment_parts(mesh, params, threads, None).map(|(labels, _)| labels)
+}
+
+/// [`segment`], with `parts: Some(n)` the labelling with `n` segments cut from the part tree
+/// (as `meshseg segment --parts n`). Also returns, when `n` is outside the counts the tree
+/// holds, the warning the command line prints.
+pub fn segment_parts(
+    mesh: &TriMesh,
+    params: &Params,
+    threads: Option<usize>,
+    parts: Option<usize>,
+) -> Result<(Vec<u32>, Option<String>), String> {
+    let run = || {
+        meshseg::segment(mesh, params).map(|s| match parts {
+            None => (s.labels, None),
+            Some(n) => {
+                let tree = s.tree();
+                let (lo, hi) = (tree.min_parts(), tree.max_parts());
+                let warning = (n < lo || n > hi).then(|| {
+                    format!(
+                        "parts={n}: the part tree holds {lo} to {hi} segments; returning {}",
+                        n.clamp(lo, hi.max(lo))
+                    )
+                });
+                (s.labels_with_parts(n), warning)
+            }
+        })
+    };
     let result = match threads {
         None => run(),
         Some(n) => rayon::ThreadPoolBuilder::new()

@@ -251,9 +251,18 @@ fn threads_of(threads: Option<usize>) -> PyResult<Option<usize>> {
     }
 }
 
-/// Segments a mesh given as arrays.
+/// Checks a part count.
+fn parts_of(parts: Option<usize>) -> PyResult<Option<usize>> {
+    match parts {
+        Some(0) => Err(value_error("parts must be at least 1 (the body alone)")),
+        p => Ok(p),
+    }
+}
+
+/// Segments a mesh given as arrays; with `parts`, the labelling with that many segments cut
+/// from the part tree (a `UserWarning` when the tree holds another count).
 #[pyfunction]
-#[pyo3(signature = (vertices, faces, preset, without, threads))]
+#[pyo3(signature = (vertices, faces, preset, without, threads, parts=None))]
 fn segment<'py>(
     py: Python<'py>,
     vertices: &Bound<'py, PyAny>,
@@ -261,14 +270,27 @@ fn segment<'py>(
     preset: &str,
     without: Vec<String>,
     threads: Option<usize>,
+    parts: Option<usize>,
 ) -> PyResult<Bound<'py, PyArray1<i32>>> {
     let params = params_of(preset, without)?;
     let threads = threads_of(threads)?;
+    let parts = parts_of(parts)?;
     let mesh = mesh_from(vertices, faces)?;
-    let labels = py
-        .detach(|| engine::segment(&mesh, &params, threads))
+    let (labels, warning) = py
+        .detach(|| engine::segment_parts(&mesh, &params, threads, parts))
         .map_err(value_error)?;
+    warn(py, warning)?;
     Ok(labels_out(py, labels))
+}
+
+/// Issues `warning`, if any, as a Python `UserWarning`.
+fn warn(py: Python<'_>, warning: Option<String>) -> PyResult<()> {
+    if let Some(w) = warning {
+        let category = py.get_type::<pyo3::exceptions::PyUserWarning>();
+        let message = std::ffi::CString::new(w).unwrap_or_default();
+        PyErr::warn(py, &category, &message, 2)?;
+    }
+    Ok(())
 }
 
 /// As [`segment`], also returning the seconds spent in the library's segmentation alone
@@ -294,23 +316,26 @@ fn _segment_timed<'py>(
     Ok((labels_out(py, labels.map_err(value_error)?), seconds))
 }
 
-/// Reads and segments a mesh file.
+/// Reads and segments a mesh file (with `parts`, as [`segment`]).
 #[pyfunction]
-#[pyo3(signature = (path, preset, without, threads))]
+#[pyo3(signature = (path, preset, without, threads, parts=None))]
 fn segment_file<'py>(
     py: Python<'py>,
     path: PathBuf,
     preset: &str,
     without: Vec<String>,
     threads: Option<usize>,
+    parts: Option<usize>,
 ) -> PyResult<Bound<'py, PyArray1<i32>>> {
     let params = params_of(preset, without)?;
     let threads = threads_of(threads)?;
-    let labels = py.detach(|| -> PyResult<Vec<u32>> {
+    let parts = parts_of(parts)?;
+    let (labels, warning) = py.detach(|| -> PyResult<(Vec<u32>, Option<String>)> {
         let mesh = engine::read(&path).map_err(file_error)?;
-        engine::segment(&mesh, &params, threads)
+        engine::segment_parts(&mesh, &params, threads, parts)
             .map_err(|e| value_error(format!("segmenting {}: {e}", path.display())))
     })?;
+    warn(py, warning)?;
     Ok(labels_out(py, labels))
 }
 

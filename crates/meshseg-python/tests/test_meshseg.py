@@ -321,3 +321,38 @@ def test_two_threads_segment_at_once():
     for t in threads:
         t.join()
     assert all(np.array_equal(r, e) for r, e in zip(results, expected))
+
+
+@pytest.mark.parametrize("name", ["starfish", "plier", "mug"])
+def test_parts_as_the_cli(name, tmp_path):
+    """`segment(..., parts=N)` equals `meshseg segment --parts N`; each count nests in the
+    one below it."""
+    mesh = next(m for m in MESHES if m.stem == name)
+    v, f = meshseg.read_mesh(mesh)
+    tree = tmp_path / "tree.json"
+    run_cli("segment", mesh, "-o", tmp_path / "auto.seg", "--tree", tree)
+    report = json.loads(tree.read_text())
+    lo, hi = report["min_parts"], report["max_parts"]
+    previous = None
+    for n in range(lo, hi + 1):
+        out = tmp_path / f"{n}.seg"
+        run_cli("segment", mesh, "-o", out, "--parts", n)
+        labels = meshseg.segment(v, f, parts=n)
+        assert labels_bytes(labels) == out.read_bytes()
+        assert len(np.unique(labels)) == n
+        if previous is not None:
+            # Every segment of the finer labelling lies inside one of the coarser.
+            pairs = set(zip(labels.tolist(), previous.tolist()))
+            assert len(pairs) == len(np.unique(labels))
+        previous = labels
+    auto = meshseg.segment(v, f)
+    assert np.array_equal(meshseg.segment(v, f, parts=report["auto_parts"]), auto)
+    with pytest.warns(UserWarning, match="part tree holds"):
+        many = meshseg.segment_file(mesh, parts=hi + 5)
+    assert len(np.unique(many)) == hi
+
+
+@pytest.mark.parametrize("bad", [0, -1, 2.5, "3", True])
+def test_bad_parts_refused(bad):
+    with pytest.raises(ValueError, match="parts"):
+        meshseg.segment(TETRA_V, TETRA_F, parts=bad)

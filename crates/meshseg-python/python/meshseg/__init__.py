@@ -72,6 +72,16 @@ def _without(without: Union[str, Iterable[str]]) -> List[str]:
     return [str(w) for w in without]
 
 
+def _parts(parts: Optional[int]) -> Optional[int]:
+    if parts is None:
+        return None
+    if isinstance(parts, bool) or not isinstance(parts, (int, np.integer)):
+        raise ValueError(f"parts must be a whole number of at least 1, not {parts!r}")
+    if parts < 1:
+        raise ValueError("parts must be at least 1 (the body alone)")
+    return int(parts)
+
+
 def read_mesh(path: PathLike) -> Tuple[np.ndarray, np.ndarray]:
     """Read a mesh file in any format the command line reads (off, obj, ply, stl, gltf, glb).
 
@@ -91,6 +101,7 @@ def segment(
     preset: str = "default",
     without: Union[str, Iterable[str]] = (),
     threads: Optional[int] = None,
+    parts: Optional[int] = None,
 ) -> np.ndarray:
     """Segment a mesh into its body (label 0) and salient parts (labels 1..n).
 
@@ -101,13 +112,18 @@ def segment(
     ``threads`` runs the computation on that many threads (default: one per core); the
     labels do not depend on it.
 
-    Returns one ``int32`` label per face, identical to ``meshseg segment``'s ``.seg``. The
-    GIL is released while it computes.
+    ``parts`` asks for that many segments (the body and ``parts - 1`` parts), cut from the
+    part tree as ``meshseg segment --parts``: exactly that many where the tree holds them,
+    else the nearest count it holds, with a ``UserWarning``. Every count's segments lie
+    inside the segments of the count below it.
 
-    Raises ``ValueError`` for a bad array or parameter.
+    Returns one ``int32`` label per face, identical to ``meshseg segment``'s ``.seg`` (with
+    ``parts``, to ``meshseg segment --parts``). The GIL is released while it computes.
+
+    Raises ``ValueError`` for a bad array or parameter (``parts`` below 1).
     """
     v, f = _mesh_args(vertices, faces, "segment")
-    return _meshseg.segment(v, f, preset, _without(without), threads)
+    return _meshseg.segment(v, f, preset, _without(without), threads, _parts(parts))
 
 
 def segment_file(
@@ -116,13 +132,16 @@ def segment_file(
     preset: str = "default",
     without: Union[str, Iterable[str]] = (),
     threads: Optional[int] = None,
+    parts: Optional[int] = None,
 ) -> np.ndarray:
     """Read and segment a mesh file: ``segment(*read_mesh(path), ...)`` in one call.
 
     Raises ``OSError`` when the file cannot be read, ``ValueError`` when it cannot be
     segmented (``"segmenting PATH: the mesh has no faces"``) or for a bad parameter.
     """
-    return _meshseg.segment_file(os.fspath(path), preset, _without(without), threads)
+    return _meshseg.segment_file(
+        os.fspath(path), preset, _without(without), threads, _parts(parts)
+    )
 
 
 def features(vertices: Any, faces: Any = None, *, preset: str = "default") -> List[Dict[str, Any]]:

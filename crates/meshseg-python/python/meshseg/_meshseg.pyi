@@ -14,9 +14,14 @@ def segment(
     preset: str,
     without: List[str],
     threads: Optional[int],
+    parts: Optional[int] = None,
 ) -> npt.NDArray[np.int32]: ...
 def segment_file(
-    path: str, preset: str, without: List[str], threads: Optional[int]
+    path: str,
+    preset: str,
+    without: List[str],
+    threads: Optional[int],
+    parts: Optional[int] = None,
 ) -> npt.NDArray[np.int32]: ...
 def features(
     vertices: npt.ArrayLike, faces: npt.ArrayLike, preset: str

@@ -1,0 +1,127 @@
+//! The part tree on every fixture and on meshes from the wild: its automatic level is the
+//! segmentation's labels, every count it holds is cut exactly, and each count's segments lie
+//! inside the segments of the count below it.
+
+use std::collections::{BTreeMap, BTreeSet};
+
+use meshseg::mesh::read_mesh;
+use meshseg::{Cut, Params, Segmentation, segment};
+
+/// Every mesh file of `fixtures/` and `fixtures/wild/`.
+fn meshes() -> Vec<std::path::PathBuf> {
+    let root = test_meshes::workspace_root().join("fixtures");
+    let mut out = Vec::new();
+    for dir in [root.clone(), root.join("wild")] {
+        let mut found: Vec<_> = std::fs::read_dir(&dir)
+            .unwrap_or_else(|e| panic!("{}: {e}", dir.display()))
+            .map(|e| e.unwrap().path())
+            .filter(|p| {
+                p.extension()
+                    .and_then(|e| e.to_str())
+                    .is_some_and(|e| ["off", "obj", "ply", "stl"].contains(&e))
+            })
+            .collect();
+        found.sort();
+        out.extend(found);
+    }
+    assert!(
+        out.len() >= 25,
+        "the fixtures are missing: {}",
+        root.display()
+    );
+    out
+}
+
+fn count(labels: &[u32]) -> usize {
+    labels.iter().collect::<BTreeSet<_>>().len()
+}
+
+/// The faces of `fine` that do not lie in the segment of `coarse` that holds most of their
+/// segment (0 when every segment of `fine` lies inside one of `coarse`).
+fn outside(coarse: &[u32], fine: &[u32]) -> usize {
+    let mut votes: BTreeMap<(u32, u32), usize> = BTreeMap::new();
+    for (&c, &f) in coarse.iter().zip(fine) {
+        *votes.entry((f, c)).or_default() += 1;
+    }
+    let mut best: BTreeMap<u32, usize> = BTreeMap::new();
+    for (&(f, _), &n) in &votes {
+        let b = best.entry(f).or_default();
+        *b = (*b).max(n);
+    }
+    fine.len() - best.values().sum::<usize>()
+}
+
+fn check(name: &str, seg: &Segmentation) {
+    let tree = seg.tree();
+    assert_eq!(
+        tree.labels(Cut::Auto),
+        seg.labels,
+        "{name}: automatic level"
+    );
+    assert_eq!(tree.auto_parts(), seg.num_labels as usize, "{name}");
+    assert!(tree.min_parts() <= tree.auto_parts() && tree.auto_parts() <= tree.max_parts());
+    let mut previous: Option<Vec<u32>> = None;
+    for n in tree.min_parts()..=tree.max_parts() {
+        let labels = seg.labels_with_parts(n);
+        assert_eq!(count(&labels), n, "{name}: {n} parts");
+        assert_eq!(
+            *labels.iter().max().unwrap() as usize,
+            n - 1,
+            "{name}: labels 0..{n}"
+        );
+        if let Some(p) = &previous {
+            assert_eq!(
+                outside(p, &labels),
+                0,
+                "{name}: {n} parts nest in {}",
+                n - 1
+            );
+        }
+        previous = Some(labels);
+    }
+    // Parents come before their children, and a node's region holds its children's.
+    let nodes = tree.nodes();
+    for (id, node) in nodes.iter().enumerate() {
+        if let (Some(p), Some(level)) = (node.parent, node.level) {
+            let parent_level = nodes[p].level.expect("a parent has a level");
+            assert!(
+                parent_level < level,
+                "{name}: node {id} before its parent {p}"
+            );
+            assert!(nodes[p].faces > node.faces, "{name}: node {id} in {p}");
+        }
+        if node.auto_label.is_some() {
+            assert!(
+                node.score >= meshseg::PartTree::THRESHOLD,
+                "{name}: node {id}"
+            );
+        } else {
+            assert!(node.score < meshseg::PartTree::THRESHOLD && node.reason.is_some());
+        }
+    }
+}
+
+#[test]
+fn every_fixture_cuts_exact_nested_counts_from_its_tree() {
+    for path in meshes() {
+        let name = path.display().to_string();
+        let mesh = read_mesh(&path).unwrap();
+        for params in [Params::DEFAULT, Params::PAPER] {
+            let seg = segment(&mesh, &params).unwrap();
+            check(&name, &seg);
+        }
+    }
+}
+
+#[test]
+fn the_tree_does_not_depend_on_the_thread_count() {
+    let mesh = read_mesh(test_meshes::fixture("starfish.off")).unwrap();
+    let run = |threads| {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap()
+            .install(|| segment(&mesh, &Params::DEFAULT).unwrap())
+    };
+    assert_eq!(run(1).tree, run(2).tree);
+}
