@@ -151,6 +151,7 @@ pub(crate) fn build_tree(
     seg: &Segmentation,
     laid: &Laid,
     face_of: Option<&[u32]>,
+    min_share: f64,
 ) -> PartTree {
     let map = |faces: &[FaceId]| -> Vec<FaceId> {
         match face_of {
@@ -211,5 +212,6 @@ pub(crate) fn build_tree(
         laid,
         |o| kind_of(seg, o),
         &parts,
+        min_share,
     )
 }

@@ -201,6 +201,7 @@ fn pipeline(
         &seg,
         &laid,
         sheets.as_ref().map(|s| s.face_origin.as_slice()),
+        params.labels.min_own_fraction,
     );
     Ok(seg)
 }

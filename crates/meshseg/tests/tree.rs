@@ -125,3 +125,86 @@ fn the_tree_does_not_depend_on_the_thread_count() {
     };
     assert_eq!(run(1).tree, run(2).tree);
 }
+
+/// `fixtures/arm.off`: three fingers (ground-truth labels 3, 4, 5) on a hand (2) on a wrist at
+/// the end of a thick arm (1) on a body (0). Its tree nests them so, and its labellings of 2
+/// to 6 parts are the ground truth with the finer parts merged into the coarser.
+#[test]
+fn fingers_nest_in_a_hand_in_an_arm_on_a_body() {
+    let mesh = read_mesh(test_meshes::fixture("arm.off")).unwrap();
+    let truth =
+        meshseg::mesh::read_seg(test_meshes::fixture("arm.seg"), Some(mesh.num_faces())).unwrap();
+    let seg = segment(&mesh, &Params::DEFAULT).unwrap();
+    check("arm", &seg);
+    let tree = seg.tree();
+    // Each automatic segment's ground-truth part.
+    let part_of = |label: u32| {
+        let mut votes = [0usize; 6];
+        for (f, &l) in seg.labels.iter().enumerate() {
+            if l == label {
+                votes[truth[f] as usize] += 1;
+            }
+        }
+        (0..6).max_by_key(|&p| votes[p]).unwrap() as u32
+    };
+    let node_of_part: BTreeMap<u32, usize> = (0..seg.num_labels)
+        .map(|l| (part_of(l), l as usize))
+        .collect();
+    assert_eq!(
+        node_of_part.len(),
+        6,
+        "one segment per part: {node_of_part:?}"
+    );
+    let parent_part = |p: u32| {
+        tree.nodes()[node_of_part[&p]]
+            .parent
+            .map(|n| part_of(tree.nodes()[n].auto_label.unwrap()))
+    };
+    assert_eq!(parent_part(0), None);
+    assert_eq!(parent_part(1), Some(0));
+    assert_eq!(parent_part(2), Some(1));
+    for finger in 3..6 {
+        assert_eq!(parent_part(finger), Some(2));
+    }
+    // The ground truth with every part finer than `keep` merged into its parent.
+    let merged = |keep: &[u32]| -> Vec<u32> {
+        truth
+            .iter()
+            .map(|&t| {
+                let mut p = t;
+                while !keep.contains(&p) {
+                    p = match p {
+                        3..=5 => 2,
+                        2 => 1,
+                        _ => 0,
+                    };
+                }
+                p
+            })
+            .collect()
+    };
+    let ri = |n: usize, keep: &[u32]| {
+        benchmark_eval::rand_index(&seg.labels_with_parts(n), &merged(keep)).unwrap()
+    };
+    assert!(ri(1, &[0]) < 1e-12);
+    assert!(ri(2, &[0, 1]) < 0.03, "{}", ri(2, &[0, 1]));
+    assert!(ri(3, &[0, 1, 2]) < 0.03, "{}", ri(3, &[0, 1, 2]));
+    assert!(
+        ri(6, &[0, 1, 2, 3, 4, 5]) < 0.03,
+        "{}",
+        ri(6, &[0, 1, 2, 3, 4, 5])
+    );
+    // On the way from 3 to 6 parts, one finger at a time.
+    for n in 4..6 {
+        let labels = seg.labels_with_parts(n);
+        let fingers = (3..6)
+            .filter(|&p| {
+                let node = node_of_part[&p];
+                let l = labels[seg.labels.iter().position(|&x| x as usize == node).unwrap()];
+                // The finger is a segment of its own: no face outside it has its label.
+                (0..labels.len()).all(|f| (labels[f] == l) == (seg.labels[f] as usize == node))
+            })
+            .count();
+        assert_eq!(fingers, n - 3, "{n} parts");
+    }
+}

@@ -14,8 +14,9 @@
 //! - every candidate the rules dropped ([`Dropped`]: too large, cut along a flat section,
 //!   merged into a smaller one) is a leaf below the automatic level, with the reason: it
 //!   takes, from the node that holds most of its faces at that level, the faces of its own
-//!   that node holds. A candidate that would take none of them, or all, cannot add a segment
-//!   and has no level.
+//!   that node holds. A candidate that would take almost none of them or almost all (a copy
+//!   of a part already there: less than the label rules' share of its own faces, or all but
+//!   less than that share of its host's) adds no segment and has no level.
 //!
 //! A node's *region* is its own faces and its descendants'. **Score**: higher is a stronger
 //! part. This first score is the region's share of the mesh's area, plus 1 for the segments of
@@ -238,7 +239,10 @@ impl PartTree {
     /// Builds the tree of the automatic labelling `labels` (`0..num_labels`, one per face)
     /// from what the rules laid (`laid`, on the same faces) and the candidates they dropped.
     /// `face_area` and `component` (one per face) are the mesh's face areas and connected
-    /// components; `kind_of` names the kind of a laid part from its origin.
+    /// components; `kind_of` names the kind of a laid part from its origin. A dropped candidate
+    /// becomes a segment of its own only where it keeps at least `min_share` of its faces and
+    /// leaves its host at least `min_share` of its own (the facade passes
+    /// [`crate::LabelOptions::min_own_fraction`]).
     pub fn build(
         labels: &[u32],
         num_labels: u32,
@@ -247,6 +251,7 @@ impl PartTree {
         laid: &Laid,
         kind_of: impl Fn(Origin) -> NodeKind,
         dropped: &[DroppedPart<'_>],
+        min_share: f64,
     ) -> PartTree {
         let nf = labels.len();
         let nl = num_labels as usize;
@@ -505,7 +510,15 @@ impl PartTree {
                     .filter(|f| seen.insert(f.0))
                     .collect();
                 mine.sort_unstable();
-                if !mine.is_empty() && mine.len() < held[h] {
+                // A new segment, not a sliver of its host nor a crumb of itself: each side
+                // keeps at least `min_share` of what it had (the label rules' own bound on a
+                // part's own share, [`crate::LabelOptions::min_own_fraction`]).
+                let keeps = |part: usize, of: usize| part as f64 >= min_share * of as f64;
+                let fits = !mine.is_empty()
+                    && mine.len() < held[h]
+                    && keeps(held[h] - mine.len(), held[h])
+                    && keeps(mine.len(), d.faces.len());
+                if fits {
                     for f in &mine {
                         holder[f.to_usize()] = id;
                     }
@@ -733,7 +746,7 @@ mod tests {
         let (labels, laid) = arm();
         let area = vec![1.0; 20];
         let comp = vec![0; 20];
-        let tree = PartTree::build(&labels, 4, &area, &comp, &laid, kind, &[]);
+        let tree = PartTree::build(&labels, 4, &area, &comp, &laid, kind, &[], 0.15);
         let parents: Vec<Option<usize>> = tree.nodes().iter().map(|n| n.parent).collect();
         assert_eq!(parents, [None, Some(0), Some(1), Some(2)]);
         assert_eq!(tree.nodes()[1].faces, 12);
@@ -777,7 +790,7 @@ mod tests {
             d(&all_of_finger, Reason::Merged),
             d(&half_hand, Reason::FlatSection),
         ];
-        let tree = PartTree::build(&labels, 4, &area, &comp, &laid, kind, &dropped);
+        let tree = PartTree::build(&labels, 4, &area, &comp, &laid, kind, &dropped, 0.15);
         assert_eq!(tree.nodes().len(), 7);
         // The candidates keep their order as node ids 4, 5, 6.
         assert_eq!(tree.nodes()[4].reason, Some(Reason::TooLarge));
@@ -810,7 +823,7 @@ mod tests {
             origins: vec![Some(Origin::Body { component: 0 }), p(0), p(1)],
             parents: vec![None, Some(0), None],
         };
-        let tree = PartTree::build(&labels, 3, &[1.0; 10], &comp, &laid, kind, &[]);
+        let tree = PartTree::build(&labels, 3, &[1.0; 10], &comp, &laid, kind, &[], 0.15);
         assert_eq!(tree.min_parts(), 2);
         assert_eq!(tree.nodes()[2].parent, None);
         assert_eq!(tree.labels(Cut::Parts(1)), [0, 0, 0, 0, 0, 0, 1, 1, 1, 1]);
@@ -824,7 +837,7 @@ mod tests {
         let mut labels = laid_labels.clone();
         labels[8] = 0;
         labels[17] = 3;
-        let tree = PartTree::build(&labels, 4, &[1.0; 20], &[0; 20], &laid, kind, &[]);
+        let tree = PartTree::build(&labels, 4, &[1.0; 20], &[0; 20], &laid, kind, &[], 0.15);
         assert_eq!(tree.nodes()[3].parent, Some(2));
         assert_eq!(tree.labels(Cut::Auto), labels);
         assert_eq!(tree.nodes()[1].faces, 11);
