@@ -52,7 +52,7 @@ pub struct Args {
     jobs: Option<usize>,
     /// Write the labelling with N segments cut from the part tree instead of the automatic
     /// one (as `meshseg segment --parts`).
-    #[arg(long, value_name = "N", value_parser = crate::segment::parts_parser)]
+    #[arg(long, value_name = "N", value_parser = crate::segment::parts_parser, allow_negative_numbers = true)]
     parts: Option<usize>,
     /// Also write the part tree of each mesh as `OUT/<stem>.tree.json` (as `meshseg segment
     /// --tree`).

@@ -96,7 +96,7 @@ pub struct Args {
     /// Cut the labelling with N segments from the part tree (the body and N - 1 parts)
     /// instead of the automatic one; where the tree holds fewer (or needs more), the nearest
     /// count it holds, with a warning. Applies to every output.
-    #[arg(long, value_name = "N", value_parser = parts_parser)]
+    #[arg(long, value_name = "N", value_parser = parts_parser, allow_negative_numbers = true)]
     parts: Option<usize>,
     /// Write the part tree as JSON: every candidate part with its parent, kind, score, size
     /// and the part count at which it appears (see `meshseg::explain` for the fields).

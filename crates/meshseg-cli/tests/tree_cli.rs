@@ -1,0 +1,167 @@
+//! `--parts N` and `--tree FILE.json` end to end: the tree file's schema, exact nested counts
+//! written by `segment` and `batch`, the automatic count equal to the plain run, bad counts
+//! refused before anything is written.
+
+mod common;
+
+use std::collections::{BTreeMap, BTreeSet};
+
+use common::{assert_fails_with, fixture, run, run_ok, stderr};
+
+fn read_labels(path: &std::path::Path) -> Vec<u32> {
+    std::fs::read_to_string(path)
+        .unwrap()
+        .lines()
+        .map(|l| l.trim().parse().unwrap())
+        .collect()
+}
+
+#[test]
+fn the_tree_file_and_every_count_it_holds() {
+    let dir = tempfile::tempdir().unwrap();
+    let (auto, tree) = (dir.path().join("auto.seg"), dir.path().join("tree.json"));
+    run_ok(
+        "segment",
+        &[&fixture("arm.off"), &"-o", &auto, &"--tree", &tree],
+    );
+    let report: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&tree).unwrap()).unwrap();
+    let nodes = report["nodes"].as_array().unwrap();
+    let (lo, auto_parts, hi) = (
+        report["min_parts"].as_u64().unwrap() as usize,
+        report["auto_parts"].as_u64().unwrap() as usize,
+        report["max_parts"].as_u64().unwrap() as usize,
+    );
+    assert!(lo <= auto_parts && auto_parts <= hi && lo >= 1);
+    assert_eq!(report["faces"].as_u64().unwrap(), 31750);
+    let kinds = [
+        "body", "feature", "ring", "outer", "handle", "crease", "axis",
+    ];
+    for (i, n) in nodes.iter().enumerate() {
+        assert_eq!(n["id"].as_u64().unwrap() as usize, i);
+        assert!(kinds.contains(&n["kind"].as_str().unwrap()), "{n}");
+        assert!(n["score"].is_f64() && n["faces"].is_u64() && n["area"].is_f64());
+        let area = n["area"].as_f64().unwrap();
+        assert!((0.0..=1.0).contains(&area), "{n}");
+        match n["parent"].as_u64() {
+            None => assert_eq!(n["kind"], "body", "a root is a body: {n}"),
+            Some(p) => assert!((p as usize) < nodes.len()),
+        }
+        // A node with a label is in the automatic labelling; one without says why not.
+        assert_eq!(n["label"].is_null(), !n["reason"].is_null(), "{n}");
+        assert!(n["level"].is_null() || n["level"].as_u64().unwrap() as usize <= hi);
+        assert!(n["children"].is_array());
+    }
+    let mut previous: Option<Vec<u32>> = None;
+    for n in lo..=hi {
+        let out = dir.path().join(format!("{n}.seg"));
+        run_ok(
+            "segment",
+            &[&fixture("arm.off"), &"-o", &out, &"--parts", &n.to_string()],
+        );
+        let labels = read_labels(&out);
+        assert_eq!(labels.iter().collect::<BTreeSet<_>>().len(), n);
+        if let Some(p) = &previous {
+            let mut into = BTreeMap::new();
+            for (&c, &f) in p.iter().zip(&labels) {
+                assert_eq!(
+                    *into.entry(f).or_insert(c),
+                    c,
+                    "{n} parts nest in {}",
+                    n - 1
+                );
+            }
+        }
+        if n == auto_parts {
+            assert_eq!(std::fs::read(&out).unwrap(), std::fs::read(&auto).unwrap());
+        }
+        previous = Some(labels);
+    }
+    // More than the tree holds: all it holds, with a warning that says how many.
+    let over = dir.path().join("over.seg");
+    let r = run_ok(
+        "segment",
+        &[
+            &fixture("arm.off"),
+            &"-o",
+            &over,
+            &"--parts",
+            &(hi + 3).to_string(),
+        ],
+    );
+    assert!(
+        stderr(&r).contains(&format!("holds {lo} to {hi} segments")),
+        "{}",
+        stderr(&r)
+    );
+    assert_eq!(read_labels(&over).iter().collect::<BTreeSet<_>>().len(), hi);
+}
+
+#[test]
+fn bad_part_counts_are_refused_and_write_nothing() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("x.seg");
+    for bad in ["0", "two", "-3", "2.5", ""] {
+        let r = run(
+            "segment",
+            &[&fixture("mug.off"), &"-o", &out, &"--parts", &bad],
+        );
+        assert_fails_with(&r, &["--parts"]);
+        assert!(!out.exists(), "--parts {bad:?} wrote {}", out.display());
+    }
+    let r = run(
+        "batch",
+        &[
+            &fixture("mug.off"),
+            &"--out-dir",
+            &dir.path().join("b"),
+            &"--parts",
+            &"0",
+        ],
+    );
+    assert_fails_with(&r, &["at least 1"]);
+    assert!(!dir.path().join("b").exists());
+}
+
+#[test]
+fn batch_writes_the_counts_and_trees_segment_writes() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("out");
+    run_ok(
+        "batch",
+        &[
+            &fixture("arm.off"),
+            &fixture("mug.off"),
+            &"--out-dir",
+            &out,
+            &"--parts",
+            &"3",
+            &"--tree",
+        ],
+    );
+    for stem in ["arm", "mug"] {
+        let single = dir.path().join(format!("{stem}.seg"));
+        let tree = dir.path().join(format!("{stem}.json"));
+        run_ok(
+            "segment",
+            &[
+                &fixture(&format!("{stem}.off")),
+                &"-o",
+                &single,
+                &"--parts",
+                &"3",
+                &"--tree",
+                &tree,
+            ],
+        );
+        assert_eq!(
+            std::fs::read(out.join(format!("{stem}.seg"))).unwrap(),
+            std::fs::read(&single).unwrap()
+        );
+        let a: serde_json::Value =
+            serde_json::from_slice(&std::fs::read(out.join(format!("{stem}.tree.json"))).unwrap())
+                .unwrap();
+        let b: serde_json::Value = serde_json::from_slice(&std::fs::read(&tree).unwrap()).unwrap();
+        assert_eq!(a["nodes"], b["nodes"]);
+    }
+}
