@@ -125,7 +125,8 @@ pub fn features(mesh: &TriMesh, preset: &str) -> Result<Vec<FeaturePoint>, Strin
         "paper" => mds_features::FeatureOptions::PAPER,
         p => return Err(format!("unknown preset {p:?} (expected default or paper)")),
     };
-    let topo = Topology::new(mesh).map_err(|e| e.to_string())?;
+    // The topology `segment` uses: non-manifold edges and duplicate faces are accepted.
+    let topo = meshseg::segment::topology(mesh).map_err(|e| e.to_string())?;
     let found = mds_features::feature_points(mesh, &topo, &options).map_err(|e| e.to_string())?;
     Ok(found
         .points
@@ -212,4 +213,52 @@ pub fn evaluate(
         mean: scores(&result.mean),
         segments: seg.num_segments(),
     })
+}
+
+/// A mesh with the topology `segment` builds for it, kept for repeated calls (Python's
+/// `meshseg.Mesh`).
+pub struct Prepared {
+    /// The mesh.
+    pub mesh: TriMesh,
+    /// Its topology ([`meshseg::segment::topology`]).
+    pub topo: Topology,
+}
+
+/// Builds the topology of `mesh` once.
+pub fn prepare(mesh: TriMesh) -> Result<Prepared, String> {
+    let topo = meshseg::segment::topology(&mesh).map_err(|e| e.to_string())?;
+    Ok(Prepared { mesh, topo })
+}
+
+/// The whole segmentation of a prepared mesh (labels, feature points, parts, tree), on
+/// `threads` threads when given; the labels are [`segment`]'s.
+pub fn segmentation(
+    mesh: &Prepared,
+    params: &Params,
+    threads: Option<usize>,
+) -> Result<meshseg::Segmentation, String> {
+    let run = || meshseg::segment_with_topology(&mesh.mesh, &mesh.topo, params);
+    let result = match threads {
+        None => run(),
+        Some(n) => rayon::ThreadPoolBuilder::new()
+            .num_threads(n)
+            .build()
+            .map_err(|e| format!("starting {n} worker threads: {e}"))?
+            .install(run),
+    };
+    result.map_err(|e| e.to_string())
+}
+
+/// The cut contours of a segmentation (the boundary sections of every march and handle that
+/// found one), as in the explain report of `meshseg segment --explain`.
+pub fn cuts(seg: &meshseg::Segmentation, params: &Params) -> Vec<Vec<[f64; 3]>> {
+    let step = params.ring.march.step(seg.area);
+    let threshold = params.ring.march.boundary.threshold;
+    let ex = meshseg::explain::Explain::new(seg, "", "", threshold, step);
+    ex.paths
+        .iter()
+        .map(|p| p.contour.clone())
+        .chain(ex.handles.iter().flat_map(|h| h.contours.clone()))
+        .filter(|c| !c.is_empty())
+        .collect()
 }

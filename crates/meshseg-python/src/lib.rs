@@ -502,8 +502,220 @@ fn extensions() -> Vec<&'static str> {
     engine::extension_names()
 }
 
+/// A mesh with its topology, built once for repeated calls (`meshseg.Mesh`).
+#[pyclass(frozen, name = "_Mesh", module = "meshseg._meshseg")]
+struct PyMesh {
+    inner: engine::Prepared,
+}
+
+#[pymethods]
+impl PyMesh {
+    #[new]
+    fn new(
+        py: Python<'_>,
+        vertices: &Bound<'_, PyAny>,
+        faces: &Bound<'_, PyAny>,
+    ) -> PyResult<Self> {
+        let mesh = mesh_from(vertices, faces)?;
+        let inner = py.detach(|| engine::prepare(mesh)).map_err(value_error)?;
+        Ok(PyMesh { inner })
+    }
+
+    /// The vertices `(n, 3)` float64 and faces `(m, 3)` int64.
+    fn arrays<'py>(&self, py: Python<'py>) -> PyResult<MeshArrays<'py>> {
+        arrays_of(py, &self.inner.mesh)
+    }
+
+    fn num_faces(&self) -> usize {
+        self.inner.mesh.num_faces()
+    }
+
+    fn num_vertices(&self) -> usize {
+        self.inner.mesh.num_vertices()
+    }
+}
+
+/// A whole segmentation (`meshseg.Segmentation` wraps it).
+#[pyclass(frozen, name = "_Segmentation", module = "meshseg._meshseg")]
+struct PySegmentation {
+    seg: meshseg::Segmentation,
+    cuts: Vec<Vec<[f64; 3]>>,
+}
+
+#[pymethods]
+impl PySegmentation {
+    fn labels<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<i32>> {
+        labels_out(py, self.seg.labels.clone())
+    }
+
+    fn labels_with_parts<'py>(
+        &self,
+        py: Python<'py>,
+        n: usize,
+    ) -> PyResult<Bound<'py, PyArray1<i32>>> {
+        if n == 0 {
+            return Err(value_error("parts must be at least 1 (the body alone)"));
+        }
+        let tree = self.seg.tree();
+        let (lo, hi) = (tree.min_parts(), tree.max_parts());
+        if n < lo || n > hi {
+            let msg = format!(
+                "parts={n}: the part tree holds {lo} to {hi} segments; returning {}",
+                n.clamp(lo, hi.max(lo))
+            );
+            warn(py, Some(msg))?;
+        }
+        Ok(labels_out(py, self.seg.labels_with_parts(n)))
+    }
+
+    fn features<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<i64>> {
+        PyArray1::from_vec(
+            py,
+            self.seg
+                .features
+                .iter()
+                .map(|f| i64::from(f.vertex.0))
+                .collect(),
+        )
+    }
+
+    fn feature_positions<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let n = self.seg.features.len();
+        let flat: Vec<f64> = self
+            .seg
+            .features
+            .iter()
+            .flat_map(|f| f.position.to_array())
+            .collect();
+        Ok(PyArray1::from_vec(py, flat).reshape([n, 3])?)
+    }
+
+    fn feature_scores<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        PyArray1::from_vec(py, self.seg.features.iter().map(|f| f.score).collect())
+    }
+
+    fn cuts<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyList>> {
+        let list = PyList::empty(py);
+        for c in &self.cuts {
+            let flat: Vec<f64> = c.iter().flatten().copied().collect();
+            list.append(PyArray1::from_vec(py, flat).reshape([c.len(), 3])?)?;
+        }
+        Ok(list)
+    }
+
+    /// The part tree's nodes as columns: a dict of arrays and lists (see `meshseg.Tree`).
+    fn tree<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let tree = self.seg.tree();
+        let nodes = tree.nodes();
+        let opt = |o: Option<usize>| o.map_or(-1, |v| v as i64);
+        let feature = |n: &meshseg::PartNode| match n.origin {
+            Some(meshseg::part_labels::Origin::Proposal { index, .. }) => {
+                self.seg.results.get(index).map_or(-1, |r| r.feature as i64)
+            }
+            _ => -1,
+        };
+        let d = PyDict::new(py);
+        d.set_item(
+            "parent",
+            PyArray1::from_vec(py, nodes.iter().map(|n| opt(n.parent)).collect()),
+        )?;
+        d.set_item(
+            "kind",
+            nodes.iter().map(|n| n.kind.name()).collect::<Vec<_>>(),
+        )?;
+        d.set_item(
+            "score",
+            PyArray1::from_vec(py, nodes.iter().map(|n| n.score).collect()),
+        )?;
+        d.set_item(
+            "faces",
+            PyArray1::from_vec(py, nodes.iter().map(|n| n.faces as i64).collect()),
+        )?;
+        d.set_item(
+            "area",
+            PyArray1::from_vec(py, nodes.iter().map(|n| n.area).collect()),
+        )?;
+        d.set_item(
+            "level",
+            PyArray1::from_vec(py, nodes.iter().map(|n| opt(n.level)).collect()),
+        )?;
+        d.set_item(
+            "reason",
+            nodes
+                .iter()
+                .map(|n| n.reason.map(|r| r.name()))
+                .collect::<Vec<_>>(),
+        )?;
+        d.set_item(
+            "label",
+            PyArray1::from_vec(
+                py,
+                nodes
+                    .iter()
+                    .map(|n| n.auto_label.map_or(-1, i64::from))
+                    .collect(),
+            ),
+        )?;
+        d.set_item(
+            "feature",
+            PyArray1::from_vec(py, nodes.iter().map(feature).collect()),
+        )?;
+        d.set_item("min_parts", tree.min_parts())?;
+        d.set_item("auto_parts", tree.auto_parts())?;
+        d.set_item("max_parts", tree.max_parts())?;
+        d.set_item("threshold", meshseg::PartTree::THRESHOLD)?;
+        Ok(d)
+    }
+
+    /// The faces of node `id`'s region at its level (int64).
+    fn node_faces<'py>(&self, py: Python<'py>, id: usize) -> PyResult<Bound<'py, PyArray1<i64>>> {
+        if id >= self.seg.tree().nodes().len() {
+            return Err(value_error(format!(
+                "node {id} is out of range ({} nodes)",
+                self.seg.tree().nodes().len()
+            )));
+        }
+        Ok(PyArray1::from_vec(
+            py,
+            self.seg
+                .tree()
+                .node_faces(id)
+                .iter()
+                .map(|f| i64::from(f.0))
+                .collect(),
+        ))
+    }
+}
+
+/// The whole segmentation of a prepared mesh.
+#[pyfunction]
+#[pyo3(signature = (mesh, preset, without, threads))]
+fn segmentation(
+    py: Python<'_>,
+    mesh: &Bound<'_, PyMesh>,
+    preset: &str,
+    without: Vec<String>,
+    threads: Option<usize>,
+) -> PyResult<PySegmentation> {
+    let params = params_of(preset, without)?;
+    let threads = threads_of(threads)?;
+    let mesh = mesh.get();
+    let (seg, cuts) = py
+        .detach(|| {
+            engine::segmentation(&mesh.inner, &params, threads).map(|seg| {
+                let cuts = engine::cuts(&seg, &params);
+                (seg, cuts)
+            })
+        })
+        .map_err(value_error)?;
+    Ok(PySegmentation { seg, cuts })
+}
+
 #[pymodule]
 fn _meshseg(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_class::<PyMesh>()?;
+    m.add_class::<PySegmentation>()?;
+    m.add_function(wrap_pyfunction!(segmentation, m)?)?;
     m.add_function(wrap_pyfunction!(read_mesh, m)?)?;
     m.add_function(wrap_pyfunction!(segment, m)?)?;
     m.add_function(wrap_pyfunction!(segment_file, m)?)?;

@@ -229,8 +229,11 @@ def test_features_as_the_cli():
     mesh = next(m for m in MESHES if m.stem == "starfish")
     expected = json.loads(run_cli("features", mesh, "--json").stdout)["features"]
     got = meshseg.features(*meshseg.read_mesh(mesh))
-    assert got == expected
-    assert len(got) >= 5  # five arm tips
+    assert got.vertices.dtype == np.int64 and got.positions.shape == (len(expected), 3)
+    assert got.vertices.tolist() == [p["vertex"] for p in expected]
+    assert got.positions.tolist() == [p["position"] for p in expected]
+    assert got.scores.tolist() == [p["score"] for p in expected]
+    assert len(got.vertices) >= 5  # five arm tips
 
 
 def test_geodesic_distance_as_the_cli():
@@ -356,3 +359,65 @@ def test_parts_as_the_cli(name, tmp_path):
 def test_bad_parts_refused(bad):
     with pytest.raises(ValueError, match="parts"):
         meshseg.segment(TETRA_V, TETRA_F, parts=bad)
+
+
+def test_segmentation_object_as_the_cli(tmp_path):
+    """`segmentation()`: labels, feature points, tree and cuts equal to the command line's
+    `.seg`, `--explain` and `--tree` files; a `Mesh` keeps its topology between calls."""
+    path = next(m for m in MESHES if m.stem == "arm")
+    out, ex, tree = tmp_path / "a.seg", tmp_path / "a.json", tmp_path / "t.json"
+    run_cli("segment", path, "-o", out, "--explain", ex, "--tree", tree)
+    mesh = meshseg.Mesh(*meshseg.read_mesh(path))
+    assert len(mesh) == mesh.faces.shape[0] and mesh.vertices.dtype == np.float64
+    seg = meshseg.segmentation(mesh)
+    assert labels_bytes(seg.labels) == out.read_bytes()
+    assert np.array_equal(meshseg.segment(mesh), seg.labels)
+    explain = json.loads(ex.read_text())
+    assert seg.features.dtype == np.int64
+    assert seg.features.tolist() == [f["vertex"] for f in explain["features"]]
+    assert seg.feature_positions.tolist() == [f["position"] for f in explain["features"]]
+    contours = [p["contour"] for p in explain["paths"] if p["contour"]]
+    contours += [c for h in explain["handles"] for c in h["contours"] if c]
+    assert [c.tolist() for c in seg.cuts] == contours
+    assert all(c.shape[1] == 3 for c in seg.cuts)
+    report = json.loads(tree.read_text())
+    t = seg.tree
+    assert (t.min_parts, t.auto_parts, t.max_parts) == (
+        report["min_parts"], report["auto_parts"], report["max_parts"])
+    assert t.kind == [n["kind"] for n in report["nodes"]]
+    assert t.parent.tolist() == [-1 if n["parent"] is None else n["parent"] for n in report["nodes"]]
+    assert t.score.tolist() == [n["score"] for n in report["nodes"]]
+    assert t.reason == [n["reason"] for n in report["nodes"]]
+    parts = seg.parts
+    assert [p.label for p in parts] == list(range(t.auto_parts))
+    assert sum(len(p.faces) for p in parts) == len(seg.labels)
+    assert parts[0].parent is None and all(p.parent is not None for p in parts[1:])
+    for n in range(t.min_parts, t.max_parts + 1):
+        assert np.array_equal(seg.labels_with_parts(n), meshseg.segment(mesh, parts=n))
+    # Another preset on the same Mesh.
+    paper = run_cli("segment", path, "-o", tmp_path / "p.seg", "--preset", "paper")
+    assert labels_bytes(meshseg.segmentation(mesh, preset="paper").labels) == (
+        tmp_path / "p.seg").read_bytes()
+    assert len(seg.node_faces(0)) == len(seg.labels)
+
+
+def test_features_of_a_mesh_with_a_non_manifold_edge():
+    """Two tetrahedra glued along one edge (four faces on it): `segment` takes it, and so does
+    `features`."""
+    v = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1], [0, -1, 0], [0, 0, -1]], float)
+    f = np.array([[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3],
+                  [0, 1, 4], [0, 5, 1], [0, 4, 5], [1, 5, 4]])
+    labels = meshseg.segment(v, f)
+    assert len(labels) == len(f)
+    pts = meshseg.features(v, f)
+    assert pts.vertices.dtype == np.int64 and pts.positions.shape[1] == 3
+    assert len(pts.vertices) == len(pts.scores)
+
+
+def test_help_lists_only_public_names():
+    import pydoc
+
+    text = pydoc.render_doc(meshseg, renderer=pydoc.plaintext)
+    for name in meshseg.__all__:
+        assert name in text
+    assert "_mesh_args" not in text and "_without" not in text

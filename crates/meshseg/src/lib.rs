@@ -56,5 +56,5 @@ pub use part_labels::{Cut, NodeKind, PartNode, PartTree};
 pub use segment::{
     Assigned, CreaseResult, GlobalStages, HandleResult, SegmentError, Segmentation, TargetChoice,
     assign_labels, global_stages, march_feature, march_feature_with, segment,
-    segment_with_features, segment_with_global,
+    segment_with_features, segment_with_global, segment_with_topology,
 };

@@ -81,6 +81,20 @@ pub fn segment(mesh: &TriMesh, params: &Params) -> Result<Segmentation, SegmentE
     pipeline(mesh, &topo, None, params)
 }
 
+/// [`segment`] on a mesh whose topology ([`topology`]) is already built, so that a caller
+/// segmenting the same mesh again (with other parameters) builds it once.
+///
+/// # Errors
+/// As [`segment`].
+pub fn segment_with_topology(
+    mesh: &TriMesh,
+    topo: &Topology,
+    params: &Params,
+) -> Result<Segmentation, SegmentError> {
+    crate::input::check(mesh, &[])?;
+    pipeline(mesh, topo, None, params)
+}
+
 /// Segments a mesh from given feature points (so that the expensive feature stage can be kept
 /// while the marching parameters change): the steps of [`segment`] after the feature stage.
 ///

@@ -26,7 +26,8 @@ The computing functions release the GIL, so threads segment meshes in parallel.
 from __future__ import annotations
 
 import os
-from typing import Any, Dict, Iterable, List, Optional, Sequence, Tuple, Union
+from dataclasses import dataclass
+from typing import Any, Dict, Iterable, List, NamedTuple, Optional, Sequence, Tuple, Union
 
 import numpy as np
 
@@ -42,6 +43,11 @@ EXTENSIONS: Tuple[str, ...] = tuple(_meshseg.extensions())
 
 __all__ = [
     "EXTENSIONS",
+    "FeaturePoints",
+    "Mesh",
+    "Part",
+    "Segmentation",
+    "Tree",
     "evaluate",
     "features",
     "geodesic_distance",
@@ -49,9 +55,214 @@ __all__ = [
     "read_seg",
     "segment",
     "segment_file",
+    "segmentation",
     "write_seg",
     "write_segments",
 ]
+
+
+class Mesh:
+    """A mesh with the connectivity ``segment`` builds for it, kept for repeated calls.
+
+    ``Mesh(vertices, faces)`` with arrays as everywhere in this module, or ``Mesh(m)`` with an
+    object that has ``.vertices`` and ``.faces`` (a ``trimesh.Trimesh``). The arrays are
+    checked and the topology built once; ``segmentation(mesh, ...)`` and ``segment(mesh,
+    ...)`` then reuse it (call them with other presets on the same ``Mesh``). ``.vertices``
+    (``float64 (n, 3)``) and ``.faces`` (``int64 (m, 3)``) give the arrays back, so a ``Mesh``
+    is accepted wherever a mesh object is.
+
+    Raises ``ValueError`` for a bad array.
+    """
+
+    __slots__ = ("_inner",)
+
+    def __init__(self, vertices: Any, faces: Any = None) -> None:
+        v, f = _mesh_args(vertices, faces, "Mesh")
+        self._inner = _meshseg._Mesh(v, f)
+
+    @property
+    def vertices(self) -> np.ndarray:
+        """The vertex positions, ``float64 (n, 3)``."""
+        return self._inner.arrays()[0]
+
+    @property
+    def faces(self) -> np.ndarray:
+        """The triangles, ``int64 (m, 3)``."""
+        return self._inner.arrays()[1]
+
+    def __len__(self) -> int:
+        return self._inner.num_faces()
+
+    def __repr__(self) -> str:
+        return f"meshseg.Mesh({self._inner.num_vertices()} vertices, {self._inner.num_faces()} faces)"
+
+
+class FeaturePoints(NamedTuple):
+    """Prominent feature points (tips of salient parts; paper section 3.1), by descending
+    score: ``vertices`` (``int64 (k,)`` vertex ids), ``positions`` (``float64 (k, 3)``),
+    ``scores`` (``float64 (k,)``)."""
+
+    vertices: np.ndarray
+    positions: np.ndarray
+    scores: np.ndarray
+
+
+@dataclass(frozen=True)
+class Part:
+    """One segment of the automatic labelling, as a node of the part tree.
+
+    ``label``: its label; ``kind``: the rule that found it (``"body"``, ``"feature"``,
+    ``"ring"``, ``"outer"``, ``"handle"``, ``"crease"``, ``"axis"``); ``score``: its salience
+    (higher is stronger); ``faces``: its face ids (``int64``), ``area``: its share of the
+    mesh's area (with the parts inside it); ``parent``: the label of the part holding it
+    (``None`` for a body); ``feature``: the feature point it was marched from (an index of
+    ``Segmentation.features``), or ``None``."""
+
+    label: int
+    kind: str
+    score: float
+    faces: np.ndarray
+    area: float
+    parent: Optional[int]
+    feature: Optional[int]
+
+
+@dataclass(frozen=True)
+class Tree:
+    """The part tree as columns, one entry per node (``meshseg segment --tree``'s nodes).
+
+    Nodes ``0..auto_parts`` are the automatic labelling's segments (node ``l`` is label
+    ``l``); the rest are candidates the label rules dropped. ``parent`` (``int64``, -1 for a
+    root), ``kind`` (names), ``score`` (``float64``; the automatic labelling is the nodes
+    scoring at least ``threshold``), ``faces`` (``int64``: the region's face count at the
+    node's level), ``area`` (its share of the mesh's area), ``level`` (``int64``: the part
+    count at which the node first appears, -1 for none), ``reason`` (why the automatic
+    labelling leaves it out, ``None`` for its segments), ``label`` (``int64``: its automatic
+    label, -1 for a dropped candidate), ``feature`` (``int64``: the feature point it was
+    marched from, -1 for none). ``min_parts``..``max_parts``: the counts
+    ``labels_with_parts`` cuts exactly."""
+
+    parent: np.ndarray
+    kind: List[str]
+    score: np.ndarray
+    faces: np.ndarray
+    area: np.ndarray
+    level: np.ndarray
+    reason: List[Optional[str]]
+    label: np.ndarray
+    feature: np.ndarray
+    min_parts: int
+    auto_parts: int
+    max_parts: int
+    threshold: float
+
+
+class Segmentation:
+    """A whole segmentation (``segmentation()``): the labels and how they were found.
+
+    - ``labels``: one ``int32`` label per face, equal to ``segment()``'s;
+    - ``features``: the feature points used (``int64`` vertex ids), ``feature_positions``
+      (``float64 (k, 3)``) and ``feature_scores``;
+    - ``parts``: the automatic labelling's segments as ``Part`` records, by label;
+    - ``tree``: the part tree (``Tree``); ``labels_with_parts(n)``: the labelling with ``n``
+      segments cut from it (as ``segment(..., parts=n)``);
+    - ``cuts``: the cut contours, one ``float64 (k, 3)`` array of points per cut (as the
+      ``contour`` fields of ``meshseg segment --explain``).
+    """
+
+    __slots__ = ("_inner", "_tree")
+
+    def __init__(self, inner: Any) -> None:
+        self._inner = inner
+        self._tree: Optional[Tree] = None
+
+    @property
+    def labels(self) -> np.ndarray:
+        """One ``int32`` label per face (0 the body), as ``segment()``."""
+        return self._inner.labels()
+
+    @property
+    def features(self) -> np.ndarray:
+        """The feature points' vertex ids, ``int64 (k,)``."""
+        return self._inner.features()
+
+    @property
+    def feature_positions(self) -> np.ndarray:
+        """The feature points' positions, ``float64 (k, 3)``."""
+        return self._inner.feature_positions()
+
+    @property
+    def feature_scores(self) -> np.ndarray:
+        """The feature points' prominence scores, ``float64 (k,)``."""
+        return self._inner.feature_scores()
+
+    @property
+    def cuts(self) -> List[np.ndarray]:
+        """The cut contours, one ``float64 (k, 3)`` array per cut."""
+        return self._inner.cuts()
+
+    @property
+    def tree(self) -> Tree:
+        """The part tree (``Tree``)."""
+        if self._tree is None:
+            self._tree = Tree(**self._inner.tree())
+        return self._tree
+
+    @property
+    def parts(self) -> List[Part]:
+        """The automatic labelling's segments, by label."""
+        t = self.tree
+        out = []
+        for node in range(t.auto_parts):
+            parent = int(t.parent[node])
+            feature = int(t.feature[node])
+            out.append(
+                Part(
+                    label=int(t.label[node]),
+                    kind=t.kind[node],
+                    score=float(t.score[node]),
+                    faces=np.flatnonzero(self.labels == node).astype(np.int64),
+                    area=float(t.area[node]),
+                    parent=None if parent < 0 else parent,
+                    feature=None if feature < 0 else feature,
+                )
+            )
+        return out
+
+    def labels_with_parts(self, n: int) -> np.ndarray:
+        """The labelling with ``n`` segments cut from the part tree (``int32`` per face): exactly
+        ``n`` where the tree holds that many, else the nearest count it holds, with a
+        ``UserWarning``. Raises ``ValueError`` below 1."""
+        return self._inner.labels_with_parts(_parts(n))
+
+    def node_faces(self, node: int) -> np.ndarray:
+        """The face ids (``int64``) of tree node ``node``'s region at its level."""
+        return self._inner.node_faces(int(node))
+
+    def __repr__(self) -> str:
+        return (
+            f"meshseg.Segmentation({len(self.labels)} faces, {self.tree.auto_parts} segments, "
+            f"{len(self.features)} feature points)"
+        )
+
+
+def segmentation(
+    vertices: Any,
+    faces: Any = None,
+    *,
+    preset: str = "default",
+    without: Union[str, Iterable[str]] = (),
+    threads: Optional[int] = None,
+) -> Segmentation:
+    """Segment a mesh and keep everything: labels, feature points, parts, tree, cuts.
+
+    ``vertices`` and ``faces`` as for ``segment``, or a ``Mesh`` (its topology reused), or a
+    mesh object. ``preset``, ``without`` and ``threads`` as for ``segment``; ``.labels`` is
+    ``segment()``'s. Raises ``ValueError`` for a bad array or parameter.
+    """
+    mesh = vertices if isinstance(vertices, Mesh) and faces is None else Mesh(vertices, faces)
+    inner = _meshseg.segmentation(mesh._inner, preset, _without(without), threads)
+    return Segmentation(inner)
 
 
 def _mesh_args(vertices: Any, faces: Any, fn: str) -> Tuple[Any, Any]:
@@ -122,6 +333,9 @@ def segment(
 
     Raises ``ValueError`` for a bad array or parameter (``parts`` below 1).
     """
+    if isinstance(vertices, Mesh) and faces is None:
+        seg = segmentation(vertices, preset=preset, without=without, threads=threads)
+        return seg.labels if parts is None else seg.labels_with_parts(parts)
     v, f = _mesh_args(vertices, faces, "segment")
     return _meshseg.segment(v, f, preset, _without(without), threads, _parts(parts))
 
@@ -144,14 +358,21 @@ def segment_file(
     )
 
 
-def features(vertices: Any, faces: Any = None, *, preset: str = "default") -> List[Dict[str, Any]]:
+def features(vertices: Any, faces: Any = None, *, preset: str = "default") -> FeaturePoints:
     """The prominent feature points (tips of salient parts; paper section 3.1).
 
-    As ``meshseg features --json``: a list of ``{"vertex": int, "position": [x, y, z],
-    "score": float}``, by descending score. ``preset`` is ``"default"`` or ``"paper"``.
+    As ``meshseg features --json``, as arrays: ``FeaturePoints(vertices, positions,
+    scores)``, by descending score. ``preset`` is ``"default"`` or ``"paper"``. Every mesh
+    ``segment`` takes is taken (non-manifold edges, duplicate faces).
     """
     v, f = _mesh_args(vertices, faces, "features")
-    return _meshseg.features(v, f, preset)
+    points = _meshseg.features(v, f, preset)
+    k = len(points)
+    return FeaturePoints(
+        np.array([p["vertex"] for p in points], dtype=np.int64),
+        np.array([p["position"] for p in points], dtype=np.float64).reshape(k, 3),
+        np.array([p["score"] for p in points], dtype=np.float64),
+    )
 
 
 def geodesic_distance(
