@@ -9,6 +9,7 @@ mod features;
 mod fixtures;
 mod golden;
 mod report;
+mod robust;
 mod scale;
 
 /// meshseg developer tasks.
@@ -34,6 +35,9 @@ enum Command {
     /// Regenerate the golden preview images of `crates/mesh-render/tests/golden/`
     /// (`--check`: fail if they are stale).
     Golden(golden::Args),
+    /// Every benchmark model's labels against those of a seeded rigid motion, vertex noise
+    /// and a midpoint subdivision: RI error per model and category, and the benchmark scores.
+    Robust(robust::Args),
     /// The midpoint-subdivision series of a mesh, each level segmented by the release binary:
     /// wall time, peak memory and Rand Index error against level 0, as a table and an SVG.
     Scale(scale::Args),
@@ -46,6 +50,7 @@ fn main() -> Result<()> {
         Command::BenchPsb(a) => bench_psb::run(a),
         Command::Fixtures(a) => fixtures::run(a),
         Command::Golden(a) => golden::run(a),
+        Command::Robust(a) => robust::run(a),
         Command::Scale(a) => scale::run(a),
     }
 }

@@ -116,7 +116,7 @@ fn measure(cmd: &mut Command) -> Result<Usage> {
 /// One level of midpoint subdivision. Face `f` becomes faces `4f..4f+4` (corner faces of its
 /// corners 0, 1, 2, then the middle one), so the level-0 parent of face `g` after `k` levels
 /// is `g >> 2k`.
-fn subdivide(mesh: &TriMesh) -> Result<TriMesh> {
+pub(crate) fn subdivide(mesh: &TriMesh) -> Result<TriMesh> {
     let mut pos: Vec<DVec3> = mesh.positions().to_vec();
     let mut mid: HashMap<(u32, u32), u32> = HashMap::with_capacity(mesh.num_faces() * 3 / 2);
     let mut faces = Vec::with_capacity(mesh.num_faces() * 4);
@@ -139,7 +139,7 @@ fn subdivide(mesh: &TriMesh) -> Result<TriMesh> {
 
 /// The labels of a level-`k` mesh mapped to the level-0 faces by majority over each face's
 /// `4^k` children (ties to the smaller label).
-fn map_back(labels: &[u32], level: usize, faces0: usize) -> Vec<u32> {
+pub(crate) fn map_back(labels: &[u32], level: usize, faces0: usize) -> Vec<u32> {
     let group = 1usize << (2 * level);
     let mut out = Vec::with_capacity(faces0);
     let mut count: HashMap<u32, usize> = HashMap::new();
