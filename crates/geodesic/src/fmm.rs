@@ -31,8 +31,9 @@
 //!   are applied along every edge when a vertex is frozen, so taking the minimum over all
 //!   updates is exactly the paper's "two-point if causal, else one-point" rule (a causal
 //!   two-point value never exceeds the one-point values).
-//! - **Obtuse triangles.** At a corner `C` with an obtuse angle (the paper's "splitting
-//!   section"): the faces across the opposite edge are unfolded into the plane of the triangle
+//! - **Obtuse triangles.** At a corner `C` with an obtuse angle (cosine below
+//!   `-`[`RIGHT_ANGLE_COS`], so that right angles are not split whatever the orientation; the
+//!   paper's "splitting section"): the faces across the opposite edge are unfolded into the plane of the triangle
 //!   until a vertex `D` lands in the section bounded by the two rays from `C` perpendicular to
 //!   `CA` and `CB`. The triangle's update of `C` is then replaced by those of the two acute
 //!   virtual triangles `(C, A, D)` and `(C, D, B)`. The search stops after [`MAX_UNFOLD`]
@@ -65,6 +66,15 @@ use mesh_core::order::morton_order;
 
 /// Maximum number of faces unfolded when looking for the virtual vertex of an obtuse corner.
 pub const MAX_UNFOLD: usize = 16;
+
+/// A corner is obtuse (and split) when the cosine of its angle is below `-RIGHT_ANGLE_COS`:
+/// a right angle stays a right angle whatever the mesh's orientation. Two axis-aligned edges
+/// meet at a cosine of exactly 0, which a rotation turns into about ±1e-17; with a threshold
+/// of 0 about half of those corners were split after a rotation, which changed the distances
+/// by up to 0.2 % (PSB 69 under a random rotation, `cargo xtask robust`), and by 0.08 on a
+/// cylinder of height 3 (`tests/invariance.rs`). The labels of the benchmark meshes and the
+/// fixtures did not change with it (default and paper presets).
+pub const RIGHT_ANGLE_COS: f64 = 1e-12;
 
 /// Options of [`fmm_with`] and [`FmmSolver::solve`].
 #[derive(Clone, Debug, PartialEq)]
@@ -366,7 +376,7 @@ impl<'a> FmmSolver<'a> {
                             continue;
                         };
                         rec.frame[k] = fr;
-                        if cos < 0.0 {
+                        if cos < -RIGHT_ANGLE_COS {
                             obtuse_corners += 1;
                             if let Some((d, d2)) = unfold(pos, faces, ff, f, k) {
                                 let f1 = frame_2d(a2, d2);
