@@ -599,8 +599,11 @@ pub fn svg(rows: &[ModelRow]) -> String {
         .flat_map(|g| g.perturbed.iter().map(|p| p.0))
         .fold(0.0f64, f64::max)
         .max(0.005);
-    // The axis ends at the next multiple of 0.01 (or 0.005 for small values).
-    let step = if top_value > 0.02 { 0.01 } else { 0.005 };
+    // At most eight grid lines, a step of 0.005, 0.01, 0.02, 0.05 or 0.1.
+    let step = [0.005, 0.01, 0.02, 0.05, 0.1]
+        .into_iter()
+        .find(|&s| top_value / s <= 8.0)
+        .unwrap_or(0.2);
     let axis = (top_value / step).ceil() * step;
     let width = left + group_w * gs.len() as f64 + 20.0;
     let height = top + plot_h + 90.0;
