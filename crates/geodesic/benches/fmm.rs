@@ -2,8 +2,9 @@
 //! the per-mesh set-up), single-source Dijkstra (the baseline of the same run), and 200
 //! sources in parallel (`fmm_many`).
 //!
-//! `cargo bench -p geodesic --bench fmm`. Needs the Princeton Segmentation Benchmark meshes in
-//! `$PSB_DIR` or `../shared/psb` beside the workspace; skips (with a message) without them.
+//! `cargo bench -p meshseg-geodesic --bench fmm`. Needs the Princeton Segmentation Benchmark
+//! meshes in `$PSB_DIR` or `../shared/psb` beside the workspace; skips (with a message) without
+//! them.
 //! Uses `1.off` (about 9.4k faces) and the mesh with the most faces in `off/`.
 
 use std::path::PathBuf;

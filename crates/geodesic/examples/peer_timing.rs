@@ -3,7 +3,7 @@
 //! measurement.
 //!
 //! ```text
-//! cargo run --release -p geodesic --example peer_timing -- MESH SOURCES OUT_PREFIX [REPEATS]
+//! cargo run --release -p meshseg-geodesic --example peer_timing -- MESH SOURCES OUT_PREFIX [REPEATS]
 //! ```
 //! `SOURCES` is a comma-separated list of vertex ids. Writes `OUT_PREFIX.fmm.f64` and
 //! `OUT_PREFIX.fmm_planar.f64` (Kimmel & Sethian's planar update), `OUT_PREFIX.dijkstra.f64` (little-endian `f64`, one field of `num_vertices` values per

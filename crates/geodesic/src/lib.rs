@@ -56,7 +56,7 @@
 //! 0.43-0.62 % for the planar rule, 0.39-0.83 % for geometry-central's fast marching, its heat
 //! method and meshlib, and 2.0-3.5 % for Dijkstra. The comparison (also of speed) is
 //! reproduced by `bash crates/geodesic/benches/peers/run.sh` (see that folder), the speed
-//! against Dijkstra by `cargo bench -p geodesic --bench fmm`.
+//! against Dijkstra by `cargo bench -p meshseg-geodesic --bench fmm`.
 //!
 //! ## Speed
 //! One run of that command (single-threaded, one core, best of at least 5 rounds of 5

@@ -4,8 +4,8 @@
 //! score's local maxima) and filtering; and the paper's filter on PSB 308, a bust where it
 //! is dearest, beside that mesh's geodesic fields as the baseline.
 //!
-//! `cargo bench -p mds-features --bench features`. Needs the benchmark data in `$PSB_DIR` or
-//! `../shared/psb`; prints that it skipped otherwise.
+//! `cargo bench -p meshseg-mds-features --bench features`. Needs the benchmark data in
+//! `$PSB_DIR` or `../shared/psb`; prints that it skipped otherwise.
 
 use std::path::PathBuf;
 

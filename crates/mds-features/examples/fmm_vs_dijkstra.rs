@@ -1,5 +1,5 @@
 //! Time of one geodesic field on a mesh, fast marching against edge Dijkstra, in one run:
-//! `cargo run --release -p mds-features --example fmm_vs_dijkstra -- MESH.off`.
+//! `cargo run --release -p meshseg-mds-features --example fmm_vs_dijkstra -- MESH.off`.
 
 use std::time::Instant;
 

@@ -1,5 +1,5 @@
 //! Per-stage timings and counts of the feature stage on one mesh:
-//! `cargo run --release -p mds-features --example stages -- MESH.off [paper]`.
+//! `cargo run --release -p meshseg-mds-features --example stages -- MESH.off [paper]`.
 
 use std::time::Instant;
 

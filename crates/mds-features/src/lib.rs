@@ -52,7 +52,7 @@
 //!   `m` vertices costs `m` fields on it plus a dense `m × m` eigenproblem: nalgebra's
 //!   `SymmetricEigen` took 0.18 s for `m = 500` and 6.8 s for `m = 1500` on the development
 //!   machine, against 0.3 ms for the 64 × 64 landmark matrix, so the cost of landmark MDS is
-//!   its `L` geodesic fields (86 % of the stage on PSB model 390; `cargo bench -p mds-features`).
+//!   its `L` geodesic fields (86 % of the stage on PSB model 390; `cargo bench -p meshseg-mds-features`).
 //! - **Landmark count.** With the default filter (and hull candidates only), on the 190 development meshes of the benchmark, 96, 64 and 48
 //!   landmarks gave the same per-category feature counts to within 0.3; the count differed
 //!   from the 96-landmark run on 11 models with 64 landmarks and on 17 with 48. 64 is the
@@ -98,7 +98,7 @@
 //!   meshes.
 //!
 //! ## Speed
-//! `cargo bench -p mds-features --bench features` on PSB model 390 (18,474 faces, one thread;
+//! `cargo bench -p meshseg-mds-features --bench features` on PSB model 390 (18,474 faces, one thread;
 //! 2026-12-20, after the one-pass landmark sampling and the geodesic crate's indexed heap):
 //! the default preset takes 62 ms (fields 52 ms, MDS 4.1 ms, hull 1.0 ms, candidates 1.2 ms,
 //! filter 5.7 ms); the paper preset 183 ms (its fast-marching fields 153 ms; the machine's

@@ -207,7 +207,7 @@ pub enum Selection {
     /// are not tested again. Marching each whole ball instead (as before) gave the same
     /// points on all 190 development meshes of the benchmark and took 159 times as long
     /// on the bust PSB 308, with about 10,000 hull corners (6.67 s against 42 ms,
-    /// `cargo bench -p mds-features --bench features -- features-308`).
+    /// `cargo bench -p meshseg-mds-features --bench features -- features-308`).
     RadiusMaximum,
     /// A candidate survives when it is a local maximum whose *topographic prominence* (the drop
     /// below `s(p)` that every path to a higher-scoring vertex must go through; for the

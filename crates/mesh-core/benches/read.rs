@@ -7,7 +7,7 @@
 //! default) and with this thread's CPU time (`CLOCK_THREAD_CPUTIME_ID`, which counts the
 //! kernel's copying in `std::fs::read` too), which other processes' load does not inflate.
 //!
-//! `cargo bench -p mesh-core --bench read`
+//! `cargo bench -p meshseg-mesh-core --bench read`
 
 use std::hint::black_box;
 use std::path::{Path, PathBuf};

@@ -5,7 +5,7 @@
 //! normals, the label pairs and a minimum cut among the faces along each boundary, so the
 //! difference is the cost of the bands' searches and cuts.
 //!
-//! `cargo bench -p part-labels --bench refine`. Needs the benchmark data in `$PSB_DIR` or
+//! `cargo bench -p meshseg-part-labels --bench refine`. Needs the benchmark data in `$PSB_DIR` or
 //! `../shared/psb`; prints that it skipped otherwise.
 
 use std::path::PathBuf;

@@ -11,6 +11,6 @@ if [ ! -x "$venv/bin/python" ]; then
   python3 -m venv "$venv"
   "$venv/bin/pip" install -q "numpy<2" potpourri3d meshlib tvb-gdist
 fi
-cargo build --release -p geodesic --example peer_timing >&2
+cargo build --release -p meshseg-geodesic --example peer_timing >&2
 export RAYON_NUM_THREADS=1 OMP_NUM_THREADS=1 MKL_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 TBB_NUM_THREADS=1
 exec taskset -c 0 "$venv/bin/python" "$root/crates/geodesic/benches/peers/compare.py" "$@"

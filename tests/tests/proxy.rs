@@ -8,7 +8,7 @@ use meshseg::{Extension, Params, global_stages, segment, segment_with_global};
 use std::path::PathBuf;
 
 fn fixture(name: &str) -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join(format!("../../fixtures/{name}"))
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join(format!("../fixtures/{name}"))
 }
 
 /// The default with a bound below the fixture's size, so that the fixture uses a proxy of

@@ -3,23 +3,14 @@
 //! sharing an edge; a fan of three sheets on one edge) and duplicate faces. Built from the
 //! committed fixtures, so the clean version's segmentation is the reference.
 
-mod common;
-
-use std::path::PathBuf;
-
-use common::{assert_fails_with, run, run_ok, stderr};
+use meshseg_tests::{assert_fails_with, run, run_ok, stderr};
 
 use meshseg::mesh::io::{Format, ReadOptions, WarningKind, parse_mesh, write_off};
 use meshseg::mesh::{DVec3, Topology, TopologyOptions, TriMesh, read_mesh};
 use meshseg::{Params, segment};
 
 fn fixture(name: &str) -> TriMesh {
-    read_mesh(
-        PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-            .join("../../fixtures")
-            .join(name),
-    )
-    .unwrap()
+    read_mesh(meshseg_tests::fixture(name)).unwrap()
 }
 
 fn labels(mesh: &TriMesh) -> Vec<u32> {
@@ -263,7 +254,7 @@ fn duplicate_faces_take_their_twin_s_label() {
 
 #[test]
 fn info_lists_read_warnings_and_strict_refuses() {
-    let file = common::fixture("wild").join("obj_short_face.obj");
+    let file = meshseg_tests::fixture("wild").join("obj_short_face.obj");
     let o = run_ok("info", &[&file, &"--json"]);
     let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
     let w = &v["read_warnings"][0];
@@ -276,7 +267,7 @@ fn info_lists_read_warnings_and_strict_refuses() {
         "{}",
         stderr(&o)
     );
-    let o = run_ok("info", &[&common::fixture("wild").join("soup.ply")]);
+    let o = run_ok("info", &[&meshseg_tests::fixture("wild").join("soup.ply")]);
     let text = String::from_utf8(o.stdout).unwrap();
     assert!(
         text.contains("welded:        28 coincident vertices"),

@@ -18,7 +18,7 @@ use meshseg::{Extension, Params, segment};
 use std::path::PathBuf;
 
 fn ri_error(name: &str, params: &Params) -> (f64, u32) {
-    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../fixtures");
+    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../fixtures");
     let mesh = read_mesh(dir.join(format!("{name}.off"))).unwrap();
     let truth = read_seg(dir.join(format!("{name}.seg")), Some(mesh.num_faces())).unwrap();
     let seg = segment(&mesh, params).unwrap();

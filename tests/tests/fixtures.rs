@@ -6,7 +6,7 @@ use meshseg::{Params, segment};
 use std::path::PathBuf;
 
 fn fixtures() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../fixtures")
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../fixtures")
 }
 
 fn ri_error(name: &str, params: &Params) -> (f64, u32) {
