@@ -18,9 +18,9 @@
 //!
 //! A complete run (every model of the data, every extension) also runs the paper preset and
 //! writes `docs/results.md` in the workspace (or the file of `--results`): the date, the git
-//! revision and the data folder it was measured on, the leave-one-out table and the paper and
-//! default presets per category. The rows come from `meshseg::Extension::ALL`, so a new
-//! extension gets its row without editing this file.
+//! revision and the data folder it was measured on (as `--data` gave it), the leave-one-out
+//! table and the paper and default presets per category. The rows come from
+//! `meshseg::Extension::ALL`, so a new extension gets its row without editing this file.
 
 use std::fmt::Write as _;
 use std::path::PathBuf;
@@ -133,7 +133,9 @@ pub fn run(args: Args) -> Result<()> {
         let page = results_page(&Measured {
             date,
             revision: info.git_revision,
-            data: std::fs::canonicalize(&data_dir).unwrap_or_else(|_| data_dir.clone()),
+            // As given on the command line, else the default relative to the workspace: no
+            // absolute path of one machine in docs/results.md.
+            data: args.data.clone().unwrap_or_else(|| PathBuf::from("../shared/psb")),
             models: models.len(),
             runs: &runs,
             paper: &Run::of(None, &paper),
@@ -346,7 +348,8 @@ pub struct Measured<'a> {
     pub date: String,
     /// The workspace's git revision (`-dirty` when tracked files were modified).
     pub revision: String,
-    /// The benchmark folder.
+    /// The benchmark folder as given by `--data`, else `../shared/psb` (the default, beside the
+    /// workspace).
     pub data: PathBuf,
     /// The number of models run.
     pub models: usize,

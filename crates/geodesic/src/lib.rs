@@ -59,28 +59,12 @@
 //! against Dijkstra by `cargo bench -p meshseg-geodesic --bench fmm`.
 //!
 //! ## Speed
-//! One run of that command (single-threaded, one core, best of at least 5 rounds of 5
-//! sources; milliseconds per source to all vertices / mean error in % of the largest
-//! distance; per-mesh set-up excluded: 0.04-0.24 s for [`FmmSolver::new`], 0.03-0.17 s for
-//! meshlib, 0.4-5.5 s for the heat method's factorisation), measured 2026-12-17 on a machine
-//! shared with other jobs (load average 12-15 on 2 cores): absolute times are inflated
-//! several times and vary between runs by up to 3x per method; ratios within a row are the
-//! measure, and even they vary.
-//!
-//! | mesh | faces | this FMM | planar FMM | Dijkstra | geometry-central FMM | heat method | meshlib |
-//! |---|---|---|---|---|---|---|---|
-//! | 1 | 9408 | 4.22 / 0.10 | 4.29 / 0.62 | 0.54 / 2.01 | 66.4 / 0.83 | 15.9 / 0.69 | 19.7 / 0.60 |
-//! | 101 | 16998 | 3.33 / 0.08 | 8.32 / 0.54 | 5.38 / 3.46 | 142 / 0.55 | 31.2 / 0.50 | 36.7 / 0.55 |
-//! | 281 | 50542 | 38.5 / 0.05 | 41.7 / 0.52 | 41.7 / 2.33 | 729 / 0.55 | 102 / 0.64 | 106 / 0.51 |
-//! | 305 | 55644 | 51.4 / 0.05 | 50.6 / 0.43 | 39.6 / 2.52 | 677 / 0.45 | 135 / 0.39 | 152 / 0.43 |
-//!
-//! Fast marching here is 5-8x more accurate than the most accurate peer on every mesh. Its
-//! speed against the fastest fast-marching peer (meshlib) was 4.7x, 11x, 2.7x and 3.0x in
-//! this run, and 5.5x, 4.3x, 9.7x, 1.6x and 3.4x, 2.9x, 1.6x, 2.2x in two other runs of the
-//! same code under the same load; the runs are too disturbed to show a reliable 2x on every
-//! mesh. Measured in one
-//! process against the previous implementation, the marching loop is 1.5-1.7x faster
-//! (`docs/tuning-log.md`).
+//! The per-mesh set-up ([`FmmSolver::new`]) is done once and reused for every source, and a
+//! field costs one heap pop per reached vertex. `cargo bench -p meshseg-geodesic --bench fmm`
+//! times fast marching with and without the set-up against Dijkstra on benchmark meshes;
+//! `crates/geodesic/benches/peers/run.sh` times it against geometry-central's fast marching,
+//! its heat method and meshlib. Their measured results, with dates and revisions, are in
+//! `docs/tuning-log.md` ("Speed: fast marching, Dijkstra fields").
 //!
 //! ## Dependencies
 //! - `mesh-core`: the mesh, ids and topology.

@@ -52,7 +52,7 @@
 //!   `m` vertices costs `m` fields on it plus a dense `m × m` eigenproblem: nalgebra's
 //!   `SymmetricEigen` took 0.18 s for `m = 500` and 6.8 s for `m = 1500` on the development
 //!   machine, against 0.3 ms for the 64 × 64 landmark matrix, so the cost of landmark MDS is
-//!   its `L` geodesic fields (86 % of the stage on PSB model 390; `cargo bench -p meshseg-mds-features`).
+//!   its `L` geodesic fields (most of the stage's time; `cargo bench -p meshseg-mds-features`).
 //! - **Landmark count.** With the default filter (and hull candidates only), on the 190 development meshes of the benchmark, 96, 64 and 48
 //!   landmarks gave the same per-category feature counts to within 0.3; the count differed
 //!   from the 96-landmark run on 11 models with 64 landmarks and on 17 with 48. 64 is the
@@ -98,24 +98,21 @@
 //!   meshes.
 //!
 //! ## Speed
-//! `cargo bench -p meshseg-mds-features --bench features` on PSB model 390 (18,474 faces, one thread;
-//! 2026-12-20, after the one-pass landmark sampling and the geodesic crate's indexed heap):
-//! the default preset takes 62 ms (fields 52 ms, MDS 4.1 ms, hull 1.0 ms, candidates 1.2 ms,
-//! filter 5.7 ms); the paper preset 183 ms (its fast-marching fields 153 ms; the machine's
-//! noise is about 10 %). The paper's radius test runs one
-//! truncated fast-marching search per uncovered candidate, each allocating a full-length
-//! field: on round meshes with thousands of hull corners (busts, vases, mechanical parts) it
-//! takes seconds to tens of seconds per mesh; the default's prominence floods do not.
+//! The landmark fields are most of the stage's time (`cargo bench -p meshseg-mds-features
+//! --bench features` times each stage on a benchmark mesh; its measured results, with dates
+//! and revisions, are in `docs/tuning-log.md`). The paper's radius test runs one truncated
+//! fast-marching search per uncovered candidate, each allocating a full-length field: on
+//! round meshes with thousands of hull corners (busts, vases, mechanical parts) it takes
+//! seconds to tens of seconds per mesh; the default's prominence floods do not.
 //!
 //! ## Geodesic distances
 //! The fields come from the `geodesic` crate, in the metric of [`FeatureOptions::metric`]:
 //! fast marching (surface distances; [`FeatureOptions::PAPER`]) or shortest edge paths
 //! ([`FeatureOptions::DEFAULT`]). Edge paths overestimate surface distances by a few percent
 //! depending on edge directions, which moves neither the hull's extreme points nor the
-//! maxima of the mean distance much, and a field costs less than half as much (measured on
-//! PSB model 390 in one run, 2026-12-20: 0.96 ms against 2.07 ms per field, `cargo run --release -p
-//! mds-features --example fmm_vs_dijkstra -- 390.off`); the landmark fields are most of the
-//! stage's time. On the development meshes (hull candidates only) the per-category feature
+//! maxima of the mean distance much, and a field costs less than half as much (`cargo run
+//! --release -p meshseg-mds-features --example fmm_vs_dijkstra -- MESH.off` times both; the
+//! tuning log has the measurement). On the development meshes (hull candidates only) the per-category feature
 //! counts of the two metrics agree to within 0.5 (all categories: 4.8 features per model with either; 29 of 190
 //! models get a different count). [`feature_fields`] is always fast marching.
 //!

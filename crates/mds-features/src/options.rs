@@ -204,10 +204,9 @@ pub enum Selection {
     /// that stops at the first vertex scoring higher
     /// (`geodesic::FmmSolver::solve_visit`), which on a candidate that is no maximum is
     /// usually a neighbour; vertices a test reached are within `r` of a higher candidate and
-    /// are not tested again. Marching each whole ball instead (as before) gave the same
-    /// points on all 190 development meshes of the benchmark and took 159 times as long
-    /// on the bust PSB 308, with about 10,000 hull corners (6.67 s against 42 ms,
-    /// `cargo bench -p meshseg-mds-features --bench features -- features-308`).
+    /// are not tested again. The survivors are those of marching each candidate's whole ball
+    /// (no vertex in the ball scores higher), at a fraction of its cost on meshes with many
+    /// hull corners (`cargo bench -p meshseg-mds-features --bench features`).
     RadiusMaximum,
     /// A candidate survives when it is a local maximum whose *topographic prominence* (the drop
     /// below `s(p)` that every path to a higher-scoring vertex must go through; for the

@@ -118,7 +118,8 @@ pub enum Discount {
 }
 
 impl Growth {
-    /// The recommended values (see `meshseg`'s module docs for the measured effect).
+    /// The recommended values (what the rule brings: `cargo xtask ablate`, row `growth` of
+    /// `docs/results.md`; how its values were chosen: `docs/tuning-log.md`).
     pub const DEFAULT: Self = Self {
         window: 6,
         factor: 1.6,

@@ -15,9 +15,8 @@
 //! does not depend on how paths are computed; the facade uses fast marching. It is called
 //! only where the faces left still join the feature point to the target (a breadth-first
 //! search over the whole mesh's topology): after an ordinary part's cut they do not, and the
-//! reduced mesh, its topology and the search are skipped. On the development half of the
-//! benchmark this changes no label and takes the default preset's segmentation time from
-//! 37.8 s to 30.1 s (one thread's sum over the 190 meshes, `cargo xtask bench-psb`).
+//! reduced mesh, its topology and the search are skipped; the labels are the same as with the
+//! search always run.
 //!
 //! ```
 //! use mesh_core::{DVec3, Topology, TriMesh, VertexId};

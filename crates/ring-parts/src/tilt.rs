@@ -52,7 +52,8 @@ pub struct Tilt {
 }
 
 impl Tilt {
-    /// The recommended values (see `meshseg`'s module docs for the measured effect).
+    /// The recommended values (what the tilt brings: `cargo xtask ablate`, row `tilt` of
+    /// `docs/results.md`).
     pub const DEFAULT: Self = Self {
         max_degrees: 35.0,
         step_degrees: 5.0,
