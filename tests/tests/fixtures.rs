@@ -38,7 +38,7 @@ fn over_bound(bound: impl Fn(&str) -> f64) -> Vec<(String, f64)> {
 /// The target. Not met yet on 1 of the 20 fixtures (measured with `Params::DEFAULT`:
 /// starfish-coarse 0.078; every other fixture is under 0.05, see
 /// [`every_fixture_but_the_coarse_starfish_matches`]). Run with
-/// `cargo test -p meshseg --release --test fixtures -- --ignored` to see the current values.
+/// `cargo test -p meshseg-tests --release --test fixtures -- --ignored` to see the current values.
 ///
 /// - 121 arm faces are labelled body and 6 body faces part, and 22 faces at one arm's tip are
 ///   cut off as a part of their own (a dip in the section areas, 0.068, 0.061, 0.078, makes

@@ -1,7 +1,7 @@
 //! The fixtures of issue 17 (parts without tips, sharp concave creases): RI error against
 //! their ground truth under 0.05 (0.08 for the coarse vase), the target of the issue.
 //!
-//! Measured with `Params::DEFAULT` (`cargo test -p meshseg --test fixtures_issue17 --
+//! Measured with `Params::DEFAULT` (`cargo test -p meshseg-tests --test fixtures_issue17 --
 //! --include-ignored --nocapture` prints every value):
 //!
 //! | fixture | default | without `axis-march` | paper |
