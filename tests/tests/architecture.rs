@@ -127,11 +127,13 @@ fn the_package_table_matches_the_manifests() {
             .get(&name)
             .unwrap_or_else(|| panic!("ARCHITECTURE.md names {name:?}, no manifest does"));
         assert_eq!(names(&row[1]), [p.folder.clone()], "{name}: folder");
-        assert_eq!(
-            names(&row[2]).first().cloned(),
-            p.library.clone(),
-            "{name}: library"
-        );
+        // "`mesh_core`", or "none (the binary `meshseg`)".
+        let library = if row[2].starts_with('`') {
+            names(&row[2]).first().cloned()
+        } else {
+            None
+        };
+        assert_eq!(library, p.library, "{name}: library");
         let published = match row[3].as_str() {
             "yes" => true,
             "no" => false,
