@@ -5,6 +5,7 @@
 //! bit, the labels are those of `meshseg::segment`, and each fixture's Rand Index error
 //! against its ground truth is under 0.05.
 
+use std::collections::BTreeMap;
 use std::path::Path;
 
 use benchmark_eval::{EvalMesh, Metric, PsbDataset, evaluate_model};
@@ -27,6 +28,23 @@ fn lay_out(root: &Path) {
             .unwrap();
         std::fs::copy(fixture(&format!("{name}.seg")), refs.join(format!("{id}_0.seg"))).unwrap();
     }
+}
+
+/// The `"mean"` object of `meshseg eval --json`'s pretty-printed output, each number parsed
+/// from its text by the standard library's correctly rounded parser (serde_json's default
+/// parser may be a unit in the last place off, so `Value::as_f64` cannot compare bits).
+fn mean_numbers(stdout: &str) -> BTreeMap<String, Option<f64>> {
+    let start = stdout.find("\"mean\": {").expect("a mean object");
+    let body = &stdout[start..];
+    let body = &body[..body.find('}').expect("the end of the mean object")];
+    body.lines()
+        .skip(1)
+        .filter_map(|l| {
+            let (k, v) = l.trim().trim_end_matches(',').split_once(": ")?;
+            let v = (v != "null").then(|| v.parse::<f64>().unwrap());
+            Some((k.trim_matches('"').to_string(), v))
+        })
+        .collect()
 }
 
 #[test]
@@ -67,13 +85,20 @@ fn batch_labels_scored_by_the_library_and_by_meshseg_eval_agree() {
         // The command line's, on the files of the round trip.
         let ref_path = &model.references[0].0;
         let o = run_ok("eval", &[&psb.mesh_path(id), &seg_path, ref_path, &"--json"]);
-        let v: Value = serde_json::from_slice(&o.stdout).unwrap();
+        let text = String::from_utf8(o.stdout).unwrap();
+        let v: Value = serde_json::from_str(&text).unwrap();
+        assert_eq!(v["per_reference"].as_array().unwrap().len(), 1, "{name}");
+        let cli = mean_numbers(&text);
+        assert_eq!(cli.len(), Metric::ALL.len(), "{name}: {cli:?}");
         for m in Metric::ALL {
-            let cli = &v["mean"][m.key()];
-            match lib.get(m) {
-                Some(x) => assert_eq!(cli.as_f64(), Some(x), "{name}: {}", m.key()),
-                None => assert!(cli.is_null(), "{name}: {} is {cli}", m.key()),
-            }
+            assert_eq!(
+                cli[m.key()].map(f64::to_bits),
+                lib.get(m).map(f64::to_bits),
+                "{name}: {} (command line {:?}, library {:?})",
+                m.key(),
+                cli[m.key()],
+                lib.get(m)
+            );
         }
         eprintln!("{name} (model {id}): RI error {:.4}", lib.ri);
     }
