@@ -126,7 +126,13 @@ pub fn stderr(out: &Output) -> String {
 pub fn workspace_metadata() -> serde_json::Value {
     let out = cargo()
         .current_dir(workspace_root())
-        .args(["metadata", "--format-version", "1", "--no-deps", "--offline"])
+        .args([
+            "metadata",
+            "--format-version",
+            "1",
+            "--no-deps",
+            "--offline",
+        ])
         .output()
         .expect("cargo runs");
     assert!(

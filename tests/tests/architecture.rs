@@ -33,7 +33,12 @@ fn manifests() -> BTreeMap<String, Package> {
         let dir = Path::new(p["manifest_path"].as_str().unwrap())
             .parent()
             .unwrap();
-        let folder = dir.strip_prefix(root).unwrap().to_str().unwrap().to_string();
+        let folder = dir
+            .strip_prefix(root)
+            .unwrap()
+            .to_str()
+            .unwrap()
+            .to_string();
         let library = p["targets"]
             .as_array()
             .unwrap()
@@ -82,7 +87,10 @@ fn manifests() -> BTreeMap<String, Package> {
 /// The body rows of the Markdown table whose header row is `header`, split into cells.
 fn table(text: &str, header: &str) -> Vec<Vec<String>> {
     let mut lines = text.lines().skip_while(|l| l.trim() != header);
-    assert!(lines.next().is_some(), "no table {header:?} in ARCHITECTURE.md");
+    assert!(
+        lines.next().is_some(),
+        "no table {header:?} in ARCHITECTURE.md"
+    );
     lines
         .skip(1) // the |---| row
         .take_while(|l| l.starts_with('|'))
@@ -98,7 +106,11 @@ fn table(text: &str, header: &str) -> Vec<Vec<String>> {
 
 /// The names in backticks in a cell (`nothing`, `none (...)`: empty).
 fn names(cell: &str) -> Vec<String> {
-    cell.split('`').skip(1).step_by(2).map(str::to_string).collect()
+    cell.split('`')
+        .skip(1)
+        .step_by(2)
+        .map(str::to_string)
+        .collect()
 }
 
 /// The last component of a folder (`crates/mesh-core`: `mesh-core`).
@@ -118,7 +130,10 @@ fn architecture() -> String {
 #[test]
 fn the_package_table_matches_the_manifests() {
     let packages = manifests();
-    let rows = table(&architecture(), "| package | folder | library | published |");
+    let rows = table(
+        &architecture(),
+        "| package | folder | library | published |",
+    );
     let mut seen = BTreeSet::new();
     for row in &rows {
         assert_eq!(row.len(), 4, "{row:?}");
@@ -126,7 +141,11 @@ fn the_package_table_matches_the_manifests() {
         let p = packages
             .get(&name)
             .unwrap_or_else(|| panic!("ARCHITECTURE.md names {name:?}, no manifest does"));
-        assert_eq!(names(&row[1]), [p.folder.clone()], "{name}: folder");
+        assert_eq!(
+            names(&row[1]),
+            std::slice::from_ref(&p.folder),
+            "{name}: folder"
+        );
         // "`mesh_core`", or "none (the binary `meshseg`)".
         let library = if row[2].starts_with('`') {
             names(&row[2]).first().cloned()
@@ -184,7 +203,10 @@ fn published_crates_depend_on_published_crates_only() {
         .collect();
     for (name, p) in packages.iter().filter(|(_, p)| p.published) {
         for d in &p.deps {
-            assert!(published[d], "{name} depends on {d}, which is not published");
+            assert!(
+                published[d],
+                "{name} depends on {d}, which is not published"
+            );
         }
     }
 }

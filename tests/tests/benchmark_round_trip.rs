@@ -24,9 +24,16 @@ fn lay_out(root: &Path) {
     for (id, name) in MODELS {
         let refs = root.join("seg").join(id.to_string());
         std::fs::create_dir_all(&refs).unwrap();
-        std::fs::copy(fixture(&format!("{name}.off")), root.join(format!("off/{id}.off")))
-            .unwrap();
-        std::fs::copy(fixture(&format!("{name}.seg")), refs.join(format!("{id}_0.seg"))).unwrap();
+        std::fs::copy(
+            fixture(&format!("{name}.off")),
+            root.join(format!("off/{id}.off")),
+        )
+        .unwrap();
+        std::fs::copy(
+            fixture(&format!("{name}.seg")),
+            refs.join(format!("{id}_0.seg")),
+        )
+        .unwrap();
     }
 }
 
@@ -84,7 +91,10 @@ fn batch_labels_scored_by_the_library_and_by_meshseg_eval_agree() {
 
         // The command line's, on the files of the round trip.
         let ref_path = &model.references[0].0;
-        let o = run_ok("eval", &[&psb.mesh_path(id), &seg_path, ref_path, &"--json"]);
+        let o = run_ok(
+            "eval",
+            &[&psb.mesh_path(id), &seg_path, ref_path, &"--json"],
+        );
         let text = String::from_utf8(o.stdout).unwrap();
         let v: Value = serde_json::from_str(&text).unwrap();
         assert_eq!(v["per_reference"].as_array().unwrap().len(), 1, "{name}");

@@ -135,7 +135,10 @@ pub fn run(args: Args) -> Result<()> {
             revision: info.git_revision,
             // As given on the command line, else the default relative to the workspace: no
             // absolute path of one machine in docs/results.md.
-            data: args.data.clone().unwrap_or_else(|| PathBuf::from("../shared/psb")),
+            data: args
+                .data
+                .clone()
+                .unwrap_or_else(|| PathBuf::from("../shared/psb")),
             models: models.len(),
             runs: &runs,
             paper: &Run::of(None, &paper),

@@ -174,7 +174,14 @@ pub fn run(args: Args) -> Result<()> {
             if !b.exists() {
                 eprintln!("building the release meshseg binary");
                 let ok = Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()))
-                    .args(["build", "--release", "-p", "meshseg-cli", "--bin", "meshseg"])
+                    .args([
+                        "build",
+                        "--release",
+                        "-p",
+                        "meshseg-cli",
+                        "--bin",
+                        "meshseg",
+                    ])
                     .status()?
                     .success();
                 if !ok {
