@@ -1,7 +1,7 @@
 //! The fixtures of issue 17 (parts without tips, sharp concave creases): RI error against
 //! their ground truth under 0.05 (0.08 for the coarse vase), the target of the issue.
 //!
-//! Measured with `Params::DEFAULT` (`cargo test -p meshseg --test fixtures_issue17 --
+//! Measured with `Params::DEFAULT` (`cargo test -p meshseg-tests --test fixtures_issue17 --
 //! --include-ignored --nocapture` prints every value):
 //!
 //! | fixture | default | without `axis-march` | paper |
@@ -18,7 +18,7 @@ use meshseg::{Extension, Params, segment};
 use std::path::PathBuf;
 
 fn ri_error(name: &str, params: &Params) -> (f64, u32) {
-    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../fixtures");
+    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../fixtures");
     let mesh = read_mesh(dir.join(format!("{name}.off"))).unwrap();
     let truth = read_seg(dir.join(format!("{name}.seg")), Some(mesh.num_faces())).unwrap();
     let seg = segment(&mesh, params).unwrap();
