@@ -9,6 +9,7 @@ use anyhow::Result;
 use benchmark_eval::PsbDataset;
 use indicatif::ProgressBar;
 
+use super::parts::{self, Protocol};
 use super::runner::{self, BenchResults};
 
 /// A `meshseg::segment` parameter preset (the library's: `paper` or `default`).
@@ -32,6 +33,55 @@ pub fn extension_parser() -> impl clap::builder::TypedValueParser<Value = meshse
         .try_map(|s| s.parse::<meshseg::Extension>())
 }
 
+/// The method's name: `marching-plane-default`, with ` without a,b` for switched-off
+/// extensions, ` at N faces` with `coarse` and `, parts P` with a protocol.
+pub fn method_name(
+    preset: Preset,
+    without: &[meshseg::Extension],
+    coarse: Option<usize>,
+    parts: Option<Protocol>,
+) -> String {
+    let mut name = format!("marching-plane-{}", preset.label(without));
+    if let Some(n) = coarse {
+        let _ = write!(name, " at {n} faces");
+    }
+    if let Some(p) = parts {
+        let _ = write!(name, ", parts {}", p.name());
+    }
+    name
+}
+
+/// Segments `mesh` with `params` as [`run_preset`] does, on its simplification to about
+/// `coarse` faces when it is larger; returns the segmentation and, for a simplification, the coarse face nearest to
+/// each of the mesh's faces (to carry labels back by).
+fn segment(
+    id: u32,
+    mesh: &meshseg::mesh::TriMesh,
+    params: &meshseg::Params,
+    coarse: Option<usize>,
+) -> Result<(meshseg::Segmentation, Option<Vec<usize>>)> {
+    let run = |m: &meshseg::mesh::TriMesh| {
+        meshseg::segment(m, params).map_err(|e| anyhow::anyhow!("model {id}: {e}"))
+    };
+    match coarse {
+        // A mesh no larger than the bound is its own simplification.
+        Some(n) if mesh.num_faces() > n => {
+            let proxy = meshseg::proxy::simplify(mesh, n);
+            let seg = run(&proxy.mesh)?;
+            Ok((seg, Some(super::coarse::nearest_faces(mesh, &proxy.mesh))))
+        }
+        _ => Ok((run(mesh)?, None)),
+    }
+}
+
+/// Labels of a (possibly coarse) segmentation on the mesh's own faces.
+fn carried(labels: Vec<u32>, nearest: Option<&[usize]>) -> Vec<u32> {
+    match nearest {
+        None => labels,
+        Some(near) => near.iter().map(|&j| labels[j]).collect(),
+    }
+}
+
 /// Segments and scores every model with the preset, with the extensions of `without`
 /// switched off (the method is then named `marching-plane-default without a,b`). With
 /// `coarse`, each model is segmented on its simplification to about that many faces and the
@@ -45,10 +95,7 @@ pub fn run_preset(
     progress: &ProgressBar,
 ) -> Result<BenchResults> {
     let params = preset.params_without(without)?;
-    let mut name = format!("marching-plane-{}", preset.label(without));
-    if let Some(n) = coarse {
-        let _ = write!(name, " at {n} faces");
-    }
+    let name = method_name(preset, without, coarse, None);
     runner::run_segmenter_with_id(data, models, &name, progress, |id, mesh| {
         let run = |m: &meshseg::mesh::TriMesh| {
             meshseg::segment(m, &params).map_err(|e| anyhow::anyhow!("model {id}: {e}"))
@@ -64,6 +111,43 @@ pub fn run_preset(
             }
         }
     })
+}
+
+/// As [`run_preset`] for the method told the number of segments by `protocol`
+/// ([`super::parts`]): each model is segmented once and every part count its references need
+/// is cut from its part tree (on the coarse mesh with `coarse`, then carried back). The name
+/// ends in `, parts PROTOCOL`.
+pub fn run_preset_with_parts(
+    data: &PsbDataset,
+    models: &[u32],
+    preset: Preset,
+    without: &[meshseg::Extension],
+    coarse: Option<usize>,
+    protocol: Protocol,
+    progress: &ProgressBar,
+) -> Result<BenchResults> {
+    let params = preset.params_without(without)?;
+    let name = method_name(preset, without, coarse, Some(protocol));
+    let requested = parts::requested_counts(protocol, &parts::reference_counts(data, models)?);
+    runner::run_segmenter_with_counts(
+        data,
+        models,
+        &name,
+        progress,
+        protocol,
+        &requested,
+        |id, mesh, counts| {
+            let (seg, nearest) = segment(id, mesh, &params, coarse)?;
+            let labellings = counts
+                .iter()
+                .map(|&n| carried(seg.labels_with_parts(n), nearest.as_deref()))
+                .collect();
+            Ok(runner::Cuts {
+                auto: carried(seg.labels, nearest.as_deref()),
+                labellings,
+            })
+        },
+    )
 }
 
 /// The method's RI beside the None baseline's, per category and overall, with `worse` where

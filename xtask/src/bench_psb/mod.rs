@@ -4,7 +4,7 @@
 //! ```text
 //! cargo xtask bench-psb [--data DIR] [--preset paper|default [--without NAME,...] |
 //!                       --baseline human|none | --segs SEGDIR] [--out DIR] [--models IDS]
-//!                       [--name NAME]
+//!                       [--name NAME] [--parts by-segmentation|by-model|by-category|by-dataset]
 //! ```
 //!
 //! - `--preset paper|default` (the default mode, `default` when nothing else is given):
@@ -22,6 +22,12 @@
 //! - `--out DIR`: where `summary.json`, `summary.md`, `per_model.csv` and `categories.csv`
 //!   go; default `target/bench-psb` in the workspace.
 //! - `--models IDS`: only these models (`1,2,5-9`).
+//! - `--parts PROTOCOL` (with `--preset`): the method is told the number of segments, in one
+//!   of Chen et al.'s four protocols ([`parts`]): each model is segmented once and, for each
+//!   human segmentation, scored with the labelling cut from its part tree at that reference's
+//!   count, its model's, its category's or the whole run's. The method's name ends in
+//!   `, parts PROTOCOL`, `summary.json` has `"parts"` and the mean part counts, and the table
+//!   a line of the counts asked for, cut and scored beside the automatic labelling's.
 //!
 //! The per-category and overall table is printed on stdout, progress on stderr. Below the
 //! overall row come two halves of the run ([`runner::halves`]): the first half of every
@@ -52,6 +58,7 @@
 pub mod coarse;
 pub mod method;
 pub mod output;
+pub mod parts;
 pub mod runner;
 
 use std::path::PathBuf;
@@ -111,6 +118,12 @@ pub struct Args {
     /// faces), scored against the same references.
     #[arg(long, value_name = "FACES", conflicts_with_all = ["segs", "baseline"])]
     pub coarse: Option<usize>,
+    /// Tell the method the number of segments, for each human segmentation compared
+    /// against, by one of Chen et al. 2009's protocols: that segmentation's own count, or the
+    /// mode (ties: the smaller) over its model's, its category's or all the run's human
+    /// segmentations.
+    #[arg(long, value_enum, value_name = "PROTOCOL", conflicts_with_all = ["segs", "baseline"])]
+    pub parts: Option<parts::Protocol>,
     /// Output folder (default: target/bench-psb in the workspace).
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
@@ -217,7 +230,20 @@ pub fn run(args: Args) -> Result<()> {
         (None, Some(Baseline::None)) => runner::run_none_baseline(&data, &models, &pb)?,
         (None, None) => {
             let preset = args.preset.unwrap_or(method::Preset::Default);
-            method::run_preset(&data, &models, preset, &args.without, args.coarse, &pb)?
+            match args.parts {
+                None => {
+                    method::run_preset(&data, &models, preset, &args.without, args.coarse, &pb)?
+                }
+                Some(p) => method::run_preset_with_parts(
+                    &data,
+                    &models,
+                    preset,
+                    &args.without,
+                    args.coarse,
+                    p,
+                    &pb,
+                )?,
+            }
         }
     };
     // The method mode also measures the None baseline in the same run, for comparison.

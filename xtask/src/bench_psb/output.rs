@@ -8,7 +8,7 @@ use anyhow::{Context, Result};
 use benchmark_eval::{Metric, Scores};
 use serde_json::{Map, Value};
 
-use super::runner::BenchResults;
+use super::runner::{BenchResults, PartCounts};
 
 /// Published overall Rand Index errors of the 2009 benchmark paper (lower is better).
 pub const PUBLISHED_RI: &[(&str, f64)] = &[
@@ -63,6 +63,42 @@ impl RunInfo {
     }
 }
 
+/// The mean over the models of their part counts ([`PartCounts`]), when the run was told them
+/// (`--parts`).
+pub fn mean_part_counts(r: &BenchResults) -> Option<PartCounts> {
+    r.parts?;
+    let counts: Vec<PartCounts> = r.models.iter().filter_map(|m| m.parts).collect();
+    if counts.is_empty() {
+        return None;
+    }
+    let n = counts.len() as f64;
+    let mean = |f: fn(&PartCounts) -> f64| counts.iter().map(f).sum::<f64>() / n;
+    Some(PartCounts {
+        requested: mean(|c| c.requested),
+        cut: mean(|c| c.cut),
+        scored: mean(|c| c.scored),
+        auto: mean(|c| c.auto),
+        auto_scored: mean(|c| c.auto_scored),
+    })
+}
+
+/// The line naming the protocol and the mean part counts, when the run was told them.
+fn parts_line(r: &BenchResults) -> Option<String> {
+    let p = r.parts?;
+    let c = mean_part_counts(r)?;
+    Some(format!(
+        "parts {} (Chen et al. 2009; mode ties: the smaller count): mean part count asked {:.2}, \
+         cut from the tree {:.2}, scored {:.2} after normalisation; automatic {:.2} ({:.2} after \
+         normalisation)",
+        p.name(),
+        c.requested,
+        c.cut,
+        c.scored,
+        c.auto,
+        c.auto_scored
+    ))
+}
+
 fn metric_map(s: &Scores) -> Map<String, Value> {
     s.iter()
         .map(|(m, v)| (m.key().to_string(), v.map_or(Value::Null, Value::from)))
@@ -86,7 +122,9 @@ fn sorted(v: Value) -> Value {
 /// mean), `categories` (name → `{"models": n, metric: mean}`), `per_model` (id → metric →
 /// mean), `halves` (two `{"models": n, metric: mean}`, see [`super::runner::halves`]; left
 /// out when a category has fewer than 2 models), plus `host`, `git_revision` and `threads`;
-/// keys sorted, CD `null` where undefined.
+/// with `--parts`, `parts` (the protocol's name) and `part_counts` (the means over the models
+/// of [`PartCounts`]: `requested`, `cut`, `scored`, `auto`, `auto_scored`); keys sorted, CD
+/// `null` where undefined.
 pub fn summary_json(r: &BenchResults, info: &RunInfo) -> Value {
     let mut categories = Map::new();
     for c in &r.categories {
@@ -127,6 +165,20 @@ pub fn summary_json(r: &BenchResults, info: &RunInfo) -> Value {
         Value::from(info.git_revision.clone()),
     );
     top.insert("threads".into(), Value::from(r.threads));
+    if let (Some(p), Some(c)) = (r.parts, mean_part_counts(r)) {
+        top.insert("parts".into(), Value::from(p.name()));
+        let counts: Map<String, Value> = [
+            ("requested", c.requested),
+            ("cut", c.cut),
+            ("scored", c.scored),
+            ("auto", c.auto),
+            ("auto_scored", c.auto_scored),
+        ]
+        .into_iter()
+        .map(|(k, v)| (k.to_string(), Value::from(v)))
+        .collect();
+        top.insert("part_counts".into(), Value::Object(counts));
+    }
     sorted(Value::Object(top))
 }
 
@@ -172,6 +224,9 @@ pub fn table(r: &BenchResults) -> String {
         row("half 2", *nb, b);
         s.push_str("(half 1: the first half of each category's models by id; half 2: the rest)\n");
     }
+    if let Some(line) = parts_line(r) {
+        let _ = writeln!(s, "{line}");
+    }
     let anchors: Vec<String> = PUBLISHED_RI
         .iter()
         .map(|(n, v)| format!("{n} {v:.3}"))
@@ -185,13 +240,17 @@ pub fn table(r: &BenchResults) -> String {
 }
 
 /// The per-model CSV: `id,category,faces,references,segments,load_seconds,segment_seconds,
-/// eval_seconds` and the metric keys (CD empty where undefined), full precision.
+/// eval_seconds` and the metric keys (CD empty where undefined), full precision; with
+/// `--parts`, then `parts_requested,parts_cut,parts_auto` (means over the references).
 pub fn per_model_csv(r: &BenchResults) -> String {
     let mut s = String::from(
         "id,category,faces,references,segments,load_seconds,segment_seconds,eval_seconds",
     );
     for m in Metric::ALL {
         let _ = write!(s, ",{}", m.key());
+    }
+    if r.parts.is_some() {
+        s.push_str(",parts_requested,parts_cut,parts_auto");
     }
     s.push('\n');
     for m in &r.models {
@@ -209,6 +268,16 @@ pub fn per_model_csv(r: &BenchResults) -> String {
         );
         for (_, v) in m.scores.iter() {
             let _ = write!(s, ",{}", full(v));
+        }
+        if r.parts.is_some() {
+            let c = m.parts;
+            let _ = write!(
+                s,
+                ",{},{},{}",
+                full(c.map(|c| c.requested)),
+                full(c.map(|c| c.cut)),
+                full(c.map(|c| c.auto))
+            );
         }
         s.push('\n');
     }
@@ -250,6 +319,9 @@ pub fn markdown(r: &BenchResults, info: &RunInfo) -> String {
         info.host,
         info.git_revision
     );
+    if let Some(line) = parts_line(r) {
+        let _ = writeln!(s, "Told the number of segments: {line}.\n");
+    }
     let _ = write!(s, "| category | models |");
     for m in Metric::ALL {
         let _ = write!(s, " {} |", m.label());

@@ -12,6 +12,8 @@ use indicatif::ProgressBar;
 use mesh_core::TriMesh;
 use rayon::prelude::*;
 
+use super::parts::Protocol;
+
 /// The result of one model.
 #[derive(Clone, Debug)]
 pub struct ModelResult {
@@ -41,6 +43,35 @@ pub struct ModelResult {
     pub segment_seconds: f64,
     /// Seconds spent evaluating (preparing references and scoring).
     pub eval_seconds: f64,
+    /// With `--parts`: the part counts asked for, cut and scored, against the automatic one.
+    pub parts: Option<PartCounts>,
+}
+
+/// The part counts of one model told the number of segments ([`super::parts`]), each a mean
+/// over the model's references (one labelling scored per reference).
+#[derive(Copy, Clone, Debug, PartialEq)]
+pub struct PartCounts {
+    /// The count the protocol asked for.
+    pub requested: f64,
+    /// The segments of the labelling cut from the part tree (the count asked for, clamped to
+    /// the tree's range).
+    pub cut: f64,
+    /// The segments the scoring saw, after the protocol's normalisation (also
+    /// [`ModelResult::segments`]).
+    pub scored: f64,
+    /// The segments of the automatic labelling.
+    pub auto: f64,
+    /// The segments of the automatic labelling after normalisation.
+    pub auto_scored: f64,
+}
+
+/// What a segmenter told the part counts returns for one model.
+#[derive(Clone, Debug)]
+pub struct Cuts {
+    /// The automatic labelling, one label per face.
+    pub auto: Vec<u32>,
+    /// One labelling per count asked for, in the order asked.
+    pub labellings: Vec<Vec<u32>>,
 }
 
 /// The result of a whole run.
@@ -63,6 +94,8 @@ pub struct BenchResults {
     pub seconds: f64,
     /// Number of rayon threads used.
     pub threads: usize,
+    /// The protocol the method was told the part counts by (`--parts`), if it was.
+    pub parts: Option<Protocol>,
 }
 
 /// Splits the models in two halves, the first half (rounded up) of every category's models
@@ -137,6 +170,7 @@ where
         halves: halves(&per),
         seconds: start.elapsed().as_secs_f64(),
         threads: rayon::current_num_threads(),
+        parts: None,
     })
 }
 
@@ -183,8 +217,114 @@ where
             load_seconds,
             segment_seconds,
             eval_seconds,
+            parts: None,
         })
     })
+}
+
+/// The number of distinct labels.
+fn distinct(labels: &[u32]) -> usize {
+    benchmark_eval::compact_labels(labels).1
+}
+
+/// As [`run_segmenter_with_id`] for a method told the part count of each reference
+/// (`--parts`, [`super::parts`]): `requested` holds, per model in reference order, the count
+/// each human segmentation is compared at. The segmenter is called once a model with the
+/// distinct counts needed (ascending) and returns one labelling per count; each reference is
+/// scored against the labelling of its count (normalised as the protocol says), and the model's
+/// score is the mean over its references, as without counts. [`ModelResult::labels`] keeps
+/// the labelling scored against the first reference; [`BenchResults::parts`] is `protocol`.
+pub fn run_segmenter_with_counts<F>(
+    data: &PsbDataset,
+    models: &[u32],
+    method: &str,
+    progress: &ProgressBar,
+    protocol: Protocol,
+    requested: &std::collections::BTreeMap<u32, Vec<usize>>,
+    segmenter: F,
+) -> Result<BenchResults>
+where
+    F: Fn(u32, &TriMesh, &[usize]) -> Result<Cuts> + Sync,
+{
+    let mut results = run_models(data, models, method, progress, |id| {
+        let (model, load_seconds) = timed(|| data.load_model(id));
+        let model = model?;
+        let asked = requested
+            .get(&id)
+            .with_context(|| format!("no part counts for model {id}"))?;
+        if asked.len() != model.references.len() {
+            bail!(
+                "{} part counts for the {} human segmentations of model {id} (did {} change?)",
+                asked.len(),
+                model.references.len(),
+                data.reference_dir(id).display()
+            );
+        }
+        let mut counts = asked.clone();
+        counts.sort_unstable();
+        counts.dedup();
+        let (cuts, segment_seconds) = timed(|| segmenter(id, &model.mesh, &counts));
+        let cuts = cuts.context("segmenting")?;
+        if cuts.labellings.len() != counts.len() {
+            bail!(
+                "the segmenter returned {} labellings for {} part counts",
+                cuts.labellings.len(),
+                counts.len()
+            );
+        }
+        let (evaluated, eval_seconds) = timed(|| -> Result<_> {
+            let em = EvalMesh::new(&model.mesh, &model.topology)?;
+            let segs = cuts
+                .labellings
+                .iter()
+                .map(|l| em.prepare_normalized(l))
+                .collect::<Result<Vec<_>, _>>()?;
+            let auto_scored = em.prepare_normalized(&cuts.auto)?.num_segments();
+            let of = |n: usize| counts.partition_point(|&c| c < n);
+            let per_reference = model
+                .references
+                .iter()
+                .zip(asked)
+                .map(|((_, l), &n)| em.evaluate(&segs[of(n)], &em.prepare(l)?))
+                .collect::<Result<Vec<_>, _>>()?;
+            let mean = benchmark_eval::Scores::mean(&per_reference)
+                .context("a model without references")?;
+            Ok((segs, auto_scored, per_reference, mean))
+        });
+        let (segs, auto_scored, per_reference, mean) = evaluated?;
+        let refs = asked.len() as f64;
+        let over = |f: &dyn Fn(usize) -> usize| {
+            asked
+                .iter()
+                .map(|&n| f(counts.partition_point(|&c| c < n)) as f64)
+                .sum::<f64>()
+                / refs
+        };
+        let parts = PartCounts {
+            requested: asked.iter().sum::<usize>() as f64 / refs,
+            cut: over(&|k| distinct(&cuts.labellings[k])),
+            scored: over(&|k| segs[k].num_segments()),
+            auto: distinct(&cuts.auto) as f64,
+            auto_scored: auto_scored as f64,
+        };
+        let first = counts.partition_point(|&c| c < asked[0]);
+        Ok(ModelResult {
+            id,
+            category: category(id).unwrap_or("Other"),
+            faces: model.mesh.num_faces(),
+            references: model.references.len(),
+            segments: parts.scored,
+            scores: mean,
+            per_reference,
+            labels: cuts.labellings.into_iter().nth(first),
+            load_seconds,
+            segment_seconds,
+            eval_seconds,
+            parts: Some(parts),
+        })
+    })?;
+    results.parts = Some(protocol);
+    Ok(results)
 }
 
 /// As [`run_segmenter_with_id`] for a segmenter that needs only the mesh, e.g.
@@ -283,6 +423,7 @@ pub fn run_human_baseline(
             load_seconds,
             segment_seconds: 0.0,
             eval_seconds,
+            parts: None,
         })
     })
 }

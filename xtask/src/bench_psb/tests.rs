@@ -299,6 +299,7 @@ fn bench_psb_runs_on_the_distributed_archive_layout() {
         name: None,
         quiet: true,
         no_report: true,
+        parts: None,
     })
     .unwrap();
     let summary: Value =
@@ -345,4 +346,213 @@ fn the_coarse_mode_scores_on_the_original_faces() {
     assert_eq!(model.labels.as_ref().unwrap().len(), faces);
     assert!(model.segments >= 2.0, "{} segments", model.segments);
     assert!(model.scores.ri < 0.1, "RI error {:.4}", model.scores.ri);
+}
+
+/// The mode and its tie rule, and the count each protocol gives each reference, on hand-made
+/// counts: models 1 and 2 (Human) and 21 (Cup).
+#[test]
+fn each_protocol_sets_the_counts_of_chen_et_al() {
+    use super::parts::{Protocol, mode, requested_counts};
+    assert_eq!(mode([3, 4, 4, 5]), Some(4));
+    // 3 and 5 twice each: the smaller wins, whatever the order.
+    assert_eq!(mode([5, 3, 5, 3, 4]), Some(3));
+    assert_eq!(mode([7]), Some(7));
+    assert_eq!(mode(std::iter::empty()), None);
+
+    let counts: std::collections::BTreeMap<u32, Vec<usize>> = [
+        (1, vec![3, 4, 4, 5]),
+        (2, vec![5, 3, 3, 5]),
+        (21, vec![2, 7, 2]),
+    ]
+    .into_iter()
+    .collect();
+    let asked = |p| requested_counts(p, &counts);
+    assert_eq!(asked(Protocol::BySegmentation), counts);
+    let by_model = asked(Protocol::ByModel);
+    assert_eq!(by_model[&1], [4; 4]);
+    assert_eq!(by_model[&2], [3; 4], "a tie of 3 and 5 goes to 3");
+    assert_eq!(by_model[&21], [2; 3]);
+    // Human: 3 three times, 4 twice, 5 three times: 3. Cup: 2.
+    let by_category = asked(Protocol::ByCategory);
+    assert_eq!(by_category[&1], [3; 4]);
+    assert_eq!(by_category[&2], [3; 4]);
+    assert_eq!(by_category[&21], [2; 3]);
+    // All eleven: 3 three times, 5 three times, 2 and 4 twice, 7 once: 3 for the Cup too.
+    let by_dataset = asked(Protocol::ByDataset);
+    assert_eq!(by_dataset[&21], [3; 3]);
+    assert_eq!(by_dataset[&2], [3; 4]);
+}
+
+/// A human segmentation's count is its number of distinct labels, as the scoring sees it
+/// (references are not split into connected components).
+#[test]
+fn reference_counts_are_distinct_labels_of_the_seg_files() {
+    let d = tempfile::tempdir().unwrap();
+    let data = dataset(d.path());
+    // Labels 0 and 1 alternate around the top: each is two faces meeting at the apex only,
+    // so normalisation would make 5 segments of these 3 labels.
+    std::fs::write(
+        d.path().join("seg/21/21_2.seg"),
+        seg(&[0, 1, 0, 1, 9, 9, 9, 9]),
+    )
+    .unwrap();
+    let counts = super::parts::reference_counts(&data, data.models()).unwrap();
+    assert_eq!(counts[&1], [2, 3]);
+    assert_eq!(counts[&21], [2, 3, 3]);
+    let e = format!(
+        "{:#}",
+        super::parts::reference_counts(&data, &[1, 5]).unwrap_err()
+    );
+    assert!(e.contains("model 5"), "{e}");
+}
+
+/// The runner scores each reference against the labelling of the count its protocol gives it:
+/// a hand-made segmenter that returns the top/bottom split for 2 parts and the three-part
+/// labelling for 3.
+#[test]
+fn each_reference_is_scored_at_its_count() {
+    use super::parts::{self, Protocol};
+    let d = tempfile::tempdir().unwrap();
+    let data = dataset(d.path());
+    let pb = ProgressBar::hidden();
+    let counts = parts::reference_counts(&data, data.models()).unwrap();
+    let asked_for = std::sync::Mutex::new(Vec::new());
+    let run = |protocol| {
+        let requested = parts::requested_counts(protocol, &counts);
+        runner::run_segmenter_with_counts(
+            &data,
+            &[1],
+            "told",
+            &pb,
+            protocol,
+            &requested,
+            |_, mesh, counts| {
+                asked_for.lock().unwrap().push(counts.to_vec());
+                assert_eq!(mesh.num_faces(), 8);
+                Ok(runner::Cuts {
+                    auto: vec![0; 8],
+                    labellings: counts
+                        .iter()
+                        .map(|&n| if n == 2 { TOP_BOTTOM } else { THREE }.to_vec())
+                        .collect(),
+                })
+            },
+        )
+        .unwrap()
+    };
+    // Each human's own count: each is scored against itself.
+    let r = run(Protocol::BySegmentation);
+    assert_eq!(asked_for.lock().unwrap().pop().unwrap(), [2, 3]);
+    assert_eq!(r.parts, Some(Protocol::BySegmentation));
+    let m = &r.models[0];
+    assert_eq!(m.per_reference[0].ri, 0.0);
+    assert_eq!(m.per_reference[1].ri, 0.0);
+    let c = m.parts.unwrap();
+    assert_eq!((c.requested, c.cut, c.scored), (2.5, 2.5, 2.5));
+    assert_eq!((c.auto, c.auto_scored), (1.0, 1.0));
+    assert_eq!(m.labels.as_deref(), Some(&TOP_BOTTOM[..]));
+    // The model's mode (2 and 3 once each: 2): both against the top/bottom split.
+    let r = run(Protocol::ByModel);
+    assert_eq!(asked_for.lock().unwrap().pop().unwrap(), [2]);
+    let m = &r.models[0];
+    assert_eq!(m.per_reference[0].ri, 0.0);
+    assert_eq!(m.per_reference[1].ri, 9.0 / 24.0);
+    assert_eq!(m.scores.ri, 9.0 / 48.0);
+    assert_eq!(r.overall.ri, 9.0 / 48.0);
+    assert_eq!(m.segments, 2.0);
+
+    let text = output::table(&r);
+    assert!(text.contains("parts by-model"), "{text}");
+    assert!(text.contains("mean part count asked 2.00"), "{text}");
+    let v = output::summary_json(&r, &info());
+    assert_eq!(v["parts"], "by-model");
+    assert_eq!(v["part_counts"]["requested"], 2.0);
+    assert_eq!(v["part_counts"]["auto"], 1.0);
+    let csv = output::per_model_csv(&r);
+    assert!(
+        csv.lines()
+            .next()
+            .unwrap()
+            .ends_with(",parts_requested,parts_cut,parts_auto")
+    );
+    assert!(csv.lines().nth(1).unwrap().ends_with(",2,2,1"), "{csv}");
+}
+
+/// `--parts` on the starfish fixture (a body and five arms) as a Cup, with its ground truth
+/// (6 segments) and a coarser human segmentation (3: arms 2-5 merged into one label) as
+/// references: the method is segmented once and scored at the counts asked for, cut from its
+/// part tree.
+#[test]
+fn bench_psb_with_parts_scores_labellings_cut_to_the_count() {
+    use super::method::{Preset, run_preset, run_preset_with_parts};
+    use super::parts::Protocol;
+    let d = tempfile::tempdir().unwrap();
+    let s = d.path().join("seg/21");
+    std::fs::create_dir_all(&s).unwrap();
+    std::fs::create_dir_all(d.path().join("off")).unwrap();
+    std::fs::copy(
+        test_meshes::fixture("starfish.off"),
+        d.path().join("off/21.off"),
+    )
+    .unwrap();
+    let truth = mesh_core::read_seg(test_meshes::fixture("starfish.seg"), None).unwrap();
+    assert_eq!(benchmark_eval::compact_labels(&truth).1, 6);
+    let coarse: Vec<u32> = truth.iter().map(|&l| l.min(2)).collect();
+    std::fs::write(s.join("21_0.seg"), seg(&truth)).unwrap();
+    std::fs::write(s.join("21_1.seg"), seg(&coarse)).unwrap();
+    let data = PsbDataset::open(d.path()).unwrap();
+    let pb = ProgressBar::hidden();
+
+    // By segmentation: the ground truth at 6 parts, the automatic count here, so it is scored
+    // against the automatic labelling; the other at 3.
+    let auto = run_preset(&data, &[21], Preset::Default, &[], None, &pb).unwrap();
+    assert_eq!(auto.models[0].segments, 6.0);
+    let r = run_preset_with_parts(
+        &data,
+        &[21],
+        Preset::Default,
+        &[],
+        None,
+        Protocol::BySegmentation,
+        &pb,
+    )
+    .unwrap();
+    let m = &r.models[0];
+    let c = m.parts.unwrap();
+    assert_eq!((c.requested, c.cut, c.auto), (4.5, 4.5, 6.0), "{c:?}");
+    assert_eq!(m.per_reference[0], auto.models[0].per_reference[0]);
+    assert_ne!(m.per_reference[1], auto.models[0].per_reference[1]);
+    assert_eq!(m.labels, auto.models[0].labels);
+
+    // The whole command, by model: 6 and 3 once each, so 3 for both.
+    let out = d.path().join("out");
+    super::run(super::Args {
+        data: Some(d.path().to_path_buf()),
+        segs: None,
+        baseline: None,
+        preset: None,
+        without: Vec::new(),
+        coarse: None,
+        out: Some(out.clone()),
+        models: None,
+        name: None,
+        quiet: true,
+        no_report: true,
+        parts: Some(Protocol::ByModel),
+    })
+    .unwrap();
+    let summary: Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    assert_eq!(summary["parts"], "by-model");
+    assert_eq!(summary["method"], "marching-plane-default, parts by-model");
+    assert_eq!(summary["part_counts"]["requested"], 3.0);
+    assert_eq!(summary["part_counts"]["cut"], 3.0);
+    assert_eq!(summary["part_counts"]["auto"], 6.0);
+    let csv = std::fs::read_to_string(out.join("per_model.csv")).unwrap();
+    assert!(csv.lines().nth(1).unwrap().ends_with(",3,3,6"), "{csv}");
+    let md = std::fs::read_to_string(out.join("summary.md")).unwrap();
+    assert!(md.contains("parts by-model"), "{md}");
+    // Three parts against the three-part human segmentation score differently from six.
+    let ri = summary["per_model"]["21"]["ri"].as_f64().unwrap();
+    assert_ne!(ri, auto.models[0].scores.ri);
 }
