@@ -33,23 +33,27 @@ use rayon::prelude::*;
 #[derive(Copy, Clone, Debug, PartialEq, Eq, clap::ValueEnum)]
 pub enum Protocol {
     /// Each human segmentation's own segment count.
-    BySegmentation,
+    #[value(name = "by-segmentation")]
+    Segmentation,
     /// The mode of the counts over the model's human segmentations.
-    ByModel,
+    #[value(name = "by-model")]
+    Model,
     /// The mode over the human segmentations of the model's category (in the run).
-    ByCategory,
+    #[value(name = "by-category")]
+    Category,
     /// The mode over the human segmentations of all the run's models.
-    ByDataset,
+    #[value(name = "by-dataset")]
+    Dataset,
 }
 
 impl Protocol {
     /// The name on the command line and in the reports (`by-model`, ...).
     pub fn name(self) -> &'static str {
         match self {
-            Protocol::BySegmentation => "by-segmentation",
-            Protocol::ByModel => "by-model",
-            Protocol::ByCategory => "by-category",
-            Protocol::ByDataset => "by-dataset",
+            Protocol::Segmentation => "by-segmentation",
+            Protocol::Model => "by-model",
+            Protocol::Category => "by-category",
+            Protocol::Dataset => "by-dataset",
         }
     }
 }
@@ -117,12 +121,12 @@ pub fn requested_counts(
         .iter()
         .map(|(&id, own)| {
             let one = match protocol {
-                Protocol::BySegmentation => return (id, own.clone()),
-                Protocol::ByModel => mode(own.iter().copied()),
-                Protocol::ByCategory => *categories
+                Protocol::Segmentation => return (id, own.clone()),
+                Protocol::Model => mode(own.iter().copied()),
+                Protocol::Category => *categories
                     .entry(category(id))
                     .or_insert_with(|| mode(of_category(id))),
-                Protocol::ByDataset => dataset,
+                Protocol::Dataset => dataset,
             };
             // A model has at least one reference, so every mode above exists.
             (id, vec![one.unwrap_or(1); own.len()])

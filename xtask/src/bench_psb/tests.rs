@@ -367,18 +367,18 @@ fn each_protocol_sets_the_counts_of_chen_et_al() {
     .into_iter()
     .collect();
     let asked = |p| requested_counts(p, &counts);
-    assert_eq!(asked(Protocol::BySegmentation), counts);
-    let by_model = asked(Protocol::ByModel);
+    assert_eq!(asked(Protocol::Segmentation), counts);
+    let by_model = asked(Protocol::Model);
     assert_eq!(by_model[&1], [4; 4]);
     assert_eq!(by_model[&2], [3; 4], "a tie of 3 and 5 goes to 3");
     assert_eq!(by_model[&21], [2; 3]);
     // Human: 3 three times, 4 twice, 5 three times: 3. Cup: 2.
-    let by_category = asked(Protocol::ByCategory);
+    let by_category = asked(Protocol::Category);
     assert_eq!(by_category[&1], [3; 4]);
     assert_eq!(by_category[&2], [3; 4]);
     assert_eq!(by_category[&21], [2; 3]);
     // All eleven: 3 three times, 5 three times, 2 and 4 twice, 7 once: 3 for the Cup too.
-    let by_dataset = asked(Protocol::ByDataset);
+    let by_dataset = asked(Protocol::Dataset);
     assert_eq!(by_dataset[&21], [3; 3]);
     assert_eq!(by_dataset[&2], [3; 4]);
 }
@@ -441,9 +441,9 @@ fn each_reference_is_scored_at_its_count() {
         .unwrap()
     };
     // Each human's own count: each is scored against itself.
-    let r = run(Protocol::BySegmentation);
+    let r = run(Protocol::Segmentation);
     assert_eq!(asked_for.lock().unwrap().pop().unwrap(), [2, 3]);
-    assert_eq!(r.parts, Some(Protocol::BySegmentation));
+    assert_eq!(r.parts, Some(Protocol::Segmentation));
     let m = &r.models[0];
     assert_eq!(m.per_reference[0].ri, 0.0);
     assert_eq!(m.per_reference[1].ri, 0.0);
@@ -452,7 +452,7 @@ fn each_reference_is_scored_at_its_count() {
     assert_eq!((c.auto, c.auto_scored), (1.0, 1.0));
     assert_eq!(m.labels.as_deref(), Some(&TOP_BOTTOM[..]));
     // The model's mode (2 and 3 once each: 2): both against the top/bottom split.
-    let r = run(Protocol::ByModel);
+    let r = run(Protocol::Model);
     assert_eq!(asked_for.lock().unwrap().pop().unwrap(), [2]);
     let m = &r.models[0];
     assert_eq!(m.per_reference[0].ri, 0.0);
@@ -513,7 +513,7 @@ fn bench_psb_with_parts_scores_labellings_cut_to_the_count() {
         Preset::Default,
         &[],
         None,
-        Protocol::BySegmentation,
+        Protocol::Segmentation,
         &pb,
     )
     .unwrap();
@@ -538,7 +538,7 @@ fn bench_psb_with_parts_scores_labellings_cut_to_the_count() {
         name: None,
         quiet: true,
         no_report: true,
-        parts: Some(Protocol::ByModel),
+        parts: Some(Protocol::Model),
     })
     .unwrap();
     let summary: Value =
