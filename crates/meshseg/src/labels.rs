@@ -213,5 +213,6 @@ pub(crate) fn build_tree(
         |o| kind_of(seg, o),
         &parts,
         min_share,
+        Some(topo),
     )
 }

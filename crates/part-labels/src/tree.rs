@@ -41,7 +41,7 @@
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
 
-use mesh_core::FaceId;
+use mesh_core::{FaceId, Topology};
 
 use crate::labels::Rejection;
 
@@ -242,7 +242,9 @@ impl PartTree {
     /// components; `kind_of` names the kind of a laid part from its origin. A dropped candidate
     /// becomes a segment of its own only where it keeps at least `min_share` of its faces and
     /// leaves its host at least `min_share` of its own (the facade passes
-    /// [`crate::LabelOptions::min_own_fraction`]).
+    /// [`crate::LabelOptions::min_own_fraction`]), and only its largest piece connected across
+    /// the edges of `topo` (when given; the mesh's topology) counts.
+    #[allow(clippy::too_many_arguments)] // Each is one input of the construction (module docs).
     pub fn build(
         labels: &[u32],
         num_labels: u32,
@@ -252,6 +254,7 @@ impl PartTree {
         kind_of: impl Fn(Origin) -> NodeKind,
         dropped: &[DroppedPart<'_>],
         min_share: f64,
+        topo: Option<&Topology>,
     ) -> PartTree {
         let nf = labels.len();
         let nl = num_labels as usize;
@@ -297,8 +300,8 @@ impl PartTree {
             .collect();
         // The segment standing for each laid label: the one with most of the label's faces.
         let mut rep: Vec<Option<usize>> = vec![None; nlaid];
-        for l in 0..nl {
-            let Some(p) = laid_of[l] else { continue };
+        for (l, p) in laid_of.iter().enumerate() {
+            let Some(p) = *p else { continue };
             let p = p as usize;
             if p >= nlaid {
                 continue;
@@ -510,6 +513,12 @@ impl PartTree {
                     .filter(|f| seen.insert(f.0))
                     .collect();
                 mine.sort_unstable();
+                // Where the candidate's own cut and the refined boundaries of the segments it
+                // overlaps differ, it holds slivers along them: only its largest connected
+                // piece is a part.
+                if let Some(topo) = topo {
+                    mine = largest_piece(topo, face_area, &mine);
+                }
                 // A new segment, not a sliver of its host nor a crumb of itself: each side
                 // keeps at least `min_share` of what it had (the label rules' own bound on a
                 // part's own share, [`crate::LabelOptions::min_own_fraction`]).
@@ -694,6 +703,37 @@ impl PartTree {
     }
 }
 
+/// The largest edge-connected piece of `faces` (sorted face ids) by area; ties: the piece with
+/// the lowest face. In face order.
+fn largest_piece(topo: &Topology, face_area: &[f64], faces: &[FaceId]) -> Vec<FaceId> {
+    let inside = |f: FaceId| faces.binary_search(&f).is_ok();
+    let mut seen = std::collections::BTreeSet::new();
+    let mut best: (f64, Vec<FaceId>) = (f64::NEG_INFINITY, Vec::new());
+    for &start in faces {
+        if !seen.insert(start) {
+            continue;
+        }
+        let mut piece = vec![start];
+        let mut area = 0.0;
+        let mut i = 0;
+        while i < piece.len() {
+            let f = piece[i];
+            i += 1;
+            area += face_area[f.to_usize()];
+            for g in topo.face_neighbors(f) {
+                if g.is_some() && inside(g) && seen.insert(g) {
+                    piece.push(g);
+                }
+            }
+        }
+        if area > best.0 {
+            best = (area, piece);
+        }
+    }
+    best.1.sort_unstable();
+    best.1
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -746,7 +786,7 @@ mod tests {
         let (labels, laid) = arm();
         let area = vec![1.0; 20];
         let comp = vec![0; 20];
-        let tree = PartTree::build(&labels, 4, &area, &comp, &laid, kind, &[], 0.15);
+        let tree = PartTree::build(&labels, 4, &area, &comp, &laid, kind, &[], 0.15, None);
         let parents: Vec<Option<usize>> = tree.nodes().iter().map(|n| n.parent).collect();
         assert_eq!(parents, [None, Some(0), Some(1), Some(2)]);
         assert_eq!(tree.nodes()[1].faces, 12);
@@ -790,7 +830,7 @@ mod tests {
             d(&all_of_finger, Reason::Merged),
             d(&half_hand, Reason::FlatSection),
         ];
-        let tree = PartTree::build(&labels, 4, &area, &comp, &laid, kind, &dropped, 0.15);
+        let tree = PartTree::build(&labels, 4, &area, &comp, &laid, kind, &dropped, 0.15, None);
         assert_eq!(tree.nodes().len(), 7);
         // The candidates keep their order as node ids 4, 5, 6.
         assert_eq!(tree.nodes()[4].reason, Some(Reason::TooLarge));
@@ -823,7 +863,7 @@ mod tests {
             origins: vec![Some(Origin::Body { component: 0 }), p(0), p(1)],
             parents: vec![None, Some(0), None],
         };
-        let tree = PartTree::build(&labels, 3, &[1.0; 10], &comp, &laid, kind, &[], 0.15);
+        let tree = PartTree::build(&labels, 3, &[1.0; 10], &comp, &laid, kind, &[], 0.15, None);
         assert_eq!(tree.min_parts(), 2);
         assert_eq!(tree.nodes()[2].parent, None);
         assert_eq!(tree.labels(Cut::Parts(1)), [0, 0, 0, 0, 0, 0, 1, 1, 1, 1]);
@@ -837,7 +877,17 @@ mod tests {
         let mut labels = laid_labels.clone();
         labels[8] = 0;
         labels[17] = 3;
-        let tree = PartTree::build(&labels, 4, &[1.0; 20], &[0; 20], &laid, kind, &[], 0.15);
+        let tree = PartTree::build(
+            &labels,
+            4,
+            &[1.0; 20],
+            &[0; 20],
+            &laid,
+            kind,
+            &[],
+            0.15,
+            None,
+        );
         assert_eq!(tree.nodes()[3].parent, Some(2));
         assert_eq!(tree.labels(Cut::Auto), labels);
         assert_eq!(tree.nodes()[1].faces, 11);
