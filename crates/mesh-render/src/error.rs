@@ -47,6 +47,11 @@ pub enum RenderError {
         index: usize,
     },
 
+    /// A viewer pane's part tree does not fit its labels or the mesh (a node id, a label or a
+    /// face out of range, or a pane without labels).
+    #[error("viewer part tree: {0}")]
+    BadTree(String),
+
     /// PNG encoding failed (in practice: the writer failed).
     #[error("PNG encoding: {0}")]
     PngEncode(#[from] png::EncodingError),

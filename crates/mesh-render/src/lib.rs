@@ -82,7 +82,7 @@ use raster::Rect;
 pub use svg::{FONT_FAMILY, svg_to_image};
 pub use viewer::{
     VIEWER_SCRIPT, VIEWER_SCRIPT_NAME, ViewerLayer, ViewerPage, ViewerPane, ViewerScript,
-    viewer_html,
+    ViewerTree, ViewerTreeNode, viewer_html,
 };
 
 /// The body colour used when no labels are given (the palette's label 0).

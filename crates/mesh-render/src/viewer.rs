@@ -113,6 +113,47 @@ impl ViewerLayer {
     }
 }
 
+/// One node of a [`ViewerTree`] (a part tree's node, as `part_labels::PartTree` has it).
+#[derive(Clone, Debug, PartialEq)]
+pub struct ViewerTreeNode {
+    /// Its parent's id (`None` for a root).
+    pub parent: Option<usize>,
+    /// The kind of rule that found it (`"body"`, `"feature"`, …), for the list.
+    pub kind: String,
+    /// Its score (higher is stronger), for the list.
+    pub score: f64,
+    /// Its region's face count at its level, for the list.
+    pub faces: usize,
+    /// Its region's share of the mesh's area at its level, for the list.
+    pub area: f64,
+    /// The segment count at which it first appears (`None`: it adds no segment).
+    pub level: Option<usize>,
+    /// Why the automatic labelling leaves it out (`None` for its segments).
+    pub reason: Option<String>,
+    /// Its label in the automatic labelling, which must equal its id (`None` for a dropped
+    /// candidate).
+    pub auto_label: Option<u32>,
+    /// For a dropped candidate with a level: the faces it takes from its holder at its level.
+    pub taken: Vec<u32>,
+}
+
+/// A part tree for a pane's slider: the pane's labels are its automatic labelling (node `l`
+/// is label `l`), and the page cuts the labelling with `n` segments from it by the rule of
+/// `part_labels::PartTree::labels` (see the module docs).
+#[derive(Clone, Debug, PartialEq)]
+pub struct ViewerTree {
+    /// The nodes, by id: the automatic labelling's segments first, then the dropped candidates.
+    pub nodes: Vec<ViewerTreeNode>,
+    /// Node ids in the order they are added (the first `n` are in at `n` segments).
+    pub order: Vec<usize>,
+    /// The fewest segments (the roots).
+    pub min_parts: usize,
+    /// The automatic labelling's segment count (marked on the slider).
+    pub auto_parts: usize,
+    /// The count the page opens at (unless its URL says `#parts=N`).
+    pub start: usize,
+}
+
 /// One view of the mesh: a segmentation and its layers.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ViewerPane<'a> {
@@ -122,6 +163,9 @@ pub struct ViewerPane<'a> {
     pub labels: Option<&'a [u32]>,
     /// Overlays.
     pub layers: Vec<ViewerLayer>,
+    /// A part tree whose automatic labelling is `labels`: the page gets a part-count slider
+    /// and a list of the nodes (at most one pane per page has one; the first is used).
+    pub tree: Option<ViewerTree>,
 }
 
 impl<'a> ViewerPane<'a> {
@@ -131,7 +175,14 @@ impl<'a> ViewerPane<'a> {
             name: name.into(),
             labels,
             layers: Vec::new(),
+            tree: None,
         }
+    }
+
+    /// Gives the pane a part tree (its labels must be the tree's automatic labelling).
+    pub fn with_tree(mut self, tree: ViewerTree) -> Self {
+        self.tree = Some(tree);
+        self
     }
 
     /// Adds a layer.
@@ -212,6 +263,32 @@ struct PaneData {
     labels: Option<Packed>,
     colors: Vec<[u8; 3]>,
     layers: Vec<LayerData>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    tree: Option<TreeData>,
+}
+
+#[derive(Serialize)]
+struct TreeData {
+    min_parts: usize,
+    max_parts: usize,
+    auto_parts: usize,
+    start: usize,
+    order: Vec<usize>,
+    nodes: Vec<TreeNodeData>,
+}
+
+#[derive(Serialize)]
+struct TreeNodeData {
+    parent: Option<usize>,
+    kind: String,
+    score: f64,
+    faces: usize,
+    area: f64,
+    level: Option<usize>,
+    reason: Option<String>,
+    auto: bool,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    taken: Option<Packed>,
 }
 
 #[derive(Serialize)]
@@ -341,9 +418,15 @@ pub fn viewer_html(page: &ViewerPage) -> Result<String, RenderError> {
             )
         })
         .collect();
+    let (slider, tree_list) = panes
+        .iter()
+        .enumerate()
+        .find_map(|(i, p)| p.tree.as_ref().map(|t| tree_html(t, i)))
+        .unwrap_or_default();
     let captions: String = panes
         .iter()
-        .map(|p| {
+        .enumerate()
+        .map(|(i, p)| {
             let mut legend = String::new();
             if let Some(labels) = p.labels {
                 let n = labels.iter().max().map_or(0, |&m| m as usize + 1);
@@ -363,7 +446,7 @@ pub fn viewer_html(page: &ViewerPage) -> Result<String, RenderError> {
                 );
             }
             format!(
-                "<div class=\"pane\"><b>{}</b>{legend}</div>",
+                "<div class=\"pane\"><b>{}</b><span class=\"legend\" id=\"meshseg-legend-{i}\">{legend}</span></div>",
                 html_escape(&p.name)
             )
         })
@@ -390,17 +473,29 @@ body {{ display: flex; flex-direction: column; }}
 #names {{ display: flex; }}
 .pane {{ flex: 1; padding: 4px 10px; }}
 .sw {{ display: inline-block; width: 10px; height: 10px; margin-right: 2px; border: 1px solid #0003; }}
+#main {{ flex: 1; display: flex; min-height: 0; }}
+#view {{ flex: 1; display: flex; flex-direction: column; min-width: 0; }}
 #meshseg-canvas {{ flex: 1; width: 100%; min-height: 0; display: block; touch-action: none; }}
 #meshseg-status {{ color: #b00; }}
+#meshseg-parts {{ vertical-align: middle; }}
+#meshseg-tree {{ width: 30em; max-width: 40%; overflow: auto; border-left: 1px solid #ddd; padding: 4px 8px; font-size: 12px; }}
+#meshseg-tree table {{ border-collapse: collapse; width: 100%; }}
+#meshseg-tree td, #meshseg-tree th {{ padding: 1px 4px; text-align: right; white-space: nowrap; }}
+#meshseg-tree td:nth-child(3), #meshseg-tree td:nth-child(8) {{ text-align: left; }}
+#meshseg-tree tr {{ color: #999; }}
+#meshseg-tree tr.in {{ color: #222; background: #eef4ff; }}
 </style>
 </head>
 <body>
 <div id="bar"><b>{title}</b>
-{toggles}<button id="meshseg-reset" type="button">reset view</button>
+{slider}{toggles}<button id="meshseg-reset" type="button">reset view</button>
 <span>drag: orbit, wheel: zoom, right drag: pan</span>
 <span id="meshseg-status">loading…</span></div>
+<div id="main"><div id="view">
 <div id="names">{captions}</div>
 <canvas id="meshseg-canvas"></canvas>
+</div>
+{tree_list}</div>
 <script type="application/json" id="meshseg-data">{json}</script>
 {script}
 <script>
@@ -428,12 +523,22 @@ fn pane_of(pane: &ViewerPane, faces: usize) -> Result<PaneData, RenderError> {
                 });
             }
             let max = l.iter().copied().max().unwrap_or(0);
+            // A tree's labellings number up to its most segments.
+            let top = pane
+                .tree
+                .as_ref()
+                .map_or(0, |t| t.max_parts().saturating_sub(1) as u32)
+                .max(max);
             (
                 Some(pack(l.iter().copied(), max)),
-                (0..=max).map(label_color).collect(),
+                (0..=top).map(label_color).collect(),
             )
         }
         None => (None, vec![label_color(0)]),
+    };
+    let tree = match &pane.tree {
+        Some(t) => Some(tree_of(t, pane.labels, faces)?),
+        None => None,
     };
     let mut layers = Vec::new();
     for layer in &pane.layers {
@@ -477,7 +582,143 @@ fn pane_of(pane: &ViewerPane, faces: usize) -> Result<PaneData, RenderError> {
         labels,
         colors,
         layers,
+        tree,
     })
+}
+
+impl ViewerTree {
+    /// The most segments a labelling of the tree has (every node in [`Self::order`]).
+    pub fn max_parts(&self) -> usize {
+        self.order.len()
+    }
+
+    /// `n` clamped to the counts the tree holds, as `part_labels::PartTree::labels` does.
+    pub fn clamp(&self, n: usize) -> usize {
+        n.clamp(self.min_parts, self.max_parts().max(self.min_parts))
+    }
+}
+
+/// Checks a pane's tree against its labels and the mesh, and packs it.
+fn tree_of(t: &ViewerTree, labels: Option<&[u32]>, faces: usize) -> Result<TreeData, RenderError> {
+    let bad = |s: String| Err(RenderError::BadTree(s));
+    let Some(labels) = labels else {
+        return bad("a pane with a tree needs labels".into());
+    };
+    let n = t.nodes.len();
+    for (id, node) in t.nodes.iter().enumerate() {
+        if let Some(l) = node.auto_label
+            && l as usize != id
+        {
+            return bad(format!("node {id} has automatic label {l}: it must be its id"));
+        }
+        if let Some(p) = node.parent.filter(|&p| p >= n) {
+            return bad(format!("node {id}'s parent {p} is not a node"));
+        }
+        if let Some(&f) = node.taken.iter().find(|&&f| f as usize >= faces) {
+            return bad(format!("node {id} takes face {f} of a mesh of {faces} faces"));
+        }
+        // A parent chain longer than the tree is a cycle.
+        let mut a = node.parent;
+        let mut steps = 0;
+        while let Some(p) = a {
+            steps += 1;
+            if steps > n {
+                return bad(format!("node {id}'s parents form a cycle"));
+            }
+            a = t.nodes[p].parent;
+        }
+    }
+    if let Some(&l) = labels
+        .iter()
+        .find(|&&l| t.nodes.get(l as usize).and_then(|x| x.auto_label) != Some(l))
+    {
+        return bad(format!("label {l} is not an automatic segment of the tree"));
+    }
+    let mut seen = vec![false; n];
+    for &id in &t.order {
+        if id >= n || std::mem::replace(&mut seen[id], true) {
+            return bad(format!("level order holds node {id} twice or out of range"));
+        }
+    }
+    if t.min_parts > t.order.len() {
+        return bad(format!(
+            "{} roots but {} nodes in level order",
+            t.min_parts,
+            t.order.len()
+        ));
+    }
+    let nodes = t
+        .nodes
+        .iter()
+        .map(|node| TreeNodeData {
+            parent: node.parent,
+            kind: node.kind.clone(),
+            score: node.score,
+            faces: node.faces,
+            area: node.area,
+            level: node.level,
+            reason: node.reason.clone(),
+            auto: node.auto_label.is_some(),
+            taken: (!node.taken.is_empty()).then(|| {
+                let max = node.taken.iter().copied().max().unwrap_or(0);
+                pack(node.taken.iter().copied(), max)
+            }),
+        })
+        .collect();
+    Ok(TreeData {
+        min_parts: t.min_parts,
+        max_parts: t.max_parts(),
+        auto_parts: t.clamp(t.auto_parts),
+        start: t.clamp(t.start),
+        order: t.order.clone(),
+        nodes,
+    })
+}
+
+/// The slider and the node list of a pane's tree (`pane` is its index).
+fn tree_html(t: &ViewerTree, pane: usize) -> (String, String) {
+    let (lo, hi) = (t.min_parts, t.max_parts().max(t.min_parts));
+    let auto = t.clamp(t.auto_parts);
+    let start = t.clamp(t.start);
+    let slider = format!(
+        r#"<label title="the labelling with this many segments, cut from the part tree">parts <input type="range" id="meshseg-parts" data-pane="{pane}" min="{lo}" max="{hi}" value="{start}" step="1" list="meshseg-parts-marks"> <output id="meshseg-parts-value">{start}</output> <small>({lo}–{hi}, automatic {auto})</small></label>
+<datalist id="meshseg-parts-marks"><option value="{auto}" label="automatic"></option></datalist>
+"#
+    );
+    // Rank in level order; the automatic level's nodes first, then the other nodes that add a
+    // segment, then those that add none.
+    let mut rank = vec![usize::MAX; t.nodes.len()];
+    for (i, &id) in t.order.iter().enumerate() {
+        rank[id] = i;
+    }
+    let mut ids: Vec<usize> = (0..t.nodes.len()).collect();
+    ids.sort_by_key(|&id| (t.nodes[id].auto_label.is_none(), rank[id], id));
+    let mut rows = String::new();
+    for id in ids {
+        let n = &t.nodes[id];
+        let level = n.level.map_or(String::new(), |l| l.to_string());
+        rows.push_str(&format!(
+            r#"<tr data-node="{id}" data-level="{lv}"{cls}><td>{id}</td><td>{parent}</td><td>{kind}</td><td>{score:.3}</td><td>{faces}</td><td>{area:.1}%</td><td>{level}</td><td>{reason}</td></tr>
+"#,
+            lv = n.level.unwrap_or(0),
+            cls = if n.level.is_some_and(|l| l <= start) {
+                " class=\"in\""
+            } else {
+                ""
+            },
+            parent = n.parent.map_or("–".into(), |p| p.to_string()),
+            kind = html_escape(&n.kind),
+            score = n.score,
+            faces = n.faces,
+            area = 100.0 * n.area,
+            reason = n.reason.as_deref().map(html_escape).unwrap_or_default(),
+        ));
+    }
+    let list = format!(
+        "<aside id=\"meshseg-tree\"><b>part tree</b> <small>({nodes} nodes; highlighted: in at <span id=\"meshseg-tree-count\">{start}</span> parts)</small>\n<table>\n<thead><tr><th>id</th><th>parent</th><th>kind</th><th>score</th><th>faces</th><th>area</th><th>level</th><th>reason</th></tr></thead>\n<tbody>\n{rows}</tbody></table></aside>\n",
+        nodes = t.nodes.len()
+    );
+    (slider, list)
 }
 
 #[cfg(test)]

@@ -187,20 +187,56 @@ fn overlay_of(mesh: &TriMesh, e: &Explain, tile: f64) -> Overlay {
     o
 }
 
+/// The part tree as the viewer's slider takes it, opening at `start` segments.
+pub fn viewer_tree(tree: &meshseg::PartTree, start: usize) -> meshseg::render::ViewerTree {
+    use meshseg::render::{ViewerTree, ViewerTreeNode};
+    ViewerTree {
+        nodes: tree
+            .nodes()
+            .iter()
+            .enumerate()
+            .map(|(id, n)| ViewerTreeNode {
+                parent: n.parent,
+                kind: n.kind.name().to_string(),
+                score: n.score,
+                faces: n.faces,
+                area: n.area,
+                level: n.level,
+                reason: n.reason.map(|r| r.name().to_string()),
+                auto_label: n.auto_label,
+                taken: tree.taken_faces(id).iter().map(|f| f.0).collect(),
+            })
+            .collect(),
+        order: tree.level_order().to_vec(),
+        min_parts: tree.min_parts(),
+        auto_parts: tree.auto_parts(),
+        start,
+    }
+}
+
 /// Writes the interactive 3D page of `meshseg segment --html` atomically: ours (with the
 /// explain file's feature points, cut contours and, hidden at first, marching paths) and, if
 /// given, a reference segmentation beside it; the viewer script inline, so the page is one
-/// file that works offline.
+/// file that works offline. With `tree` (the part tree and the count to open at), ours shows
+/// the tree's automatic labelling with a part-count slider and the list of the nodes, and
+/// `labels` is not used.
 pub fn write_html(
     mesh: &TriMesh,
     labels: &[u32],
+    tree: Option<(&meshseg::PartTree, usize)>,
     reference: Option<(&str, &[u32])>,
     explain: Option<&Explain>,
     title: &str,
     output: &Path,
 ) -> Result<()> {
     use meshseg::render::{ViewerLayer, ViewerPage, ViewerPane, viewer_html};
-    let mut ours = ViewerPane::new("ours", Some(labels));
+    let tree = tree.filter(|(t, _)| t.auto_labels().len() == mesh.num_faces() && t.max_parts() > 0);
+    let mut ours = match tree {
+        Some((t, start)) => {
+            ViewerPane::new("ours", Some(t.auto_labels())).with_tree(viewer_tree(t, start))
+        }
+        None => ViewerPane::new("ours", Some(labels)),
+    };
     if let Some(e) = explain {
         let v = |p: &[f64; 3]| DVec3::from_array(*p);
         let mut features = ViewerLayer::new("feature points");

@@ -269,6 +269,7 @@ pub fn run(args: Args) -> Result<()> {
         crate::render::write_html(
             &mesh,
             &labels,
+            Some((seg.tree(), args.parts.unwrap_or(seg.tree().auto_parts()))),
             reference.as_ref().map(|(n, r)| (n.as_ref(), *r)),
             ex.as_ref(),
             &args.mesh.display().to_string(),

@@ -628,6 +628,12 @@ impl PartTree {
             .collect()
     }
 
+    /// The faces dropped node `id` takes from its holder at its level, in face order (empty
+    /// for the automatic segments, for a node without a level and for an id out of range).
+    pub fn taken_faces(&self, id: usize) -> &[FaceId] {
+        self.taken.get(id).map_or(&[], Vec::as_slice)
+    }
+
     /// The labelling at `cut`: one label per face, `0..n`, nested across counts (see the module
     /// docs).
     pub fn labels(&self, cut: Cut) -> Vec<u32> {

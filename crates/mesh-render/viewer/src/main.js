@@ -127,7 +127,18 @@ function paneScene(data, pos, index, pane) {
   }
   const geo = new BufferGeometry();
   geo.setAttribute("position", new BufferAttribute(p, 3));
-  geo.setAttribute("color", new BufferAttribute(col, 3));
+  const colorAttr = new BufferAttribute(col, 3);
+  geo.setAttribute("color", colorAttr);
+  // Recolours the faces by another labelling (the part-count slider).
+  function recolour(ls) {
+    for (let f = 0; f < faces; f++) {
+      const c = lin[ls[f]] || lin[0];
+      for (let j = 0; j < 3; j++) {
+        for (let k = 0; k < 3; k++) col[9 * f + 3 * j + k] = c[k];
+      }
+    }
+    colorAttr.needsUpdate = true;
+  }
   geo.computeVertexNormals();
   const mat = new MeshLambertMaterial({
     vertexColors: true,
@@ -174,7 +185,63 @@ function paneScene(data, pos, index, pane) {
     scene.add(g);
     layers[layer.name] = g;
   }
-  return { scene, layers };
+  return { scene, layers, labels, recolour };
+}
+
+// The part tree of a pane (see mesh-render's src/viewer.rs): the labelling with n segments,
+// cut by the rule of part_labels::PartTree::labels. The first n nodes of the level order are
+// in; a face goes to the nearest ancestor-or-self that is in of the node holding it (its
+// automatic segment, or the last dropped candidate in that takes it); labels number the
+// automatic segments that are in by id (their automatic label order), then the dropped
+// candidates that are in by level order.
+function treeCutter(tree, autoLabels) {
+  const nodes = tree.nodes;
+  const taken = nodes.map((n) => (n.taken ? typed(n.taken.data, n.taken.type) : null));
+  return function labels(want) {
+    const n = Math.min(Math.max(want, tree.min_parts), Math.max(tree.max_parts, tree.min_parts));
+    const selected = new Uint8Array(nodes.length);
+    for (let i = 0; i < n && i < tree.order.length; i++) selected[tree.order[i]] = 1;
+    const up = new Int32Array(nodes.length);
+    for (let id = 0; id < nodes.length; id++) {
+      let a = id;
+      while (!selected[a] && nodes[a].parent !== null) a = nodes[a].parent;
+      up[id] = a;
+    }
+    const number = new Uint32Array(nodes.length).fill(0xffffffff);
+    let next = 0;
+    for (let id = 0; id < nodes.length; id++) {
+      if (selected[id] && nodes[id].auto) number[id] = next++;
+    }
+    const holder = Uint32Array.from(autoLabels);
+    for (let i = 0; i < n && i < tree.order.length; i++) {
+      const id = tree.order[i];
+      if (nodes[id].auto) continue;
+      number[id] = next++;
+      if (taken[id]) for (const f of taken[id]) holder[f] = id;
+    }
+    const out = new Uint32Array(autoLabels.length);
+    for (let f = 0; f < out.length; f++) out[f] = number[up[holder[f]]];
+    return { parts: n, labels: out };
+  };
+}
+
+// FNV-1a, 32 bits, over the labels as u32 little-endian; 8 lowercase hex digits.
+function labelsHash(ls) {
+  let h = 0x811c9dc5;
+  for (let f = 0; f < ls.length; f++) {
+    const v = ls[f];
+    for (let b = 0; b < 4; b++) {
+      h ^= (v >>> (8 * b)) & 0xff;
+      h = Math.imul(h, 0x01000193) >>> 0;
+    }
+  }
+  return h.toString(16).padStart(8, "0");
+}
+
+// The count a URL asks for (#parts=N), else null.
+function partsFromHash() {
+  const m = /(?:^#|&)parts=(\d+)/.exec(window.location.hash || "");
+  return m ? parseInt(m[1], 10) : null;
 }
 
 function start() {
@@ -241,6 +308,68 @@ function start() {
       draw();
     });
   }
+  // The part-count slider: recolours its pane from the tree, marks the nodes that are in.
+  const treePane = data.panes.findIndex((p) => p.tree);
+  if (treePane >= 0) {
+    const tree = data.panes[treePane].tree;
+    const pane = panes[treePane];
+    const cut = treeCutter(tree, pane.labels);
+    const colors = data.panes[treePane].colors;
+    const slider = document.getElementById("meshseg-parts");
+    const value = document.getElementById("meshseg-parts-value");
+    const count = document.getElementById("meshseg-tree-count");
+    const legend = document.getElementById("meshseg-legend-" + treePane);
+    const rows = document.querySelectorAll("#meshseg-tree tr[data-node]");
+    const show = (want, fromUser) => {
+      const { parts, labels } = cut(want);
+      pane.recolour(labels);
+      const sizes = new Map();
+      for (const l of labels) sizes.set(l, (sizes.get(l) || 0) + 1);
+      document.body.setAttribute("data-parts", String(parts));
+      document.body.setAttribute("data-segments", String(sizes.size));
+      document.body.setAttribute("data-labels-hash", labelsHash(labels));
+      if (slider) slider.value = String(parts);
+      if (value) value.textContent = String(parts);
+      if (count) count.textContent = String(parts);
+      for (const r of rows) {
+        const lv = parseInt(r.getAttribute("data-level"), 10);
+        r.classList.toggle("in", lv > 0 && lv <= parts);
+      }
+      if (legend) {
+        const sw = [...sizes.keys()]
+          .sort((a, b) => a - b)
+          .map((l) => {
+            const c = colors[l] || colors[0];
+            return `<span class="sw" style="background:rgb(${c[0]},${c[1]},${c[2]})" title="label ${l}: ${sizes.get(l)} faces"></span>`;
+          })
+          .join("");
+        legend.innerHTML = ` <small>${sizes.size} segment(s)</small> ${sw}`;
+      }
+      if (fromUser && window.history && window.history.replaceState) {
+        try {
+          window.history.replaceState(null, "", "#parts=" + parts);
+        } catch (e) {
+          // file:// pages in some browsers refuse; the hash is only a convenience.
+        }
+      }
+    };
+    const asked = partsFromHash();
+    show(asked !== null ? asked : tree.start, false);
+    if (slider) {
+      slider.addEventListener("input", () => {
+        show(parseInt(slider.value, 10), true);
+        draw();
+      });
+    }
+    window.addEventListener("hashchange", () => {
+      const n = partsFromHash();
+      if (n !== null) {
+        show(n, false);
+        draw();
+      }
+    });
+  }
+
   const reset = document.getElementById("meshseg-reset");
   if (reset) reset.addEventListener("click", () => { controls.reset(); draw(); });
   controls.saveState();
