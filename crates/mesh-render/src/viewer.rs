@@ -47,17 +47,41 @@
 //! smallest that holds the vertex count), per pane its `labels` (`u8`, `u16` or `u32` per
 //! face), `colors` (one RGB per label) and `layers` (points with colour and pixel radius,
 //! polylines with colour and closedness), and the camera frame `up` and `front`
-//! ([`crate::Orientation::Auto`]: the longest bounding-box axis up, as in the PNG previews).
+//! ([`crate::Orientation::Auto`]: the longest bounding-box axis up, as in the PNG previews),
+//! and, for a pane with a part tree ([`ViewerPane::with_tree`]), its `tree` (below).
 //! Measured: benchmark model 1 (4,706 vertices, 9,408 faces, ours and one human
 //! segmentation, via `meshseg segment --html`) makes a page of 826 kB with the viewer
 //! inline, so about 256 kB with [`ViewerScript::Beside`].
+//!
+//! ## The part-count slider
+//! A pane may carry a part tree ([`ViewerTree`], from `part_labels::PartTree`) whose automatic
+//! labelling is the pane's `labels` (node `l` is label `l`). The page then has a slider from
+//! the tree's fewest to most parts, opening at [`ViewerTree::start`] (or at the `N` of a
+//! `#parts=N` in its URL; moving the slider writes it there), with the automatic count marked,
+//! and a list of the nodes (id, parent, kind, score, faces, area, level, reason; the
+//! automatic level's nodes first, then the others in level order), the nodes in at the
+//! slider's count highlighted. The slider recolours the pane.
+//!
+//! The tree is shipped compactly, not as one labelling per count: `tree` holds `min_parts`,
+//! `max_parts`, `auto_parts`, `start`, `order` (node ids in level order) and per node its
+//! `parent`, `level`, `auto` (a segment of the automatic labelling), the list's fields, and
+//! for a dropped candidate `taken`, the faces it takes at its level (packed as the labels).
+//! The page cuts the labelling with `n` segments by the rule of `PartTree::labels`: `n` is
+//! clamped to `min_parts..=max_parts`; the first `n` nodes of `order` are in; each face is
+//! held by its automatic segment, or by the last dropped candidate in (in level order) that
+//! takes it; it gets the label of the nearest ancestor-or-self of its holder that is in;
+//! labels number the automatic segments that are in by id, then the dropped candidates that
+//! are in by level order. A tree that does not fit the labels or the mesh is refused
+//! ([`RenderError::BadTree`]).
 //!
 //! ## Checking that it drew
 //! After the first frame the page reads its pixels back (`preserveDrawingBuffer`) and writes
 //! `data-viewer-status="ok"` (or `"error: …"`, also for script errors and a missing viewer
 //! script), `data-drawn-pixels` (pixels that differ from the background) and
-//! `data-canvas-size` (CSS and drawing-buffer sizes) on `<body>`;
-//! a headless browser's `--dump-dom` shows them.
+//! `data-canvas-size` (CSS and drawing-buffer sizes) on `<body>`; with a part tree also
+//! `data-parts` (the count shown), `data-segments` (the distinct labels coloured) and
+//! `data-labels-hash` (FNV-1a, 32 bits, over the labels as `u32` little-endian, 8 lowercase
+//! hex digits). A headless browser's `--dump-dom` shows them.
 
 use base64::Engine as _;
 use base64::engine::general_purpose::STANDARD as B64;
@@ -349,7 +373,8 @@ fn html_escape(s: &str) -> String {
 ///
 /// # Errors
 /// [`RenderError::LabelCount`] when a pane's labels are not one per face,
-/// [`RenderError::NonFiniteOverlay`] when a layer's point or polyline is not finite.
+/// [`RenderError::NonFiniteOverlay`] when a layer's point or polyline is not finite,
+/// [`RenderError::BadTree`] when a pane's part tree does not fit its labels or the mesh.
 pub fn viewer_html(page: &ViewerPage) -> Result<String, RenderError> {
     let mesh = page.mesh;
     let bb = mesh.bounding_box();
@@ -730,6 +755,130 @@ mod tests {
         assert!(VIEWER_SCRIPT.contains("MeshsegViewer"));
         assert!(!VIEWER_SCRIPT.to_ascii_lowercase().contains("</script"));
         assert!(!VIEWER_SCRIPT.contains("import.meta"));
+    }
+
+    fn tetrahedron() -> TriMesh {
+        TriMesh::from_arrays(
+            &[[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
+            &[[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]],
+        )
+        .unwrap()
+    }
+
+    /// Body 0 (faces 0, 1) holding part 1 (face 2) holding part 2 (face 3), and a dropped
+    /// candidate 3 that takes face 1 from the body at level 4.
+    fn small_tree(start: usize) -> ViewerTree {
+        let node = |parent, level, auto_label: Option<u32>, taken: Vec<u32>| ViewerTreeNode {
+            parent,
+            kind: if parent.is_none() { "body" } else { "feature" }.into(),
+            score: if auto_label.is_some() { 1.5 } else { 0.25 },
+            faces: 1,
+            area: 0.25,
+            level,
+            reason: auto_label.is_none().then(|| "merged".to_string()),
+            auto_label,
+            taken,
+        };
+        ViewerTree {
+            nodes: vec![
+                node(None, Some(1), Some(0), vec![]),
+                node(Some(0), Some(2), Some(1), vec![]),
+                node(Some(1), Some(3), Some(2), vec![]),
+                node(Some(0), Some(4), None, vec![1]),
+            ],
+            order: vec![0, 1, 2, 3],
+            min_parts: 1,
+            auto_parts: 3,
+            start,
+        }
+    }
+
+    fn page_data(html: &str) -> serde_json::Value {
+        let open = "<script type=\"application/json\" id=\"meshseg-data\">";
+        let at = html.find(open).unwrap() + open.len();
+        let end = at + html[at..].find("</script>").unwrap();
+        serde_json::from_str(&html[at..end]).unwrap()
+    }
+
+    #[test]
+    fn a_tree_writes_its_nodes_the_slider_and_the_list() {
+        let mesh = tetrahedron();
+        let labels = [0, 0, 1, 2];
+        let page = ViewerPage::new("t", &mesh)
+            .with_pane(ViewerPane::new("ours", Some(&labels)).with_tree(small_tree(2)));
+        let html = viewer_html(&page).unwrap();
+        let data = page_data(&html);
+        let tree = &data["panes"][0]["tree"];
+        assert_eq!(
+            [
+                &tree["min_parts"],
+                &tree["max_parts"],
+                &tree["auto_parts"],
+                &tree["start"]
+            ],
+            [1, 4, 3, 2]
+        );
+        assert_eq!(tree["order"], serde_json::json!([0, 1, 2, 3]));
+        let nodes = tree["nodes"].as_array().unwrap();
+        assert_eq!(nodes.len(), 4);
+        assert!(nodes[0]["parent"].is_null() && nodes[2]["parent"] == 1);
+        let autos: Vec<bool> = nodes.iter().map(|n| n["auto"].as_bool().unwrap()).collect();
+        assert_eq!(autos, [true, true, true, false]);
+        assert!(nodes[..3].iter().all(|n| n.get("taken").is_none()));
+        assert_eq!(nodes[3]["taken"]["type"], "u8");
+        assert_eq!(
+            B64.decode(nodes[3]["taken"]["data"].as_str().unwrap())
+                .unwrap(),
+            [1]
+        );
+        assert_eq!(nodes[3]["reason"], "merged");
+        // Colours for every label of the finest labelling (4 segments), not only the pane's 3.
+        assert_eq!(data["panes"][0]["colors"].as_array().unwrap().len(), 4);
+        assert!(html.contains(
+            "id=\"meshseg-parts\" data-pane=\"0\" min=\"1\" max=\"4\" value=\"2\""
+        ));
+        assert!(html.contains("<option value=\"3\" label=\"automatic\"></option>"));
+        // The rows: the automatic level's nodes first; those in at 2 parts highlighted.
+        let rows: Vec<&str> = html
+            .match_indices("<tr data-node=\"")
+            .map(|(i, m)| &html[i + m.len()..i + m.len() + 1])
+            .collect();
+        assert_eq!(rows, ["0", "1", "2", "3"]);
+        assert_eq!(html.matches(" class=\"in\"").count(), 2);
+        // A start outside the tree is held at its ends; a page without a tree has no slider.
+        let page = ViewerPage::new("t", &mesh)
+            .with_pane(ViewerPane::new("ours", Some(&labels)).with_tree(small_tree(9)));
+        assert_eq!(page_data(&viewer_html(&page).unwrap())["panes"][0]["tree"]["start"], 4);
+        let page = ViewerPage::new("t", &mesh).with_pane(ViewerPane::new("ours", Some(&labels)));
+        let html = viewer_html(&page).unwrap();
+        assert!(!html.contains("meshseg-parts\"") && !html.contains("<aside"));
+        assert!(page_data(&html)["panes"][0].get("tree").is_none());
+    }
+
+    #[test]
+    fn a_tree_that_does_not_fit_its_labels_or_mesh_is_refused() {
+        let mesh = tetrahedron();
+        let labels = [0, 0, 1, 2];
+        let refused = |tree: ViewerTree, labels: Option<&[u32]>| {
+            let page = ViewerPage::new("t", &mesh)
+                .with_pane(ViewerPane::new("ours", labels).with_tree(tree));
+            matches!(viewer_html(&page), Err(RenderError::BadTree(_)))
+        };
+        assert!(!refused(small_tree(2), Some(&labels)));
+        assert!(refused(small_tree(2), None));
+        assert!(refused(small_tree(2), Some(&[0, 0, 1, 3])), "label 3 is a dropped node");
+        let mut t = small_tree(2);
+        t.nodes[3].taken = vec![4];
+        assert!(refused(t, Some(&labels)), "face 4 of 4");
+        let mut t = small_tree(2);
+        t.nodes[0].parent = Some(2);
+        assert!(refused(t, Some(&labels)), "a cycle");
+        let mut t = small_tree(2);
+        t.nodes[1].auto_label = Some(2);
+        assert!(refused(t, Some(&labels)), "node 1 as label 2");
+        let mut t = small_tree(2);
+        t.order = vec![0, 1, 1];
+        assert!(refused(t, Some(&labels)), "a node twice");
     }
 
     #[test]

@@ -4,7 +4,7 @@ mod common;
 
 use std::path::Path;
 
-use common::{Arg, assert_fails_with, run, run_ok, write};
+use common::{Arg, assert_fails_with, fixture, run, run_ok, write};
 use meshseg::render::RgbImage;
 
 /// A 2 x 1 x 4 box as OFF (12 faces); faces 0..6 get label 0, the rest label 1.
@@ -328,4 +328,175 @@ fn segment_html_writes_the_3d_view() {
     let st = run("segment", &[&mesh, &"--html", &html2, &"--reference", &bad]);
     assert_fails_with(&st, &["bad.seg"]);
     assert!(!html2.exists());
+}
+
+/// Headless Chromium on `PATH`, if any (as in mesh-render's viewer tests).
+fn chromium() -> Option<std::path::PathBuf> {
+    let path = std::env::var_os("PATH")?;
+    ["chromium", "chromium-browser", "google-chrome"]
+        .iter()
+        .find_map(|n| {
+            std::env::split_paths(&path)
+                .map(|d| d.join(n))
+                .find(|p| p.is_file())
+        })
+}
+
+/// The `<body>` attributes after headless Chromium ran the page at `url` (`--dump-dom`, the
+/// flags of mesh-render's viewer tests: software WebGL, a fresh profile, 10 s of virtual time).
+fn dump_dom(exe: &Path, url: &str) -> String {
+    let profile = tempfile::tempdir().unwrap();
+    let out = std::process::Command::new(exe)
+        .args([
+            "--headless",
+            "--no-sandbox",
+            "--disable-gpu",
+            "--disable-quic",
+            "--no-first-run",
+            "--disable-background-networking",
+            "--disable-component-update",
+            "--disable-sync",
+            "--use-gl=angle",
+            "--use-angle=swiftshader",
+            "--enable-unsafe-swiftshader",
+            "--virtual-time-budget=10000",
+            "--dump-dom",
+        ])
+        .arg(format!("--user-data-dir={}", profile.path().display()))
+        .arg(url)
+        .output()
+        .unwrap();
+    let dom = String::from_utf8_lossy(&out.stdout).into_owned();
+    let body = dom.find("<body").map_or("", |at| {
+        let rest = &dom[at..];
+        &rest[..rest.find('>').unwrap_or(rest.len())]
+    });
+    body.to_string()
+}
+
+fn attr<'a>(tag: &'a str, name: &str) -> Option<&'a str> {
+    let at = tag.find(&format!(" {name}=\""))? + name.len() + 3;
+    let end = tag[at..].find('"')?;
+    Some(&tag[at..at + end])
+}
+
+/// FNV-1a, 32 bits, over the labels as `u32` little-endian, in lowercase hex (the page's
+/// `data-labels-hash`).
+fn labels_hash(labels: &[u32]) -> String {
+    let mut h: u32 = 0x811c_9dc5;
+    for l in labels {
+        for b in l.to_le_bytes() {
+            h = (h ^ u32::from(b)).wrapping_mul(0x0100_0193);
+        }
+    }
+    format!("{h:08x}")
+}
+
+fn distinct(labels: &[u32]) -> usize {
+    labels
+        .iter()
+        .collect::<std::collections::BTreeSet<_>>()
+        .len()
+}
+
+/// `meshseg segment --html` puts the part tree on the page: a slider from the tree's fewest
+/// to most parts that opens at the automatic count (or `--parts N`), the automatic count
+/// marked, and one row per node, those in at the opening count highlighted.
+#[test]
+fn segment_html_has_the_part_count_slider_and_the_node_list() {
+    let dir = tempfile::tempdir().unwrap();
+    let mesh_path = fixture("vase.off");
+    let mesh = meshseg::mesh::read_mesh(&mesh_path).unwrap();
+    let seg = meshseg::segment(&mesh, &meshseg::Params::DEFAULT).unwrap();
+    let tree = seg.tree();
+    assert_eq!(tree.auto_labels(), &seg.labels[..], "the pane shows seg.labels");
+    let (lo, auto, hi) = (tree.min_parts(), tree.auto_parts(), tree.max_parts());
+    assert!(hi > auto, "vase has dropped candidates above the automatic level");
+    for (parts, start) in [(None, auto), (Some(lo), lo)] {
+        let html = dir.path().join("vase.html");
+        let mut args: Vec<Arg> = vec![&mesh_path, &"--html", &html];
+        let n = parts.map(|n: usize| n.to_string());
+        if let Some(n) = &n {
+            args.extend([&"--parts" as Arg, n]);
+        }
+        run_ok("segment", &args);
+        let page = std::fs::read_to_string(&html).unwrap();
+        assert!(page.contains(&format!(
+            "id=\"meshseg-parts\" data-pane=\"0\" min=\"{lo}\" max=\"{hi}\" value=\"{start}\""
+        )));
+        assert!(page.contains(&format!(
+            "<option value=\"{auto}\" label=\"automatic\"></option>"
+        )));
+        assert_eq!(
+            page.matches("<tr data-node=").count(),
+            tree.nodes().len()
+        );
+        let in_rows = tree
+            .nodes()
+            .iter()
+            .filter(|n| n.level.is_some_and(|l| l <= start))
+            .count();
+        assert_eq!(in_rows, start);
+        assert_eq!(page.matches(" class=\"in\"").count(), in_rows);
+    }
+}
+
+/// The slider's labellings in a real browser: the page opened at `#parts=N` colours the
+/// labelling with `N` segments that `Segmentation::labels_with_parts` cuts in Rust (same
+/// count, same distinct labels, same FNV-1a hash of the labels), and opened without a count
+/// it shows the automatic labelling. Starfish (arms, below the automatic level) and vase
+/// (dropped candidates, above it). Skips when no Chromium is on `PATH`.
+#[test]
+fn segment_html_slider_cuts_the_tree_in_headless_chromium() {
+    let Some(exe) = chromium() else {
+        eprintln!(
+            "skipping segment_html_slider_cuts_the_tree_in_headless_chromium: no chromium on PATH (apt-get install -y chromium)"
+        );
+        return;
+    };
+    let dir = tempfile::tempdir().unwrap();
+    for name in ["starfish", "vase"] {
+        let mesh_path = fixture(&format!("{name}.off"));
+        let mesh = meshseg::mesh::read_mesh(&mesh_path).unwrap();
+        let seg = meshseg::segment(&mesh, &meshseg::Params::DEFAULT).unwrap();
+        let tree = seg.tree();
+        let html = dir.path().join(format!("{name}.html"));
+        run_ok("segment", &[&mesh_path, &"--html", &html]);
+        let url = format!("file://{}", html.display());
+        let auto = tree.auto_parts();
+        let mut counts = vec![(None, auto), (Some(2), 2), (Some(auto), auto)];
+        if tree.max_parts() > auto {
+            counts.push((Some(tree.max_parts()), tree.max_parts()));
+        }
+        // A count beyond the tree is held at its most parts, as `--parts` does.
+        counts.push((Some(tree.max_parts() + 3), tree.max_parts()));
+        for (ask, n) in counts {
+            let at = ask.map_or(url.clone(), |k| format!("{url}#parts={k}"));
+            let body = dump_dom(&exe, &at);
+            assert_eq!(
+                attr(&body, "data-viewer-status"),
+                Some("ok"),
+                "{name} {ask:?}: {body}"
+            );
+            let want = seg.labels_with_parts(n);
+            if ask.is_none() {
+                assert_eq!(want, seg.labels);
+            }
+            let parts = n.to_string();
+            let segments = distinct(&want).to_string();
+            assert_eq!(
+                (
+                    attr(&body, "data-parts"),
+                    attr(&body, "data-segments"),
+                    attr(&body, "data-labels-hash")
+                ),
+                (
+                    Some(parts.as_str()),
+                    Some(segments.as_str()),
+                    Some(labels_hash(&want).as_str())
+                ),
+                "{name} at {ask:?}"
+            );
+        }
+    }
 }

@@ -9,6 +9,11 @@
 // drawn into its own viewport with the same camera, so both turn together. After the first
 // frame the page reads its pixels back (preserveDrawingBuffer) and writes the result into
 // <body data-viewer-status="ok|error: ..." data-drawn-pixels="N">, for tests and for people.
+//
+// A pane with a part tree gets the part-count slider (#meshseg-parts): it recolours the pane
+// with the labelling cut from the tree (treeCutter, the rule of part_labels::PartTree::labels),
+// highlights the list's nodes that are in, reads #parts=N from the URL on load, and writes
+// <body data-parts data-segments data-labels-hash> (FNV-1a over the labels as u32 LE).
 
 import {
   AmbientLight,
