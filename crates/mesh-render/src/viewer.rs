@@ -634,13 +634,17 @@ fn tree_of(t: &ViewerTree, labels: Option<&[u32]>, faces: usize) -> Result<TreeD
         if let Some(l) = node.auto_label
             && l as usize != id
         {
-            return bad(format!("node {id} has automatic label {l}: it must be its id"));
+            return bad(format!(
+                "node {id} has automatic label {l}: it must be its id"
+            ));
         }
         if let Some(p) = node.parent.filter(|&p| p >= n) {
             return bad(format!("node {id}'s parent {p} is not a node"));
         }
         if let Some(&f) = node.taken.iter().find(|&&f| f as usize >= faces) {
-            return bad(format!("node {id} takes face {f} of a mesh of {faces} faces"));
+            return bad(format!(
+                "node {id} takes face {f} of a mesh of {faces} faces"
+            ));
         }
         // A parent chain longer than the tree is a cycle.
         let mut a = node.parent;
@@ -759,7 +763,12 @@ mod tests {
 
     fn tetrahedron() -> TriMesh {
         TriMesh::from_arrays(
-            &[[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
+            &[
+                [0.0, 0.0, 0.0],
+                [1.0, 0.0, 0.0],
+                [0.0, 1.0, 0.0],
+                [0.0, 0.0, 1.0],
+            ],
             &[[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]],
         )
         .unwrap()
@@ -834,9 +843,9 @@ mod tests {
         assert_eq!(nodes[3]["reason"], "merged");
         // Colours for every label of the finest labelling (4 segments), not only the pane's 3.
         assert_eq!(data["panes"][0]["colors"].as_array().unwrap().len(), 4);
-        assert!(html.contains(
-            "id=\"meshseg-parts\" data-pane=\"0\" min=\"1\" max=\"4\" value=\"2\""
-        ));
+        assert!(
+            html.contains("id=\"meshseg-parts\" data-pane=\"0\" min=\"1\" max=\"4\" value=\"2\"")
+        );
         assert!(html.contains("<option value=\"3\" label=\"automatic\"></option>"));
         // The rows: the automatic level's nodes first; those in at 2 parts highlighted.
         let rows: Vec<&str> = html
@@ -848,10 +857,15 @@ mod tests {
         // A start outside the tree is held at its ends; a page without a tree has no slider.
         let page = ViewerPage::new("t", &mesh)
             .with_pane(ViewerPane::new("ours", Some(&labels)).with_tree(small_tree(9)));
-        assert_eq!(page_data(&viewer_html(&page).unwrap())["panes"][0]["tree"]["start"], 4);
-        let page = ViewerPage::new("t", &mesh).with_pane(ViewerPane::new("ours", Some(&labels)));
+        assert_eq!(
+            page_data(&viewer_html(&page).unwrap())["panes"][0]["tree"]["start"],
+            4
+        );
+        let page = ViewerPage::new("t", &mesh)
+            .with_pane(ViewerPane::new("ours", Some(&labels)))
+            .with_script(ViewerScript::Beside("v.js".into()));
         let html = viewer_html(&page).unwrap();
-        assert!(!html.contains("meshseg-parts\"") && !html.contains("<aside"));
+        assert!(!html.contains("id=\"meshseg-parts\"") && !html.contains("<aside"));
         assert!(page_data(&html)["panes"][0].get("tree").is_none());
     }
 
@@ -866,7 +880,10 @@ mod tests {
         };
         assert!(!refused(small_tree(2), Some(&labels)));
         assert!(refused(small_tree(2), None));
-        assert!(refused(small_tree(2), Some(&[0, 0, 1, 3])), "label 3 is a dropped node");
+        assert!(
+            refused(small_tree(2), Some(&[0, 0, 1, 3])),
+            "label 3 is a dropped node"
+        );
         let mut t = small_tree(2);
         t.nodes[3].taken = vec![4];
         assert!(refused(t, Some(&labels)), "face 4 of 4");

@@ -409,9 +409,16 @@ fn segment_html_has_the_part_count_slider_and_the_node_list() {
     let mesh = meshseg::mesh::read_mesh(&mesh_path).unwrap();
     let seg = meshseg::segment(&mesh, &meshseg::Params::DEFAULT).unwrap();
     let tree = seg.tree();
-    assert_eq!(tree.auto_labels(), &seg.labels[..], "the pane shows seg.labels");
+    assert_eq!(
+        tree.auto_labels(),
+        &seg.labels[..],
+        "the pane shows seg.labels"
+    );
     let (lo, auto, hi) = (tree.min_parts(), tree.auto_parts(), tree.max_parts());
-    assert!(hi > auto, "vase has dropped candidates above the automatic level");
+    assert!(
+        hi > auto,
+        "vase has dropped candidates above the automatic level"
+    );
     for (parts, start) in [(None, auto), (Some(lo), lo)] {
         let html = dir.path().join("vase.html");
         let mut args: Vec<Arg> = vec![&mesh_path, &"--html", &html];
@@ -427,10 +434,7 @@ fn segment_html_has_the_part_count_slider_and_the_node_list() {
         assert!(page.contains(&format!(
             "<option value=\"{auto}\" label=\"automatic\"></option>"
         )));
-        assert_eq!(
-            page.matches("<tr data-node=").count(),
-            tree.nodes().len()
-        );
+        assert_eq!(page.matches("<tr data-node=").count(), tree.nodes().len());
         let in_rows = tree
             .nodes()
             .iter()
