@@ -51,7 +51,9 @@
 //! and, for a pane with a part tree ([`ViewerPane::with_tree`]), its `tree` (below).
 //! Measured: benchmark model 1 (4,706 vertices, 9,408 faces, ours and one human
 //! segmentation, via `meshseg segment --html`) makes a page of 826 kB with the viewer
-//! inline, so about 256 kB with [`ViewerScript::Beside`].
+//! inline, so about 256 kB with [`ViewerScript::Beside`]; with its part tree (63 nodes, 1 to
+//! 27 parts, the taken faces and the node list) 881 kB (2026-12-22, `meshseg segment
+//! ../shared/psb/off/1.off --html 1.html --reference ../shared/psb/seg/1/1_0.seg`).
 //!
 //! ## The part-count slider
 //! A pane may carry a part tree ([`ViewerTree`], from `part_labels::PartTree`) whose automatic
