@@ -205,8 +205,9 @@ pub struct Sample {
     pub point: DVec3,
     /// `n_k`, the plane normal (unit, pointing along the path).
     pub normal: DVec3,
-    /// The face `p_k` lies on (the nearest face).
-    pub face: FaceId,
+    /// The face `p_k` lies on (the nearest face); `None` when no face near `p_k` has a
+    /// distance to it (a NaN point, or only degenerate faces around the nearest vertex).
+    pub face: Option<FaceId>,
     /// The cross-section traced from that face (or a crossed face next to it); `None` when no
     /// face near `p_k` is crossed by the plane.
     pub section: Option<CrossSection>,
@@ -501,11 +502,9 @@ impl<'a> Marcher<'a> {
         &mut self,
         field: &[f64],
         p: DVec3,
-        (face, v): (FaceId, VertexId),
+        (face, v): (Option<FaceId>, VertexId),
     ) -> Option<DVec3> {
-        if !face.is_some() {
-            return None;
-        }
+        let face = face?;
         let level = interpolate(field, self.mesh.face(face), self.mesh.triangle(face), p);
         if !(level.is_finite() && level > 0.0) {
             return None;
@@ -549,8 +548,15 @@ impl<'a> Marcher<'a> {
     /// The area-weighted centroid of the geodesic band `[d - h, d + h]` of `field`, taking
     /// only the band's faces edge-connected to `face` (the loop around the part the path is
     /// on, not other parts at the same distance).
-    fn band_centroid(&mut self, field: &[f64], d: f64, h: f64, face: FaceId) -> Option<DVec3> {
-        if !d.is_finite() || !face.is_some() {
+    fn band_centroid(
+        &mut self,
+        field: &[f64],
+        d: f64,
+        h: f64,
+        face: Option<FaceId>,
+    ) -> Option<DVec3> {
+        let face = face?;
+        if !d.is_finite() {
             return None;
         }
         let faces = self.mesh.faces();
@@ -591,19 +597,29 @@ impl<'a> Marcher<'a> {
 
     /// The section of `plane` through `face`, or through the crossed face nearest to `p_k`
     /// around vertex `v` when `face` is not crossed (the path point lies on a vertex or edge
-    /// that the perturbation rule puts on one side).
-    fn section_near(&mut self, plane: &Plane, face: FaceId, v: VertexId) -> Option<CrossSection> {
-        if let Some(s) = self.tracer.trace(plane, face) {
-            return Some(s);
+    /// that the perturbation rule puts on one side) or not known (then around `v` only).
+    fn section_near(
+        &mut self,
+        plane: &Plane,
+        face: Option<FaceId>,
+        v: VertexId,
+    ) -> Option<CrossSection> {
+        let mut corners: Vec<VertexId> = Vec::with_capacity(4);
+        if let Some(face) = face {
+            if let Some(s) = self.tracer.trace(plane, face) {
+                return Some(s);
+            }
+            corners.extend(self.mesh.face(face));
         }
         // Faces around the corners of `face` and around `v`, nearest first.
         let mut cands: Vec<(f64, FaceId)> = Vec::new();
-        let mut corners: Vec<VertexId> = self.mesh.face(face).to_vec();
-        corners.push(v);
+        if v.to_usize() < self.mesh.num_vertices() {
+            corners.push(v);
+        }
         for c in corners {
             for &g in self.topo.vertex_faces(c) {
                 let g = FaceId(g);
-                if g != face && !cands.iter().any(|&(_, h)| h == g) {
+                if Some(g) != face && !cands.iter().any(|&(_, h)| h == g) {
                     let d = point_triangle_distance(plane.origin, self.mesh.triangle(g));
                     cands.push((d, g));
                 }
@@ -653,13 +669,15 @@ fn interpolate(field: &[f64], ids: [VertexId; 3], tri: [DVec3; 3], p: DVec3) -> 
 ///
 /// With a `hint` (the previous sample's vertex) a greedy walk over vertex neighbours finds the
 /// nearest vertex; without one, or when the walk ends far from `p`, all vertices are scanned.
-/// The face is the nearest among the faces around the nearest vertex and their neighbours.
+/// The face is the nearest among the faces around the nearest vertex and their neighbours;
+/// `None` when none of them has a distance to `p` (`p` is NaN, or they are all degenerate
+/// faces, whose distance is NaN) or the mesh has no face.
 pub fn locate(
     mesh: &TriMesh,
     topo: &Topology,
     p: DVec3,
     hint: Option<VertexId>,
-) -> (FaceId, VertexId) {
+) -> (Option<FaceId>, VertexId) {
     let pos = mesh.positions();
     let d2 = |v: u32| (pos[v as usize] - p).length_squared();
     let mut best = None;
@@ -682,15 +700,19 @@ pub fn locate(
         }
         best = Some(cur);
     }
+    // The nearest face around `v` and its distance (ties: the lower face; a NaN distance is
+    // never nearest).
     let nearest_face = |v: VertexId| {
-        let mut face = FaceId::NONE;
-        let mut fd = f64::INFINITY;
+        let mut nearest: Option<(FaceId, f64)> = None;
         let mut consider = |g: u32| {
             let g = FaceId(g);
             let d = point_triangle_distance(p, mesh.triangle(g));
-            if d < fd || (d == fd && g < face) {
-                fd = d;
-                face = g;
+            let closer = match nearest {
+                None => !d.is_nan(),
+                Some((face, fd)) => d < fd || (d == fd && g < face),
+            };
+            if closer {
+                nearest = Some((g, d));
             }
         };
         if v.to_usize() < pos.len() {
@@ -703,7 +725,7 @@ pub fn locate(
                 }
             }
         }
-        (face, fd)
+        nearest
     };
     // The walk from the hint can stop in a local minimum of the distance (a fold, a long
     // sliver): accept it only if the point lies on (within a quarter edge of) a face there.
@@ -713,9 +735,10 @@ pub fn locate(
             .iter()
             .map(|&w| (pos[w as usize] - pos[v as usize]).length_squared())
             .fold(0.0, f64::max);
-        let (face, fd) = nearest_face(VertexId(v));
-        if face.is_some() && fd * fd <= 0.0625 * edge2 {
-            return (face, VertexId(v));
+        if let Some((face, fd)) = nearest_face(VertexId(v))
+            && fd * fd <= 0.0625 * edge2
+        {
+            return (Some(face), VertexId(v));
         }
     }
     let v = (0..pos.len() as u32)
@@ -723,7 +746,7 @@ pub fn locate(
         .min_by(|&a, &b| d2(a).total_cmp(&d2(b)).then(a.cmp(&b)))
         .unwrap_or(0);
     let v = VertexId(v);
-    (nearest_face(v).0, v)
+    (nearest_face(v).map(|(face, _)| face), v)
 }
 
 /// Distance from `p` to the triangle `[a, b, c]` (closest point by Voronoi regions, after
@@ -806,9 +829,10 @@ mod tests {
         let under = VertexId::new(5 * 11 + 5);
         let (face, v) = locate(&m, &topo, target, Some(under));
         assert!(v.0 >= n, "stayed on the lower sheet at {v:?}");
-        assert!(point_triangle_distance(target, m.triangle(face)) < 1e-12);
+        assert!(point_triangle_distance(target, m.triangle(face.unwrap())) < 1e-12);
         // A point on the sheet of the hint is found by the walk.
         let (face, _) = locate(&m, &topo, DVec3::new(0.12, 0.93, 0.0), Some(under));
+        let face = face.unwrap();
         assert!(point_triangle_distance(DVec3::new(0.12, 0.93, 0.0), m.triangle(face)) < 1e-12);
     }
 
@@ -902,9 +926,9 @@ mod tests {
             let f = FaceId::new(f);
             let c = m.face_centroid(f);
             let (g, _) = locate(&m, &t, c, None);
-            assert_eq!(g, f);
+            assert_eq!(g, Some(f));
             let (g, _) = locate(&m, &t, c, Some(VertexId(0)));
-            assert_eq!(g, f);
+            assert_eq!(g, Some(f));
         }
         let tri = [DVec3::ZERO, DVec3::X, DVec3::Y];
         assert!((point_triangle_distance(DVec3::new(0.2, 0.2, 1.0), tri) - 1.0).abs() < 1e-15);
@@ -1072,5 +1096,56 @@ mod circle_tests {
         let mut m4 = Marcher::new(&m, &t, circ);
         let mut m5 = Marcher::new(&m, &t, base);
         assert_eq!(m4.march_points(&pts, true), m5.march_points(&pts, true));
+    }
+}
+
+#[cfg(test)]
+mod invalid_tests {
+    use super::*;
+    use crate::test_meshes::cylinder;
+
+    /// The cylinder with one more vertex `q` off its side whose only faces are degenerate
+    /// (they repeat a vertex, as collapsing an edge leaves them): every distance from a point
+    /// to them is NaN.
+    fn with_degenerate_fan() -> (TriMesh, VertexId) {
+        let c = cylinder(1.0, 2.0, 16, 4);
+        let mut p = c.positions().to_vec();
+        let mut f = c.faces().to_vec();
+        let q = p.len() as u32;
+        p.push(DVec3::new(3.0, 0.0, 1.0));
+        f.push([q, q, 0]);
+        f.push([q, 0, 0]);
+        (TriMesh::new(p, f).unwrap(), VertexId(q))
+    }
+
+    #[test]
+    fn a_point_near_only_degenerate_faces_is_located_and_marched() {
+        let (m, q) = with_degenerate_fan();
+        let t = Topology::with_options(
+            &m,
+            mesh_core::TopologyOptions::DEFAULT.with_allow_non_manifold(true),
+        )
+        .unwrap();
+        let p = DVec3::new(3.0, 0.0, 1.0);
+        let (_, v) = locate(&m, &t, p, Some(q));
+        assert_eq!(v, q);
+        let pts: Vec<DVec3> = (0..6).map(|k| DVec3::new(3.0, 0.0, 0.2 * k as f64)).collect();
+        for opts in [MarchOptions::PAPER, MarchOptions::DEFAULT] {
+            let res = Marcher::new(&m, &t, opts).march_points(&pts, true);
+            assert_eq!(res.samples.len(), pts.len());
+        }
+    }
+
+    #[test]
+    fn a_path_with_a_nan_point_is_marched() {
+        let m = cylinder(1.0, 2.0, 16, 4);
+        let t = Topology::new(&m).unwrap();
+        let mut pts: Vec<DVec3> = (0..8).map(|k| DVec3::new(1.0, 0.0, 0.25 * k as f64)).collect();
+        pts[3] = DVec3::NAN;
+        for opts in [MarchOptions::PAPER, MarchOptions::DEFAULT] {
+            let res = Marcher::new(&m, &t, opts).march_points(&pts, true);
+            assert_eq!(res.samples.len(), pts.len());
+            assert!(res.samples[3].section.is_none());
+        }
     }
 }
