@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Runs every fuzz target for $1 seconds (default 150), one after the other. Each corpus is
 # seeded with the files of fixtures/malformed/ and fixtures/wild/ of its format and a small valid
-# file. Usage: RUSTC_BOOTSTRAP=1 fuzz/run_all.sh [seconds]
+# file; the whole-pipeline target `segment` with those of OFF, OBJ, PLY and STL, each behind
+# the byte that picks its reader. Usage: RUSTC_BOOTSTRAP=1 fuzz/run_all.sh [seconds] [targets]
 set -u
 cd "$(dirname "$0")"
 secs=${1:-150}
@@ -31,8 +32,22 @@ seed ply ply
 seed stl stl
 seed gltf gltf glb
 seed seg seg
-for t in off obj ply stl gltf seg; do
+# segment: byte 0 picks the reader (0 OFF, 1 OBJ, 2 PLY, 3 STL), the rest is the file.
+mkdir -p corpus/segment
+i=0
+for e in off obj ply stl; do
+  for f in corpus/$e/*; do
+    [ -f "$f" ] || continue
+    { printf "\\$(printf %03o $i)"; cat "$f"; } >"corpus/segment/$e-$(basename "$f")"
+  done
+  i=$((i + 1))
+done
+targets=${2:-off obj ply stl gltf seg segment}
+for t in $targets; do
   echo "== $t ($secs s)"
-  cargo fuzz run -O "$t" "corpus/$t" -- -max_total_time="$secs" -max_len=8192 -print_final_stats=1 2>&1 \
+  # segment: larger inputs (a few hundred faces), and a run over 10 s is reported as a hang.
+  len=8192; extra=""
+  [ "$t" = segment ] && len=16384 && extra="-timeout=10"
+  cargo fuzz run -O "$t" "corpus/$t" -- -max_total_time="$secs" -max_len=$len $extra -print_final_stats=1 2>&1 \
     | grep -E "^(#[0-9]+.*DONE|stat::number_of_executed_units|stat::new_units_added|==[0-9]+==ERROR|SUMMARY|thread .* panicked|Failing input|artifact_prefix)" || true
 done

@@ -20,7 +20,15 @@
 //! segment with `Q` at least [`CrumbOptions::max_quotient`] (1 by default: rounder than any
 //! flat piece) is a small part, not a crumb, and stays, unless it has fewer than
 //! [`CrumbOptions::always_fraction`] (0.1 %) of its object's faces: a handful of faces (a fan
-//! round a spike of the surface) is a crumb whatever its shape. Segments are visited smallest
+//! round a spike of the surface) is a crumb whatever its shape. So is every segment of fewer
+//! than [`CrumbOptions::min_faces`] (4) faces, whatever the object's size: on an object of
+//! fewer than 4,000 faces 0.1 % is under 4 faces, and a segment of 1 to 3 faces inside an
+//! object is never a part (issue 26: a 3-face segment on a 286-face mesh; the two triangles of
+//! a quad that is an object of its own given two labels). The bound for every object is
+//! therefore: no segment of fewer than `max(4, 0.001 n)` faces, nor one of fewer than
+//! `0.01 n` faces flatter than `Q = 1`, on an object of `n` faces, unless it is the whole
+//! object (so an object of fewer than 8 faces is one segment, unless a piece meets the rest only
+//! at vertices). Segments are visited smallest
 //! first (ties: the lower label, then the lower object), each once; a segment that has grown
 //! by absorbing crumbs is measured at its grown size and shape. A segment with no neighbour
 //! (it meets the rest of its object only at vertices) stays. The size counts faces, not area,
@@ -64,17 +72,24 @@ pub struct CrumbOptions {
     /// A segment with fewer than this fraction of its object's faces is a crumb whatever its
     /// shape (unless it is the whole object). Default value: see [`CrumbOptions::DEFAULT`].
     pub always_fraction: f64,
+    /// A segment with fewer than this many faces is a crumb whatever its shape and its
+    /// object's size (unless it is the whole object): the bound on small objects, where
+    /// [`Self::always_fraction`] is under one face. Default value: see
+    /// [`CrumbOptions::DEFAULT`].
+    pub min_faces: usize,
 }
 
 impl CrumbOptions {
     /// The recommended options: crumbs are the segments under 1 % of their object's faces that
     /// are no rounder than a flat piece (`Q < 1`), and every segment under 0.1 % whatever its
     /// shape (issue 20: no segment of a few faces that is not an object of its own; the
-    /// slivers the axis march and the refinement leave are such segments).
+    /// slivers the axis march and the refinement leave are such segments), and every segment
+    /// of 1 to 3 faces on objects of any size (issue 26).
     pub const DEFAULT: Self = Self {
         min_fraction: 0.01,
         max_quotient: 1.0,
         always_fraction: 0.001,
+        min_faces: 4,
     };
 
     /// The paper has no crumb rule: nothing is merged.
@@ -82,6 +97,7 @@ impl CrumbOptions {
         min_fraction: 0.0,
         max_quotient: 1.0,
         always_fraction: 0.0,
+        min_faces: 0,
     };
 
     /// Sets [`Self::min_fraction`].
@@ -100,6 +116,12 @@ impl CrumbOptions {
     /// Sets [`Self::always_fraction`].
     pub const fn with_always_fraction(mut self, f: f64) -> Self {
         self.always_fraction = f;
+        self
+    }
+
+    /// Sets [`Self::min_faces`].
+    pub const fn with_min_faces(mut self, n: usize) -> Self {
+        self.min_faces = n;
         self
     }
 }
@@ -190,7 +212,9 @@ pub fn merge_crumbs(
 ) -> usize {
     let nf = topo.num_faces();
     assert_eq!(labels.len(), nf, "one label per face");
-    if (options.min_fraction <= 0.0 && options.always_fraction <= 0.0) || nf == 0 {
+    if (options.min_fraction <= 0.0 && options.always_fraction <= 0.0 && options.min_faces == 0)
+        || nf == 0
+    {
         return 0;
     }
     let comp = topo.face_components();
@@ -207,8 +231,10 @@ pub fn merge_crumbs(
     let small = |s: usize, c: u32, fraction: f64| {
         s < object_faces[c as usize] && (s as f64) < fraction * object_faces[c as usize] as f64
     };
-    let is_crumb =
-        |s: usize, c: u32| small(s, c, options.min_fraction.max(options.always_fraction));
+    let tiny = |s: usize, c: u32| s < object_faces[c as usize] && s < options.min_faces;
+    let is_crumb = |s: usize, c: u32| {
+        small(s, c, options.min_fraction.max(options.always_fraction)) || tiny(s, c)
+    };
     let mut order: Vec<(usize, u32, u32)> = segments
         .iter()
         .filter(|&(&(c, _), s)| is_crumb(s.len(), c))
@@ -267,7 +293,9 @@ pub fn merge_crumbs(
             .max_by(|a, b| a.1.total_cmp(b.1).then(b.0.cmp(a.0)))
             .map(|(&into, _)| into);
         let flat = quotient < options.max_quotient;
-        let Some(into) = into.filter(|_| flat || small(s, c, options.always_fraction)) else {
+        let Some(into) =
+            into.filter(|_| flat || small(s, c, options.always_fraction) || tiny(s, c))
+        else {
             segments.insert((c, l), members);
             continue;
         };
@@ -456,9 +484,11 @@ mod tests {
         for f in (0..200).filter(|&f| f != 100 && f != 150) {
             assert_eq!(labels[f], before[f]);
         }
-        // A 2-face segment on 200 faces is exactly 1 %: not a crumb.
+        // A 2-face segment on 200 faces is exactly 1 %: not a crumb by the fractions, only
+        // by the bound on segments of 1 to 3 faces.
         let mut labels: Vec<u32> = (0..200).map(|f| u32::from(f >= 198)).collect();
-        assert_eq!(merge_crumbs(&m, &topo, &mut labels, &one), 0);
+        assert_eq!(merge_crumbs(&m, &topo, &mut labels, &one.with_min_faces(0)), 0);
+        assert_eq!(merge_crumbs(&m, &topo, &mut labels, &one), 1);
         // PAPER merges nothing.
         let mut labels = before.clone();
         assert_eq!(
@@ -537,6 +567,58 @@ mod tests {
             0
         );
         assert_eq!(labels[200], 1);
+    }
+
+    #[test]
+    fn segments_of_one_to_three_faces_merge_on_small_objects() {
+        // 143 squares = 286 faces (issue 26's part): a 3-face segment is 1.05 % of them,
+        // above both fractions, so only `min_faces` makes it a crumb.
+        let m = strip(143);
+        let topo = Topology::new(&m).unwrap();
+        let mut labels = vec![0u32; 286];
+        labels[100..103].fill(1);
+        labels[200..204].fill(2);
+        assert_eq!(
+            merge_crumbs(&m, &topo, &mut labels, &CrumbOptions::DEFAULT),
+            1
+        );
+        assert!(labels[100..103].iter().all(|&l| l == 0));
+        // Four faces are at the bound and, at 1.4 %, above the fractions: they stay.
+        assert!(labels[200..204].iter().all(|&l| l == 2));
+        // Without the bound (the fractions alone), the 3 faces stay.
+        let mut labels = vec![0u32; 286];
+        labels[100..103].fill(1);
+        let fractions = CrumbOptions::DEFAULT.with_min_faces(0);
+        assert_eq!(merge_crumbs(&m, &topo, &mut labels, &fractions), 0);
+    }
+
+    #[test]
+    fn a_quad_of_its_own_is_one_segment() {
+        // Two separate quads (two triangles each), each triangle with its own label: every
+        // quad ends as one segment, the two quads keep different labels.
+        let mut p = Vec::new();
+        let mut f = Vec::new();
+        for k in 0..2u32 {
+            let x = 3.0 * f64::from(k);
+            p.extend([[x, 0.0, 0.0], [x + 1.0, 0.0, 0.0], [x + 1.0, 1.0, 0.0], [x, 1.0, 0.0]]);
+            f.extend([[4 * k, 4 * k + 1, 4 * k + 2], [4 * k, 4 * k + 2, 4 * k + 3]]);
+        }
+        let m = TriMesh::from_arrays(&p, &f).unwrap();
+        let topo = Topology::new(&m).unwrap();
+        let mut labels = vec![0, 1, 2, 3];
+        assert_eq!(
+            merge_crumbs(&m, &topo, &mut labels, &CrumbOptions::DEFAULT),
+            2
+        );
+        assert_eq!(labels[0], labels[1]);
+        assert_eq!(labels[2], labels[3]);
+        assert_ne!(labels[0], labels[2]);
+        // The paper's options leave them split.
+        let mut labels = vec![0, 1, 2, 3];
+        assert_eq!(
+            merge_crumbs(&m, &topo, &mut labels, &CrumbOptions::PAPER),
+            0
+        );
     }
 
     #[test]
