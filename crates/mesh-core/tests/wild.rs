@@ -121,6 +121,36 @@ fn obj_two_corner_face_skipped() {
 }
 
 #[test]
+fn obj_missing_material_library_skipped() {
+    // The mtllib on line 2 names a file that is not there, the usemtl on line 11 names
+    // nothing (tobj refuses it as a "material parse error"); the named usemtl stays.
+    let m = lenient(
+        "obj_missing_material.obj",
+        WarningKind::ObjMaterialSkipped,
+        2,
+        Some(2),
+    );
+    assert_cube(&m, "obj_missing_material.obj");
+    strict_refuses(
+        "obj_missing_material.obj",
+        2,
+        &["material library \"no_such_library.mtl\" not found"],
+    );
+    // From memory there is no folder to look in: only the empty usemtl is skipped.
+    let bytes = std::fs::read(fixture("obj_missing_material.obj")).unwrap();
+    let (m, report) = parse_mesh(&bytes, Format::Obj, &ReadOptions::DEFAULT).unwrap();
+    assert_cube(&m, "obj_missing_material.obj");
+    assert_eq!(report.warnings.len(), 1);
+    assert_eq!(report.warnings[0].first_line, Some(11));
+    let e = parse_mesh(&bytes, Format::Obj, &ReadOptions::STRICT).unwrap_err();
+    assert!(
+        matches!(e, MeshError::Parse { line: 11, .. }),
+        "{e}"
+    );
+    assert!(e.to_string().contains("`usemtl` names no"), "{e}");
+}
+
+#[test]
 fn ply_lines_with_undeclared_values() {
     let m = lenient(
         "ply_extra_values.ply",

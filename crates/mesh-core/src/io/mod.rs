@@ -36,6 +36,7 @@
 //! | OBJ face naming `vt`/`vn` indices the file lacks | `obj_missing_vt_vn.obj` | ignores them, positions only ([`WarningKind::ObjMissingAttribute`]) |
 //! | OBJ face with fewer than three corners | `obj_short_face.obj` | skips the face ([`WarningKind::ObjShortFace`]) |
 //! | ASCII PLY line with more values than the header declares | `ply_extra_values.ply` | skips the extra values to the end of the line ([`WarningKind::PlyExtraValues`]) |
+//! | OBJ `mtllib` naming a missing file, `usemtl` naming nothing | `obj_missing_material.obj` | skips the lines, reads the faces ([`WarningKind::ObjMaterialSkipped`]) |
 //! | PLY/OFF whose polygons share no vertex | `soup.ply`, `soup.off` | welds ([`WarningKind::SoupWelded`]) |
 //!
 //! Truly broken files are still errors: indices out of range, non-finite coordinates,
@@ -358,7 +359,7 @@ fn parse_impl(
     let mut ctx = Ctx::new(options.strict);
     let parsed = match format {
         Format::Off => off::parse_off_counted(bytes, &mut ctx)?,
-        Format::Obj => obj::parse_obj_counted(bytes, &mut ctx)?,
+        Format::Obj => obj::parse_obj_counted(bytes, &mut ctx, base)?,
         Format::Ply => ply::parse_ply_counted(bytes, &mut ctx)?,
         Format::Stl => stl::parse_stl_counted(bytes)?,
         Format::Gltf | Format::Glb => gltf_io::parse_gltf_counted(bytes, base)?,

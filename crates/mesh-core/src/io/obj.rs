@@ -15,11 +15,19 @@
 //! with fewer than three corners is skipped. Strict reading refuses all three with the errors
 //! below.
 //!
+//! Materials are never read (only positions are): tobj is handed an empty library for every
+//! `mtllib`, so a library that is missing or broken cannot stop the geometry from loading.
+//! Unless strict, an `usemtl` naming no material (which tobj refuses as a "material parse
+//! error") and, when the file is read from a folder, an `mtllib` naming a file that is not
+//! there are dropped with one [`WarningKind::ObjMaterialSkipped`] warning; strict reading
+//! refuses them, naming the line.
+//!
 //! tobj numbers each model's vertices by first use, so the mesh's vertex order is first-use
 //! order, unused vertices are dropped, and vertices shared by two objects are duplicated until
 //! the (default) weld merges them again. Faces and their corners keep the file's order.
 
 use std::io::{self, Write};
+use std::path::Path;
 
 use glam::DVec3;
 
@@ -36,7 +44,7 @@ use crate::mesh::TriMesh;
 /// Lenient as [`crate::io::ReadOptions::DEFAULT`] (without its weld); use
 /// [`crate::io::parse_mesh`] for the options and the warnings.
 pub fn parse_obj(bytes: &[u8]) -> Result<TriMesh, MeshError> {
-    parse_obj_counted(bytes, &mut Ctx::new(false)).map(|p| p.mesh)
+    parse_obj_counted(bytes, &mut Ctx::new(false), None).map(|p| p.mesh)
 }
 
 struct Counts {
@@ -140,9 +148,10 @@ fn corner(
     Ok(pos)
 }
 
-/// The line scan: checks the file and returns tobj-friendly text (comments removed, lines
-/// kept) and the number of polygons.
-fn scan(bytes: &[u8], ctx: &mut Ctx) -> Result<(String, usize), MeshError> {
+/// The line scan: checks the file and returns tobj-friendly text (comments and skipped
+/// material lines removed, lines kept) and the number of polygons. `base` is the file's folder, where
+/// `mtllib` files are looked for (not when reading from memory).
+fn scan(bytes: &[u8], ctx: &mut Ctx, base: Option<&Path>) -> Result<(String, usize), MeshError> {
     let text = match std::str::from_utf8(bytes) {
         Ok(t) => t,
         Err(e) => {
@@ -206,6 +215,29 @@ fn scan(bytes: &[u8], ctx: &mut Ctx) -> Result<(String, usize), MeshError> {
         }
         let mut words = l.split_whitespace();
         match words.next() {
+            Some(kw @ ("mtllib" | "usemtl")) => {
+                // The name may hold spaces: the rest of the line.
+                let name = l.trim_start()[kw.len()..].trim();
+                let problem = if name.is_empty() {
+                    Some(format!("`{kw}` names no material file or material"))
+                } else if kw == "mtllib"
+                    && let Some(dir) = base
+                    && !dir.join(name).is_file()
+                {
+                    Some(format!("material library {name:?} not found"))
+                } else {
+                    None
+                };
+                if let Some(problem) = problem {
+                    if ctx.strict {
+                        return Err(parse_err(line, problem));
+                    }
+                    ctx.note(WarningKind::ObjMaterialSkipped, Some(line), None, || {
+                        format!("{problem}; skipped (materials are not read)")
+                    });
+                    l.clear();
+                }
+            }
             Some("v") => {
                 let vid = so_far.v;
                 let xyz = numbers(&mut words, 3).ok_or_else(|| {
@@ -314,8 +346,12 @@ fn scan(bytes: &[u8], ctx: &mut Ctx) -> Result<(String, usize), MeshError> {
     Ok((out, faces))
 }
 
-pub(crate) fn parse_obj_counted(bytes: &[u8], ctx: &mut Ctx) -> Result<Parsed, MeshError> {
-    let (clean, polygons) = scan(bytes, ctx)?;
+pub(crate) fn parse_obj_counted(
+    bytes: &[u8],
+    ctx: &mut Ctx,
+    base: Option<&Path>,
+) -> Result<Parsed, MeshError> {
+    let (clean, polygons) = scan(bytes, ctx, base)?;
     let options = tobj::LoadOptions {
         triangulate: true,
         single_index: false,
@@ -408,7 +444,7 @@ mod tests {
         ];
         for (src, line, msg) in cases {
             // Strict: the two-corner face is only skipped when lenient.
-            let e = parse_obj_counted(src, &mut Ctx::new(true))
+            let e = parse_obj_counted(src, &mut Ctx::new(true), None)
                 .map(|p| p.mesh)
                 .unwrap_err();
             assert!(

@@ -16,6 +16,9 @@ pub enum WarningKind {
     ObjMissingAttribute,
     /// OBJ: a face with fewer than three corners; it was skipped.
     ObjShortFace,
+    /// OBJ: an `mtllib` names a file that is not there, or an `usemtl` names no material;
+    /// the line was skipped (materials are never read).
+    ObjMaterialSkipped,
     /// ASCII PLY: an element's line carries more values than the header declares; the extra
     /// values were skipped.
     PlyExtraValues,
@@ -32,6 +35,7 @@ impl WarningKind {
             WarningKind::ObjLineContinuation => "obj-line-continuation",
             WarningKind::ObjMissingAttribute => "obj-missing-attribute",
             WarningKind::ObjShortFace => "obj-short-face",
+            WarningKind::ObjMaterialSkipped => "obj-material-skipped",
             WarningKind::PlyExtraValues => "ply-extra-values",
             WarningKind::SoupWelded => "soup-welded",
         }
