@@ -60,11 +60,14 @@ fn seeds() -> Vec<(Format, Vec<u8>)> {
 }
 
 /// The files of `fixtures/wild/` (each loads only leniently).
+/// The small files of `fixtures/wild/` (the hand-made ones; the generated meshes of issue 26
+/// are larger than 16 KB).
 fn wild() -> Vec<(Format, Vec<u8>)> {
     let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../fixtures/wild");
     let mut names: Vec<_> = std::fs::read_dir(&dir)
         .unwrap()
         .map(|e| e.unwrap().path())
+        .filter(|p| p.metadata().unwrap().len() <= 16 * 1024)
         .collect();
     names.sort();
     names
@@ -143,10 +146,11 @@ proptest! {
 
     #[test]
     fn mutated_wild_files_never_panic_in_any_reader(
-        seed in 0usize..7,
+        seed in 0usize..64,
         muts in prop::collection::vec(mutation(), 1..6),
     ) {
-        let (_, mut bytes) = wild().swap_remove(seed);
+        let mut w = wild();
+        let (_, mut bytes) = w.swap_remove(seed % w.len());
         for m in &muts {
             apply(&mut bytes, m);
         }
@@ -161,7 +165,7 @@ proptest! {
 #[test]
 fn wild_seeds_load() {
     let w = wild();
-    assert_eq!(w.len(), 7);
+    assert!(w.len() >= 8, "{} small wild files", w.len());
     for (f, b) in w {
         let (_, report) =
             parse_mesh(&b, f, &ReadOptions::DEFAULT).unwrap_or_else(|e| panic!("{f}: {e}"));

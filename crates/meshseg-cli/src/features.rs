@@ -30,7 +30,8 @@ pub struct Args {
     #[arg(long)]
     radius_factor: Option<f64>,
     /// Refuse files with harmless deviations that are otherwise read with a warning (see
-    /// `meshseg info`), and do not weld OFF/PLY triangle soups.
+    /// `meshseg info`), weld exact copies only (not near-coincident vertices), and do not weld
+    /// OFF/PLY triangle soups.
     #[arg(long)]
     strict: bool,
 }

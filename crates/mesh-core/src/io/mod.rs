@@ -16,9 +16,14 @@
 //!
 //! **Welding.** STL stores every triangle with its own three corners, OBJ files written
 //! per-face-vertex (and glTF files split at normal/UV seams) do the same, so their triangles
-//! come in unconnected. By default ([`Weld::Auto`]) exactly coincident positions of those
-//! formats are merged (bitwise after mapping `-0.0` to `0.0`): face order is kept, vertices are
-//! numbered by their first occurrence, and [`ReadReport::weld`] says how many were merged. OFF
+//! come in unconnected. By default ([`Weld::Auto`]) coincident positions of those formats are
+//! merged: exact copies (bitwise after mapping `-0.0` to `0.0`) and near-coincident vertices,
+//! within [`NEAR_TOLERANCE`] (`1e-6`) of the bounding box diagonal ([`weld_near`], whose docs
+//! say why: STL's `float32` corners of the same point can differ in their last bits). Face
+//! order is kept, vertices are numbered by their first occurrence, and [`ReadReport::weld`]
+//! says how many were merged; merging vertices that are not exact copies gives a
+//! [`WarningKind::NearCoincidentWelded`] warning with their count. A strict read welds exact
+//! copies only. OFF
 //! and PLY are indexed formats whose vertex numbering is kept as it is, unless no vertex is
 //! used by two of the file's polygons (a triangle soup, as some exporters write PLY and OFF):
 //! then they are welded too, and a [`WarningKind::SoupWelded`] warning says so. A file whose
@@ -38,11 +43,12 @@
 //! | ASCII PLY line with more values than the header declares | `ply_extra_values.ply` | skips the extra values to the end of the line ([`WarningKind::PlyExtraValues`]) |
 //! | OBJ `mtllib` naming a missing file, `usemtl` naming nothing | `obj_missing_material.obj` | skips the lines, reads the faces ([`WarningKind::ObjMaterialSkipped`]) |
 //! | PLY/OFF whose polygons share no vertex | `soup.ply`, `soup.off` | welds ([`WarningKind::SoupWelded`]) |
+//! | corners of a welded file a few `float32` bits apart | `riser.stl`, `pocket.ply` | merges them within `1e-6` of the diagonal ([`WarningKind::NearCoincidentWelded`]) |
 //!
 //! Truly broken files are still errors: indices out of range, non-finite coordinates,
 //! truncated files, malformed numbers. [`ReadOptions::strict`] turns the leniency off: every
-//! case above is then refused with the error the reader gave before it was lenient (and soups
-//! are not welded).
+//! case above is then refused with the error the reader gave before it was lenient (soups
+//! are not welded, and welding merges exact copies only).
 //!
 //! **Errors** are [`MeshError`]s wrapped in [`MeshError::InFile`] naming the file, with the
 //! 1-based line (text formats), the byte offset (binary formats), the face index or the glTF
@@ -69,7 +75,7 @@ pub use ply::{parse_ply, write_ply};
 pub use stl::{parse_stl, write_stl};
 pub(crate) use warn::Ctx;
 pub use warn::{ReadWarning, WarningKind};
-pub use weld::{WeldReport, weld_exact};
+pub use weld::{NEAR_TOLERANCE, WeldReport, near_tolerance, weld_exact, weld_near};
 
 use crate::error::MeshError;
 use crate::mesh::TriMesh;
@@ -371,7 +377,23 @@ fn parse_impl(
         Weld::Never => false,
     };
     let (mesh, weld) = if do_weld {
-        let (m, r) = weld_exact(&parsed.mesh);
+        let (m, r) = if options.strict {
+            weld_exact(&parsed.mesh)
+        } else {
+            weld_near(&parsed.mesh)
+        };
+        if r.merged_near > 0 {
+            ctx.note(WarningKind::NearCoincidentWelded, None, None, || {
+                format!(
+                    "{} vertices within {:e} of another (1e-6 of the bounding box diagonal) merged into it; {} merged in all ({} to {})",
+                    r.merged_near,
+                    near_tolerance(&parsed.mesh),
+                    r.merged,
+                    r.vertices_before,
+                    r.vertices_after
+                )
+            });
+        }
         if r.merged > 0 {
             tracing::debug!(merged = r.merged, "welded coincident vertices");
             if soup {

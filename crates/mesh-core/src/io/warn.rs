@@ -25,6 +25,9 @@ pub enum WarningKind {
     /// OFF or PLY: no vertex is shared by two polygons (a triangle soup); coincident
     /// positions were welded.
     SoupWelded,
+    /// Welding merged vertices that were not exact copies of another but within the weld
+    /// tolerance (`1e-6` of the bounding box diagonal, see [`crate::io::weld_near`]).
+    NearCoincidentWelded,
 }
 
 impl WarningKind {
@@ -38,6 +41,7 @@ impl WarningKind {
             WarningKind::ObjMaterialSkipped => "obj-material-skipped",
             WarningKind::PlyExtraValues => "ply-extra-values",
             WarningKind::SoupWelded => "soup-welded",
+            WarningKind::NearCoincidentWelded => "near-coincident-welded",
         }
     }
 }
