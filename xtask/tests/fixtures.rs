@@ -201,7 +201,7 @@ fn committed_fixtures_are_valid() {
 }
 
 /// The README's table of `wild/` names every file of the folder once, and each file loads
-/// with exactly the one read warning the table gives it.
+/// with exactly the read warnings the table gives it (comma separated; `none` for none).
 #[test]
 fn the_readme_describes_every_wild_file() {
     let dir = fixtures_dir();
@@ -230,6 +230,7 @@ fn the_readme_describes_every_wild_file() {
         )
         .unwrap_or_else(|e| panic!("{file}: {e}"));
         let kinds: Vec<&str> = report.warnings.iter().map(|w| w.kind.name()).collect();
-        assert_eq!(kinds, [kind.as_str()], "{file}");
+        let want: Vec<&str> = kind.split(", ").filter(|k| *k != "none").collect();
+        assert_eq!(kinds, want, "{file}");
     }
 }

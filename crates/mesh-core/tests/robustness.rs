@@ -166,10 +166,9 @@ proptest! {
 fn wild_seeds_load() {
     let w = wild();
     assert!(w.len() >= 8, "{} small wild files", w.len());
+    // Their warnings are checked against the fixtures' README (xtask/tests/fixtures.rs).
     for (f, b) in w {
-        let (_, report) =
-            parse_mesh(&b, f, &ReadOptions::DEFAULT).unwrap_or_else(|e| panic!("{f}: {e}"));
-        assert_eq!(report.warnings.len(), 1);
+        parse_mesh(&b, f, &ReadOptions::DEFAULT).unwrap_or_else(|e| panic!("{f}: {e}"));
     }
 }
 

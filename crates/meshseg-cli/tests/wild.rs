@@ -297,3 +297,150 @@ fn info_lists_read_warnings_and_strict_refuses() {
     assert_fails_with(&o, &["obj_short_face.obj", "line 13"]);
     assert!(!out.exists());
 }
+
+/// No segment of 1 to 3 faces inside a connected piece of the file (pieces joined across
+/// non-manifold edges), unless the piece itself is that small; returns the piece count.
+fn assert_no_tiny_segments(mesh: &TriMesh, labels: &[u32], what: &str) -> usize {
+    let topo = Topology::with_options(mesh, TopologyOptions::DEFAULT.with_allow_non_manifold(true))
+        .unwrap();
+    let comp = topo.face_components();
+    let mut pieces = vec![0usize; topo.num_components()];
+    let mut segs = std::collections::BTreeMap::<(u32, u32), usize>::new();
+    for (&c, &l) in comp.iter().zip(labels) {
+        pieces[c as usize] += 1;
+        *segs.entry((c, l)).or_default() += 1;
+    }
+    for (&(c, l), &n) in &segs {
+        let total = pieces[c as usize];
+        assert!(
+            n == total || n >= 4,
+            "{what}: label {l} has {n} of its piece's {total} faces"
+        );
+    }
+    pieces.len()
+}
+
+fn wild_file(name: &str) -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../../fixtures/wild")
+        .join(name)
+}
+
+/// Issue 26's generated files: each loads with its warnings, segments without a panic and
+/// without a segment of 1 to 3 faces inside a piece, into the pieces it should have.
+#[test]
+fn issue_26_files_segment_without_tiny_segments() {
+    use meshseg::mesh::read_mesh_with;
+    // (file, warnings, pieces after the default read, whether a strict read (exact welding
+    // only) leaves it in more pieces)
+    let cases: [(&str, &[WarningKind], usize, bool); 6] = [
+        ("capsule.obj", &[], 1, false),
+        ("riser.stl", &[WarningKind::NearCoincidentWelded], 1, true),
+        (
+            "pocket.ply",
+            &[WarningKind::SoupWelded, WarningKind::NearCoincidentWelded],
+            1,
+            true,
+        ),
+        ("thin-slab.stl", &[WarningKind::NearCoincidentWelded], 1, false),
+        ("polygons.ply", &[], 498, false),
+        ("part-286.ply", &[], 1, false),
+    ];
+    for (name, warnings, pieces, strict_splits) in cases {
+        let (mesh, report) = read_mesh_with(wild_file(name), &ReadOptions::DEFAULT)
+            .unwrap_or_else(|e| panic!("{name}: {e}"));
+        let kinds: Vec<WarningKind> = report.warnings.iter().map(|w| w.kind).collect();
+        assert_eq!(kinds, warnings, "{name}");
+        let seg = segment(&mesh, &Params::DEFAULT).unwrap_or_else(|e| panic!("{name}: {e}"));
+        assert_eq!(seg.labels.len(), mesh.num_faces());
+        assert_eq!(assert_no_tiny_segments(&mesh, &seg.labels, name), pieces, "{name}");
+        if strict_splits {
+            let (strict, _) = read_mesh_with(wild_file(name), &ReadOptions::STRICT).unwrap();
+            let t = Topology::with_options(
+                &strict,
+                TopologyOptions::DEFAULT.with_allow_non_manifold(true),
+            )
+            .unwrap();
+            assert!(t.num_components() > 1, "{name}: strict read");
+        }
+    }
+    // The slab's two sides 1e-6 apart are not merged: 8 corners, closed.
+    let (slab, _) = read_mesh_with(wild_file("thin-slab.stl"), &ReadOptions::DEFAULT).unwrap();
+    let t = Topology::new(&slab).unwrap();
+    assert!(t.is_closed());
+    let zs: std::collections::BTreeSet<u64> =
+        slab.positions().iter().map(|p| (p.z * 1e9).round() as u64).collect();
+    assert_eq!(zs.into_iter().collect::<Vec<_>>(), [0, 1000]);
+    // Every quad of the polygons is one segment.
+    let (quads, _) = read_mesh_with(wild_file("polygons.ply"), &ReadOptions::DEFAULT).unwrap();
+    let l = labels(&quads);
+    for q in l.chunks(2) {
+        assert_eq!(q[0], q[1]);
+    }
+}
+
+#[test]
+fn strict_refuses_a_missing_material_library() {
+    let file = wild_file("obj_missing_material.obj");
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("s.seg");
+    let o = run("segment", &[&file, &"--strict", &"-o", &out]);
+    assert_fails_with(&o, &["obj_missing_material.obj", "line 2", "not found"]);
+    assert!(!out.exists());
+    let o = run_ok("segment", &[&file, &"-o", &out]);
+    assert!(stderr(&o).contains("skipped (materials are not read)"), "{}", stderr(&o));
+    assert!(out.exists());
+}
+
+/// `mesh` with about `fraction` of its edges collapsed (one end renamed to the other in every
+/// face, chosen by a seeded splitmix64): faces repeat a vertex, edges become non-manifold.
+fn collapse_edges(mesh: &TriMesh, fraction: f64, seed: u64) -> TriMesh {
+    let topo = Topology::new(mesh).unwrap();
+    let mut state = seed;
+    let mut next = || {
+        state = state.wrapping_add(0x9e37_79b9_7f4a_7c15);
+        let mut z = state;
+        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+        z ^ (z >> 31)
+    };
+    let mut to: Vec<u32> = (0..mesh.num_vertices() as u32).collect();
+    fn root(to: &[u32], mut v: u32) -> u32 {
+        while to[v as usize] != v {
+            v = to[v as usize];
+        }
+        v
+    }
+    let ne = topo.num_edges();
+    for _ in 0..(fraction * ne as f64) as usize {
+        let [a, b] = topo.edges()[(next() % ne as u64) as usize];
+        let (ra, rb) = (root(&to, a), root(&to, b));
+        if ra != rb {
+            to[rb as usize] = ra;
+        }
+    }
+    let p: Vec<[f64; 3]> = mesh.positions().iter().map(|v| v.to_array()).collect();
+    let f: Vec<[u32; 3]> = mesh
+        .faces()
+        .iter()
+        .map(|t| t.map(|v| root(&to, v)))
+        .collect();
+    TriMesh::from_arrays(&p, &f).unwrap()
+}
+
+/// Issue 26: collapsing 2 % of a mesh's edges made the march panic on a face id of
+/// `u32::MAX`. Now the damaged meshes segment, one label per face.
+#[test]
+fn meshes_with_collapsed_edges_segment() {
+    for (name, seed) in [
+        ("stick-coarse.off", 1),
+        ("plier-coarse.off", 2),
+        ("mug-coarse.off", 3),
+        ("vase-coarse.off", 4),
+    ] {
+        let damaged = collapse_edges(&fixture(name), 0.02, seed);
+        let seg = segment(&damaged, &Params::DEFAULT).unwrap_or_else(|e| panic!("{name}: {e}"));
+        assert_eq!(seg.labels.len(), damaged.num_faces(), "{name}");
+        assert!(seg.labels.iter().all(|&l| l < seg.num_labels), "{name}");
+    }
+}
