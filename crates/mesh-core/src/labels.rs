@@ -487,7 +487,10 @@ mod tests {
         // A 2-face segment on 200 faces is exactly 1 %: not a crumb by the fractions, only
         // by the bound on segments of 1 to 3 faces.
         let mut labels: Vec<u32> = (0..200).map(|f| u32::from(f >= 198)).collect();
-        assert_eq!(merge_crumbs(&m, &topo, &mut labels, &one.with_min_faces(0)), 0);
+        assert_eq!(
+            merge_crumbs(&m, &topo, &mut labels, &one.with_min_faces(0)),
+            0
+        );
         assert_eq!(merge_crumbs(&m, &topo, &mut labels, &one), 1);
         // PAPER merges nothing.
         let mut labels = before.clone();
@@ -600,7 +603,12 @@ mod tests {
         let mut f = Vec::new();
         for k in 0..2u32 {
             let x = 3.0 * f64::from(k);
-            p.extend([[x, 0.0, 0.0], [x + 1.0, 0.0, 0.0], [x + 1.0, 1.0, 0.0], [x, 1.0, 0.0]]);
+            p.extend([
+                [x, 0.0, 0.0],
+                [x + 1.0, 0.0, 0.0],
+                [x + 1.0, 1.0, 0.0],
+                [x, 1.0, 0.0],
+            ]);
             f.extend([[4 * k, 4 * k + 1, 4 * k + 2], [4 * k, 4 * k + 2, 4 * k + 3]]);
         }
         let m = TriMesh::from_arrays(&p, &f).unwrap();

@@ -143,10 +143,7 @@ fn obj_missing_material_library_skipped() {
     assert_eq!(report.warnings.len(), 1);
     assert_eq!(report.warnings[0].first_line, Some(11));
     let e = parse_mesh(&bytes, Format::Obj, &ReadOptions::STRICT).unwrap_err();
-    assert!(
-        matches!(e, MeshError::Parse { line: 11, .. }),
-        "{e}"
-    );
+    assert!(matches!(e, MeshError::Parse { line: 11, .. }), "{e}");
     assert!(e.to_string().contains("`usemtl` names no"), "{e}");
 }
 

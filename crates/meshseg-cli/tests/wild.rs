@@ -342,7 +342,12 @@ fn issue_26_files_segment_without_tiny_segments() {
             1,
             true,
         ),
-        ("thin-slab.stl", &[WarningKind::NearCoincidentWelded], 1, false),
+        (
+            "thin-slab.stl",
+            &[WarningKind::NearCoincidentWelded],
+            1,
+            false,
+        ),
         ("polygons.ply", &[], 498, false),
         ("part-286.ply", &[], 1, false),
     ];
@@ -353,7 +358,11 @@ fn issue_26_files_segment_without_tiny_segments() {
         assert_eq!(kinds, warnings, "{name}");
         let seg = segment(&mesh, &Params::DEFAULT).unwrap_or_else(|e| panic!("{name}: {e}"));
         assert_eq!(seg.labels.len(), mesh.num_faces());
-        assert_eq!(assert_no_tiny_segments(&mesh, &seg.labels, name), pieces, "{name}");
+        assert_eq!(
+            assert_no_tiny_segments(&mesh, &seg.labels, name),
+            pieces,
+            "{name}"
+        );
         if strict_splits {
             let (strict, _) = read_mesh_with(wild_file(name), &ReadOptions::STRICT).unwrap();
             let t = Topology::with_options(
@@ -368,8 +377,11 @@ fn issue_26_files_segment_without_tiny_segments() {
     let (slab, _) = read_mesh_with(wild_file("thin-slab.stl"), &ReadOptions::DEFAULT).unwrap();
     let t = Topology::new(&slab).unwrap();
     assert!(t.is_closed());
-    let zs: std::collections::BTreeSet<u64> =
-        slab.positions().iter().map(|p| (p.z * 1e9).round() as u64).collect();
+    let zs: std::collections::BTreeSet<u64> = slab
+        .positions()
+        .iter()
+        .map(|p| (p.z * 1e9).round() as u64)
+        .collect();
     assert_eq!(zs.into_iter().collect::<Vec<_>>(), [0, 1000]);
     // Every quad of the polygons is one segment.
     let (quads, _) = read_mesh_with(wild_file("polygons.ply"), &ReadOptions::DEFAULT).unwrap();
@@ -388,7 +400,11 @@ fn strict_refuses_a_missing_material_library() {
     assert_fails_with(&o, &["obj_missing_material.obj", "line 2", "not found"]);
     assert!(!out.exists());
     let o = run_ok("segment", &[&file, &"-o", &out]);
-    assert!(stderr(&o).contains("skipped (materials are not read)"), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("skipped (materials are not read)"),
+        "{}",
+        stderr(&o)
+    );
     assert!(out.exists());
 }
 

@@ -1129,7 +1129,9 @@ mod invalid_tests {
         let p = DVec3::new(3.0, 0.0, 1.0);
         let (_, v) = locate(&m, &t, p, Some(q));
         assert_eq!(v, q);
-        let pts: Vec<DVec3> = (0..6).map(|k| DVec3::new(3.0, 0.0, 0.2 * k as f64)).collect();
+        let pts: Vec<DVec3> = (0..6)
+            .map(|k| DVec3::new(3.0, 0.0, 0.2 * k as f64))
+            .collect();
         for opts in [MarchOptions::PAPER, MarchOptions::DEFAULT] {
             let res = Marcher::new(&m, &t, opts).march_points(&pts, true);
             assert_eq!(res.samples.len(), pts.len());
@@ -1140,7 +1142,9 @@ mod invalid_tests {
     fn a_path_with_a_nan_point_is_marched() {
         let m = cylinder(1.0, 2.0, 16, 4);
         let t = Topology::new(&m).unwrap();
-        let mut pts: Vec<DVec3> = (0..8).map(|k| DVec3::new(1.0, 0.0, 0.25 * k as f64)).collect();
+        let mut pts: Vec<DVec3> = (0..8)
+            .map(|k| DVec3::new(1.0, 0.0, 0.25 * k as f64))
+            .collect();
         pts[3] = DVec3::NAN;
         for opts in [MarchOptions::PAPER, MarchOptions::DEFAULT] {
             let res = Marcher::new(&m, &t, opts).march_points(&pts, true);

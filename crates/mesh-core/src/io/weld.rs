@@ -124,7 +124,8 @@ pub fn weld_near(mesh: &TriMesh) -> (TriMesh, WeldReport) {
     };
     // Only one vertex per exact group takes part; the others follow it.
     let reps: Vec<u32> = (0..n as u32).filter(|&v| exact[v as usize] == v).collect();
-    let mut sorted: Vec<([i64; 3], u32)> = reps.iter().map(|&v| (cell(pos[v as usize]), v)).collect();
+    let mut sorted: Vec<([i64; 3], u32)> =
+        reps.iter().map(|&v| (cell(pos[v as usize]), v)).collect();
     sorted.sort_unstable();
     // Union-find over the representatives, the smaller index as root.
     let mut parent: Vec<u32> = (0..n as u32).collect();
@@ -275,5 +276,4 @@ mod tests {
         }
         assert_eq!(weld_near(&tiny).1.merged_near, 2);
     }
-
 }
