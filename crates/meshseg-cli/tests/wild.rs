@@ -338,7 +338,7 @@ fn issue_26_files_segment_without_tiny_segments() {
         ("riser.stl", &[WarningKind::NearCoincidentWelded], 1, true),
         (
             "pocket.ply",
-            &[WarningKind::SoupWelded, WarningKind::NearCoincidentWelded],
+            &[WarningKind::NearCoincidentWelded, WarningKind::SoupWelded],
             1,
             true,
         ),
