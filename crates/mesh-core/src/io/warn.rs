@@ -16,12 +16,18 @@ pub enum WarningKind {
     ObjMissingAttribute,
     /// OBJ: a face with fewer than three corners; it was skipped.
     ObjShortFace,
+    /// OBJ: an `mtllib` names a file that is not there, or an `usemtl` names no material;
+    /// the line was skipped (materials are never read).
+    ObjMaterialSkipped,
     /// ASCII PLY: an element's line carries more values than the header declares; the extra
     /// values were skipped.
     PlyExtraValues,
     /// OFF or PLY: no vertex is shared by two polygons (a triangle soup); coincident
     /// positions were welded.
     SoupWelded,
+    /// Welding merged vertices that were not exact copies of another but within the weld
+    /// tolerance (`1e-6` of the bounding box diagonal, see [`crate::io::weld_near`]).
+    NearCoincidentWelded,
 }
 
 impl WarningKind {
@@ -32,8 +38,10 @@ impl WarningKind {
             WarningKind::ObjLineContinuation => "obj-line-continuation",
             WarningKind::ObjMissingAttribute => "obj-missing-attribute",
             WarningKind::ObjShortFace => "obj-short-face",
+            WarningKind::ObjMaterialSkipped => "obj-material-skipped",
             WarningKind::PlyExtraValues => "ply-extra-values",
             WarningKind::SoupWelded => "soup-welded",
+            WarningKind::NearCoincidentWelded => "near-coincident-welded",
         }
     }
 }
