@@ -587,7 +587,7 @@ impl PySegmentation {
             .iter()
             .flat_map(|f| f.position.to_array())
             .collect();
-        Ok(PyArray1::from_vec(py, flat).reshape([n, 3])?)
+        PyArray1::from_vec(py, flat).reshape([n, 3])
     }
 
     fn feature_scores<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
