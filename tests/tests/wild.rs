@@ -311,9 +311,9 @@ fn assert_no_tiny_segments(mesh: &TriMesh, labels: &[u32], what: &str) -> usize 
     pieces.len()
 }
 
-fn wild_file(name: &str) -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../../fixtures/wild")
+fn wild_file(name: &str) -> std::path::PathBuf {
+    meshseg_tests::workspace_root()
+        .join("fixtures/wild")
         .join(name)
 }
 
