@@ -19,10 +19,14 @@ fn committed_fixtures_are_up_to_date_and_check_names_stale_files() {
     let src = fixtures_dir();
     let dir = std::env::temp_dir().join(format!("meshseg-fixtures-test-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
-    for e in std::fs::read_dir(&src).unwrap() {
-        let e = e.unwrap();
-        if e.file_type().unwrap().is_file() {
-            std::fs::copy(e.path(), dir.join(e.file_name())).unwrap();
+    // The fixtures and the generated files of `wild/`.
+    for sub in ["", "wild"] {
+        std::fs::create_dir_all(dir.join(sub)).unwrap();
+        for e in std::fs::read_dir(src.join(sub)).unwrap() {
+            let e = e.unwrap();
+            if e.file_type().unwrap().is_file() {
+                std::fs::copy(e.path(), dir.join(sub).join(e.file_name())).unwrap();
+            }
         }
     }
     let path = dir.join("plier.seg");
@@ -159,9 +163,9 @@ fn committed_fixtures_are_valid() {
                     );
                 }
                 // The body, and a part between two others (a shaft's inner step, a goblet's
-                // stem), have no tip.
+                // stem, the arm fixture's arm and hand), have no tip.
                 (None, None) => assert!(
-                    ["body", "shoulder", "stem"]
+                    ["body", "shoulder", "stem", "arm", "hand"]
                         .iter()
                         .any(|b| p["name"].as_str().unwrap().starts_with(b)),
                     "{name}: part {i} has no tip"

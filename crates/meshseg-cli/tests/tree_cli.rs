@@ -33,7 +33,10 @@ fn the_tree_file_and_every_count_it_holds() {
         report["max_parts"].as_u64().unwrap() as usize,
     );
     assert!(lo <= auto_parts && auto_parts <= hi && lo >= 1);
-    assert_eq!(report["faces"].as_u64().unwrap(), 31750);
+    assert_eq!(
+        report["faces"].as_u64().unwrap() as usize,
+        read_labels(&auto).len()
+    );
     let kinds = [
         "body", "feature", "ring", "outer", "handle", "crease", "axis",
     ];
