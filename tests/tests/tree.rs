@@ -115,8 +115,8 @@ fn every_fixture_cuts_exact_nested_counts_from_its_tree() {
         } else {
             &[Params::DEFAULT, Params::PAPER]
         };
-        for params in presets.iter().cloned() {
-            let seg = segment(&mesh, &params).unwrap();
+        for params in presets {
+            let seg = segment(&mesh, params).unwrap();
             check(&name, &seg);
         }
     }
