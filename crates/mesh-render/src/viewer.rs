@@ -718,12 +718,19 @@ fn tree_html(t: &ViewerTree, pane: usize) -> (String, String) {
     );
     // Rank in level order; the automatic level's nodes first, then the other nodes that add a
     // segment, then those that add none.
-    let mut rank = vec![usize::MAX; t.nodes.len()];
+    let mut rank: Vec<Option<usize>> = vec![None; t.nodes.len()];
     for (i, &id) in t.order.iter().enumerate() {
-        rank[id] = i;
+        rank[id] = Some(i);
     }
     let mut ids: Vec<usize> = (0..t.nodes.len()).collect();
-    ids.sort_by_key(|&id| (t.nodes[id].auto_label.is_none(), rank[id], id));
+    ids.sort_by_key(|&id| {
+        (
+            t.nodes[id].auto_label.is_none(),
+            rank[id].is_none(),
+            rank[id],
+            id,
+        )
+    });
     let mut rows = String::new();
     for id in ids {
         let n = &t.nodes[id];

@@ -395,9 +395,8 @@ pub fn labels_of(
         return (seg.labels.clone(), seg.num_labels);
     };
     let tree = seg.tree();
-    let (lo, hi) = (tree.min_parts(), tree.max_parts());
-    if n < lo || n > hi {
-        let got = n.clamp(lo, hi.max(lo));
+    let (lo, hi, got) = (tree.min_parts(), tree.max_parts(), tree.nearest_parts(n));
+    if got != n {
         eprintln!(
             "warning: {}: --parts {n}: the part tree holds {lo} to {hi} segments; writing {got}",
             mesh.display()

@@ -75,28 +75,36 @@ pub fn segment_parts(
     let run = || {
         meshseg::segment(mesh, params).map(|s| match parts {
             None => (s.labels, None),
-            Some(n) => {
-                let tree = s.tree();
-                let (lo, hi) = (tree.min_parts(), tree.max_parts());
-                let warning = (n < lo || n > hi).then(|| {
-                    format!(
-                        "parts={n}: the part tree holds {lo} to {hi} segments; returning {}",
-                        n.clamp(lo, hi.max(lo))
-                    )
-                });
-                (s.labels_with_parts(n), warning)
-            }
+            Some(n) => (s.labels_with_parts(n), parts_warning(&s, n)),
         })
     };
-    let result = match threads {
-        None => run(),
-        Some(n) => rayon::ThreadPoolBuilder::new()
+    on_threads(threads, run)?.map_err(|e| e.to_string())
+}
+
+/// The warning for a request of `n` segments where `seg`'s part tree holds another count (as
+/// the command line's), `None` where it holds `n`.
+pub fn parts_warning(seg: &meshseg::Segmentation, n: usize) -> Option<String> {
+    let tree = seg.tree();
+    let got = tree.nearest_parts(n);
+    (got != n).then(|| {
+        format!(
+            "parts={n}: the part tree holds {} to {} segments; returning {got}",
+            tree.min_parts(),
+            tree.max_parts()
+        )
+    })
+}
+
+/// Runs `f` on a pool of `threads` threads, or on the global pool (one thread per core).
+fn on_threads<T: Send>(threads: Option<usize>, f: impl FnOnce() -> T + Send) -> Result<T, String> {
+    match threads {
+        None => Ok(f()),
+        Some(n) => Ok(rayon::ThreadPoolBuilder::new()
             .num_threads(n)
             .build()
             .map_err(|e| format!("starting {n} worker threads: {e}"))?
-            .install(run),
-    };
-    result.map_err(|e| e.to_string())
+            .install(f)),
+    }
 }
 
 /// Writes the mesh coloured by `labels` (format by extension: `.ply` per-face colours, `.glb`
@@ -237,16 +245,10 @@ pub fn segmentation(
     params: &Params,
     threads: Option<usize>,
 ) -> Result<meshseg::Segmentation, String> {
-    let run = || meshseg::segment_with_topology(&mesh.mesh, &mesh.topo, params);
-    let result = match threads {
-        None => run(),
-        Some(n) => rayon::ThreadPoolBuilder::new()
-            .num_threads(n)
-            .build()
-            .map_err(|e| format!("starting {n} worker threads: {e}"))?
-            .install(run),
-    };
-    result.map_err(|e| e.to_string())
+    on_threads(threads, || {
+        meshseg::segment_with_topology(&mesh.mesh, &mesh.topo, params)
+    })?
+    .map_err(|e| e.to_string())
 }
 
 /// The cut contours of a segmentation (the boundary sections of every march and handle that

@@ -556,15 +556,7 @@ impl PySegmentation {
         if n == 0 {
             return Err(value_error("parts must be at least 1 (the body alone)"));
         }
-        let tree = self.seg.tree();
-        let (lo, hi) = (tree.min_parts(), tree.max_parts());
-        if n < lo || n > hi {
-            let msg = format!(
-                "parts={n}: the part tree holds {lo} to {hi} segments; returning {}",
-                n.clamp(lo, hi.max(lo))
-            );
-            warn(py, Some(msg))?;
-        }
+        warn(py, engine::parts_warning(&self.seg, n))?;
         Ok(labels_out(py, self.seg.labels_with_parts(n)))
     }
 

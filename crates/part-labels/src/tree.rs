@@ -659,11 +659,10 @@ impl PartTree {
     /// The labelling at `cut`: one label per face, `0..n`, nested across counts (see the module
     /// docs).
     pub fn labels(&self, cut: Cut) -> Vec<u32> {
-        let n = match cut {
+        let n = self.nearest_parts(match cut {
             Cut::Auto => self.auto_parts(),
             Cut::Parts(n) => n,
-        }
-        .clamp(self.min_parts(), self.max_parts().max(self.min_parts()));
+        });
         let selected = self.selected(n);
         // The nearest selected ancestor-or-self of every node.
         let mut up: Vec<usize> = (0..self.nodes.len()).collect();
@@ -678,25 +677,33 @@ impl PartTree {
             *slot = a;
         }
         // Label numbers: the selected segments in label order, then the dropped in level order.
-        let mut number = vec![u32::MAX; self.nodes.len()];
+        let mut number: Vec<Option<u32>> = vec![None; self.nodes.len()];
         let mut next = 0u32;
         for (id, node) in self.nodes.iter().enumerate() {
             if selected[id] && node.auto_label.is_some() {
-                number[id] = next;
+                number[id] = Some(next);
                 next += 1;
             }
         }
         let mut holder: Vec<usize> = self.auto_labels.iter().map(|&l| l as usize).collect();
         for &id in self.order.iter().take(n) {
             if self.nodes[id].auto_label.is_none() {
-                number[id] = next;
+                number[id] = Some(next);
                 next += 1;
                 for f in &self.taken[id] {
                     holder[f.to_usize()] = id;
                 }
             }
         }
-        holder.iter().map(|&h| number[up[h]]).collect()
+        // `up` ends at a selected node: the roots are always selected (0 only for a tree
+        // without them, which has no faces).
+        holder.iter().map(|&h| number[up[h]].unwrap_or(0)).collect()
+    }
+
+    /// The segment count [`Self::labels`] cuts for a request of `n`: `n` clamped to
+    /// [`Self::min_parts`]`..=`[`Self::max_parts`]. Front ends warn where it is not `n`.
+    pub fn nearest_parts(&self, n: usize) -> usize {
+        n.clamp(self.min_parts(), self.max_parts().max(self.min_parts()))
     }
 
     /// Which nodes are in the labelling with `n` segments.
