@@ -460,9 +460,11 @@ impl PartTree {
             }
         }
         // The dropped candidates, largest first: each takes from the node holding most of it.
-        let mut taken: Vec<Vec<FaceId>> = vec![Vec::new(); nl];
+        // Their ids follow the candidates' order (`nl + i`).
+        let mut taken: Vec<Vec<FaceId>> = vec![Vec::new(); nl + dropped.len()];
         let mut holder: Vec<usize> = labels.iter().map(|&l| l as usize).collect();
         let mut held: Vec<usize> = seg_faces.clone();
+        held.resize(nl + dropped.len(), 0);
         let mut cands: Vec<(f64, usize)> = dropped
             .iter()
             .enumerate()
@@ -477,9 +479,21 @@ impl PartTree {
             })
             .collect();
         cands.sort_by(|a, b| b.0.total_cmp(&a.0).then(a.1.cmp(&b.1)));
-        let mut dropped_nodes = vec![0usize; dropped.len()];
+        nodes.extend(dropped.iter().map(|d| PartNode {
+            parent: None,
+            children: Vec::new(),
+            kind: d.kind,
+            origin: Some(d.origin),
+            score: 0.0,
+            faces: 0,
+            area: 0.0,
+            level: None,
+            reason: Some(d.reason),
+            auto_label: None,
+        }));
         for &(score, i) in &cands {
             let d = &dropped[i];
+            let id = nl + i;
             let mut cover: std::collections::BTreeMap<usize, f64> = Default::default();
             for f in d.faces.iter().filter(|f| f.to_usize() < nf) {
                 *cover.entry(holder[f.to_usize()]).or_default() += face_area[f.to_usize()];
@@ -488,107 +502,57 @@ impl PartTree {
                 .iter()
                 .max_by(|a, b| a.1.total_cmp(b.1).then(b.0.cmp(a.0)))
                 .map(|(&h, _)| h);
-            let id = nodes.len();
-            dropped_nodes[i] = id;
-            let mut node = PartNode {
-                parent: host,
-                children: Vec::new(),
-                kind: d.kind,
-                origin: Some(d.origin),
-                score,
-                faces: 0,
-                area: 0.0,
-                level: None,
-                reason: Some(d.reason),
-                auto_label: None,
-            };
-            let mut mine: Vec<FaceId> = Vec::new();
-            if let Some(h) = host {
-                let mut seen = std::collections::BTreeSet::new();
-                mine = d
-                    .faces
-                    .iter()
-                    .copied()
-                    .filter(|f| f.to_usize() < nf && holder[f.to_usize()] == h)
-                    .filter(|f| seen.insert(f.0))
-                    .collect();
-                mine.sort_unstable();
-                // Where the candidate's own cut and the refined boundaries of the segments it
-                // overlaps differ, it holds slivers along them: only its largest connected
-                // piece is a part.
-                if let Some(topo) = topo {
-                    mine = largest_piece(topo, face_area, &mine);
-                }
-                // A new segment, not a sliver of its host nor a crumb of itself: each side
-                // keeps at least `min_share` of what it had (the label rules' own bound on a
-                // part's own share, [`crate::LabelOptions::min_own_fraction`]).
-                let keeps = |part: usize, of: usize| part as f64 >= min_share * of as f64;
-                let fits = !mine.is_empty()
-                    && mine.len() < held[h]
-                    && keeps(held[h] - mine.len(), held[h])
-                    && keeps(mine.len(), d.faces.len());
-                if fits {
-                    for f in &mine {
-                        holder[f.to_usize()] = id;
-                    }
-                    held[h] -= mine.len();
-                    held.push(mine.len());
-                    count += 1;
-                    node.level = Some(count);
-                    node.faces = mine.len();
-                    node.area = share(mine.iter().map(|f| face_area[f.to_usize()]).sum());
-                    order.push(id);
-                    nodes[h].children.push(id);
-                } else {
-                    mine.clear();
-                    held.push(0);
-                }
-            } else {
-                held.push(0);
+            nodes[id].parent = host;
+            nodes[id].score = score;
+            let Some(h) = host else { continue };
+            let mut seen = std::collections::BTreeSet::new();
+            let mut mine: Vec<FaceId> = d
+                .faces
+                .iter()
+                .copied()
+                .filter(|f| f.to_usize() < nf && holder[f.to_usize()] == h)
+                .filter(|f| seen.insert(f.0))
+                .collect();
+            mine.sort_unstable();
+            // Where the candidate's own cut and the refined boundaries of the segments it
+            // overlaps differ, it holds slivers along them: only its largest connected piece
+            // is a part.
+            if let Some(topo) = topo {
+                mine = largest_piece(topo, face_area, &mine);
             }
-            nodes.push(node);
-            taken.push(mine);
+            // A new segment, not a sliver of its host nor a crumb of itself: each side keeps at
+            // least `min_share` of what it had (the label rules' own bound on a part's own
+            // share, [`crate::LabelOptions::min_own_fraction`]).
+            let keeps = |part: usize, of: usize| part as f64 >= min_share * of as f64;
+            let fits = !mine.is_empty()
+                && mine.len() < held[h]
+                && keeps(held[h] - mine.len(), held[h])
+                && keeps(mine.len(), d.faces.len());
+            if !fits {
+                continue;
+            }
+            for f in &mine {
+                holder[f.to_usize()] = id;
+            }
+            held[h] -= mine.len();
+            held[id] = mine.len();
+            count += 1;
+            nodes[id].level = Some(count);
+            nodes[id].faces = mine.len();
+            nodes[id].area = share(mine.iter().map(|f| face_area[f.to_usize()]).sum());
+            order.push(id);
+            nodes[h].children.push(id);
+            taken[id] = mine;
         }
-        // Node ids of the dropped candidates follow the candidates' order.
-        let mut tree = PartTree {
+        for n in nodes.iter_mut() {
+            n.children.sort_unstable();
+        }
+        PartTree {
             nodes,
             auto_labels: labels.to_vec(),
             taken,
             order,
             roots: roots.len(),
-        };
-        tree.renumber_dropped(nl, &dropped_nodes);
-        tree
-    }
-
-    /// Moves the dropped nodes (built largest first) to ids in candidate order.
-    fn renumber_dropped(&mut self, first: usize, built: &[usize]) {
-        if built.is_empty() {
-            return;
-        }
-        // built[i] = id given to candidate i; want id first + i.
-        let mut new_of = (0..self.nodes.len()).collect::<Vec<_>>();
-        for (i, &b) in built.iter().enumerate() {
-            new_of[b] = first + i;
-        }
-        let mut nodes = vec![None; self.nodes.len()];
-        let mut taken = vec![Vec::new(); self.nodes.len()];
-        for (old, mut n) in std::mem::take(&mut self.nodes).into_iter().enumerate() {
-            n.parent = n.parent.map(|p| new_of[p]);
-            for c in &mut n.children {
-                *c = new_of[*c];
-            }
-            n.children.sort_unstable();
-            taken[new_of[old]] = std::mem::take(&mut self.taken[old]);
-            nodes[new_of[old]] = Some(n);
-        }
-        self.nodes = nodes
-            .into_iter()
-            .map(|n| n.expect("a permutation"))
-            .collect();
-        self.taken = taken;
-        for o in &mut self.order {
-            *o = new_of[*o];
         }
     }
 
