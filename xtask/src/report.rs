@@ -879,17 +879,6 @@ mod tests {
         );
     }
 
-    fn chromium() -> Option<PathBuf> {
-        let path = std::env::var_os("PATH")?;
-        ["chromium", "chromium-browser", "google-chrome"]
-            .iter()
-            .find_map(|n| {
-                std::env::split_paths(&path)
-                    .map(|d| d.join(n))
-                    .find(|p| p.is_file())
-            })
-    }
-
     /// Runs headless Chromium with `args` + the page URL; returns stdout, or panics after 120 s.
     fn run_chromium(exe: &Path, args: &[String], url: &str) -> String {
         let profile = tempfile::tempdir().unwrap();
@@ -937,7 +926,7 @@ mod tests {
 
     #[test]
     fn report_loads_in_headless_chromium() {
-        let Some(exe) = chromium() else {
+        let Some(exe) = test_meshes::chromium() else {
             eprintln!(
                 "skipping report_loads_in_headless_chromium: no chromium on PATH (apt-get install -y chromium)"
             );

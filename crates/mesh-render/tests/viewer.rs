@@ -19,38 +19,12 @@ fn fixtures() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../../fixtures")
 }
 
-fn chromium() -> Option<PathBuf> {
-    let path = std::env::var_os("PATH")?;
-    ["chromium", "chromium-browser", "google-chrome"]
-        .iter()
-        .find_map(|n| {
-            std::env::split_paths(&path)
-                .map(|d| d.join(n))
-                .find(|p| p.is_file())
-        })
-}
-
 /// Runs headless Chromium on `url`; returns (stdout, stderr), or panics after 120 s.
 fn run_chromium(exe: &Path, args: &[String], url: &str) -> (String, String) {
     let profile = tempfile::tempdir().unwrap();
     let mut child = std::process::Command::new(exe)
-        .args([
-            "--headless",
-            "--no-sandbox",
-            "--disable-gpu",
-            "--disable-quic",
-            "--no-first-run",
-            "--disable-background-networking",
-            "--disable-component-update",
-            "--disable-sync",
-            // WebGL without a GPU: Chromium's software GL.
-            "--use-gl=angle",
-            "--use-angle=swiftshader",
-            "--enable-unsafe-swiftshader",
-            "--enable-logging=stderr",
-            "--v=0",
-            "--virtual-time-budget=10000",
-        ])
+        .args(test_meshes::HEADLESS_FLAGS)
+        .args(["--enable-logging=stderr", "--v=0"])
         .arg(format!("--user-data-dir={}", profile.path().display()))
         .args(args)
         .arg(url)
@@ -164,7 +138,7 @@ fn page_is_small_and_refuses_bad_labels() {
 
 #[test]
 fn view_draws_in_headless_chromium() {
-    let Some(exe) = chromium() else {
+    let Some(exe) = test_meshes::chromium() else {
         eprintln!(
             "skipping view_draws_in_headless_chromium: no chromium on PATH (apt-get install -y chromium)"
         );

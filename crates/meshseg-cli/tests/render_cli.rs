@@ -330,38 +330,13 @@ fn segment_html_writes_the_3d_view() {
     assert!(!html2.exists());
 }
 
-/// Headless Chromium on `PATH`, if any (as in mesh-render's viewer tests).
-fn chromium() -> Option<std::path::PathBuf> {
-    let path = std::env::var_os("PATH")?;
-    ["chromium", "chromium-browser", "google-chrome"]
-        .iter()
-        .find_map(|n| {
-            std::env::split_paths(&path)
-                .map(|d| d.join(n))
-                .find(|p| p.is_file())
-        })
-}
-
 /// The `<body>` attributes after headless Chromium ran the page at `url` (`--dump-dom`, the
 /// flags of mesh-render's viewer tests: software WebGL, a fresh profile, 10 s of virtual time).
 fn dump_dom(exe: &Path, url: &str) -> String {
     let profile = tempfile::tempdir().unwrap();
     let out = std::process::Command::new(exe)
-        .args([
-            "--headless",
-            "--no-sandbox",
-            "--disable-gpu",
-            "--disable-quic",
-            "--no-first-run",
-            "--disable-background-networking",
-            "--disable-component-update",
-            "--disable-sync",
-            "--use-gl=angle",
-            "--use-angle=swiftshader",
-            "--enable-unsafe-swiftshader",
-            "--virtual-time-budget=10000",
-            "--dump-dom",
-        ])
+        .args(test_meshes::HEADLESS_FLAGS)
+        .arg("--dump-dom")
         .arg(format!("--user-data-dir={}", profile.path().display()))
         .arg(url)
         .output()
@@ -452,7 +427,7 @@ fn segment_html_has_the_part_count_slider_and_the_node_list() {
 /// (dropped candidates, above it). Skips when no Chromium is on `PATH`.
 #[test]
 fn segment_html_slider_cuts_the_tree_in_headless_chromium() {
-    let Some(exe) = chromium() else {
+    let Some(exe) = test_meshes::chromium() else {
         eprintln!(
             "skipping segment_html_slider_cuts_the_tree_in_headless_chromium: no chromium on PATH (apt-get install -y chromium)"
         );

@@ -43,3 +43,34 @@ pub fn fixture(name: &str) -> PathBuf {
     );
     p
 }
+
+/// Headless Chromium on `PATH`, if any (the browser tests skip without it).
+pub fn chromium() -> Option<PathBuf> {
+    let path = std::env::var_os("PATH")?;
+    ["chromium", "chromium-browser", "google-chrome"]
+        .iter()
+        .find_map(|n| {
+            std::env::split_paths(&path)
+                .map(|d| d.join(n))
+                .find(|p| p.is_file())
+        })
+}
+
+/// The flags the viewer tests run headless Chromium with: no sandbox (root), none of its
+/// network services (this machine's network is closed), WebGL through Chromium's software GL,
+/// 10 s of virtual time for the page to draw. Add `--user-data-dir` (a fresh profile) and the
+/// test's own flags.
+pub const HEADLESS_FLAGS: &[&str] = &[
+    "--headless",
+    "--no-sandbox",
+    "--disable-gpu",
+    "--disable-quic",
+    "--no-first-run",
+    "--disable-background-networking",
+    "--disable-component-update",
+    "--disable-sync",
+    "--use-gl=angle",
+    "--use-angle=swiftshader",
+    "--enable-unsafe-swiftshader",
+    "--virtual-time-budget=10000",
+];
