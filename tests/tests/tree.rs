@@ -217,3 +217,36 @@ fn fingers_nest_in_a_hand_in_an_arm_on_a_body() {
         assert_eq!(fingers, n - 3, "{n} parts");
     }
 }
+
+#[test]
+fn neck_candidates_add_nodes_above_the_automatic_level_only() {
+    // The chair's legs narrow below the seat without a boundary rule cutting there: with
+    // neck candidates its tree offers them above the automatic level, and the automatic
+    // labels stay as they are.
+    let mesh = read_mesh(test_meshes::fixture("chair.off")).unwrap();
+    let plain = segment(&mesh, &Params::DEFAULT).unwrap();
+    let mut params = Params::DEFAULT;
+    params.necks = meshseg::plane_march::NeckCandidates::THREE;
+    let with = segment(&mesh, &params).unwrap();
+    assert_eq!(with.labels, plain.labels);
+    let necks: Vec<_> = with
+        .tree()
+        .nodes()
+        .iter()
+        .filter(|n| n.kind == meshseg::NodeKind::Neck)
+        .collect();
+    assert!(
+        necks.iter().any(|n| n.level.is_some()),
+        "no neck with a level"
+    );
+    assert!(necks.iter().all(|n| n.score < meshseg::PartTree::THRESHOLD));
+    assert!(with.tree().max_parts() > plain.tree().max_parts());
+    assert!(
+        plain
+            .tree()
+            .nodes()
+            .iter()
+            .all(|n| n.kind != meshseg::NodeKind::Neck)
+    );
+    check("chair with necks", &with);
+}

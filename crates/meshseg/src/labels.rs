@@ -137,6 +137,7 @@ fn kind_of(seg: &Segmentation, origin: Origin) -> NodeKind {
         Origin::Extra(_) => NodeKind::Handle,
         Origin::Crease(_) => NodeKind::Crease,
         Origin::Axis { .. } => NodeKind::Axis,
+        Origin::Neck { .. } => NodeKind::Neck,
         _ => NodeKind::Body,
     }
 }
@@ -174,6 +175,11 @@ pub(crate) fn build_tree(
         ) {
             let origin = Origin::Proposal { index, outer: None };
             dropped.push((kind_of(seg, origin), origin, map(&part.faces), why));
+        }
+        for (neck, n) in r.necks.iter().enumerate() {
+            let origin = Origin::Neck { index, neck };
+            let why = part_labels::Reason::Neck;
+            dropped.push((NodeKind::Neck, origin, map(&n.part.faces), why));
         }
         for (o, outer) in r.outer.iter().enumerate() {
             if let Some(why) = reason(outer.dropped) {
@@ -214,5 +220,17 @@ pub(crate) fn build_tree(
         &parts,
         min_share,
         Some(topo),
+        Some(&edge_lengths(mesh, topo)),
     )
+}
+
+/// The length of every edge of `topo`, in its edge order.
+fn edge_lengths(mesh: &TriMesh, topo: &Topology) -> Vec<f64> {
+    topo.edges()
+        .iter()
+        .map(|&[a, b]| {
+            mesh.position(mesh_core::VertexId(a))
+                .distance(mesh.position(mesh_core::VertexId(b)))
+        })
+        .collect()
 }

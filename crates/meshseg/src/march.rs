@@ -10,7 +10,7 @@ use ring_parts::{Outcome, extract_part_in_field};
 
 use crate::params::Params;
 use crate::results::{
-    Dropped, Feature, FeatureResult, GlobalStages, OuterPart, compact_part, drop_contours,
+    Dropped, Feature, FeatureResult, GlobalStages, NeckPart, OuterPart, compact_part, drop_contours,
 };
 use crate::targets::choose_target;
 
@@ -78,6 +78,7 @@ fn march_feature_from(
             dropped: Some(Dropped::NoTarget),
             label: None,
             outer: Vec::new(),
+            necks: Vec::new(),
         };
     };
     let mut find = |m: &TriMesh, t: &Topology, from: VertexId, to: VertexId| {
@@ -96,6 +97,7 @@ fn march_feature_from(
     drop(dist);
     let dropped = ex.part.is_none().then_some(Dropped::NoPart(ex.outcome));
     let mut outer = Vec::new();
+    let mut necks = Vec::new();
     if ex.outcome == Outcome::Separated
         && ex.marches.len() == 1
         && let Some(inner) = ex.part.as_ref()
@@ -124,6 +126,31 @@ fn march_feature_from(
                 label: None,
             })
             .collect();
+        let after = outer
+            .last()
+            .map_or(ex.marches[0].march.boundary, |o| Some(o.boundary));
+        if let Some(after) = after {
+            necks = plane_march::neck_cuts(
+                mesh,
+                topo,
+                &ex.marches[0].march,
+                src,
+                target,
+                after,
+                params.labels.max_part_fraction * component_area(mesh, topo, src),
+                &params.necks,
+            )
+            .into_iter()
+            .map(|mut n| NeckPart {
+                boundary: n.cut.boundary,
+                part: {
+                    compact_part(&mut n.cut.part);
+                    n.cut.part
+                },
+                ratio: n.ratio,
+            })
+            .collect();
+        }
     }
     drop_contours(&mut ex);
     FeatureResult {
@@ -135,5 +162,18 @@ fn march_feature_from(
         dropped,
         label: None,
         outer,
+        necks,
     }
+}
+
+/// The area of the connected component holding vertex `v`.
+fn component_area(mesh: &TriMesh, topo: &Topology, v: VertexId) -> f64 {
+    let comp = topo.face_components();
+    let Some(&c) = topo.vertex_faces(v).first().map(|&f| &comp[f as usize]) else {
+        return 0.0;
+    };
+    (0..mesh.num_faces())
+        .filter(|&f| comp[f] == c)
+        .map(|f| mesh.face_area(mesh_core::FaceId(f as u32)))
+        .sum()
 }

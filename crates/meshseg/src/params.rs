@@ -9,7 +9,7 @@
 
 use mds_features::FeatureOptions;
 use part_labels::LabelOptions;
-use plane_march::{AxisMarch, OuterOptions, TargetOptions};
+use plane_march::{AxisMarch, NeckCandidates, OuterOptions, TargetOptions};
 use ring_parts::RingOptions;
 use ring_parts::handles::HandleOptions;
 
@@ -25,6 +25,8 @@ pub struct Params {
     pub ring: RingOptions,
     /// Outer parts: later boundaries along a march (`plane-march`'s outer module).
     pub outer: OuterOptions,
+    /// Neck candidates of the part tree along each march (`plane-march`'s outer module).
+    pub necks: NeckCandidates,
     /// The label rules and the boundary refinement (`part-labels`).
     pub labels: LabelOptions,
     /// Axis marches (`plane-march`'s axis module): once the parts are laid down, every segment
@@ -51,6 +53,7 @@ impl Params {
         targets: TargetOptions::PAPER,
         ring: RingOptions::PAPER,
         outer: OuterOptions::PAPER,
+        necks: NeckCandidates::PAPER,
         labels: LabelOptions::PAPER,
         axis: None,
         handles: None,
@@ -63,6 +66,7 @@ impl Params {
         targets: TargetOptions::DEFAULT,
         ring: RingOptions::DEFAULT,
         outer: OuterOptions::DEFAULT,
+        necks: NeckCandidates::DEFAULT,
         labels: LabelOptions::DEFAULT,
         axis: Some(AxisMarch::DEFAULT),
         handles: Some(HandleOptions::DEFAULT),

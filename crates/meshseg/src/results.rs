@@ -56,6 +56,21 @@ pub struct FeatureResult {
     pub label: Option<u32>,
     /// The outer parts ([`plane_march::outer_parts`]), innermost first.
     pub outer: Vec<OuterPart>,
+    /// The necks of the march past its last cut that no rule cut
+    /// ([`plane_march::neck_cuts`]), nearest first: candidates of the part tree above the
+    /// automatic level.
+    pub necks: Vec<NeckPart>,
+}
+
+/// A neck candidate along a feature point's march ([`plane_march::neck_cuts`]).
+#[derive(Clone, Debug, PartialEq)]
+pub struct NeckPart {
+    /// The section index of the neck on the first march.
+    pub boundary: usize,
+    /// Everything on the feature point's side of the neck (faces and area; mask emptied).
+    pub part: plane_march::Part,
+    /// How much the section narrows ([`plane_march::NeckCut::ratio`]).
+    pub ratio: f64,
 }
 
 /// A part cut at a later boundary along the same march ([`plane_march::outer_parts`]); it

@@ -11,18 +11,28 @@
 //!   most of its part when it was laid (a hand inside an arm), else the body of its connected
 //!   component. The body of each component is a root; in a component without a body (parts
 //!   covering all of it) the segment with label 0, else the largest, is its root;
-//! - every candidate the rules dropped ([`Dropped`]: too large, cut along a flat section,
-//!   merged into a smaller one) is a leaf below the automatic level, with the reason: it
+//! - every candidate the rules dropped ([`DroppedPart`], with its [`Reason`]: too large, cut
+//!   along a flat section, merged into a smaller one, or a neck of a march's area profile no
+//!   boundary rule cut) is a leaf above the automatic level: it
 //!   takes, from the node that holds most of its faces at that level, the faces of its own
 //!   that node holds. A candidate that would take almost none of them or almost all (a copy
 //!   of a part already there: less than the label rules' share of its own faces, or all but
 //!   less than that share of its host's) adds no segment and has no level.
 //!
-//! A node's *region* is its own faces and its descendants'. **Score**: higher is a stronger
-//! part. This first score is the region's share of the mesh's area, plus 1 for the segments of
-//! the automatic labelling ([`PartTree::THRESHOLD`]); a dropped candidate scores its area's
-//! share alone, below 1. So a parent scores at least as much as its children, and the
-//! automatic level is exactly the nodes at or above the threshold.
+//! A node's *region* is its own faces and its descendants'. **Salience and score**: higher is
+//! a stronger part. A node's salience is its region's share of the mesh's area weighted by how
+//! far the region protrudes from its cut: `share * q / (1 + q)`, with `q = 4 pi A / P^2` the
+//! region's area `A` over the area of the disc bounded by its cut's length `P` (the edges
+//! between the region and the rest). A finger of length `L` and radius `r` has `q = 2 L / r`;
+//! a patch cut off a flat or gently curved surface has `q` near 1; so of two parts of the same
+//! area the one that sticks out comes first, and a large part cut along a long seam (half a
+//! body) comes late. Both factors are measured on the region as a whole, not on single
+//! triangles, so noise and a finer tessellation change them little. The segments of the
+//! automatic labelling score their salience plus 1 ([`PartTree::THRESHOLD`]); a dropped
+//! candidate scores its salience alone (of all its faces), below 1. So the automatic level is
+//! exactly the nodes at or above the threshold. (Against area share alone, the protrusion
+//! weight cuts the benchmark's RI error when told the number of segments: see
+//! `docs/results.md`.)
 //!
 //! **Levels.** The roots are the coarsest labelling (one segment per component). Nodes are then
 //! added one at a time, the highest score first among those whose parent is in (ties: the
@@ -63,11 +73,14 @@ pub enum NodeKind {
     Crease,
     /// A step of a march along a segment's own axis.
     Axis,
+    /// A neck of a march's area profile that no rule cut (a candidate above the automatic
+    /// level).
+    Neck,
 }
 
 impl NodeKind {
     /// A short lowercase name for reports (`body`, `feature`, `ring`, `outer`, `handle`,
-    /// `crease`, `axis`).
+    /// `crease`, `axis`, `neck`).
     pub fn name(self) -> &'static str {
         match self {
             NodeKind::Body => "body",
@@ -77,6 +90,7 @@ impl NodeKind {
             NodeKind::Handle => "handle",
             NodeKind::Crease => "crease",
             NodeKind::Axis => "axis",
+            NodeKind::Neck => "neck",
         }
     }
 }
@@ -106,6 +120,13 @@ pub enum Origin {
         /// The laid label it was split from.
         from: u32,
     },
+    /// Neck candidate `neck` of proposal `index`'s march (never laid: a dropped candidate).
+    Neck {
+        /// Index of the proposal (the feature point).
+        index: usize,
+        /// Index of the neck along its march.
+        neck: usize,
+    },
 }
 
 /// The labels as the rules laid them, before fragments merged and boundaries were refined:
@@ -131,6 +152,8 @@ pub enum Reason {
     FlatSection,
     /// Most of it lay in smaller parts; it merged into one of them.
     Merged,
+    /// A neck of a march's area profile that no boundary rule cut.
+    Neck,
 }
 
 impl Reason {
@@ -140,6 +163,7 @@ impl Reason {
             Reason::TooLarge => "part-too-large",
             Reason::FlatSection => "flat-section",
             Reason::Merged => "merged",
+            Reason::Neck => "uncut-neck",
         }
     }
 }
@@ -243,7 +267,9 @@ impl PartTree {
     /// becomes a segment of its own only where it keeps at least `min_share` of its faces and
     /// leaves its host at least `min_share` of its own (the facade passes
     /// [`crate::LabelOptions::min_own_fraction`]), and only its largest piece connected across
-    /// the edges of `topo` (when given; the mesh's topology) counts.
+    /// the edges of `topo` (when given; the mesh's topology) counts. `edge_length` (one per
+    /// edge of `topo`) measures the cuts of the salience (module docs); without `topo` and it,
+    /// every cut has length 0 and every salience is 0 (ties go to the lower node id).
     #[allow(clippy::too_many_arguments)] // Each is one input of the construction (module docs).
     pub fn build(
         labels: &[u32],
@@ -255,6 +281,7 @@ impl PartTree {
         dropped: &[DroppedPart<'_>],
         min_share: f64,
         topo: Option<&Topology>,
+        edge_length: Option<&[f64]>,
     ) -> PartTree {
         let nf = labels.len();
         let nl = num_labels as usize;
@@ -431,10 +458,43 @@ impl PartTree {
         for n in nodes.iter_mut() {
             n.children.sort_unstable();
         }
+        // The perimeter of every segment's region: the edges between it and the rest.
+        let mut perimeter = vec![0.0f64; nl];
+        if let (Some(topo), Some(len)) = (topo, edge_length) {
+            let chain = |mut l: usize| {
+                let mut c = vec![l];
+                while let Some(p) = nodes[l].parent {
+                    l = p;
+                    c.push(l);
+                    if c.len() > nl {
+                        break;
+                    }
+                }
+                c
+            };
+            for (e, fs) in topo.edge_faces_raw().iter().enumerate() {
+                let (f, g) = (fs[0] as usize, fs[1] as usize);
+                if f >= nf || g >= nf {
+                    continue;
+                }
+                let (a, b) = (labels[f] as usize, labels[g] as usize);
+                if a == b {
+                    continue;
+                }
+                let (ca, cb) = (chain(a), chain(b));
+                let l = len.get(e).copied().unwrap_or(0.0);
+                for &x in ca.iter().filter(|x| !cb.contains(x)) {
+                    perimeter[x] += l;
+                }
+                for &x in cb.iter().filter(|x| !ca.contains(x)) {
+                    perimeter[x] += l;
+                }
+            }
+        }
         for l in 0..nl {
             nodes[l].area = share(region[l]);
             nodes[l].faces = region_faces[l];
-            nodes[l].score = Self::THRESHOLD + nodes[l].area;
+            nodes[l].score = Self::THRESHOLD + salience(nodes[l].area, region[l], perimeter[l]);
         }
         // Levels of the segments: roots, then the strongest ready node.
         let mut order: Vec<usize> = Vec::new();
@@ -459,12 +519,42 @@ impl PartTree {
                 heap.push(Ready(nodes[c].score, c));
             }
         }
-        // The dropped candidates, largest first: each takes from the node holding most of it.
-        // Their ids follow the candidates' order (`nl + i`).
+        // The dropped candidates, most salient first: each takes from the node holding most of
+        // it. Their ids follow the candidates' order (`nl + i`).
         let mut taken: Vec<Vec<FaceId>> = vec![Vec::new(); nl + dropped.len()];
         let mut holder: Vec<usize> = labels.iter().map(|&l| l as usize).collect();
         let mut held: Vec<usize> = seg_faces.clone();
         held.resize(nl + dropped.len(), 0);
+        // What candidate `d` takes given who holds each face: its host (the node holding
+        // most of its area) and, of its faces the host holds, the largest connected piece.
+        // Where the candidate's own cut and the refined boundaries of the segments it overlaps
+        // differ, it holds slivers along them: only that piece is a part.
+        let take = |d: &DroppedPart<'_>, holder: &[usize]| -> Option<(usize, Vec<FaceId>)> {
+            let mut cover: std::collections::BTreeMap<usize, f64> = Default::default();
+            for f in d.faces.iter().filter(|f| f.to_usize() < nf) {
+                *cover.entry(holder[f.to_usize()]).or_default() += face_area[f.to_usize()];
+            }
+            let h = cover
+                .iter()
+                .max_by(|a, b| a.1.total_cmp(b.1).then(b.0.cmp(a.0)))
+                .map(|(&h, _)| h)?;
+            let mut seen = std::collections::BTreeSet::new();
+            let mut mine: Vec<FaceId> = d
+                .faces
+                .iter()
+                .copied()
+                .filter(|f| f.to_usize() < nf && holder[f.to_usize()] == h)
+                .filter(|f| seen.insert(f.0))
+                .collect();
+            mine.sort_unstable();
+            if let Some(topo) = topo {
+                mine = largest_piece(topo, face_area, &mine);
+            }
+            Some((h, mine))
+        };
+        // Each candidate's salience: of all its faces, as the rule that found it cut it (it
+        // orders the candidates better than the salience of the faces each would take from
+        // the automatic labelling: docs/tuning-log.md).
         let mut cands: Vec<(f64, usize)> = dropped
             .iter()
             .enumerate()
@@ -475,7 +565,11 @@ impl PartTree {
                     .filter(|f| f.to_usize() < nf)
                     .map(|f| face_area[f.to_usize()])
                     .sum();
-                (share(a).min(1.0 - 1e-9), i)
+                let p = match (topo, edge_length) {
+                    (Some(topo), Some(len)) => perimeter_of(topo, len, d.faces, nf),
+                    _ => 0.0,
+                };
+                (salience(share(a), a, p), i)
             })
             .collect();
         cands.sort_by(|a, b| b.0.total_cmp(&a.0).then(a.1.cmp(&b.1)));
@@ -494,32 +588,10 @@ impl PartTree {
         for &(score, i) in &cands {
             let d = &dropped[i];
             let id = nl + i;
-            let mut cover: std::collections::BTreeMap<usize, f64> = Default::default();
-            for f in d.faces.iter().filter(|f| f.to_usize() < nf) {
-                *cover.entry(holder[f.to_usize()]).or_default() += face_area[f.to_usize()];
-            }
-            let host = cover
-                .iter()
-                .max_by(|a, b| a.1.total_cmp(b.1).then(b.0.cmp(a.0)))
-                .map(|(&h, _)| h);
-            nodes[id].parent = host;
+            let taken_now = take(d, &holder);
+            nodes[id].parent = taken_now.as_ref().map(|t| t.0);
             nodes[id].score = score;
-            let Some(h) = host else { continue };
-            let mut seen = std::collections::BTreeSet::new();
-            let mut mine: Vec<FaceId> = d
-                .faces
-                .iter()
-                .copied()
-                .filter(|f| f.to_usize() < nf && holder[f.to_usize()] == h)
-                .filter(|f| seen.insert(f.0))
-                .collect();
-            mine.sort_unstable();
-            // Where the candidate's own cut and the refined boundaries of the segments it
-            // overlaps differ, it holds slivers along them: only its largest connected piece
-            // is a part.
-            if let Some(topo) = topo {
-                mine = largest_piece(topo, face_area, &mine);
-            }
+            let Some((h, mine)) = taken_now else { continue };
             // A new segment, not a sliver of its host nor a crumb of itself: each side keeps at
             // least `min_share` of what it had (the label rules' own bound on a part's own
             // share, [`crate::LabelOptions::min_own_fraction`]).
@@ -680,6 +752,41 @@ impl PartTree {
     }
 }
 
+/// A node's salience (module docs): its region's area share `share`, weighted by how much
+/// the region protrudes from its cut, `q / (1 + q)` with `q = 4 pi area / perimeter^2` (the
+/// region's area over the area of the disc its cut would bound); 0 without a cut. Below 1.
+fn salience(share: f64, area: f64, perimeter: f64) -> f64 {
+    let q = if perimeter > 0.0 && area > 0.0 {
+        4.0 * std::f64::consts::PI * area / (perimeter * perimeter)
+    } else {
+        0.0
+    };
+    (share * q / (1.0 + q)).clamp(0.0, 1.0 - 1e-9)
+}
+
+/// The length of the edges between `faces` (face ids below `nf`; any order, repeats allowed)
+/// and the other faces; edges of the mesh's boundary do not count.
+fn perimeter_of(topo: &Topology, edge_length: &[f64], faces: &[FaceId], nf: usize) -> f64 {
+    let mut inside: Vec<FaceId> = faces
+        .iter()
+        .copied()
+        .filter(|f| f.to_usize() < nf)
+        .collect();
+    inside.sort_unstable();
+    inside.dedup();
+    let mut p = 0.0;
+    for &f in &inside {
+        for e in topo.face_edges(f) {
+            let [x, y] = topo.edge_faces(e);
+            let other = if x == f { y } else { x };
+            if other.to_usize() < nf && inside.binary_search(&other).is_err() {
+                p += edge_length.get(e.to_usize()).copied().unwrap_or(0.0);
+            }
+        }
+    }
+    p
+}
+
 /// The largest edge-connected piece of `faces` (sorted face ids) by area; ties: the piece with
 /// the lowest face. In face order.
 fn largest_piece(topo: &Topology, face_area: &[f64], faces: &[FaceId]) -> Vec<FaceId> {
@@ -763,7 +870,7 @@ mod tests {
         let (labels, laid) = arm();
         let area = vec![1.0; 20];
         let comp = vec![0; 20];
-        let tree = PartTree::build(&labels, 4, &area, &comp, &laid, kind, &[], 0.15, None);
+        let tree = PartTree::build(&labels, 4, &area, &comp, &laid, kind, &[], 0.15, None, None);
         let parents: Vec<Option<usize>> = tree.nodes().iter().map(|n| n.parent).collect();
         assert_eq!(parents, [None, Some(0), Some(1), Some(2)]);
         assert_eq!(tree.nodes()[1].faces, 12);
@@ -807,7 +914,9 @@ mod tests {
             d(&all_of_finger, Reason::Merged),
             d(&half_hand, Reason::FlatSection),
         ];
-        let tree = PartTree::build(&labels, 4, &area, &comp, &laid, kind, &dropped, 0.15, None);
+        let tree = PartTree::build(
+            &labels, 4, &area, &comp, &laid, kind, &dropped, 0.15, None, None,
+        );
         assert_eq!(tree.nodes().len(), 7);
         // The candidates keep their order as node ids 4, 5, 6.
         assert_eq!(tree.nodes()[4].reason, Some(Reason::TooLarge));
@@ -840,7 +949,18 @@ mod tests {
             origins: vec![Some(Origin::Body { component: 0 }), p(0), p(1)],
             parents: vec![None, Some(0), None],
         };
-        let tree = PartTree::build(&labels, 3, &[1.0; 10], &comp, &laid, kind, &[], 0.15, None);
+        let tree = PartTree::build(
+            &labels,
+            3,
+            &[1.0; 10],
+            &comp,
+            &laid,
+            kind,
+            &[],
+            0.15,
+            None,
+            None,
+        );
         assert_eq!(tree.min_parts(), 2);
         assert_eq!(tree.nodes()[2].parent, None);
         assert_eq!(tree.labels(Cut::Parts(1)), [0, 0, 0, 0, 0, 0, 1, 1, 1, 1]);
@@ -864,9 +984,110 @@ mod tests {
             &[],
             0.15,
             None,
+            None,
         );
         assert_eq!(tree.nodes()[3].parent, Some(2));
         assert_eq!(tree.labels(Cut::Auto), labels);
         assert_eq!(tree.nodes()[1].faces, 11);
+    }
+
+    /// A strip of `n` unit squares along x (two triangles each, faces `2i` and `2i + 1`).
+    fn strip(n: usize) -> mesh_core::TriMesh {
+        let mut pos = Vec::new();
+        for i in 0..=n {
+            pos.push(mesh_core::DVec3::new(i as f64, 0.0, 0.0));
+            pos.push(mesh_core::DVec3::new(i as f64, 1.0, 0.0));
+        }
+        let mut faces = Vec::new();
+        for i in 0..n as u32 {
+            let (a, b, c, d) = (2 * i, 2 * i + 2, 2 * i + 3, 2 * i + 1);
+            faces.push([a, b, c]);
+            faces.push([a, c, d]);
+        }
+        mesh_core::TriMesh::new(pos, faces).expect("a valid strip")
+    }
+
+    #[test]
+    fn a_part_that_sticks_out_comes_before_one_of_the_same_area_cut_on_two_sides() {
+        // Eight squares: the end part (squares 0-1, one cut of length 1) and a middle part
+        // (squares 4-5, two cuts) have the same area; the end part protrudes (q = 8 pi
+        // against 2 pi), so it is the first part added to the body.
+        let mesh = strip(8);
+        let topo = Topology::new(&mesh).expect("manifold");
+        let labels: Vec<u32> = (0..16)
+            .map(|f| match f / 2 {
+                0 | 1 => 2,
+                4 | 5 => 1,
+                _ => 0,
+            })
+            .collect();
+        let p = |index| Some(Origin::Proposal { index, outer: None });
+        let laid = Laid {
+            labels: labels.clone(),
+            origins: vec![Some(Origin::Body { component: 0 }), p(0), p(1)],
+            parents: vec![None, Some(0), Some(0)],
+        };
+        let len: Vec<f64> = topo
+            .edges()
+            .iter()
+            .map(|&[a, b]| {
+                mesh.position(mesh_core::VertexId(a))
+                    .distance(mesh.position(mesh_core::VertexId(b)))
+            })
+            .collect();
+        let tree = PartTree::build(
+            &labels,
+            3,
+            &mesh.face_areas(),
+            topo.face_components(),
+            &laid,
+            kind,
+            &[],
+            0.15,
+            Some(&topo),
+            Some(&len),
+        );
+        let (end, middle) = (&tree.nodes()[2], &tree.nodes()[1]);
+        assert!(
+            end.score > middle.score,
+            "{} <= {}",
+            end.score,
+            middle.score
+        );
+        assert_eq!(end.level, Some(2));
+        assert_eq!(middle.level, Some(3));
+        let two = tree.labels(Cut::Parts(2));
+        assert_eq!(count(&two), 2);
+        assert!((0..4).all(|f| two[f] != two[8]) && (4..16).all(|f| two[f] == two[8]));
+        // Without the geometry every salience is 0 and the lower id comes first.
+        let flat = PartTree::build(
+            &labels,
+            3,
+            &mesh.face_areas(),
+            topo.face_components(),
+            &laid,
+            kind,
+            &[],
+            0.15,
+            None,
+            None,
+        );
+        assert_eq!(flat.nodes()[1].level, Some(2));
+    }
+
+    #[test]
+    fn salience_weights_the_area_share_by_protrusion() {
+        // q = 4 pi A / P^2: a long finger (A = 2 pi r L, P = 2 pi r, q = 2 L / r) against a
+        // disc cut off a plane (q = 1).
+        let finger = salience(
+            0.1,
+            2.0 * std::f64::consts::PI * 10.0,
+            2.0 * std::f64::consts::PI,
+        );
+        assert!((finger - 0.1 * 20.0 / 21.0).abs() < 1e-12);
+        let disc = salience(0.1, std::f64::consts::PI, 2.0 * std::f64::consts::PI);
+        assert!((disc - 0.05).abs() < 1e-12);
+        assert_eq!(salience(0.3, 1.0, 0.0), 0.0);
+        assert!(salience(1.0, 1e9, 1e-9) < 1.0);
     }
 }

@@ -89,7 +89,9 @@ pub use boundary::{
 };
 pub use cut::{Cut, Part, cut_part, flood};
 pub use march::{CircleNormals, March, MarchOptions, Marcher, Sample, Skip, locate, marching_step};
-pub use outer::{OuterCut, OuterOptions, outer_parts};
+pub use outer::{
+    NeckCandidates, NeckCut, OuterCut, OuterOptions, neck_cuts, outer_parts, profile_necks,
+};
 pub use path::{
     NormalMode, TargetChoice, TargetOptions, choose_target, far_targets, farthest_vertex,
     marching_normals, normals_with, polyline_length, resample, straightness,
