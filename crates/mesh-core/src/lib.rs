@@ -6,7 +6,9 @@
 //! ([`seg`]), and validation ([`validate()`]: degenerate and duplicate faces, non-manifold
 //! edges, orientation, boundaries, components), label post-processing ([`labels`]:
 //! duplicate faces take their twin's label, crumbs join a neighbour), and the split of a mesh
-//! into manifold sheets without duplicate faces ([`sheets`]).
+//! into manifold sheets without duplicate faces ([`sheets`]), and the geometry of points and
+//! triangles that the stages share ([`geometry`]: point-to-triangle distance, interpolation on
+//! a triangle, signed volume).
 //!
 //! **Files from the wild.** The readers accept what trimesh and MeshLab accept and say what
 //! they skipped ([`io::ReadReport::warnings`]; [`io::ReadOptions::strict`] refuses instead),
@@ -64,6 +66,7 @@
 
 mod bucket;
 pub mod error;
+pub mod geometry;
 pub mod ids;
 pub mod io;
 pub mod labels;

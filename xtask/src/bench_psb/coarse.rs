@@ -42,7 +42,7 @@ pub fn nearest_faces(fine: &TriMesh, coarse: &TriMesh) -> Vec<usize> {
                 if (p - c).length() - r > upper {
                     continue;
                 }
-                let d = meshseg::plane_march::march::point_triangle_distance(
+                let d = mesh_core::geometry::point_triangle_distance(
                     p,
                     coarse.triangle(FaceId::new(j)),
                 );
