@@ -1,7 +1,7 @@
 //! Geometry on single triangles and whole meshes: the distance from a point to a triangle
 //! ([`point_triangle_distance`]), a per-vertex field interpolated at a point of a triangle
 //! ([`interpolate_on_triangle`]) and the signed volume a closed mesh encloses
-//! ([`signed_volume`], whose sign tells whether the faces are oriented outwards).
+//! ([`six_signed_volume`], whose sign tells whether the faces are oriented outwards).
 
 use glam::DVec3;
 
