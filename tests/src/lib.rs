@@ -1,6 +1,7 @@
 //! Plumbing shared by the workspace's end-to-end tests (`tests/tests/*.rs`): where the
 //! workspace and its fixtures are, running the `meshseg` binary, checking how a run ended, and
-//! the workspace's manifests as `cargo metadata` reads them.
+//! the workspace's manifests as `cargo metadata` reads them. How a run ended is checked by
+//! [`test_meshes::cli`], which the command line's own tests share.
 //!
 //! The binary belongs to another package (`meshseg-cli`), so Cargo does not hand its path to
 //! these tests as it does to the CLI's own (`CARGO_BIN_EXE_meshseg`). [`meshseg_bin`] builds it
@@ -13,9 +14,7 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 use std::sync::OnceLock;
 
-/// One command-line argument: a string, a path, anything a [`Command`] takes (`&"-o"`,
-/// `&path`).
-pub type Arg<'a> = &'a dyn AsRef<OsStr>;
+pub use test_meshes::cli::{Arg, assert_fails_with, assert_ok, stderr};
 
 /// The workspace's root folder.
 pub fn workspace_root() -> PathBuf {
@@ -79,11 +78,7 @@ pub fn meshseg_bin() -> &'static Path {
 
 /// Runs `meshseg <subcommand> <args>…` and returns how it ended.
 pub fn run(subcommand: &str, args: &[Arg]) -> Output {
-    Command::new(meshseg_bin())
-        .arg(subcommand)
-        .args(args)
-        .output()
-        .expect("the meshseg binary runs")
+    test_meshes::cli::run(meshseg_bin(), subcommand, args)
 }
 
 /// [`run`], asserting that it succeeded (showing its stderr if not).
@@ -91,31 +86,6 @@ pub fn run_ok(subcommand: &str, args: &[Arg]) -> Output {
     let out = run(subcommand, args);
     assert_ok(&out);
     out
-}
-
-/// Asserts that a run succeeded, showing its stderr if not.
-pub fn assert_ok(out: &Output) {
-    assert!(out.status.success(), "{}", stderr(out));
-}
-
-/// Asserts that a run failed (exited non-zero) and that its stderr names every one of
-/// `needles`.
-pub fn assert_fails_with(out: &Output, needles: &[&str]) {
-    assert!(
-        !out.status.success(),
-        "expected a failure; stdout: {:?}, stderr: {:?}",
-        String::from_utf8_lossy(&out.stdout),
-        stderr(out)
-    );
-    let err = stderr(out);
-    for n in needles {
-        assert!(err.contains(n), "{n:?} not in {err:?}");
-    }
-}
-
-/// A run's stderr as text.
-pub fn stderr(out: &Output) -> String {
-    String::from_utf8_lossy(&out.stderr).into_owned()
 }
 
 /// The workspace's manifests as `cargo metadata --no-deps` reads them (the JSON of format

@@ -25,8 +25,7 @@ fn ri_error(a: &[u32], b: &[u32]) -> f64 {
 /// Every segment (faces of one label within one object) has at least 1 % of its object's
 /// faces, or is the whole object.
 fn assert_no_crumbs(mesh: &TriMesh, labels: &[u32], what: &str) {
-    let topo = Topology::with_options(mesh, TopologyOptions::DEFAULT.with_allow_non_manifold(true))
-        .unwrap();
+    let topo = Topology::with_options(mesh, TopologyOptions::LENIENT).unwrap();
     let comp = topo.face_components();
     let mut objects = vec![0usize; topo.num_components()];
     let mut segs = std::collections::BTreeMap::<(u32, u32), usize>::new();
@@ -132,11 +131,7 @@ fn two_copies_sharing_an_edge_are_one_object_with_each_copy_s_parts() {
     let n = (DVec3::X - d * d.x).normalize();
     let copy = mapped(&mesh, |q| q - 2.0 * (q - pa).dot(n) * n, true);
     let both = join(&mesh, &copy, |v| (v == a || v == b).then_some(v));
-    let topo = Topology::with_options(
-        &both,
-        TopologyOptions::DEFAULT.with_allow_non_manifold(true),
-    )
-    .unwrap();
+    let topo = Topology::with_options(&both, TopologyOptions::LENIENT).unwrap();
     assert_eq!(topo.non_manifold_edges().len(), 1);
     assert_eq!(topo.num_components(), 1);
     let nf = mesh.num_faces();
@@ -161,11 +156,7 @@ fn a_fin_on_a_non_manifold_edge_joins_its_object() {
     let apex = (pa + pb) / 2.0 + DVec3::X * pa.distance(pb);
     let fin = TriMesh::new(vec![pa, pb, apex], vec![[0, 1, 2]]).unwrap();
     let both = join(&mesh, &fin, |v| [Some(a), Some(b), None][v as usize]);
-    let topo = Topology::with_options(
-        &both,
-        TopologyOptions::DEFAULT.with_allow_non_manifold(true),
-    )
-    .unwrap();
+    let topo = Topology::with_options(&both, TopologyOptions::LENIENT).unwrap();
     assert_eq!(topo.non_manifold_edges().len(), 1);
     assert_eq!(topo.num_components(), 1);
     let nf = mesh.num_faces();
@@ -204,11 +195,7 @@ fn a_fan_of_three_sheets_on_one_edge() {
     };
     let two = join(&mesh, &turn(120.0), |v| (v == a || v == b).then_some(v));
     let three = join(&two, &turn(240.0), |v| (v == a || v == b).then_some(v));
-    let topo = Topology::with_options(
-        &three,
-        TopologyOptions::DEFAULT.with_allow_non_manifold(true),
-    )
-    .unwrap();
+    let topo = Topology::with_options(&three, TopologyOptions::LENIENT).unwrap();
     assert_eq!(topo.non_manifold_edges().len(), 1);
     assert_eq!(topo.num_components(), 1);
     let nf = mesh.num_faces();
@@ -292,8 +279,7 @@ fn info_lists_read_warnings_and_strict_refuses() {
 /// No segment of 1 to 3 faces inside a connected piece of the file (pieces joined across
 /// non-manifold edges), unless the piece itself is that small; returns the piece count.
 fn assert_no_tiny_segments(mesh: &TriMesh, labels: &[u32], what: &str) -> usize {
-    let topo = Topology::with_options(mesh, TopologyOptions::DEFAULT.with_allow_non_manifold(true))
-        .unwrap();
+    let topo = Topology::with_options(mesh, TopologyOptions::LENIENT).unwrap();
     let comp = topo.face_components();
     let mut pieces = vec![0usize; topo.num_components()];
     let mut segs = std::collections::BTreeMap::<(u32, u32), usize>::new();
@@ -356,11 +342,7 @@ fn issue_26_files_segment_without_tiny_segments() {
         );
         if strict_splits {
             let (strict, _) = read_mesh_with(wild_file(name), &ReadOptions::STRICT).unwrap();
-            let t = Topology::with_options(
-                &strict,
-                TopologyOptions::DEFAULT.with_allow_non_manifold(true),
-            )
-            .unwrap();
+            let t = Topology::with_options(&strict, TopologyOptions::LENIENT).unwrap();
             assert!(t.num_components() > 1, "{name}: strict read");
         }
     }

@@ -190,11 +190,7 @@ fn run_model(args: &Args, options: &FeatureOptions, id: u32) -> Result<ModelResu
 }
 
 pub fn run(args: Args) -> Result<()> {
-    let mut options = match args.preset.as_str() {
-        "default" => FeatureOptions::DEFAULT,
-        "paper" => FeatureOptions::PAPER,
-        p => bail!("unknown preset {p:?} (expected default or paper)"),
-    };
+    let mut options = args.preset.parse::<meshseg::Preset>()?.params().features;
     if let Some(l) = args.landmarks {
         options = options.with_landmarks(l);
     }

@@ -46,7 +46,7 @@ use std::path::{Path, PathBuf};
 use anyhow::{Context, Result, bail};
 use benchmark_eval::{EvalMesh, PsbDataset, PsbModel, Segmentation, category, evaluate_model};
 use mesh_core::{DVec3, TriMesh};
-use meshseg::{Extension, Params};
+use meshseg::Params;
 use rayon::prelude::*;
 use serde_json::{Value, json};
 
@@ -71,17 +71,9 @@ pub struct Args {
     /// The benchmark folder (default: ../shared/psb beside the workspace, when it exists).
     #[arg(long, value_name = "DIR")]
     pub data: Option<PathBuf>,
-    /// The parameter preset.
-    #[arg(long, value_parser = method::preset_parser(), default_value = "default")]
-    pub preset: method::Preset,
-    /// Switch off these extensions of the default preset, comma-separated.
-    #[arg(
-        long,
-        value_name = "NAME,...",
-        value_delimiter = ',',
-        value_parser = method::extension_parser()
-    )]
-    pub without: Vec<Extension>,
+    /// `--preset` and `--without`, as `meshseg segment`'s.
+    #[command(flatten)]
+    pub method: meshseg_cli::method::Method,
     /// Only these model ids, e.g. `1,2,21-30`.
     #[arg(long, visible_alias = "only", value_name = "IDS")]
     pub models: Option<String>,
@@ -771,8 +763,11 @@ pub fn run(args: Args) -> Result<()> {
     };
     let data = PsbDataset::open(&data_dir)?;
     let models = selection(&data, &data_dir, &args)?;
-    let params = args.preset.params_without(&args.without)?;
-    let method = format!("marching-plane-{}", args.preset.label(&args.without));
+    let params = args.method.preset.params_without(&args.method.without)?;
+    let method = format!(
+        "marching-plane-{}",
+        args.method.preset.label(&args.method.without)
+    );
     let root = bench_psb::workspace_root();
     let out = args
         .out
@@ -814,11 +809,11 @@ pub fn run(args: Args) -> Result<()> {
             .clone()
             .unwrap_or_else(|| root.join("docs/results.md"));
         let mut command = String::from("cargo xtask robust");
-        if args.preset != method::Preset::Default {
-            let _ = write!(command, " --preset {}", args.preset.name());
+        if args.method.preset != method::Preset::Default {
+            let _ = write!(command, " --preset {}", args.method.preset.name());
         }
-        if !args.without.is_empty() {
-            let names: Vec<&str> = args.without.iter().map(|e| e.name()).collect();
+        if !args.method.without.is_empty() {
+            let names: Vec<&str> = args.method.without.iter().map(|e| e.name()).collect();
             let _ = write!(command, " --without {}", names.join(","));
         }
         if let Some(m) = &args.models {

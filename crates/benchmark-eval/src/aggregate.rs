@@ -2,6 +2,7 @@
 
 use crate::error::EvalError;
 use crate::evaluate::{EvalMesh, Scores, Segmentation};
+use mesh_core::{Topology, TriMesh};
 
 /// The benchmark's 19 categories, each 20 consecutive model ids starting at `first`
 /// (`first..first + 20`). Ids 261–280 (Spring) are not part of the benchmark.
@@ -121,6 +122,33 @@ pub fn evaluate_model(
         segments: vec![seg.num_segments()],
         mean,
     })
+}
+
+/// Scores `labels` of `mesh` against `references` (label lists of the same mesh), as
+/// `meshseg eval` and Python's `meshseg.evaluate` do: the labels normalised as the
+/// benchmark does ([`EvalMesh::prepare_normalized`]), or with `raw` as given; the references
+/// as given. [`ModelScores::segments`] holds the evaluated segmentation's segment count.
+///
+/// # Errors
+/// As [`EvalMesh::new`], [`EvalMesh::prepare`] and [`evaluate_model`].
+pub fn evaluate_labels<R: AsRef<[u32]>>(
+    mesh: &TriMesh,
+    topo: &Topology,
+    labels: &[u32],
+    references: &[R],
+    raw: bool,
+) -> Result<ModelScores, EvalError> {
+    let em = EvalMesh::new(mesh, topo)?;
+    let seg = if raw {
+        em.prepare(labels)
+    } else {
+        em.prepare_normalized(labels)
+    }?;
+    let refs = references
+        .iter()
+        .map(|r| em.prepare(r.as_ref()))
+        .collect::<Result<Vec<_>, _>>()?;
+    evaluate_model(&em, &seg, &refs)
 }
 
 /// The Human baseline of one model: every human segmentation, normalised as an evaluated

@@ -78,7 +78,7 @@ mod psb;
 
 pub use aggregate::{
     Aggregate, CATEGORIES, CategoryScores, MODELS_PER_CATEGORY, ModelScores, aggregate, category,
-    evaluate_model, human_baseline,
+    evaluate_labels, evaluate_model, human_baseline,
 };
 pub use contingency::{
     Cell, Consistency, Contingency, Hamming, consistency_errors, hamming_distance, rand_index,

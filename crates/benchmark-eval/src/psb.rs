@@ -148,11 +148,8 @@ impl PsbDataset {
     pub fn load_model(&self, id: u32) -> Result<PsbModel, EvalError> {
         let path = self.mesh_path(id);
         let mesh = read_mesh(&path)?;
-        let topology = Topology::with_options(
-            &mesh,
-            TopologyOptions::DEFAULT.with_allow_non_manifold(true),
-        )
-        .map_err(|e| e.in_file(&path))?;
+        let topology = Topology::with_options(&mesh, TopologyOptions::LENIENT)
+            .map_err(|e| e.in_file(&path))?;
         let references = self
             .reference_paths(id)?
             .into_iter()

@@ -85,7 +85,7 @@ pub use io::{
     Format, ReadOptions, ReadReport, Weld, WeldReport, read_mesh, read_mesh_as, read_mesh_with,
     write_atomic, write_mesh, write_mesh_with_labels,
 };
-pub use mesh::{Aabb, TriMesh};
+pub use mesh::{Aabb, Submesh, TriMesh, VertexOrder};
 pub use seg::{read_seg, write_seg};
 pub use topology::{Topology, TopologyOptions};
 pub use validate::{Issue, Severity, ValidationOptions, ValidationReport, validate, validate_with};

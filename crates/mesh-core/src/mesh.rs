@@ -28,6 +28,25 @@ impl Aabb {
     }
 }
 
+/// The order of a [`Submesh`]'s vertices.
+#[derive(Copy, Clone, Debug, PartialEq, Eq)]
+pub enum VertexOrder {
+    /// In the order the triangles first use them.
+    FirstUse,
+    /// In the order of their ids in the whole mesh.
+    Ascending,
+}
+
+/// A mesh made of some triangles over the vertices of another ([`TriMesh::submesh`]), with
+/// only the vertices they use.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Submesh {
+    /// The triangles over the renumbered vertices.
+    pub mesh: TriMesh,
+    /// For each vertex of [`Self::mesh`], the vertex of the whole mesh it is.
+    pub to_full: Vec<VertexId>,
+}
+
 /// An indexed triangle mesh: `f64` positions and `u32` corner indices, in file order.
 ///
 /// The indexed face set is the source of truth; adjacency is derived from it once by
@@ -151,6 +170,82 @@ impl TriMesh {
     pub fn positions_mut(&mut self) -> &mut [DVec3] {
         self.area = OnceLock::new();
         &mut self.positions
+    }
+
+    /// The mesh of `triangles` (corners given by this mesh's vertex ids: its own faces, a
+    /// selection of them, or new triangles over its vertices, as a simplifier makes), with only
+    /// the vertices they use, renumbered in `order`, and the map back to this mesh's vertices.
+    ///
+    /// ```
+    /// use mesh_core::{TriMesh, VertexId, VertexOrder};
+    ///
+    /// let mesh = TriMesh::from_arrays(
+    ///     &[[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
+    ///     &[[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]],
+    /// )?;
+    /// let last = mesh.submesh([mesh.faces()[3]], VertexOrder::FirstUse)?;
+    /// assert_eq!(last.mesh.faces(), &[[0, 1, 2]]);
+    /// assert_eq!(last.to_full, [VertexId(1), VertexId(2), VertexId(3)]);
+    /// let last = mesh.submesh([[3, 1, 2]], VertexOrder::Ascending)?;
+    /// assert_eq!(last.mesh.faces(), &[[2, 0, 1]]);
+    /// # Ok::<(), mesh_core::MeshError>(())
+    /// ```
+    ///
+    /// # Errors
+    /// [`MeshError::IndexOutOfRange`] for the first triangle (numbered in the order given)
+    /// with a corner that names no vertex of this mesh.
+    pub fn submesh(
+        &self,
+        triangles: impl IntoIterator<Item = [u32; 3]>,
+        order: VertexOrder,
+    ) -> Result<Submesh, MeshError> {
+        let n = self.positions.len();
+        let triangles = triangles.into_iter();
+        let mut faces = Vec::with_capacity(triangles.size_hint().0);
+        for (f, tri) in triangles.enumerate() {
+            if let Some(&i) = tri.iter().find(|&&i| i as usize >= n) {
+                return Err(MeshError::IndexOutOfRange {
+                    face: FaceId::new(f),
+                    index: i as u64,
+                    num_vertices: n,
+                });
+            }
+            faces.push(tri);
+        }
+        let mut map = vec![u32::MAX; n];
+        let mut to_full = Vec::new();
+        match order {
+            VertexOrder::FirstUse => {
+                for tri in &faces {
+                    for &v in tri {
+                        if map[v as usize] == u32::MAX {
+                            map[v as usize] = to_full.len() as u32;
+                            to_full.push(VertexId(v));
+                        }
+                    }
+                }
+            }
+            VertexOrder::Ascending => {
+                for &v in faces.as_flattened() {
+                    map[v as usize] = 0;
+                }
+                for (v, m) in map.iter_mut().enumerate() {
+                    if *m == 0 {
+                        *m = to_full.len() as u32;
+                        to_full.push(VertexId::new(v));
+                    }
+                }
+            }
+        }
+        for tri in &mut faces {
+            *tri = tri.map(|v| map[v as usize]);
+        }
+        let positions = to_full
+            .iter()
+            .map(|&v| self.positions[v.to_usize()])
+            .collect();
+        let mesh = TriMesh::new(positions, faces)?;
+        Ok(Submesh { mesh, to_full })
     }
 
     /// Splits the mesh into its position and face arrays.

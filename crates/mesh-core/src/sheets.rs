@@ -324,13 +324,8 @@ mod tests {
 
     #[test]
     fn the_topology_shortcut_splits_as_split_does() {
-        let topo = |m: &TriMesh| {
-            Topology::with_options(
-                m,
-                crate::TopologyOptions::DEFAULT.with_allow_non_manifold(true),
-            )
-            .unwrap()
-        };
+        let topo =
+            |m: &TriMesh| Topology::with_options(m, crate::TopologyOptions::LENIENT).unwrap();
         let p = [
             [0.0, 0.0, 0.0],
             [1.0, 0.0, 0.0],

@@ -24,6 +24,9 @@ impl TopologyOptions {
     pub const DEFAULT: Self = Self {
         allow_non_manifold: false,
     };
+    /// For meshes from the wild: the default options, accepting non-manifold edges
+    /// ([`Self::allow_non_manifold`]).
+    pub const LENIENT: Self = Self::DEFAULT.with_allow_non_manifold(true);
 
     /// Sets [`Self::allow_non_manifold`].
     pub const fn with_allow_non_manifold(mut self, allow: bool) -> Self {
@@ -613,8 +616,7 @@ mod tests {
         .unwrap();
         let err = Topology::new(&m).unwrap_err();
         assert!(matches!(err, MeshError::NonManifoldEdge { count: 3, .. }));
-        let t = Topology::with_options(&m, TopologyOptions::DEFAULT.with_allow_non_manifold(true))
-            .unwrap();
+        let t = Topology::with_options(&m, TopologyOptions::LENIENT).unwrap();
         assert_eq!(t.non_manifold_edges().len(), 1);
     }
 

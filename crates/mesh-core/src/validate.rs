@@ -43,6 +43,9 @@ impl ValidationOptions {
         degenerate_epsilon: 1e-10,
         allow_non_manifold: false,
     };
+    /// For meshes from the wild: the default options, accepting non-manifold edges
+    /// ([`Self::allow_non_manifold`]).
+    pub const LENIENT: Self = Self::DEFAULT.with_allow_non_manifold(true);
 
     /// Sets [`Self::allow_non_manifold`].
     pub const fn with_allow_non_manifold(mut self, allow: bool) -> Self {
@@ -271,7 +274,7 @@ pub fn validate(mesh: &TriMesh) -> ValidationReport {
 
 /// Validates a mesh.
 pub fn validate_with(mesh: &TriMesh, options: &ValidationOptions) -> ValidationReport {
-    let topo = Topology::with_options(mesh, TopologyOptions::DEFAULT.with_allow_non_manifold(true))
+    let topo = Topology::with_options(mesh, TopologyOptions::LENIENT)
         .expect("non-manifold edges are allowed, so building the topology cannot fail");
     let mut issues = Vec::new();
 
@@ -458,10 +461,7 @@ mod tests {
             matches!(e, MeshError::NonManifoldEdge { count: 4, .. }),
             "{e}"
         );
-        let ok = validate_with(
-            &m,
-            &ValidationOptions::DEFAULT.with_allow_non_manifold(true),
-        );
+        let ok = validate_with(&m, &ValidationOptions::LENIENT);
         ok.check().unwrap();
     }
 

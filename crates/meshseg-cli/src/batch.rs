@@ -1,20 +1,20 @@
 //! `meshseg batch`: segment many meshes into one output folder, in parallel.
 //!
+//! The loop (folders, output names, `--skip-existing`, per-file errors, progress) is
+//! [`meshseg::batch`]'s; this file adds the options and the files beside the labels.
 //! Each mesh is segmented exactly as `meshseg segment` does (same labels, bit for bit, at any
 //! thread count). A mesh that cannot be read or segmented is reported and skipped; the others
 //! go on, and the exit status is non-zero when any failed. A failed mesh leaves no output
 //! file, since every file is written atomically and only after its mesh was segmented.
 
-use std::collections::BTreeMap;
-use std::path::{Path, PathBuf};
-use std::sync::atomic::{AtomicUsize, Ordering};
+use std::path::PathBuf;
 use std::time::Instant;
 
-use anyhow::{Context, Result, bail};
-use meshseg::mesh::io::{Format, write_mesh_with_labels};
+use anyhow::{Result, bail};
+use meshseg::Params;
+use meshseg::batch::{self, BatchOptions, Done, Job, Segmented};
+use meshseg::mesh::io::write_mesh_with_labels;
 use meshseg::mesh::write_seg;
-use meshseg::{Params, segment};
-use rayon::prelude::*;
 
 use crate::segment::{Method, explain_of, write_explain, write_preview};
 
@@ -68,130 +68,47 @@ pub struct Args {
     strict: bool,
 }
 
-/// What became of one mesh.
-struct Outcome {
-    mesh: PathBuf,
-    seg: PathBuf,
-    result: Result<Done, String>,
-}
-
-/// A mesh segmented, or skipped because its labels were already there.
-enum Done {
-    Skipped,
-    Segmented {
-        faces: usize,
-        labels: u32,
-        seconds: f64,
-    },
-}
-
-/// The mesh files of `inputs`: files as given, folders expanded to their mesh files in name
-/// order.
-fn mesh_files(inputs: &[PathBuf]) -> Result<Vec<PathBuf>> {
-    let mut files = Vec::new();
-    for input in inputs {
-        if input.is_dir() {
-            let mut found: Vec<PathBuf> = std::fs::read_dir(input)
-                .with_context(|| format!("reading folder {}", input.display()))?
-                .filter_map(|e| e.ok().map(|e| e.path()))
-                .filter(|p| {
-                    p.is_file()
-                        && p.extension()
-                            .and_then(|e| e.to_str())
-                            .and_then(Format::from_extension)
-                            .is_some()
-                })
-                .collect();
-            found.sort();
-            if found.is_empty() {
-                bail!("folder {} holds no mesh file", input.display());
-            }
-            files.extend(found);
-        } else {
-            files.push(input.clone());
-        }
-    }
-    Ok(files)
-}
-
 pub fn run(args: Args) -> Result<()> {
     let t0 = Instant::now();
     // A bad `--without` is refused before any mesh is read.
     let params = args.method.params()?;
-    let files = mesh_files(&args.inputs)?;
-    // One output name per mesh: two meshes with one stem would overwrite each other.
-    let mut stems: BTreeMap<String, &Path> = BTreeMap::new();
-    let mut jobs: Vec<(&Path, PathBuf)> = Vec::with_capacity(files.len());
-    for f in &files {
-        let stem = f
-            .file_stem()
-            .map(|s| s.to_string_lossy().into_owned())
-            .with_context(|| format!("{} has no file name", f.display()))?;
-        jobs.push((f, args.out_dir.join(format!("{stem}.seg"))));
-        if let Some(other) = stems.insert(stem.clone(), f) {
-            bail!(
-                "{} and {} would both write {stem}.seg into {}",
-                other.display(),
-                f.display(),
-                args.out_dir.display()
-            );
-        }
-    }
-    // A mesh file among the outputs (`--ply` or `--glb` into the meshes' own folder) would be
-    // overwritten: refused before anything is written.
-    let out_dir = std::fs::canonicalize(&args.out_dir).ok();
-    for (stem, mesh) in &stems {
-        let (Some(dir), Ok(mesh_abs)) = (&out_dir, std::fs::canonicalize(mesh)) else {
-            continue;
-        };
-        for (on, ext) in [(args.ply, "ply"), (args.glb, "glb")] {
-            if on && dir.join(format!("{stem}.{ext}")) == mesh_abs {
-                bail!(
-                    "--{ext} would overwrite the input mesh {}: choose another --out-dir",
-                    mesh.display()
-                );
-            }
-        }
-    }
-    std::fs::create_dir_all(&args.out_dir)
-        .with_context(|| format!("creating {}", args.out_dir.display()))?;
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(args.jobs.unwrap_or(0))
-        .build()
-        .context("starting the worker threads")?;
+    let files = batch::mesh_files(&args.inputs)?;
+    // One output name per mesh; no output may overwrite an input mesh. Refused before
+    // anything is written.
+    let jobs = batch::jobs(&files, &args.out_dir)?;
+    let extras: Vec<&str> = [(args.ply, "ply"), (args.glb, "glb")]
+        .into_iter()
+        .filter_map(|(on, ext)| on.then_some(ext))
+        .collect();
+    batch::check_outputs(&jobs, &extras)?;
+    batch::create_out_dir(&args.out_dir)?;
     let total = files.len();
-    let finished = AtomicUsize::new(0);
-    let outcomes: Vec<Outcome> = pool.install(|| {
-        jobs.into_par_iter()
-            .map(|(mesh, seg)| {
-                let result = one(&args, &params, mesh, &seg).map_err(|e| format!("{e:#}"));
-                let n = finished.fetch_add(1, Ordering::Relaxed) + 1;
-                let at = t0.elapsed().as_secs_f64();
-                match &result {
-                    Ok(Done::Skipped) => eprintln!(
-                        "[{n:>5}/{total}] [{at:8.2}s] {} skipped: {} exists",
-                        mesh.display(),
-                        seg.display()
-                    ),
-                    Ok(Done::Segmented {
-                        faces,
-                        labels,
-                        seconds,
-                    }) => eprintln!(
-                        "[{n:>5}/{total}] [{at:8.2}s] {}: {labels} labels, {faces} faces, \
-                         {seconds:.2} s",
-                        mesh.display(),
-                    ),
-                    Err(e) => eprintln!("[{n:>5}/{total}] [{at:8.2}s] error: {e}"),
-                }
-                Outcome {
-                    mesh: mesh.to_path_buf(),
-                    seg,
-                    result,
-                }
-            })
-            .collect()
-    });
+    let options = BatchOptions::DEFAULT
+        .with_skip_existing(args.skip_existing)
+        .with_threads(args.jobs);
+    let outcomes = batch::run(
+        jobs,
+        &options,
+        |job| one(&args, &params, job).map_err(|e| format!("{e:#}")),
+        |p| {
+            let (n, at, mesh) = (p.finished, p.elapsed, p.outcome.mesh.display());
+            match &p.outcome.result {
+                Ok(Done::Skipped) => eprintln!(
+                    "[{n:>5}/{total}] [{at:8.2}s] {mesh} skipped: {} exists",
+                    p.outcome.seg.display()
+                ),
+                Ok(Done::Segmented {
+                    faces,
+                    labels,
+                    seconds,
+                }) => eprintln!(
+                    "[{n:>5}/{total}] [{at:8.2}s] {mesh}: {labels} labels, {faces} faces, \
+                     {seconds:.2} s",
+                ),
+                Err(e) => eprintln!("[{n:>5}/{total}] [{at:8.2}s] error: {e}"),
+            }
+        },
+    )?;
     let failed = outcomes.iter().filter(|o| o.result.is_err()).count();
     let skipped = outcomes
         .iter()
@@ -250,20 +167,14 @@ pub fn run(args: Args) -> Result<()> {
 }
 
 /// Segments one mesh and writes its files.
-fn one(args: &Args, params: &Params, mesh_path: &Path, seg_path: &Path) -> Result<Done> {
-    if args.skip_existing && seg_path.is_file() {
-        return Ok(Done::Skipped);
-    }
-    let t = Instant::now();
-    let mesh = meshseg::mesh::read_mesh_with(
-        mesh_path,
-        &meshseg::mesh::ReadOptions::DEFAULT.with_strict(args.strict),
-    )?
-    .0;
-    let seg =
-        segment(&mesh, params).with_context(|| format!("segmenting {}", mesh_path.display()))?;
-    let seconds = t.elapsed().as_secs_f64();
-    let out = |ext: &str| seg_path.with_extension(ext);
+fn one(args: &Args, params: &Params, job: &Job) -> Result<Done> {
+    let Segmented {
+        mesh,
+        segmentation: seg,
+        seconds,
+    } = batch::read_and_segment(job, params, args.strict)?;
+    let (mesh_path, seg_path) = (&job.mesh, &job.seg);
+    let out = |ext: &str| job.output(ext);
     let name = mesh_path.display().to_string();
     let (labels, num_labels) = crate::segment::labels_of(&seg, args.parts, mesh_path);
     if args.tree {

@@ -36,11 +36,8 @@ pub struct Args {
 /// order, `inf` where unreachable.
 pub fn run(args: Args) -> Result<()> {
     let mesh = read_mesh(&args.mesh)?;
-    let topo = Topology::with_options(
-        &mesh,
-        TopologyOptions::DEFAULT.with_allow_non_manifold(true),
-    )
-    .with_context(|| format!("{}", args.mesh.display()))?;
+    let topo = Topology::with_options(&mesh, TopologyOptions::LENIENT)
+        .with_context(|| format!("{}", args.mesh.display()))?;
     let sources: Vec<VertexId> = args.sources.iter().map(|&v| VertexId(v)).collect();
     for &v in &sources {
         if v.to_usize() >= mesh.num_vertices() {

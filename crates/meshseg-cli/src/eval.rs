@@ -4,7 +4,7 @@
 use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result, bail};
-use benchmark_eval::{EvalMesh, Metric, Scores, evaluate_model, seg_files};
+use benchmark_eval::{Metric, Scores, evaluate_labels, seg_files};
 use meshseg::mesh::{Topology, TopologyOptions, read_mesh, read_seg};
 use serde_json::{Map, Value, json};
 
@@ -71,25 +71,17 @@ fn path_str(p: &Path) -> String {
 
 pub fn run(args: Args) -> Result<()> {
     let mesh = read_mesh(&args.mesh)?;
-    let topo = Topology::with_options(
-        &mesh,
-        TopologyOptions::DEFAULT.with_allow_non_manifold(true),
-    )
-    .map_err(|e| e.in_file(&args.mesh))?;
-    let em = EvalMesh::new(&mesh, &topo).with_context(|| args.mesh.display().to_string())?;
+    let topo = Topology::with_options(&mesh, TopologyOptions::LENIENT)
+        .map_err(|e| e.in_file(&args.mesh))?;
     let nf = mesh.num_faces();
     let labels = read_seg(&args.seg, Some(nf))?;
-    let seg = if args.raw {
-        em.prepare(&labels)?
-    } else {
-        em.prepare_normalized(&labels)?
-    };
     let ref_paths = reference_files(&args.references)?;
     let references = ref_paths
         .iter()
-        .map(|p| Ok(em.prepare(&read_seg(p, Some(nf))?)?))
+        .map(|p| Ok(read_seg(p, Some(nf))?))
         .collect::<Result<Vec<_>>>()?;
-    let result = evaluate_model(&em, &seg, &references)?;
+    let result = evaluate_labels(&mesh, &topo, &labels, &references, args.raw)
+        .with_context(|| args.mesh.display().to_string())?;
 
     if args.json {
         let per_reference: Vec<Value> = ref_paths
@@ -115,7 +107,7 @@ pub fn run(args: Args) -> Result<()> {
     println!(
         "segmentation:  {} ({} segments{})",
         args.seg.display(),
-        seg.num_segments(),
+        result.segments[0],
         if args.raw {
             ", labels as given (--raw)"
         } else {

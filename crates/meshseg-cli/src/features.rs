@@ -3,8 +3,9 @@
 use std::io::Write;
 use std::path::PathBuf;
 
-use anyhow::{Context, Result, bail};
-use meshseg::mds_features::{FeatureOptions, feature_points};
+use anyhow::{Context, Result};
+use meshseg::Preset;
+use meshseg::mds_features::feature_points;
 use meshseg::mesh::Topology;
 use meshseg::mesh::io::write_atomic;
 use serde_json::json;
@@ -37,11 +38,7 @@ pub struct Args {
 }
 
 pub fn run(args: Args) -> Result<()> {
-    let mut options = match args.preset.as_str() {
-        "default" => FeatureOptions::DEFAULT,
-        "paper" => FeatureOptions::PAPER,
-        p => bail!("unknown preset {p:?} (expected default or paper)"),
-    };
+    let mut options = args.preset.parse::<Preset>()?.params().features;
     if let Some(l) = args.landmarks {
         options = options.with_landmarks(l);
     }

@@ -49,10 +49,7 @@ fn severity(s: Severity) -> &'static str {
 pub fn run(args: Args) -> Result<()> {
     let (mesh, read) = read_mesh_with(&args.mesh, &ReadOptions::DEFAULT.with_strict(args.strict))?;
     // `info` describes the mesh as it is: non-manifold edges are reported, not refused.
-    let report = validate_with(
-        &mesh,
-        &ValidationOptions::DEFAULT.with_allow_non_manifold(true),
-    );
+    let report = validate_with(&mesh, &ValidationOptions::LENIENT);
     let bb = mesh.bounding_box();
     let merged = read.weld.map_or(0, |w| w.merged);
     if args.json {

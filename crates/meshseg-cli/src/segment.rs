@@ -6,57 +6,10 @@ use std::time::Instant;
 use anyhow::{Context, Result, bail};
 use meshseg::explain::Explain;
 use meshseg::mesh::io::write_mesh_with_labels;
-use meshseg::mesh::{TriMesh, read_seg, write_mesh, write_seg};
-use meshseg::{Extension, Params, Preset, segment};
+use meshseg::mesh::{TriMesh, VertexOrder, read_seg, write_mesh, write_seg};
+use meshseg::{Params, segment};
 
-/// `--preset` and `--without`: the parameters a command segments with.
-#[derive(clap::Args, Clone, Debug)]
-pub struct Method {
-    /// Parameter preset.
-    #[arg(long, default_value = "default", value_parser = preset_parser())]
-    pub preset: Preset,
-    /// Switch off these extensions of the default preset, comma-separated (an ablation; each
-    /// is described in `meshseg::Extension`).
-    #[arg(
-        long,
-        value_name = "NAME,...",
-        value_delimiter = ',',
-        value_parser = extension_parser()
-    )]
-    pub without: Vec<Extension>,
-}
-
-/// Parses a [`Preset`] by name, listing the presets in `--help` and in errors.
-pub fn preset_parser() -> impl clap::builder::TypedValueParser<Value = Preset> {
-    use clap::builder::{PossibleValue, PossibleValuesParser, TypedValueParser as _};
-    PossibleValuesParser::new(
-        Preset::ALL
-            .iter()
-            .map(|p| PossibleValue::new(p.name()).help(p.help())),
-    )
-    .try_map(|s| s.parse::<Preset>())
-}
-
-/// Parses an [`Extension`] by name, listing the names in `--help` and in errors.
-pub fn extension_parser() -> impl clap::builder::TypedValueParser<Value = Extension> {
-    use clap::builder::TypedValueParser as _;
-    clap::builder::PossibleValuesParser::new(Extension::ALL.iter().map(|e| e.name()))
-        .try_map(|s| s.parse::<Extension>())
-}
-
-impl Method {
-    /// The preset's parameters with the extensions of `--without` switched off. The paper
-    /// preset has none to switch off, so `--without` is refused with it.
-    pub fn params(&self) -> Result<Params> {
-        Ok(self.preset.params_without(&self.without)?)
-    }
-
-    /// The name in reports: the preset's, then `without` and the extensions switched off
-    /// (`default without refine,tilt`).
-    pub fn name(&self) -> String {
-        self.preset.label(&self.without)
-    }
-}
+pub use meshseg_cli::method::Method;
 
 /// Arguments of `meshseg segment`.
 #[derive(clap::Args)]
@@ -217,7 +170,13 @@ pub fn run(args: Args) -> Result<()> {
             .file_stem()
             .map_or("mesh".into(), |s| s.to_string_lossy().into_owned());
         for label in 0..num_labels {
-            let part = submesh(&mesh, &labels, label)?;
+            let faces = mesh.faces().iter().zip(&labels);
+            let part = mesh
+                .submesh(
+                    faces.filter(|&(_, &l)| l == label).map(|(t, _)| *t),
+                    VertexOrder::FirstUse,
+                )?
+                .mesh;
             if part.num_faces() == 0 {
                 continue;
             }
@@ -350,27 +309,6 @@ pub fn write_preview(
         false,
         path,
     )
-}
-
-/// The faces with `label`, with only the vertices they use (renumbered in order of first use).
-fn submesh(mesh: &TriMesh, labels: &[u32], label: u32) -> Result<TriMesh> {
-    let mut map = vec![u32::MAX; mesh.num_vertices()];
-    let mut pos = Vec::new();
-    let mut faces = Vec::new();
-    for (f, tri) in mesh.faces().iter().enumerate() {
-        if labels[f] != label {
-            continue;
-        }
-        let t = tri.map(|v| {
-            if map[v as usize] == u32::MAX {
-                map[v as usize] = pos.len() as u32;
-                pos.push(mesh.positions()[v as usize]);
-            }
-            map[v as usize]
-        });
-        faces.push(t);
-    }
-    Ok(TriMesh::new(pos, faces)?)
 }
 
 /// Parses `--parts`: a whole number of at least 1.

@@ -6,13 +6,14 @@
 //!
 //! | function | as |
 //! |---|---|
-//! | [`params`] | `--preset` and `--without` (`meshseg segment`, `meshseg batch`) |
+//! | [`params`] | `--preset` and `--without` (`meshseg segment`, `meshseg batch`: [`Preset::params_without`]) |
 //! | [`read`] | every subcommand's mesh reader |
 //! | [`segment`] | `meshseg segment` / `meshseg batch` |
 //! | [`write_labelled`], [`write_seg`] | `--ply`, `--glb` and `-o OUT.seg` / `<stem>.seg` |
 //! | [`features`] | `meshseg features --json` |
 //! | [`distance`] | `meshseg distance` |
 //! | [`evaluate`] | `meshseg eval --json` |
+//! | [`batch`], [`batch_jobs`], [`mesh_extensions`] | `meshseg batch` (its loop is [`meshseg::batch`]) |
 //!
 //! The rest of the crate converts Python values and maps errors; it does not name the
 //! `meshseg` facade.
@@ -20,26 +21,28 @@
 use std::path::Path;
 
 use mesh_core::{MeshError, Topology, TopologyOptions, TriMesh, VertexId};
-use meshseg::Extension;
 pub use meshseg::Params;
+pub use meshseg::batch::{BatchOptions, Done, Outcome, Progress};
+use meshseg::{Extension, Preset};
 
-/// The parameters of `--preset PRESET --without A,B`, or the CLI's message for a bad one.
+/// The parameters of `--preset PRESET --without A,B` ([`Preset::params_without`]), or its
+/// message for a bad one.
 pub fn params(preset: &str, without: &[String]) -> Result<Params, String> {
-    let base = match preset {
-        "default" => Params::DEFAULT,
-        "paper" => Params::PAPER,
-        p => return Err(format!("unknown preset {p:?} (expected default or paper)")),
-    };
-    if preset == "paper" && !without.is_empty() {
-        return Err(
-            "without switches off extensions of the default preset; the paper preset has none"
-                .into(),
-        );
-    }
-    without.iter().try_fold(base, |p, name| {
-        let e: Extension = name.parse().map_err(|e| format!("{e}"))?;
-        Ok(p.without(e))
-    })
+    preset_without(preset, without).map(|(p, w)| p.params_without(&w).map_err(|e| e.to_string()))?
+}
+
+/// The preset and the extensions of `--preset PRESET --without A,B`, parsed as the command
+/// line parses them.
+fn preset_without(preset: &str, without: &[String]) -> Result<(Preset, Vec<Extension>), String> {
+    let preset: Preset = preset
+        .parse()
+        .map_err(|e: meshseg::PresetError| e.to_string())?;
+    let without = without
+        .iter()
+        .map(|name| name.parse::<Extension>())
+        .collect::<Result<Vec<_>, _>>()
+        .map_err(|e| e.to_string())?;
+    Ok((preset, without))
 }
 
 /// The names of the extensions `without` accepts.
@@ -128,11 +131,7 @@ pub type FeaturePoint = (u32, [f64; 3], f64);
 
 /// The feature points of `meshseg features --json --preset PRESET`.
 pub fn features(mesh: &TriMesh, preset: &str) -> Result<Vec<FeaturePoint>, String> {
-    let options = match preset {
-        "default" => mds_features::FeatureOptions::DEFAULT,
-        "paper" => mds_features::FeatureOptions::PAPER,
-        p => return Err(format!("unknown preset {p:?} (expected default or paper)")),
-    };
+    let options = preset_without(preset, &[])?.0.params().features;
     // The topology `segment` uses: non-manifold edges and duplicate faces are accepted.
     let topo = meshseg::segment::topology(mesh).map_err(|e| e.to_string())?;
     let found = mds_features::feature_points(mesh, &topo, &options).map_err(|e| e.to_string())?;
@@ -145,8 +144,7 @@ pub fn features(mesh: &TriMesh, preset: &str) -> Result<Vec<FeaturePoint>, Strin
 
 /// The topology of `meshseg distance` and `meshseg eval` (non-manifold edges accepted).
 fn lenient_topology(mesh: &TriMesh) -> Result<Topology, String> {
-    Topology::with_options(mesh, TopologyOptions::DEFAULT.with_allow_non_manifold(true))
-        .map_err(|e| e.to_string())
+    Topology::with_options(mesh, TopologyOptions::LENIENT).map_err(|e| e.to_string())
 }
 
 /// The distance of every vertex to the nearest source, as `meshseg distance --method METHOD`
@@ -199,27 +197,15 @@ pub fn evaluate(
     references: &[Vec<u32>],
     raw: bool,
 ) -> Result<Evaluation, String> {
-    use benchmark_eval::{EvalMesh, Scores as S, evaluate_model};
-    let s = |e: benchmark_eval::EvalError| e.to_string();
+    use benchmark_eval::{Scores as S, evaluate_labels};
     let topo = lenient_topology(mesh)?;
-    let em = EvalMesh::new(mesh, &topo).map_err(s)?;
-    let seg = if raw {
-        em.prepare(labels)
-    } else {
-        em.prepare_normalized(labels)
-    }
-    .map_err(s)?;
-    let refs = references
-        .iter()
-        .map(|r| em.prepare(r))
-        .collect::<Result<Vec<_>, _>>()
-        .map_err(s)?;
-    let result = evaluate_model(&em, &seg, &refs).map_err(s)?;
+    let result =
+        evaluate_labels(mesh, &topo, labels, references, raw).map_err(|e| e.to_string())?;
     let scores = |x: &S| x.iter().map(|(m, v)| (m.key(), v)).collect::<Scores>();
     Ok(Evaluation {
         per_reference: result.per_reference.iter().map(scores).collect(),
         mean: scores(&result.mean),
-        segments: seg.num_segments(),
+        segments: result.segments[0],
     })
 }
 
@@ -263,4 +249,73 @@ pub fn cuts(seg: &meshseg::Segmentation, params: &Params) -> Vec<Vec<[f64; 3]>> 
         .chain(ex.handles.iter().flat_map(|h| h.contours.clone()))
         .filter(|c| !c.is_empty())
         .collect()
+}
+
+/// The mesh extensions a folder is searched for ([`meshseg::batch::mesh_extensions`]).
+pub fn mesh_extensions() -> Vec<&'static str> {
+    meshseg::batch::mesh_extensions()
+}
+
+/// Why a batch cannot start: a bad input or output (`ValueError`) or a file system error
+/// (`OSError`), with the library's message.
+pub enum BatchRefused {
+    /// Clashing names, an empty folder, an output over an input.
+    Input(String),
+    /// A folder that cannot be listed or created, threads that cannot start.
+    System(String),
+}
+
+fn refused(e: meshseg::batch::BatchError) -> BatchRefused {
+    use meshseg::batch::BatchError as E;
+    let msg = meshseg::batch::message(&e);
+    match e {
+        E::ReadFolder { .. } | E::CreateFolder { .. } | E::Threads(_) => BatchRefused::System(msg),
+        _ => BatchRefused::Input(msg),
+    }
+}
+
+/// The jobs of `meshseg batch INPUTS --out-dir OUT_DIR` with outputs `extras` (`"ply"`,
+/// `"glb"`) beside the labels: each mesh and its `.seg`, in order, checked as the command
+/// line checks them (nothing is written).
+pub fn batch_jobs(
+    inputs: &[std::path::PathBuf],
+    out_dir: &Path,
+    extras: &[&str],
+) -> Result<Vec<meshseg::batch::Job>, BatchRefused> {
+    let files = meshseg::batch::mesh_files(inputs).map_err(refused)?;
+    let jobs = meshseg::batch::jobs(&files, out_dir).map_err(refused)?;
+    meshseg::batch::check_outputs(&jobs, extras).map_err(refused)?;
+    Ok(jobs)
+}
+
+/// `meshseg batch INPUTS --out-dir OUT_DIR [--ply] [--glb] [--skip-existing] [-j THREADS]`:
+/// the same files, bit for bit, and one outcome per mesh in input order; `progress` is
+/// called as each mesh finishes (from the worker threads).
+pub fn batch(
+    inputs: &[std::path::PathBuf],
+    out_dir: &Path,
+    params: &Params,
+    extras: &[&str],
+    options: &meshseg::batch::BatchOptions,
+    progress: impl Fn(&meshseg::batch::Progress<'_>) + Sync,
+) -> Result<Vec<meshseg::batch::Outcome>, BatchRefused> {
+    use meshseg::batch::{self, Done};
+    let jobs = batch_jobs(inputs, out_dir, extras)?;
+    batch::create_out_dir(out_dir).map_err(refused)?;
+    let work = |job: &batch::Job| -> Result<Done, String> {
+        let s = batch::read_and_segment(job, params, false).map_err(|e| batch::message(&e))?;
+        let labels = &s.segmentation.labels;
+        for ext in extras {
+            mesh_core::io::write_mesh_with_labels(job.output(ext), &s.mesh, Some(labels))
+                .map_err(|e| batch::message(&e))?;
+        }
+        // The labels last, as the command line: a `.seg` present means all the files are.
+        mesh_core::write_seg(&job.seg, labels).map_err(|e| batch::message(&e))?;
+        Ok(Done::Segmented {
+            faces: s.mesh.num_faces(),
+            labels: s.segmentation.num_labels,
+            seconds: s.seconds,
+        })
+    };
+    batch::run(jobs, options, work, progress).map_err(refused)
 }

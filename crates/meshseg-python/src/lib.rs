@@ -502,6 +502,144 @@ fn extensions() -> Vec<&'static str> {
     engine::extension_names()
 }
 
+/// The mesh extensions a folder given to `batch` is searched for.
+#[pyfunction]
+fn mesh_extensions() -> Vec<&'static str> {
+    engine::mesh_extensions()
+}
+
+fn batch_error(e: engine::BatchRefused) -> PyErr {
+    match e {
+        engine::BatchRefused::Input(m) => value_error(m),
+        engine::BatchRefused::System(m) => PyOSError::new_err(m),
+    }
+}
+
+/// The extra outputs (`"ply"`, `"glb"`) of an `outputs` list, which must hold `"seg"`.
+fn extras_of(outputs: &[String]) -> PyResult<Vec<&'static str>> {
+    let known = ["seg", "ply", "glb"];
+    if !outputs.iter().any(|o| o == "seg") || outputs.iter().any(|o| !known.contains(&o.as_str())) {
+        return Err(value_error(format!(
+            "outputs must hold 'seg' and any of 'ply', 'glb'; got {outputs:?}"
+        )));
+    }
+    Ok(["ply", "glb"]
+        .into_iter()
+        .filter(|e| outputs.iter().any(|o| o == e))
+        .collect())
+}
+
+/// Each mesh of `inputs` (folders expanded) and its labels file in `out_dir`, checked as
+/// `meshseg batch` checks them; nothing is written.
+#[pyfunction]
+fn batch_jobs(
+    py: Python<'_>,
+    inputs: Vec<PathBuf>,
+    out_dir: PathBuf,
+    outputs: Vec<String>,
+) -> PyResult<Vec<(String, String)>> {
+    let extras = extras_of(&outputs)?;
+    let jobs = py
+        .detach(|| engine::batch_jobs(&inputs, &out_dir, &extras))
+        .map_err(batch_error)?;
+    Ok(jobs
+        .into_iter()
+        .map(|j| (j.mesh.display().to_string(), j.seg.display().to_string()))
+        .collect())
+}
+
+/// One record of `batch` (see `meshseg.batch`).
+fn record<'py>(py: Python<'py>, o: &engine::Outcome) -> PyResult<Bound<'py, PyDict>> {
+    use engine::Done;
+    let r = PyDict::new(py);
+    r.set_item("path", o.mesh.display().to_string())?;
+    r.set_item("seg", o.seg.display().to_string())?;
+    let none = py.None();
+    let (skipped, faces, segments, seconds, error) = match &o.result {
+        Ok(Done::Skipped) => (
+            true,
+            none.clone_ref(py),
+            none.clone_ref(py),
+            none.clone_ref(py),
+            none,
+        ),
+        Ok(Done::Segmented {
+            faces,
+            labels,
+            seconds,
+        }) => (
+            false,
+            faces.into_pyobject(py)?.into_any().unbind(),
+            labels.into_pyobject(py)?.into_any().unbind(),
+            seconds.into_pyobject(py)?.into_any().unbind(),
+            none,
+        ),
+        Err(e) => (
+            false,
+            none.clone_ref(py),
+            none.clone_ref(py),
+            none.clone_ref(py),
+            e.into_pyobject(py)?.into_any().unbind(),
+        ),
+    };
+    r.set_item("skipped", skipped)?;
+    r.set_item("faces", faces)?;
+    r.set_item("segments", segments)?;
+    r.set_item("seconds", seconds)?;
+    r.set_item("error", error)?;
+    Ok(r)
+}
+
+/// Segments the meshes of `inputs` into `out_dir` as `meshseg batch` does; one record per
+/// mesh, in input order; `progress(record, finished, total)` after each mesh.
+#[pyfunction]
+#[pyo3(signature = (inputs, out_dir, preset, without, outputs, skip_existing, threads, progress=None))]
+#[allow(clippy::too_many_arguments)]
+fn batch<'py>(
+    py: Python<'py>,
+    inputs: Vec<PathBuf>,
+    out_dir: PathBuf,
+    preset: &str,
+    without: Vec<String>,
+    outputs: Vec<String>,
+    skip_existing: bool,
+    threads: Option<usize>,
+    progress: Option<Py<PyAny>>,
+) -> PyResult<Bound<'py, PyList>> {
+    let params = params_of(preset, without)?;
+    let threads = threads_of(threads)?;
+    let extras = extras_of(&outputs)?;
+    let options = engine::BatchOptions::DEFAULT
+        .with_skip_existing(skip_existing)
+        .with_threads(threads);
+    // The first exception the callback raised, raised again at the end.
+    let failed: std::sync::Mutex<Option<PyErr>> = std::sync::Mutex::new(None);
+    let report = |p: &engine::Progress<'_>| {
+        let Some(cb) = &progress else { return };
+        Python::attach(|py| {
+            let mut failed = failed.lock().unwrap_or_else(|e| e.into_inner());
+            if failed.is_some() {
+                return;
+            }
+            let res = record(py, p.outcome).and_then(|r| cb.call1(py, (r, p.finished, p.total)));
+            if let Err(e) = res {
+                *failed = Some(e);
+            }
+        });
+    };
+    let outcomes = py
+        .detach(|| engine::batch(&inputs, &out_dir, &params, &extras, &options, report))
+        .map_err(batch_error)?;
+    if let Some(e) = failed.into_inner().unwrap_or_else(|e| e.into_inner()) {
+        return Err(e);
+    }
+    let list = PyList::empty(py);
+    for o in &outcomes {
+        list.append(record(py, o)?)?;
+    }
+    Ok(list)
+}
+
 /// A mesh with its topology, built once for repeated calls (`meshseg.Mesh`).
 #[pyclass(frozen, name = "_Mesh", module = "meshseg._meshseg")]
 struct PyMesh {
@@ -720,6 +858,9 @@ fn _meshseg(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(read_seg, m)?)?;
     m.add_function(wrap_pyfunction!(extensions, m)?)?;
     m.add_function(wrap_pyfunction!(check_params, m)?)?;
+    m.add_function(wrap_pyfunction!(mesh_extensions, m)?)?;
+    m.add_function(wrap_pyfunction!(batch_jobs, m)?)?;
+    m.add_function(wrap_pyfunction!(batch, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())
 }

@@ -39,10 +39,7 @@ pub fn topology(mesh: &TriMesh) -> Result<Topology, SegmentError> {
     if mesh.num_faces() == 0 {
         return Err(SegmentError::EmptyMesh);
     }
-    Ok(Topology::with_options(
-        mesh,
-        TopologyOptions::DEFAULT.with_allow_non_manifold(true),
-    )?)
+    Ok(Topology::with_options(mesh, TopologyOptions::LENIENT)?)
 }
 
 /// Checks that `mesh` has faces and that every feature point is one of its vertices.

@@ -12,6 +12,8 @@
 //! - [`ring_parts`]: ring-like parts (§3.6).
 //! - [`part_labels`]: from parts to labels (label rules, boundary refinement).
 //! - [`proxy`]: the global stages on a simplified proxy of large meshes.
+//! - [`batch`]: many meshes into one folder (the loop of `meshseg batch` and Python's
+//!   `meshseg.batch`).
 //! - [`explain`]: the JSON report of why each cut is where it is.
 //! - [`render`] ([`mesh_render`]): PNG previews of segmented meshes.
 //!
@@ -37,6 +39,7 @@ pub use ring_parts;
 // Layers, each calling only those above it: leaves (`params`, `results`, `input`), the
 // helpers of the stages (`paths`, `targets`), the global stages (`proxy`, `global`), the parts
 // (`march`, `handles`), the labels and the tree (`labels`), and on top `segment`.
+pub mod batch;
 pub mod explain;
 mod global;
 mod handles;

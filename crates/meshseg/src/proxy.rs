@@ -42,7 +42,7 @@
 //! 56,000 faces, most between 5,000 and 40,000), so no benchmark mesh uses the proxy and the
 //! proxy sits within the sizes the parameters were chosen on.
 
-use mesh_core::{Topology, TriMesh, VertexId};
+use mesh_core::{Submesh, Topology, TriMesh, VertexId, VertexOrder};
 use rayon::prelude::*;
 
 use crate::input::{SegmentError, topology};
@@ -107,29 +107,12 @@ pub fn simplify(mesh: &TriMesh, target_faces: usize) -> Proxy {
     }
     drop(positions);
     // Compact the vertices in the order of their original ids.
-    let mut used = vec![false; mesh.num_vertices()];
-    for &v in &out {
-        used[v as usize] = true;
-    }
-    let mut new_id = vec![u32::MAX; mesh.num_vertices()];
-    let mut to_full = Vec::new();
-    let mut pos = Vec::new();
-    for (v, _) in used.iter().enumerate().filter(|(_, u)| **u) {
-        new_id[v] = to_full.len() as u32;
-        to_full.push(VertexId::new(v));
-        pos.push(mesh.positions()[v]);
-    }
-    let faces: Vec<[u32; 3]> = out
-        .chunks_exact(3)
-        .map(|t| {
-            [
-                new_id[t[0] as usize],
-                new_id[t[1] as usize],
-                new_id[t[2] as usize],
-            ]
-        })
-        .collect();
-    let mesh = TriMesh::new(pos, faces).expect("a subset of a valid mesh's vertices and faces");
+    let Submesh { mesh, to_full } = mesh
+        .submesh(
+            out.chunks_exact(3).map(|t| [t[0], t[1], t[2]]),
+            VertexOrder::Ascending,
+        )
+        .expect("the simplifier's triangles are over the mesh's vertices");
     Proxy { mesh, to_full }
 }
 

@@ -40,7 +40,7 @@
 //!
 //! Deterministic: no hashing, no parallelism, ties broken by index.
 
-use mesh_core::{DVec3, FaceId, Topology, TopologyOptions, TriMesh};
+use mesh_core::{DVec3, FaceId, Submesh, Topology, TopologyOptions, TriMesh, VertexOrder};
 
 use crate::boundary::{BoundaryOptions, boundary_of, ratios_lag};
 use crate::section::{CrossSection, Plane, SectionTracer};
@@ -463,25 +463,11 @@ pub fn axis_split(
             continue;
         }
         // The segment as a mesh of its own.
-        let mut map = vec![u32::MAX; mesh.num_vertices()];
-        let mut pos = Vec::new();
-        let mut sub = Vec::with_capacity(faces.len());
-        for &f in &faces {
-            let t = mesh.faces()[f].map(|v| {
-                if map[v as usize] == u32::MAX {
-                    map[v as usize] = pos.len() as u32;
-                    pos.push(mesh.positions()[v as usize]);
-                }
-                map[v as usize]
-            });
-            sub.push(t);
-        }
-        let Ok(m) = TriMesh::new(pos, sub) else {
+        let sub = faces.iter().map(|&f| mesh.faces()[f]);
+        let Ok(Submesh { mesh: m, .. }) = mesh.submesh(sub, VertexOrder::FirstUse) else {
             continue;
         };
-        let Ok(t) =
-            Topology::with_options(&m, TopologyOptions::DEFAULT.with_allow_non_manifold(true))
-        else {
+        let Ok(t) = Topology::with_options(&m, TopologyOptions::LENIENT) else {
             continue;
         };
         let trace = axis_trace(&m, &t, step, options);

@@ -4,7 +4,8 @@
 //!   revolution, a starfish), each deterministic;
 //! - [`psb`]: where the Princeton Segmentation Benchmark is (`$PSB_DIR`, else `../shared/psb`
 //!   beside the workspace), and what a test does when it is not there;
-//! - [`fixture`] and [`workspace_root`]: the committed files of `fixtures/`.
+//! - [`fixture`] and [`workspace_root`]: the committed files of `fixtures/`;
+//! - [`cli`]: running a command-line binary and checking how it ended.
 //!
 //! ```
 //! let sphere = test_meshes::icosphere(1);
@@ -19,6 +20,7 @@
 //! and its `TriMesh` is a different type from the one this crate returns. Those unit tests
 //! keep their own small meshes.
 
+pub mod cli;
 pub mod psb;
 pub mod shapes;
 

@@ -15,23 +15,8 @@ use super::runner::{self, BenchResults};
 /// A `meshseg::segment` parameter preset (the library's: `paper` or `default`).
 pub use meshseg::Preset;
 
-/// Parses a [`Preset`] by name for `--preset`, listing the presets in `--help`.
-pub fn preset_parser() -> impl clap::builder::TypedValueParser<Value = Preset> {
-    use clap::builder::{PossibleValue, PossibleValuesParser, TypedValueParser as _};
-    PossibleValuesParser::new(
-        Preset::ALL
-            .iter()
-            .map(|p| PossibleValue::new(p.name()).help(p.help())),
-    )
-    .try_map(|s| s.parse::<Preset>())
-}
-
-/// Parses a `meshseg::Extension` by name for `--without`, listing the names in `--help`.
-pub fn extension_parser() -> impl clap::builder::TypedValueParser<Value = meshseg::Extension> {
-    use clap::builder::TypedValueParser as _;
-    clap::builder::PossibleValuesParser::new(meshseg::Extension::ALL.iter().map(|e| e.name()))
-        .try_map(|s| s.parse::<meshseg::Extension>())
-}
+/// The parsers of `--preset` and `--without`, as `meshseg segment`'s.
+pub use meshseg_cli::method::{extension_parser, preset_parser};
 
 /// The method's name: `marching-plane-default`, with ` without a,b` for switched-off
 /// extensions, ` at N faces` with `coarse` and `, parts P` with a protocol.

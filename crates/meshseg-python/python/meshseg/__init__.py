@@ -14,6 +14,7 @@ coordinate, no faces) or a bad parameter raises ``ValueError`` with the command 
 message; a file that cannot be read or written raises ``OSError``.
 
 The computing functions release the GIL, so threads segment meshes in parallel.
+``batch`` segments many files into one folder as ``meshseg batch`` does;
 ``meshseg.ray.segment_dataset`` runs a whole dataset as Ray tasks.
 
 >>> import meshseg, trimesh
@@ -41,13 +42,19 @@ PathLike = Union[str, "os.PathLike[str]"]
 #: docs of ``meshseg::Extension`` for what each does and what it is worth).
 EXTENSIONS: Tuple[str, ...] = tuple(_meshseg.extensions())
 
+#: The file extensions a folder given to ``batch`` is searched for (those of every format
+#: ``read_mesh`` reads; the list of ``meshseg batch``).
+MESH_EXTENSIONS: Tuple[str, ...] = tuple(_meshseg.mesh_extensions())
+
 __all__ = [
     "EXTENSIONS",
+    "MESH_EXTENSIONS",
     "FeaturePoints",
     "Mesh",
     "Part",
     "Segmentation",
     "Tree",
+    "batch",
     "evaluate",
     "features",
     "geodesic_distance",
@@ -454,3 +461,56 @@ def write_seg(path: PathLike, labels: Any) -> None:
 def read_seg(path: PathLike, num_faces: Optional[int] = None) -> np.ndarray:
     """Read a ``.seg`` file as ``int32`` labels; checked against ``num_faces`` when given."""
     return _meshseg.read_seg(os.fspath(path), num_faces)
+
+
+#: One mesh of ``batch``: ``{"path", "seg", "skipped", "faces", "segments", "seconds",
+#: "error"}``.
+BatchRecord = Dict[str, Any]
+
+
+def batch(
+    paths: Iterable[PathLike],
+    out_dir: PathLike,
+    *,
+    preset: str = "default",
+    without: Union[str, Iterable[str]] = (),
+    outputs: Sequence[str] = ("seg",),
+    skip_existing: bool = False,
+    threads: Optional[int] = None,
+    progress: Optional[Any] = None,
+) -> List[BatchRecord]:
+    """Segment mesh files into ``out_dir`` as ``meshseg batch`` does: the same files, bit for
+    bit, written by the same library loop.
+
+    - ``paths``: mesh files, or folders whose mesh files (``MESH_EXTENSIONS``, not in
+      subfolders) are taken in name order. Two meshes with one stem are refused.
+    - ``preset``, ``without``: as ``segment``.
+    - ``outputs``: ``"seg"`` and any of ``"ply"`` (coloured mesh) and ``"glb"`` (one node per
+      segment), written beside it as ``--ply`` and ``--glb`` do; the ``.seg`` last, so that a
+      ``.seg`` present means all the mesh's files are.
+    - ``skip_existing``: leave out meshes whose ``<stem>.seg`` is in ``out_dir`` (to resume).
+    - ``threads``: worker threads (default: one per core); the labels do not depend on it.
+    - ``progress``: called as ``progress(record, finished, total)`` after each mesh (from the
+      worker threads, in the order they finish); an exception it raises is raised again
+      when the batch is over.
+
+    Returns one record per mesh, in input order: ``{"path", "seg", "skipped", "faces",
+    "segments", "seconds", "error"}``; ``error`` is None or the message ``meshseg batch``
+    prints for that mesh (the others go on), ``seconds`` the time to read and segment it.
+
+    Raises ``ValueError`` before anything is written for a bad parameter, clashing stems, an
+    empty folder or an output that would overwrite an input mesh; ``OSError`` for a folder
+    that cannot be listed or created.
+    """
+    return list(
+        _meshseg.batch(
+            [os.fspath(p) for p in paths],
+            os.fspath(out_dir),
+            preset,
+            _without(without),
+            list(outputs),
+            bool(skip_existing),
+            threads,
+            progress,
+        )
+    )

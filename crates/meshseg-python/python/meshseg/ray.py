@@ -2,9 +2,11 @@
 
 ``segment_dataset`` runs one Ray task per mesh on whatever cluster ``ray.init`` connected
 to (``ray.init(address="auto")`` on a cluster node; without a call, a local cluster is
-started, as ``ray.init()`` does). Each task reads its mesh, segments it exactly as
-``meshseg batch`` does and writes ``<stem>.seg`` (and ``.ply``/``.glb`` when asked) into
-``out_dir``; the files are the same bytes as ``meshseg batch``'s. A mesh that fails is
+started, as ``ray.init()`` does). This module only distributes the paths: the folders, the
+output names and their checks are ``meshseg.batch``'s (the library loop of ``meshseg
+batch``), and each task calls ``meshseg.batch`` on its one mesh, which reads it, segments it
+and writes ``<stem>.seg`` (and ``.ply``/``.glb`` when asked) into ``out_dir``; the files are
+the same bytes as ``meshseg batch``'s. A mesh that fails is
 reported in its record and the others go on. The driver shows a progress bar (``tqdm`` when
 it is installed, a plain one on stderr otherwise).
 
@@ -40,10 +42,8 @@ from . import _meshseg
 
 __all__ = ["segment_dataset", "MESH_EXTENSIONS"]
 
-#: The file extensions a folder given in ``paths`` is searched for (as ``meshseg batch``).
-MESH_EXTENSIONS = ("off", "obj", "ply", "stl", "gltf", "glb")
-
-_OUTPUTS = ("seg", "ply", "glb")
+#: The file extensions a folder given in ``paths`` is searched for (``meshseg.batch``'s).
+MESH_EXTENSIONS = meshseg.MESH_EXTENSIONS
 
 Record = Dict[str, Any]
 
@@ -58,125 +58,83 @@ def _fs(uri: str) -> Tuple[Any, str]:
     return pyarrow.fs.FileSystem.from_uri(uri)
 
 
-def _join(out_dir: str, name: str) -> str:
-    if _is_uri(out_dir):
-        return out_dir.rstrip("/") + "/" + name
-    return os.path.join(out_dir, name)
-
-
 def _exists(path: str) -> bool:
-    if _is_uri(path):
-        import pyarrow.fs
+    import pyarrow.fs
 
-        fs, p = _fs(path)
-        return fs.get_file_info(p).type == pyarrow.fs.FileType.File
-    return os.path.isfile(path)
+    fs, p = _fs(path)
+    return fs.get_file_info(p).type == pyarrow.fs.FileType.File
 
 
 def _basename(path: str) -> str:
     return posixpath.basename(path.rstrip("/")) if _is_uri(path) else os.path.basename(path)
 
 
-def _stem(path: str) -> str:
-    name = _basename(path)
-    stem, dot, _ = name.rpartition(".")
-    return stem if dot and stem else name
-
-
-def _expand(paths: Iterable[Union[str, "os.PathLike[str]"]]) -> List[str]:
-    """Files as given; local folders expanded to their mesh files in name order."""
-    files: List[str] = []
-    for p in paths:
-        p = os.fspath(p)
-        if not _is_uri(p) and os.path.isdir(p):
-            found = sorted(
-                os.path.join(p, n)
-                for n in os.listdir(p)
-                if os.path.isfile(os.path.join(p, n))
-                and n.rpartition(".")[2].lower() in MESH_EXTENSIONS
-                and "." in n
-            )
-            if not found:
-                raise ValueError(f"folder {p} holds no mesh file")
-            files.extend(found)
-        else:
-            files.append(p)
-    return files
+def _record(path: str, seg: str, *, skipped: bool = False, error: Optional[str] = None) -> Record:
+    """The record of a mesh not segmented (skipped, or failed with ``error``)."""
+    return {
+        "path": path,
+        "seg": seg,
+        "skipped": skipped,
+        "faces": None,
+        "segments": None,
+        "seconds": None,
+        "error": error,
+    }
 
 
 def _segment_one(
     path: str,
+    seg: str,
     out_dir: str,
-    stem: str,
     preset: str,
     without: List[str],
-    extras: List[str],
+    outputs: List[str],
+    skip_existing: bool,
     threads: int,
 ) -> Record:
-    """One mesh, as ``meshseg batch`` does it: read, segment, write the extras, the labels
-    last (so that a ``.seg`` present means all the mesh's files are)."""
-    seg_path = _join(out_dir, stem + ".seg")
-    record: Record = {
-        "path": path,
-        "seg": seg_path,
-        "skipped": False,
-        "faces": None,
-        "segments": None,
-        "seconds": None,
-        "error": None,
-    }
-    tmp = None
+    """One mesh: ``meshseg.batch`` on it, through a temporary folder for ``pyarrow.fs`` URIs
+    (the input copied in, the outputs copied out with the ``.seg`` last)."""
+    if not _is_uri(path) and not _is_uri(out_dir):
+        return meshseg.batch(
+            [path],
+            out_dir,
+            preset=preset,
+            without=without,
+            outputs=outputs,
+            skip_existing=skip_existing,
+            threads=threads,
+        )[0]
+    if skip_existing and (_exists(seg) if _is_uri(seg) else os.path.isfile(seg)):
+        return _record(path, seg, skipped=True)
+    tmp = tempfile.mkdtemp(prefix="meshseg-")
     try:
-        t = time.perf_counter()
         local = path
         if _is_uri(path):
-            tmp = tempfile.mkdtemp(prefix="meshseg-")
-            local = os.path.join(tmp, _basename(path))
+            local = os.path.join(tmp, "in", _basename(path))
+            os.makedirs(os.path.dirname(local))
             fs, p = _fs(path)
-            with fs.open_input_stream(p) as src, open(local, "wb") as dst:
-                shutil.copyfileobj(src, dst)
-        try:
-            vertices, faces = meshseg.read_mesh(local)
-        except OSError as e:
-            raise OSError(str(e).replace(local, path)) from None
-        try:
-            labels = meshseg.segment(
-                vertices, faces, preset=preset, without=without, threads=threads
-            )
-        except ValueError as e:
-            raise ValueError(f"segmenting {path}: {e}") from None
-        record["seconds"] = time.perf_counter() - t
-        if _is_uri(out_dir):
-            if tmp is None:
-                tmp = tempfile.mkdtemp(prefix="meshseg-")
-            written = []
-            for ext in extras + ["seg"]:
-                lp = os.path.join(tmp, f"out-{stem}.{ext}")
-                _write(lp, ext, vertices, faces, labels)
-                written.append((lp, _join(out_dir, f"{stem}.{ext}")))
-            for lp, dest in written:  # the .seg last
-                fs, p = _fs(dest)
-                with open(lp, "rb") as src, fs.open_output_stream(p) as dst:
+            try:
+                with fs.open_input_stream(p) as src, open(local, "wb") as dst:
                     shutil.copyfileobj(src, dst)
-        else:
-            for ext in extras + ["seg"]:
-                _write(os.path.join(out_dir, f"{stem}.{ext}"), ext, vertices, faces, labels)
-        record["faces"] = int(len(faces))
-        record["segments"] = int(labels.max()) + 1 if len(labels) else 0
-    except Exception as e:  # reported in the record; the other meshes go on
-        record["error"] = str(e)
-        record["seconds"] = None
+            except Exception as e:
+                return _record(path, seg, error=f"{path}: {e}")
+        local_out = os.path.join(tmp, "out") if _is_uri(out_dir) else out_dir
+        record = meshseg.batch(
+            [local], local_out, preset=preset, without=without, outputs=outputs, threads=threads
+        )[0]
+        if record["error"] is not None:
+            record["error"] = record["error"].replace(local, path)
+        elif _is_uri(out_dir):
+            stem = _basename(seg)[: -len(".seg")]
+            for ext in [o for o in outputs if o != "seg"] + ["seg"]:  # the .seg last
+                fs, p = _fs(f"{out_dir}/{stem}.{ext}")
+                with open(os.path.join(local_out, f"{stem}.{ext}"), "rb") as src:
+                    with fs.open_output_stream(p) as dst:
+                        shutil.copyfileobj(src, dst)
+        record.update(path=path, seg=seg)
+        return record
     finally:
-        if tmp is not None:
-            shutil.rmtree(tmp, ignore_errors=True)
-    return record
-
-
-def _write(path: str, ext: str, vertices: Any, faces: Any, labels: Any) -> None:
-    if ext == "seg":
-        meshseg.write_seg(path, labels)
-    else:
-        meshseg.write_segments(path, vertices, faces, labels)
+        shutil.rmtree(tmp, ignore_errors=True)
 
 
 class _Progress:
@@ -263,59 +221,20 @@ def segment_dataset(
 
     out_dir = os.fspath(out_dir)
     outputs = list(dict.fromkeys(outputs))
-    unknown = [o for o in outputs if o not in _OUTPUTS]
-    if unknown or "seg" not in outputs:
-        raise ValueError(
-            f"outputs must hold 'seg' and any of 'ply', 'glb'; got {tuple(outputs)!r}"
-        )
-    extras = [o for o in _OUTPUTS if o in outputs and o != "seg"]
     without = meshseg._without(without)
     _meshseg.check_params(preset, without)
     if num_cpus <= 0:
         raise ValueError("num_cpus must be positive")
     threads = max(1, int(num_cpus))
-
-    files = _expand(paths)
-    stems: Dict[str, str] = {}
-    for f in files:
-        s = _stem(f)
-        if s in stems:
-            raise ValueError(
-                f"{stems[s]} and {f} would both write {s}.seg into {out_dir}"
-            )
-        stems[s] = f
+    # Folders expanded, output names given and checked by the library (nothing written).
+    jobs = _meshseg.batch_jobs([os.fspath(p) for p in paths], out_dir, outputs)
+    files = [f for f, _ in jobs]
     if not _is_uri(out_dir):
-        for ext in extras:
-            for s, f in stems.items():
-                target = os.path.join(out_dir, f"{s}.{ext}")
-                if not _is_uri(f) and os.path.exists(target) and os.path.samefile(target, f):
-                    raise ValueError(
-                        f"the {ext} output would overwrite the input mesh {f}: choose another "
-                        "out_dir"
-                    )
         os.makedirs(out_dir, exist_ok=True)
 
     records: List[Optional[Record]] = [None] * len(files)
-    todo: List[int] = []
-    for i, f in enumerate(files):
-        seg = _join(out_dir, _stem(f) + ".seg")
-        if skip_existing and _exists(seg):
-            records[i] = {
-                "path": f,
-                "seg": seg,
-                "skipped": True,
-                "faces": None,
-                "segments": None,
-                "seconds": None,
-                "error": None,
-            }
-        else:
-            todo.append(i)
-
+    todo = range(len(files))
     bar = _Progress(len(files), progress)
-    for r in records:
-        if r is not None:
-            bar.update(r)
     if todo:
         if not ray.is_initialized():
             ray.init()
@@ -327,8 +246,8 @@ def segment_dataset(
 
         def submit() -> None:
             for i in queue:
-                f = files[i]
-                ref = task.remote(f, out_dir, _stem(f), preset, without, extras, threads)
+                f, seg = jobs[i]
+                ref = task.remote(f, seg, out_dir, preset, without, outputs, skip_existing, threads)
                 pending[ref] = i
                 if len(pending) >= max_in_flight:
                     return
@@ -342,15 +261,8 @@ def segment_dataset(
                     try:
                         record = ray.get(ref)
                     except Exception as e:  # the worker died (a crash, out of memory)
-                        record = {
-                            "path": files[i],
-                            "seg": _join(out_dir, _stem(files[i]) + ".seg"),
-                            "skipped": False,
-                            "faces": None,
-                            "segments": None,
-                            "seconds": None,
-                            "error": f"{files[i]}: the Ray task failed: {e}",
-                        }
+                        f, seg = jobs[i]
+                        record = _record(f, seg, error=f"{f}: the Ray task failed: {e}")
                     records[i] = record
                     bar.update(record)
                 submit()

@@ -418,11 +418,7 @@ mod tests {
     #[test]
     fn a_point_near_only_degenerate_faces_is_located_and_marched() {
         let (m, q) = with_degenerate_fan();
-        let t = Topology::with_options(
-            &m,
-            mesh_core::TopologyOptions::DEFAULT.with_allow_non_manifold(true),
-        )
-        .unwrap();
+        let t = Topology::with_options(&m, mesh_core::TopologyOptions::LENIENT).unwrap();
         let p = DVec3::new(3.0, 0.0, 1.0);
         let (_, v) = locate(&m, &t, p, Some(q));
         assert_eq!(v, q);
