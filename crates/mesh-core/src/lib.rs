@@ -6,7 +6,9 @@
 //! ([`seg`]), and validation ([`validate()`]: degenerate and duplicate faces, non-manifold
 //! edges, orientation, boundaries, components), label post-processing ([`labels`]:
 //! duplicate faces take their twin's label, crumbs join a neighbour), and the split of a mesh
-//! into manifold sheets without duplicate faces ([`sheets`]).
+//! into manifold sheets without duplicate faces ([`sheets`]), and the geometry of points and
+//! triangles that the stages share ([`geometry`]: point-to-triangle distance, interpolation on
+//! a triangle, signed volume).
 //!
 //! **Files from the wild.** The readers accept what trimesh and MeshLab accept and say what
 //! they skipped ([`io::ReadReport::warnings`]; [`io::ReadOptions::strict`] refuses instead),
@@ -64,6 +66,7 @@
 
 mod bucket;
 pub mod error;
+pub mod geometry;
 pub mod ids;
 pub mod io;
 pub mod labels;
@@ -82,7 +85,7 @@ pub use io::{
     Format, ReadOptions, ReadReport, Weld, WeldReport, read_mesh, read_mesh_as, read_mesh_with,
     write_atomic, write_mesh, write_mesh_with_labels,
 };
-pub use mesh::{Aabb, TriMesh};
+pub use mesh::{Aabb, Submesh, TriMesh, VertexOrder};
 pub use seg::{read_seg, write_seg};
 pub use topology::{Topology, TopologyOptions};
 pub use validate::{Issue, Severity, ValidationOptions, ValidationReport, validate, validate_with};
