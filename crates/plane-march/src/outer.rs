@@ -242,6 +242,7 @@ pub fn profile_necks(areas: &[f64], from: usize, min_ratio: f64) -> Vec<(usize, 
 /// [`NeckCandidates::max_cuts`]; a cut that holds `target` or is larger than `max_area` ends
 /// the search (the march has crossed the body). They are not parts of the automatic labelling: the part tree offers
 /// them above it.
+#[allow(clippy::too_many_arguments)] // As outer_parts: the march, its ends, its last cut, the bound.
 pub fn neck_cuts(
     mesh: &TriMesh,
     topo: &Topology,
