@@ -106,17 +106,12 @@ fn every_fixture_cuts_exact_nested_counts_from_its_tree() {
     for path in meshes() {
         let name = path.display().to_string();
         let mesh = read_mesh(&path).unwrap();
-        // The paper preset on the clean fixtures only: on `wild/capsule.obj` its feature
-        // stage trips the fast-marching heap's debug check that a vertex's key only decreases
-        // (a known bug of geodesic's on that mesh's welded seam, not of the tree).
-        let wild = path.parent().is_some_and(|d| d.ends_with("wild"));
-        let presets: &[Params] = if wild {
-            &[Params::DEFAULT]
-        } else {
-            &[Params::DEFAULT, Params::PAPER]
-        };
-        for params in presets {
-            let seg = segment(&mesh, params).unwrap();
+        // Both presets, on the wild fixtures too (`wild/capsule.obj`'s welded poles, faces
+        // that repeat a vertex, once tripped the fast-marching heap's check that a key only
+        // decreases in the paper preset's feature stage).
+        for params in [Params::DEFAULT, Params::PAPER] {
+            let seg = segment(&mesh, &params)
+                .unwrap_or_else(|e| panic!("{name}: {e}"));
             check(&name, &seg);
         }
     }

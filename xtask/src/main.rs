@@ -5,6 +5,7 @@ use clap::{Parser, Subcommand};
 
 mod ablate;
 mod bench_psb;
+mod damage;
 mod features;
 mod fixtures;
 mod golden;
@@ -30,6 +31,9 @@ enum Command {
     /// Score a method or a baseline on the Princeton Segmentation Benchmark (per category and
     /// overall; writes summary.json, summary.md and CSV).
     BenchPsb(bench_psb::Args),
+    /// Collapse a share of every fixture's and benchmark mesh's edges (the damage an editor
+    /// leaves), segment each with both presets and report ok / typed error / panic.
+    Damage(damage::Args),
     /// Generate the test meshes in `fixtures/` (`--check`: fail if the committed ones are stale).
     Fixtures(fixtures::Args),
     /// Regenerate the golden preview images of `crates/mesh-render/tests/golden/`
@@ -48,6 +52,7 @@ fn main() -> Result<()> {
         Command::Ablate(a) => ablate::run(a),
         Command::Features(a) => features::run(a),
         Command::BenchPsb(a) => bench_psb::run(a),
+        Command::Damage(a) => damage::run(a),
         Command::Fixtures(a) => fixtures::run(a),
         Command::Golden(a) => golden::run(a),
         Command::Robust(a) => robust::run(a),

@@ -435,7 +435,16 @@ impl<'a> FmmSolver<'a> {
                     a: new(rec.v[k1]),
                     b: new(rec.v[k2]),
                     la: rec.len[k],
-                    lb: rec.len[k2],
+                    // A face that repeats a vertex other than `v` (`[v, a, a]`, a pole's fan
+                    // welded) joins `v` to `a` by one edge, seen from both ends of the wedge:
+                    // the march reads `a`'s distance once for both updates, so the second
+                    // would lower it again to the same value (and push an unchanged key).
+                    // Its infinite length drops it; the first still crosses the edge.
+                    lb: if rec.v[k1] == rec.v[k2] {
+                        f32::INFINITY
+                    } else {
+                        rec.len[k2]
+                    },
                     lab: sign(rec.len[k1], skip_a),
                     area2: sign(area2, skip_b),
                 });

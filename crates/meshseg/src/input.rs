@@ -1,8 +1,9 @@
 //! What the pipeline takes in: the errors of [`crate::segment()`], the checks of its input and
 //! the topology it segments on.
 
-use mesh_core::{Topology, TopologyOptions, TriMesh, VertexId};
+use mesh_core::{DVec3, FaceId, Topology, TopologyOptions, TriMesh, VertexId};
 
+use crate::params::Params;
 use crate::results::Feature;
 
 /// Errors of [`crate::segment()`].
@@ -28,6 +29,96 @@ pub enum SegmentError {
     /// The mesh has no face: there is nothing to segment.
     #[error("the mesh has no faces")]
     EmptyMesh,
+    /// The mesh's size does not fit in a `f64`: its area or its bounding box diagonal is not
+    /// a finite number (coordinates beyond about `1e154`).
+    #[error(
+        "the mesh's extent overflows: area {area:e}, bounding box diagonal {diagonal:e} \
+         (coordinates too large to measure)"
+    )]
+    ExtentOverflow {
+        /// The total area.
+        area: f64,
+        /// The bounding box diagonal.
+        diagonal: f64,
+    },
+    /// A connected piece is longer than [`MAX_STEPS_PER_PIECE`] marching steps: the mesh's
+    /// area is zero, or tiny for the extent of one of its pieces (needle-like or degenerate
+    /// faces), so that its marches would sample millions of planes.
+    #[error(
+        "degenerate geometry: the piece of face {face} is {diagonal:e} across (bounding box \
+         diagonal), {steps:.0} marching steps of {step:e} (from the mesh's area {area:e}), \
+         above the bound of {MAX_STEPS_PER_PIECE}"
+    )]
+    Degenerate {
+        /// The lowest face of the piece.
+        face: FaceId,
+        /// The piece's bounding box diagonal.
+        diagonal: f64,
+        /// The marching step.
+        step: f64,
+        /// `diagonal / step` (infinite for a mesh without area).
+        steps: f64,
+        /// The mesh's total area.
+        area: f64,
+    },
+}
+
+/// The most marching steps ([`plane_march::marching_step`], from the mesh's total area) that
+/// the bounding box diagonal of one connected piece may span; above it the mesh is refused
+/// ([`SegmentError::Degenerate`]). On the benchmark's meshes the whole mesh's diagonal is at
+/// most 167 steps (model 124); a cylinder of `r` by `L` spans about `23 sqrt(L / r)` steps, so
+/// the bound refuses pieces over 10^5 times longer than they are thick, and keeps the march's
+/// samples per path to about this many.
+pub const MAX_STEPS_PER_PIECE: f64 = 10_000.0;
+
+/// Checks that `mesh`'s marches have a finite number of samples of a bounded count: its area
+/// and diagonal are finite, and no connected piece of `topo` is more than
+/// [`MAX_STEPS_PER_PIECE`] of the smallest step of `params`' marches across.
+///
+/// # Errors
+/// [`SegmentError::ExtentOverflow`], [`SegmentError::Degenerate`].
+pub(crate) fn check_extent(
+    mesh: &TriMesh,
+    topo: &Topology,
+    params: &Params,
+) -> Result<(), SegmentError> {
+    let area = mesh.total_area();
+    let diagonal = mesh.bounding_box().diagonal();
+    if !area.is_finite() || !diagonal.is_finite() {
+        return Err(SegmentError::ExtentOverflow { area, diagonal });
+    }
+    let factor = params
+        .axis
+        .map_or(params.ring.march.step_factor, |a| {
+            a.step_factor.min(params.ring.march.step_factor)
+        });
+    let step = plane_march::marching_step(factor, area);
+    // Per piece: the bounding box of its faces' corners, and its lowest face.
+    let comps = topo.face_components();
+    let mut boxes: Vec<Option<(DVec3, DVec3, usize)>> = vec![None; topo.num_components()];
+    for (f, tri) in mesh.faces().iter().enumerate() {
+        let b = &mut boxes[comps[f] as usize];
+        for &v in tri {
+            let p = mesh.positions()[v as usize];
+            let (lo, hi, _) = b.get_or_insert((p, p, f));
+            *lo = lo.min(p);
+            *hi = hi.max(p);
+        }
+    }
+    for &(lo, hi, f) in boxes.iter().flatten() {
+        let d = (hi - lo).length();
+        // `!(d <= ...)`: also a zero step (no area) under a piece of some extent.
+        if d > 0.0 && !(d <= MAX_STEPS_PER_PIECE * step) {
+            return Err(SegmentError::Degenerate {
+                face: FaceId::new(f),
+                diagonal: d,
+                step,
+                steps: d / step,
+                area,
+            });
+        }
+    }
+    Ok(())
 }
 
 /// The topology [`crate::segment()`] uses: non-manifold edges are accepted (their extra faces

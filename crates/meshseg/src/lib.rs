@@ -54,7 +54,8 @@ pub use mesh_render as render;
 pub use params::{Extension, Params, Preset, PresetError, UnknownExtension};
 pub use part_labels::{Cut, NodeKind, PartNode, PartTree};
 pub use segment::{
-    Assigned, CreaseResult, GlobalStages, HandleResult, SegmentError, Segmentation, TargetChoice,
+    Assigned, CreaseResult, GlobalStages, HandleResult, MAX_STEPS_PER_PIECE, SegmentError,
+    Segmentation, TargetChoice,
     assign_labels, global_stages, march_feature, march_feature_with, segment,
     segment_with_features, segment_with_global, segment_with_topology,
 };

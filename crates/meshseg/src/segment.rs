@@ -7,7 +7,10 @@
 //!    segmented as its manifold sheets ([`mesh_core::sheets::split_with_topology`]): the
 //!    duplicates dropped, the faces cut apart at every non-manifold edge into sheets that the
 //!    stages see as separate components (two mugs sharing an edge are two mugs). Steps 2-4
-//!    run on the split mesh; its vertices keep their ids, its faces their order.
+//!    run on the split mesh; its vertices keep their ids, its faces their order. A mesh whose
+//!    extent overflows, or with a piece more than
+//!    [`MAX_STEPS_PER_PIECE`] marching steps across (a
+//!    mesh without area, needles), is refused here.
 //! 2. **Global stages** ([`global_stages`], module `global`): the feature points (§3.1,
 //!    [`mds_features::feature_points`]; on a proxy for a large mesh, [`crate::proxy`]). On
 //!    the full mesh this stage is mostly serial, so the marches' fast-marching solver is built
@@ -46,7 +49,7 @@ use rayon::prelude::*;
 
 pub use crate::global::global_stages;
 pub use crate::handles::find_handles;
-pub use crate::input::{SegmentError, topology};
+pub use crate::input::{MAX_STEPS_PER_PIECE, SegmentError, topology};
 pub use crate::labels::{Assigned, assign_labels};
 pub use crate::march::{march_feature, march_feature_with};
 use crate::params::Params;
@@ -75,7 +78,9 @@ pub use crate::results::{
 ///
 /// # Errors
 /// [`SegmentError::EmptyMesh`] for a mesh without faces, [`SegmentError::Mesh`] when the
-/// topology cannot be built, [`SegmentError::Features`] when the feature stage fails.
+/// topology cannot be built, [`SegmentError::ExtentOverflow`] and [`SegmentError::Degenerate`]
+/// for a mesh too large to measure or too thin to march ([`MAX_STEPS_PER_PIECE`]),
+/// [`SegmentError::Features`] when the feature stage fails.
 pub fn segment(mesh: &TriMesh, params: &Params) -> Result<Segmentation, SegmentError> {
     let topo = topology(mesh)?;
     pipeline(mesh, &topo, None, params)
@@ -148,6 +153,7 @@ fn pipeline(
         (Some(s), Some(t)) => (&s.mesh, t),
         _ => (mesh, topo),
     };
+    crate::input::check_extent(work, work_topo, params)?;
     // 2. Global stages.
     let (global, solver) = match given {
         // Targets chosen on a proxy of the given mesh are chosen again on the sheets.
