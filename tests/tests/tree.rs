@@ -110,8 +110,7 @@ fn every_fixture_cuts_exact_nested_counts_from_its_tree() {
         // that repeat a vertex, once tripped the fast-marching heap's check that a key only
         // decreases in the paper preset's feature stage).
         for params in [Params::DEFAULT, Params::PAPER] {
-            let seg = segment(&mesh, &params)
-                .unwrap_or_else(|e| panic!("{name}: {e}"));
+            let seg = segment(&mesh, &params).unwrap_or_else(|e| panic!("{name}: {e}"));
             check(&name, &seg);
         }
     }

@@ -23,7 +23,8 @@
 //! [`meshseg::segment`] with the default and the paper presets inside
 //! [`std::panic::catch_unwind`]; the outcome per model and preset is [`Outcome`]: a valid
 //! labelling (one label per face, each below the label count), a typed error, an invalid
-//! labelling, or a panic (with its message and place). A progress line goes to stderr, the
+//! labelling, or a panic (with its message and place). A progress line per mesh goes to
+//! stderr (as each finishes: `[k/n] name: default ok, paper error`), the
 //! table (and a summary) to stdout and, with `--out`, to a Markdown file. The exit status is
 //! non-zero when any mesh panicked or got an invalid labelling.
 
@@ -67,7 +68,7 @@ pub struct Args {
     /// Also write the table as Markdown to this file.
     #[arg(long, value_name = "FILE")]
     pub out: Option<PathBuf>,
-    /// No progress line.
+    /// No progress lines.
     #[arg(long)]
     pub quiet: bool,
 }
@@ -346,11 +347,18 @@ pub fn run(args: Args) -> Result<()> {
         bail!("--fraction must be in [0, 1], not {}", args.fraction);
     }
     let root = bench_psb::workspace_root();
-    let fixtures = args.fixtures.clone().unwrap_or_else(|| root.join("fixtures"));
+    let fixtures = args
+        .fixtures
+        .clone()
+        .unwrap_or_else(|| root.join("fixtures"));
     let mut inputs: Vec<(String, PathBuf)> = Vec::new();
     for dir in [fixtures.clone(), fixtures.join("wild")] {
         for p in mesh_files(&dir) {
-            let rel = p.strip_prefix(&fixtures).unwrap_or(&p).display().to_string();
+            let rel = p
+                .strip_prefix(&fixtures)
+                .unwrap_or(&p)
+                .display()
+                .to_string();
             inputs.push((format!("fixtures/{rel}"), p));
         }
     }
@@ -375,21 +383,20 @@ pub fn run(args: Args) -> Result<()> {
         args.seed
     );
     install_panic_hook();
-    let pb = bench_psb::progress_bar(args.quiet);
-    pb.set_length(inputs.len() as u64);
+    let total = inputs.len();
+    let done = std::sync::atomic::AtomicUsize::new(0);
     let work = || -> Vec<Row> {
         inputs
             .par_iter()
             .map(|(name, path)| {
                 let row = run_one(name, path, args.fraction, args.seed);
-                let state = row
-                    .outcomes
-                    .as_ref()
-                    .map_or("not read".to_string(), |o| {
-                        format!("{} / {}", o[0].key(), o[1].key())
+                let k = done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
+                if !args.quiet {
+                    let state = row.outcomes.as_ref().map_or("not read".to_string(), |o| {
+                        format!("default {}, paper {}", o[0].key(), o[1].key())
                     });
-                pb.set_message(format!("{name}: {state}"));
-                pb.inc(1);
+                    eprintln!("[{k}/{total}] {name}: {state}");
+                }
                 row
             })
             .collect()
@@ -402,7 +409,6 @@ pub fn run(args: Args) -> Result<()> {
             .install(work),
         None => work(),
     };
-    pb.finish_and_clear();
     let info = RunInfo::detect(&root);
     let mut text = format!(
         "`cargo xtask damage --fraction {} --seed {}{}` at {}, {}:\n\n",
@@ -461,7 +467,10 @@ mod tests {
             .iter()
             .filter(|t| t[0] == t[1] || t[1] == t[2] || t[0] == t[2])
             .count();
-        assert!(repeated > 0, "collapsing {k} edges left no face repeating a vertex");
+        assert!(
+            repeated > 0,
+            "collapsing {k} edges left no face repeating a vertex"
+        );
         let used = |m: &TriMesh| {
             let mut v: Vec<u32> = m.faces().iter().flatten().copied().collect();
             v.sort_unstable();

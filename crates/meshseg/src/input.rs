@@ -87,11 +87,9 @@ pub(crate) fn check_extent(
     if !area.is_finite() || !diagonal.is_finite() {
         return Err(SegmentError::ExtentOverflow { area, diagonal });
     }
-    let factor = params
-        .axis
-        .map_or(params.ring.march.step_factor, |a| {
-            a.step_factor.min(params.ring.march.step_factor)
-        });
+    let factor = params.axis.map_or(params.ring.march.step_factor, |a| {
+        a.step_factor.min(params.ring.march.step_factor)
+    });
     let step = plane_march::marching_step(factor, area);
     // Per piece: the bounding box of its faces' corners, and its lowest face.
     let comps = topo.face_components();

@@ -55,7 +55,6 @@ pub use params::{Extension, Params, Preset, PresetError, UnknownExtension};
 pub use part_labels::{Cut, NodeKind, PartNode, PartTree};
 pub use segment::{
     Assigned, CreaseResult, GlobalStages, HandleResult, MAX_STEPS_PER_PIECE, SegmentError,
-    Segmentation, TargetChoice,
-    assign_labels, global_stages, march_feature, march_feature_with, segment,
-    segment_with_features, segment_with_global, segment_with_topology,
+    Segmentation, TargetChoice, assign_labels, global_stages, march_feature, march_feature_with,
+    segment, segment_with_features, segment_with_global, segment_with_topology,
 };
