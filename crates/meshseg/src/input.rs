@@ -105,8 +105,9 @@ pub(crate) fn check_extent(
     }
     for &(lo, hi, f) in boxes.iter().flatten() {
         let d = (hi - lo).length();
-        // `!(d <= ...)`: also a zero step (no area) under a piece of some extent.
-        if d > 0.0 && !(d <= MAX_STEPS_PER_PIECE * step) {
+        // Area and diagonal are finite, so is the step: a zero step (no area) refuses every
+        // piece of some extent.
+        if d > MAX_STEPS_PER_PIECE * step {
             return Err(SegmentError::Degenerate {
                 face: FaceId::new(f),
                 diagonal: d,
