@@ -17,6 +17,15 @@
 //! Eight tilt directions (every 45 degrees around the plane's normal) are tried, each from
 //! `step_degrees` up to `max_degrees` in steps of `step_degrees`, stopping at the first tilt
 //! that fails a test. Parts of more than `max_part_fraction` of the mesh's area are not tilted.
+//!
+//! The eight directions start from the mesh's own frame, not the world's: the principal axis
+//! of the whole mesh (area-weighted second moments of its face centroids) most perpendicular
+//! to the plane's normal, projected onto the plane. So a rotated mesh is tilted the same way
+//! (a frame built from the normal's world coordinates gives other directions after a
+//! rotation, and other parts), and on a model in its usual pose the directions still include
+//! the model's own up, across and along wherever the plane's normal is one of them. The
+//! frame's signs do not matter: the eight directions are symmetric under turning it by 180
+//! degrees.
 
 use mesh_core::{DVec3, FaceId, Topology, TriMesh, VertexId};
 use plane_march::{CrossSection, Cut, Part, Plane, SectionTracer, cut_part};
@@ -118,6 +127,91 @@ fn width(points: &[DVec3], axis: DVec3) -> f64 {
     hi - lo
 }
 
+/// The area-weighted centroid of the mesh's faces.
+fn mesh_centroid(mesh: &TriMesh) -> DVec3 {
+    let (mut c, mut a) = (DVec3::ZERO, 0.0);
+    for f in 0..mesh.num_faces() {
+        let f = FaceId::new(f);
+        let w = mesh.face_area(f);
+        c += mesh.face_centroid(f) * w;
+        a += w;
+    }
+    if a > 0.0 { c / a } else { DVec3::ZERO }
+}
+
+/// The eigenvectors of a symmetric 3x3 matrix (cyclic Jacobi), as columns, eigenvalues
+/// largest first.
+#[allow(clippy::needless_range_loop)]
+fn eigen_axes(m: [[f64; 3]; 3]) -> [DVec3; 3] {
+    let mut a = m;
+    let mut v = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+    for _ in 0..50 {
+        let off = a[0][1].abs() + a[0][2].abs() + a[1][2].abs();
+        if off < 1e-15 * (a[0][0].abs() + a[1][1].abs() + a[2][2].abs()).max(1e-300) {
+            break;
+        }
+        for (p, q) in [(0, 1), (0, 2), (1, 2)] {
+            if a[p][q] == 0.0 {
+                continue;
+            }
+            let theta = (a[q][q] - a[p][p]) / (2.0 * a[p][q]);
+            let t = theta.signum() / (theta.abs() + (theta * theta + 1.0).sqrt());
+            let t = if theta == 0.0 { 1.0 } else { t };
+            let c = 1.0 / (t * t + 1.0).sqrt();
+            let s = t * c;
+            for row in a.iter_mut() {
+                let (x, y) = (row[p], row[q]);
+                row[p] = c * x - s * y;
+                row[q] = s * x + c * y;
+            }
+            for k in 0..3 {
+                let (x, y) = (a[p][k], a[q][k]);
+                a[p][k] = c * x - s * y;
+                a[q][k] = s * x + c * y;
+            }
+            for row in v.iter_mut() {
+                let (x, y) = (row[p], row[q]);
+                row[p] = c * x - s * y;
+                row[q] = s * x + c * y;
+            }
+        }
+    }
+    let mut order = [0usize, 1, 2];
+    order.sort_by(|&i, &j| a[j][j].total_cmp(&a[i][i]));
+    order.map(|c| DVec3::new(v[0][c], v[1][c], v[2][c]).normalize_or_zero())
+}
+
+/// The mesh's principal axes (area-weighted second moments of its face centroids), largest
+/// first.
+fn principal_axes(mesh: &TriMesh) -> [DVec3; 3] {
+    let c = mesh_centroid(mesh);
+    let mut m = [[0.0; 3]; 3];
+    for f in 0..mesh.num_faces() {
+        let f = FaceId::new(f);
+        let w = mesh.face_area(f);
+        let d = (mesh.face_centroid(f) - c).to_array();
+        for i in 0..3 {
+            for j in 0..3 {
+                m[i][j] += w * d[i] * d[j];
+            }
+        }
+    }
+    eigen_axes(m)
+}
+
+/// The frame of the tilt directions in the plane of normal `n`: the mesh's principal axis
+/// most perpendicular to `n` (the smallest `|a . n|`), projected onto the plane, and `n`
+/// times it. `None` when that projection vanishes.
+fn principal_frame(mesh: &TriMesh, n: DVec3) -> Option<(DVec3, DVec3)> {
+    let axes = principal_axes(mesh);
+    let a = axes
+        .iter()
+        .copied()
+        .min_by(|a, b| a.dot(n).abs().total_cmp(&b.dot(n).abs()))?;
+    let u = (a - n * a.dot(n)).try_normalize()?;
+    Some((u, n.cross(u)))
+}
+
 /// Tilts `cut`, whose part (cut from `feature`) is `part`, as the module docs describe: the
 /// tilted cut and the part cut along it, or `None` when no tilt passes the tests (the cut
 /// stays as it is).
@@ -141,7 +235,7 @@ pub fn tilt_cut(
         return None;
     }
     let n = cut.plane.normal.normalize();
-    let (e1, e2) = cut.plane.basis();
+    let (e1, e2) = principal_frame(mesh, n).unwrap_or_else(|| cut.plane.basis());
     let holds_target = |p: &Part| {
         target.to_usize() < mesh.num_vertices()
             && topo
