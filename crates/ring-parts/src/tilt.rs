@@ -425,6 +425,60 @@ mod tests {
         assert!(tilted.section.area <= 1.2 * slanted);
     }
 
+    /// `p` turned by `angle` about the unit `axis` (Rodrigues), scaled and moved.
+    fn moved(p: DVec3, axis: DVec3, angle: f64) -> DVec3 {
+        let (s, c) = angle.sin_cos();
+        let r = p * c + axis.cross(p) * s + axis * axis.dot(p) * (1.0 - c);
+        r * 37.0 + DVec3::new(3.0, -5.0, 7.0)
+    }
+
+    #[test]
+    fn a_rotated_leg_is_tilted_the_same_way() {
+        let leg = Leg::new();
+        let (tilted, part) = leg.tilt(leg.head, &Tilt::DEFAULT).unwrap();
+        // Several rotations, none about a world axis: the tilt directions must turn with the
+        // mesh (they did not when taken from the normal's world coordinates).
+        for (axis, angle) in [
+            (DVec3::new(1.0, 2.0, 3.0), 0.7),
+            (DVec3::new(-2.0, 1.0, 0.5), 2.1),
+            (DVec3::new(0.3, -1.0, 1.0), 4.0),
+        ] {
+            let axis = axis.normalize();
+            let positions: Vec<DVec3> = leg
+                .mesh
+                .positions()
+                .iter()
+                .map(|&p| moved(p, axis, angle))
+                .collect();
+            let mesh = TriMesh::new(positions, leg.mesh.faces().to_vec()).unwrap();
+            let topo = Topology::new(&mesh).unwrap();
+            let origin = moved(leg.plane.origin, axis, angle);
+            let normal = moved(leg.plane.normal, axis, angle) - moved(DVec3::ZERO, axis, angle);
+            let plane = Plane::new(origin, normal).unwrap();
+            let section = SectionTracer::new(&mesh, &topo)
+                .trace(&plane, leg.section.faces[0])
+                .unwrap();
+            assert_eq!(section.faces, leg.section.faces);
+            let cut = Cut {
+                plane,
+                section: &section,
+            };
+            let untilted = cut_part(&mesh, &topo, leg.foot, &[cut]);
+            let (t, p) = tilt_cut(
+                &mesh,
+                &topo,
+                leg.foot,
+                leg.head,
+                &cut,
+                &untilted,
+                &Tilt::DEFAULT,
+            )
+            .unwrap();
+            assert_eq!(t.degrees, tilted.degrees);
+            assert_eq!(p.faces, part.faces);
+        }
+    }
+
     #[test]
     fn no_tilt_when_the_part_is_large_or_the_options_forbid_it() {
         let leg = Leg::new();
