@@ -67,6 +67,10 @@ use mesh_core::{DVec3, Topology, TriMesh, VertexId};
 
 use crate::{Extraction, Outcome, RingOptions, extract_part};
 
+/// Loop lengths within this fraction of each other are equal (their difference is rounding,
+/// the same loop measured from another of its vertices).
+const LENGTH_TIE: f64 = 1e-9;
+
 /// Options of [`find_handles`].
 #[derive(Copy, Clone, Debug, PartialEq)]
 #[non_exhaustive]
@@ -445,8 +449,10 @@ impl Homology {
             for i in 0..k {
                 let v = cycle[i * cycle.len() / k].0;
                 let tv = self.tree(mesh, topo, v);
+                // Only a shorter loop replaces the first: the same loop through another of
+                // its vertices has the same length up to rounding, which a rotation decides.
                 if let Some((l, _, e2)) = self.best_per_class(mesh, topo, &tv, Some(class)).first()
-                    && best.as_ref().is_none_or(|b| *l < b.0)
+                    && best.as_ref().is_none_or(|b| *l < b.0 * (1.0 - LENGTH_TIE))
                 {
                     best = Some((*l, v, *e2, tv));
                 }
