@@ -13,7 +13,7 @@ pub fn check(data: &[u8], format: Format) {
         let _ = mesh_core::validate(&mesh);
         if let Ok(topo) = Topology::with_options(
             &mesh,
-            TopologyOptions::DEFAULT.with_allow_non_manifold(true),
+            TopologyOptions::LENIENT,
         ) {
             let mut labels: Vec<u32> = (0..mesh.num_faces() as u32).map(|f| f % 3).collect();
             let n = labels.iter().max().map_or(0, |m| m + 1);

@@ -9,8 +9,7 @@ use mesh_core::{Topology, TopologyOptions, TriMesh, VertexId};
 use test_meshes::shapes::closed_cylinder;
 
 fn solve(mesh: &TriMesh, source: u32) -> Vec<f64> {
-    let topo = Topology::with_options(mesh, TopologyOptions::DEFAULT.with_allow_non_manifold(true))
-        .unwrap();
+    let topo = Topology::with_options(mesh, TopologyOptions::LENIENT).unwrap();
     FmmSolver::new(mesh, &topo).solve(&[Source::Vertex(VertexId(source))], &FmmOptions::DEFAULT)
 }
 

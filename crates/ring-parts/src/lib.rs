@@ -265,11 +265,7 @@ where
         let next = TriMesh::new(mesh.positions().to_vec(), faces)
             .ok()
             .and_then(|m| {
-                let t = Topology::with_options(
-                    &m,
-                    TopologyOptions::DEFAULT.with_allow_non_manifold(true),
-                )
-                .ok()?;
+                let t = Topology::with_options(&m, TopologyOptions::LENIENT).ok()?;
                 find_path(&m, &t, feature, target)
             });
         match next {
