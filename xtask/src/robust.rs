@@ -809,6 +809,9 @@ pub fn run(args: Args) -> Result<()> {
             .clone()
             .unwrap_or_else(|| root.join("docs/results.md"));
         let mut command = String::from("cargo xtask robust");
+        if let Some(d) = &args.data {
+            let _ = write!(command, " --data {}", d.display());
+        }
         if args.method.preset != method::Preset::Default {
             let _ = write!(command, " --preset {}", args.method.preset.name());
         }
@@ -826,7 +829,8 @@ pub fn run(args: Args) -> Result<()> {
             let _ = write!(command, " --seed {}", args.seed);
         }
         command.push_str(" --write-results");
-        let section = results_section(&table, &date, &info.git_revision, &data_abs, &command);
+        // The data as given on the command line (docs name no machine's absolute paths).
+        let section = results_section(&table, &date, &info.git_revision, &data_dir, &command);
         let page = match std::fs::read_to_string(&path) {
             Ok(p) => p,
             Err(e) if e.kind() == std::io::ErrorKind::NotFound => String::new(),

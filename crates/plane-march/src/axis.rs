@@ -17,7 +17,8 @@
 //!    a flat one (a plate), the axis of symmetry of a body of revolution either way.
 //! 3. **The planes.** Planes perpendicular to the axis every `step` (the march's own step,
 //!    `step_factor * sqrt(0.005 * area)` of the whole mesh), from one end of the segment to the
-//!    other. A plane meets the segment in several loops; the section `a_k` is the largest loop
+//!    other, centred on its extent along the axis (the same planes whichever way the axis
+//!    points). A plane meets the segment in several loops; the section `a_k` is the largest loop
 //!    that encloses the axis point (the paper's "contour through the path point": the loop
 //!    round the body the plane is centred in); where no loop encloses it the section is
 //!    missing and no boundary is tested there.
@@ -217,6 +218,9 @@ pub fn axis_trace(mesh: &TriMesh, topo: &Topology, step: f64, options: &AxisMarc
     if n < 2 * options.boundary.t + 2 {
         return trace;
     }
+    // The planes centred on the segment's extent, so that they lie where they lie whichever
+    // way the eigenvector points (its sign is the rotation's, not the shape's).
+    let lo = lo + 0.5 * ((hi - lo) - n as f64 * step);
     trace.offsets = (0..n).map(|k| lo + (k as f64 + 0.5) * step).collect();
     // Faces by the planes they may cross.
     let mut buckets: Vec<Vec<u32>> = vec![Vec::new(); n];
