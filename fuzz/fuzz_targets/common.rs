@@ -11,10 +11,7 @@ use mesh_core::{Topology, TopologyOptions};
 pub fn check(data: &[u8], format: Format) {
     if let Ok((mesh, _)) = parse_mesh(data, format, &ReadOptions::DEFAULT) {
         let _ = mesh_core::validate(&mesh);
-        if let Ok(topo) = Topology::with_options(
-            &mesh,
-            TopologyOptions::LENIENT,
-        ) {
+        if let Ok(topo) = Topology::with_options(&mesh, TopologyOptions::LENIENT) {
             let mut labels: Vec<u32> = (0..mesh.num_faces() as u32).map(|f| f % 3).collect();
             let n = labels.iter().max().map_or(0, |m| m + 1);
             let opts = CrumbOptions::DEFAULT.with_min_fraction(0.3);
