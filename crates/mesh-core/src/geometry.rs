@@ -123,6 +123,94 @@ pub fn six_signed_volume(mesh: &TriMesh) -> f64 {
         .sum()
 }
 
+/// The area-weighted centroid of `mesh`'s face centroids and their area-weighted second
+/// moments about it (`sum of area * d d^T`), in face order; `None` when the total area is
+/// not positive. The principal axes of the surface are the eigenvectors of the moments
+/// ([`symmetric_eigen`]).
+pub fn second_moments(mesh: &TriMesh) -> Option<(DVec3, [[f64; 3]; 3])> {
+    let areas = mesh.face_areas();
+    let cents = mesh.face_centroids();
+    let total: f64 = areas.iter().sum();
+    if total <= 0.0 {
+        return None;
+    }
+    let centre = cents
+        .iter()
+        .zip(&areas)
+        .map(|(c, a)| *c * *a)
+        .sum::<DVec3>()
+        / total;
+    let mut m = [[0.0; 3]; 3];
+    for (c, a) in cents.iter().zip(&areas) {
+        let d = (*c - centre).to_array();
+        for (i, row) in m.iter_mut().enumerate() {
+            for (j, x) in row.iter_mut().enumerate() {
+                *x += a * d[i] * d[j];
+            }
+        }
+    }
+    Some((centre, m))
+}
+
+/// The eigenvalues and unit eigenvectors of the symmetric 3x3 matrix `m` (cyclic Jacobi
+/// rotations, to a relative off-diagonal of 1e-15 or 50 sweeps), largest eigenvalue first
+/// (a vector is 0 only for a matrix that is not finite).
+///
+/// ```
+/// use mesh_core::geometry::symmetric_eigen;
+///
+/// let [(l1, v1), (l2, _), (l3, v3)] =
+///     symmetric_eigen([[2.0, 0.0, 0.0], [0.0, 5.0, 0.0], [0.0, 0.0, 1.0]]);
+/// assert_eq!((l1, l2, l3), (5.0, 2.0, 1.0));
+/// assert_eq!(v1.y.abs(), 1.0);
+/// assert_eq!(v3.z.abs(), 1.0);
+/// ```
+#[allow(clippy::needless_range_loop)]
+pub fn symmetric_eigen(m: [[f64; 3]; 3]) -> [(f64, DVec3); 3] {
+    let mut a = m;
+    let mut v = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+    for _ in 0..50 {
+        let off = a[0][1].abs() + a[0][2].abs() + a[1][2].abs();
+        if off < 1e-15 * (a[0][0].abs() + a[1][1].abs() + a[2][2].abs()).max(1e-300) {
+            break;
+        }
+        for (p, q) in [(0, 1), (0, 2), (1, 2)] {
+            if a[p][q] == 0.0 {
+                continue;
+            }
+            let theta = (a[q][q] - a[p][p]) / (2.0 * a[p][q]);
+            let t = theta.signum() / (theta.abs() + (theta * theta + 1.0).sqrt());
+            let t = if theta == 0.0 { 1.0 } else { t };
+            let c = 1.0 / (t * t + 1.0).sqrt();
+            let s = t * c;
+            // a = J^T a J, v = v J with J the rotation in the (p, q) plane.
+            for row in a.iter_mut() {
+                let (x, y) = (row[p], row[q]);
+                row[p] = c * x - s * y;
+                row[q] = s * x + c * y;
+            }
+            for k in 0..3 {
+                let (x, y) = (a[p][k], a[q][k]);
+                a[p][k] = c * x - s * y;
+                a[q][k] = s * x + c * y;
+            }
+            for row in v.iter_mut() {
+                let (x, y) = (row[p], row[q]);
+                row[p] = c * x - s * y;
+                row[q] = s * x + c * y;
+            }
+        }
+    }
+    let mut order = [0usize, 1, 2];
+    order.sort_by(|&i, &j| a[j][j].total_cmp(&a[i][i]));
+    order.map(|c| {
+        (
+            a[c][c],
+            DVec3::new(v[0][c], v[1][c], v[2][c]).normalize_or_zero(),
+        )
+    })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -212,33 +212,26 @@ impl TriMesh {
             }
             faces.push(tri);
         }
-        let mut map = vec![u32::MAX; n];
+        // The new number of each vertex, given when it is first asked for.
+        let mut map: Vec<Option<u32>> = vec![None; n];
         let mut to_full = Vec::new();
-        match order {
-            VertexOrder::FirstUse => {
-                for tri in &faces {
-                    for &v in tri {
-                        if map[v as usize] == u32::MAX {
-                            map[v as usize] = to_full.len() as u32;
-                            to_full.push(VertexId(v));
-                        }
-                    }
-                }
+        let mut number = |v: u32| -> u32 {
+            *map[v as usize].get_or_insert_with(|| {
+                to_full.push(VertexId(v));
+                (to_full.len() - 1) as u32
+            })
+        };
+        if matches!(order, VertexOrder::Ascending) {
+            let mut used = vec![false; n];
+            for &v in faces.as_flattened() {
+                used[v as usize] = true;
             }
-            VertexOrder::Ascending => {
-                for &v in faces.as_flattened() {
-                    map[v as usize] = 0;
-                }
-                for (v, m) in map.iter_mut().enumerate() {
-                    if *m == 0 {
-                        *m = to_full.len() as u32;
-                        to_full.push(VertexId::new(v));
-                    }
-                }
+            for v in (0..n as u32).filter(|&v| used[v as usize]) {
+                number(v);
             }
         }
         for tri in &mut faces {
-            *tri = tri.map(|v| map[v as usize]);
+            *tri = tri.map(&mut number);
         }
         let positions = to_full
             .iter()

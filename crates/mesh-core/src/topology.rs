@@ -343,6 +343,12 @@ impl Topology {
         [FaceId(a), FaceId(b), FaceId(c)]
     }
 
+    /// The faces across the edges of `f` that have one (up to three), in corner order.
+    #[inline]
+    pub fn adjacent_faces(&self, f: FaceId) -> impl Iterator<Item = FaceId> + '_ {
+        self.face_neighbors(f).into_iter().filter(|g| g.is_some())
+    }
+
     /// Raw face adjacency (`u32::MAX` for none).
     #[inline]
     pub fn face_neighbors_raw(&self) -> &[[u32; 3]] {

@@ -1035,18 +1035,21 @@ mod tests {
                     .distance(mesh.position(mesh_core::VertexId(b)))
             })
             .collect();
-        let tree = PartTree::build(
-            &labels,
-            3,
-            &mesh.face_areas(),
-            topo.face_components(),
-            &laid,
-            kind,
-            &[],
-            0.15,
-            Some(&topo),
-            Some(&len),
-        );
+        let build = |geometry: Option<(&Topology, &[f64])>| {
+            PartTree::build(
+                &labels,
+                3,
+                &mesh.face_areas(),
+                topo.face_components(),
+                &laid,
+                kind,
+                &[],
+                0.15,
+                geometry.map(|g| g.0),
+                geometry.map(|g| g.1),
+            )
+        };
+        let tree = build(Some((&topo, &len)));
         let (end, middle) = (&tree.nodes()[2], &tree.nodes()[1]);
         assert!(
             end.score > middle.score,
@@ -1060,18 +1063,7 @@ mod tests {
         assert_eq!(count(&two), 2);
         assert!((0..4).all(|f| two[f] != two[8]) && (4..16).all(|f| two[f] == two[8]));
         // Without the geometry every salience is 0 and the lower id comes first.
-        let flat = PartTree::build(
-            &labels,
-            3,
-            &mesh.face_areas(),
-            topo.face_components(),
-            &laid,
-            kind,
-            &[],
-            0.15,
-            None,
-            None,
-        );
+        let flat = build(None);
         assert_eq!(flat.nodes()[1].level, Some(2));
     }
 

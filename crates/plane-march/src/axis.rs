@@ -41,6 +41,7 @@
 //!
 //! Deterministic: no hashing, no parallelism, ties broken by index.
 
+use mesh_core::geometry::{second_moments, symmetric_eigen};
 use mesh_core::{DVec3, FaceId, Submesh, Topology, TopologyOptions, TriMesh, VertexOrder};
 
 use crate::boundary::{BoundaryOptions, boundary_of, ratios_lag};
@@ -97,56 +98,10 @@ pub struct AxisTrace {
 }
 
 /// The principal direction of a symmetric 3x3 matrix whose eigenvalue stands furthest from
-/// the other two (cyclic Jacobi rotations).
-#[allow(clippy::needless_range_loop)]
+/// the other two ([`symmetric_eigen`]).
 fn distinct_axis(m: [[f64; 3]; 3]) -> DVec3 {
-    let mut a = m;
-    let mut v = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
-    for _ in 0..50 {
-        let off = a[0][1].abs() + a[0][2].abs() + a[1][2].abs();
-        if off < 1e-15 * (a[0][0].abs() + a[1][1].abs() + a[2][2].abs()).max(1e-300) {
-            break;
-        }
-        for (p, q) in [(0, 1), (0, 2), (1, 2)] {
-            if a[p][q] == 0.0 {
-                continue;
-            }
-            let theta = (a[q][q] - a[p][p]) / (2.0 * a[p][q]);
-            let t = theta.signum() / (theta.abs() + (theta * theta + 1.0).sqrt());
-            let t = if theta == 0.0 { 1.0 } else { t };
-            let c = 1.0 / (t * t + 1.0).sqrt();
-            let s = t * c;
-            // a = J^T a J, v = v J with J the rotation in the (p, q) plane.
-            for row in a.iter_mut() {
-                let (x, y) = (row[p], row[q]);
-                row[p] = c * x - s * y;
-                row[q] = s * x + c * y;
-            }
-            for k in 0..3 {
-                let (x, y) = (a[p][k], a[q][k]);
-                a[p][k] = c * x - s * y;
-                a[q][k] = s * x + c * y;
-            }
-            for row in v.iter_mut() {
-                let (x, y) = (row[p], row[q]);
-                row[p] = c * x - s * y;
-                row[q] = s * x + c * y;
-            }
-        }
-    }
-    let mut order = [0usize, 1, 2];
-    order.sort_by(|&i, &j| a[j][j].total_cmp(&a[i][i]));
-    let (l1, l2, l3) = (
-        a[order[0]][order[0]],
-        a[order[1]][order[1]],
-        a[order[2]][order[2]],
-    );
-    let col = if l1 - l2 >= l2 - l3 {
-        order[0]
-    } else {
-        order[2]
-    };
-    DVec3::new(v[0][col], v[1][col], v[2][col]).normalize_or_zero()
+    let [(l1, v1), (l2, _), (l3, v3)] = symmetric_eigen(m);
+    if l1 - l2 >= l2 - l3 { v1 } else { v3 }
 }
 
 /// Whether the 2D point `(0, 0)` is inside the polygon (crossing number).
@@ -170,9 +125,6 @@ fn encloses(points: &[(f64, f64)]) -> bool {
 /// finds the cuts (module docs, steps 2–5). `step` is the distance between planes.
 pub fn axis_trace(mesh: &TriMesh, topo: &Topology, step: f64, options: &AxisMarch) -> AxisTrace {
     let nf = mesh.num_faces();
-    let areas_f = mesh.face_areas();
-    let cents = mesh.face_centroids();
-    let total: f64 = areas_f.iter().sum();
     let mut trace = AxisTrace {
         centre: DVec3::ZERO,
         axis: DVec3::Z,
@@ -180,24 +132,12 @@ pub fn axis_trace(mesh: &TriMesh, topo: &Topology, step: f64, options: &AxisMarc
         areas: Vec::new(),
         cuts: Vec::new(),
     };
-    if nf == 0 || total <= 0.0 || step.is_nan() || step <= 0.0 {
+    if nf == 0 || step.is_nan() || step <= 0.0 {
         return trace;
     }
-    let centre = cents
-        .iter()
-        .zip(&areas_f)
-        .map(|(c, a)| *c * *a)
-        .sum::<DVec3>()
-        / total;
-    let mut m = [[0.0; 3]; 3];
-    for (c, a) in cents.iter().zip(&areas_f) {
-        let d = (*c - centre).to_array();
-        for i in 0..3 {
-            for j in 0..3 {
-                m[i][j] += a * d[i] * d[j];
-            }
-        }
-    }
+    let Some((centre, m)) = second_moments(mesh) else {
+        return trace;
+    };
     let axis = distinct_axis(m);
     trace.centre = centre;
     trace.axis = axis;

@@ -104,38 +104,53 @@ pub fn outer_parts(
             break;
         };
         b = k;
-        let s = &march.samples[k];
-        let Some(section) = s.section.as_ref() else {
+        let Some(cut) = cut_at(mesh, topo, march, src, k) else {
             continue;
         };
-        let part = cut_part(
-            mesh,
-            topo,
-            src,
-            &[Cut {
-                plane: s.plane(),
-                section,
-            }],
-        );
-        let holds_target = topo
-            .vertex_faces(target)
-            .iter()
-            .any(|&f| part.mask[f as usize]);
-        if holds_target {
+        if holds(topo, target, &cut.part) {
             break;
         }
-        if part.area > prev_area {
-            prev_area = part.area;
-            out.push(OuterCut {
-                boundary: k,
-                section_area: section.area,
-                section_compactness: section.compactness(),
-                part,
-            });
+        if cut.part.area > prev_area {
+            prev_area = cut.part.area;
+            out.push(cut);
         }
     }
     tracing::trace!(parts = out.len(), "outer parts");
     out
+}
+
+/// Everything on `src`'s side of section `k` of `march` (`None` where it has no section).
+fn cut_at(
+    mesh: &TriMesh,
+    topo: &Topology,
+    march: &March,
+    src: VertexId,
+    k: usize,
+) -> Option<OuterCut> {
+    let s = &march.samples[k];
+    let section = s.section.as_ref()?;
+    let part = cut_part(
+        mesh,
+        topo,
+        src,
+        &[Cut {
+            plane: s.plane(),
+            section,
+        }],
+    );
+    Some(OuterCut {
+        boundary: k,
+        section_area: section.area,
+        section_compactness: section.compactness(),
+        part,
+    })
+}
+
+/// Whether `part` holds a face of vertex `target` (the cut has crossed the body).
+fn holds(topo: &Topology, target: VertexId, part: &Part) -> bool {
+    topo.vertex_faces(target)
+        .iter()
+        .any(|&f| part.mask[f as usize])
 }
 
 /// Options of [`neck_cuts`].
@@ -261,36 +276,13 @@ pub fn neck_cuts(
         if out.len() >= options.max_cuts {
             break;
         }
-        let s = &march.samples[k];
-        let Some(section) = s.section.as_ref() else {
+        let Some(cut) = cut_at(mesh, topo, march, src, k) else {
             continue;
         };
-        let part = cut_part(
-            mesh,
-            topo,
-            src,
-            &[Cut {
-                plane: s.plane(),
-                section,
-            }],
-        );
-        if part.area > max_area
-            || topo
-                .vertex_faces(target)
-                .iter()
-                .any(|&f| part.mask[f as usize])
-        {
+        if cut.part.area > max_area || holds(topo, target, &cut.part) {
             break;
         }
-        out.push(NeckCut {
-            cut: OuterCut {
-                boundary: k,
-                section_area: section.area,
-                section_compactness: section.compactness(),
-                part,
-            },
-            ratio,
-        });
+        out.push(NeckCut { cut, ratio });
     }
     out
 }

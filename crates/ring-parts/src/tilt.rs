@@ -27,6 +27,7 @@
 //! frame's signs do not matter: the eight directions are symmetric under turning it by 180
 //! degrees.
 
+use mesh_core::geometry::{second_moments, symmetric_eigen};
 use mesh_core::{DVec3, FaceId, Topology, TriMesh, VertexId};
 use plane_march::{CrossSection, Cut, Part, Plane, SectionTracer, cut_part};
 
@@ -127,76 +128,11 @@ fn width(points: &[DVec3], axis: DVec3) -> f64 {
     hi - lo
 }
 
-/// The area-weighted centroid of the mesh's faces.
-fn mesh_centroid(mesh: &TriMesh) -> DVec3 {
-    let (mut c, mut a) = (DVec3::ZERO, 0.0);
-    for f in 0..mesh.num_faces() {
-        let f = FaceId::new(f);
-        let w = mesh.face_area(f);
-        c += mesh.face_centroid(f) * w;
-        a += w;
-    }
-    if a > 0.0 { c / a } else { DVec3::ZERO }
-}
-
-/// The eigenvectors of a symmetric 3x3 matrix (cyclic Jacobi), as columns, eigenvalues
-/// largest first.
-#[allow(clippy::needless_range_loop)]
-fn eigen_axes(m: [[f64; 3]; 3]) -> [DVec3; 3] {
-    let mut a = m;
-    let mut v = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
-    for _ in 0..50 {
-        let off = a[0][1].abs() + a[0][2].abs() + a[1][2].abs();
-        if off < 1e-15 * (a[0][0].abs() + a[1][1].abs() + a[2][2].abs()).max(1e-300) {
-            break;
-        }
-        for (p, q) in [(0, 1), (0, 2), (1, 2)] {
-            if a[p][q] == 0.0 {
-                continue;
-            }
-            let theta = (a[q][q] - a[p][p]) / (2.0 * a[p][q]);
-            let t = theta.signum() / (theta.abs() + (theta * theta + 1.0).sqrt());
-            let t = if theta == 0.0 { 1.0 } else { t };
-            let c = 1.0 / (t * t + 1.0).sqrt();
-            let s = t * c;
-            for row in a.iter_mut() {
-                let (x, y) = (row[p], row[q]);
-                row[p] = c * x - s * y;
-                row[q] = s * x + c * y;
-            }
-            for k in 0..3 {
-                let (x, y) = (a[p][k], a[q][k]);
-                a[p][k] = c * x - s * y;
-                a[q][k] = s * x + c * y;
-            }
-            for row in v.iter_mut() {
-                let (x, y) = (row[p], row[q]);
-                row[p] = c * x - s * y;
-                row[q] = s * x + c * y;
-            }
-        }
-    }
-    let mut order = [0usize, 1, 2];
-    order.sort_by(|&i, &j| a[j][j].total_cmp(&a[i][i]));
-    order.map(|c| DVec3::new(v[0][c], v[1][c], v[2][c]).normalize_or_zero())
-}
-
-/// The mesh's principal axes (area-weighted second moments of its face centroids), largest
-/// first.
+/// The mesh's principal axes (area-weighted second moments of its face centroids,
+/// [`second_moments`]), largest first.
 fn principal_axes(mesh: &TriMesh) -> [DVec3; 3] {
-    let c = mesh_centroid(mesh);
-    let mut m = [[0.0; 3]; 3];
-    for f in 0..mesh.num_faces() {
-        let f = FaceId::new(f);
-        let w = mesh.face_area(f);
-        let d = (mesh.face_centroid(f) - c).to_array();
-        for i in 0..3 {
-            for j in 0..3 {
-                m[i][j] += w * d[i] * d[j];
-            }
-        }
-    }
-    eigen_axes(m)
+    let m = second_moments(mesh).map_or([[0.0; 3]; 3], |(_, m)| m);
+    symmetric_eigen(m).map(|(_, v)| v)
 }
 
 /// The frame of the tilt directions in the plane of normal `n`: the mesh's principal axis

@@ -57,10 +57,8 @@ pub fn locate(
         if v.to_usize() < pos.len() {
             for &g in topo.vertex_faces(v) {
                 consider(g);
-                for &h in &topo.face_neighbors_raw()[g as usize] {
-                    if h != u32::MAX {
-                        consider(h);
-                    }
+                for h in topo.adjacent_faces(FaceId(g)) {
+                    consider(h.0);
                 }
             }
         }

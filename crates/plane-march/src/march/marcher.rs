@@ -262,13 +262,13 @@ impl<'a> Marcher<'a> {
         self.band_stamp[face.to_usize()] = g;
         let mut acc = DVec3::ZERO;
         let mut area = 0.0;
-        let nbr = self.topo.face_neighbors_raw();
+        let topo = self.topo;
         while let Some(f) = stack.pop() {
             let a = self.mesh.face_area(FaceId(f));
             acc += self.mesh.face_centroid(FaceId(f)) * a;
             area += a;
-            for &n in &nbr[f as usize] {
-                if n != u32::MAX && self.band_stamp[n as usize] != g && in_band(n) {
+            for n in topo.adjacent_faces(FaceId(f)).map(|n| n.0) {
+                if self.band_stamp[n as usize] != g && in_band(n) {
                     self.band_stamp[n as usize] = g;
                     stack.push(n);
                 }
