@@ -8,7 +8,8 @@
 //! duplicate faces take their twin's label, crumbs join a neighbour), and the split of a mesh
 //! into manifold sheets without duplicate faces ([`sheets`]), and the geometry of points and
 //! triangles that the stages share ([`geometry`]: point-to-triangle distance, interpolation on
-//! a triangle, signed volume).
+//! a triangle, signed volume), and Taubin smoothing at a given scale ([`smooth`]), which the stages
+//! measure shapes on so that vertex noise does not count.
 //!
 //! **Files from the wild.** The readers accept what trimesh and MeshLab accept and say what
 //! they skipped ([`io::ReadReport::warnings`]; [`io::ReadOptions::strict`] refuses instead),
@@ -58,6 +59,8 @@
 //!   after bounds checks. `base64` decodes `data:` buffer URIs (and encodes them for `.gltf`
 //!   output); `serde_json` writes the glTF document (a typed builder such as `gltf-json` would
 //!   add nothing but field boilerplate for the handful of objects written).
+//! - `rayon`: [`smooth`]'s passes update the vertices in parallel (the result is the same
+//!   whatever the thread count).
 //! - Hand-written: OFF (a single-pass byte cursor, the hot path for the benchmark; numbers use
 //!   Clinger's correctly rounded fast path and fall back to `str::parse`, so values are
 //!   bit-identical to the standard library's and no float-parsing crate is needed), PLY (the crates are
@@ -75,6 +78,7 @@ pub mod order;
 pub mod palette;
 pub mod seg;
 pub mod sheets;
+pub mod smooth;
 pub mod topology;
 pub mod validate;
 

@@ -397,77 +397,16 @@ fn refine_pair(
 }
 
 /// The face normals after Taubin smoothing at `smoothing` times the square root of the
-/// mesh's area (see [`Refine::smoothing`]).
+/// mesh's area (see [`Refine::smoothing`], [`mesh_core::smooth`]).
 fn smoothed_normals(mesh: &TriMesh, topo: &Topology, smoothing: f64) -> Vec<mesh_core::DVec3> {
-    const LAMBDA: f64 = 0.5;
-    const MU: f64 = -0.53;
-    const MAX_PASSES: usize = 64;
-    let edges = topo.edges();
-    if smoothing <= 0.0 || edges.is_empty() {
-        return mesh.face_normals();
+    match mesh_core::smooth::smoothed(mesh, topo, smoothing) {
+        Some(smooth) => (0..smooth.num_faces())
+            .into_par_iter()
+            .with_min_len(4096)
+            .map(|f| smooth.face_normal(FaceId::new(f)))
+            .collect(),
+        None => mesh.face_normals(),
     }
-    let mut pos = mesh.positions().to_vec();
-    let mean_edge = edges
-        .iter()
-        .map(|&[a, b]| (pos[a as usize] - pos[b as usize]).length())
-        .sum::<f64>()
-        / edges.len() as f64;
-    let scale = smoothing * mesh.total_area().sqrt();
-    let passes = if mean_edge > 0.0 {
-        ((scale / mean_edge).powi(2).round() as usize).min(MAX_PASSES)
-    } else {
-        0
-    };
-    if passes == 0 {
-        return mesh.face_normals();
-    }
-    // The passes run on the vertices renumbered along a Morton curve (each ring read in its
-    // own order, so every sum is the one of the mesh's own numbering), which keeps the
-    // neighbours' positions in cache; each vertex's new position depends on the old ones
-    // only, so the vertices are updated in parallel.
-    let (off, nbr, _) = topo.vertex_graph();
-    let (old_of_new, new_of_old) = mesh_core::order::morton_order(&pos);
-    let mut ring_off: Vec<u32> = Vec::with_capacity(pos.len() + 1);
-    let mut ring: Vec<u32> = Vec::with_capacity(nbr.len());
-    ring_off.push(0);
-    for &u in &old_of_new {
-        let r = &nbr[off[u as usize] as usize..off[u as usize + 1] as usize];
-        ring.extend(r.iter().map(|&w| new_of_old[w as usize]));
-        ring_off.push(ring.len() as u32);
-    }
-    let mut cur: Vec<mesh_core::DVec3> = old_of_new.iter().map(|&u| pos[u as usize]).collect();
-    let mut next = cur.clone();
-    for _ in 0..passes {
-        for factor in [LAMBDA, MU] {
-            next.par_iter_mut()
-                .enumerate()
-                .with_min_len(4096)
-                .for_each(|(u, out)| {
-                    let ring = &ring[ring_off[u] as usize..ring_off[u + 1] as usize];
-                    *out = if ring.is_empty() {
-                        cur[u]
-                    } else {
-                        let mean = ring
-                            .iter()
-                            .fold(mesh_core::DVec3::ZERO, |a, &w| a + cur[w as usize])
-                            / ring.len() as f64;
-                        cur[u] + factor * (mean - cur[u])
-                    };
-                });
-            std::mem::swap(&mut cur, &mut next);
-        }
-    }
-    drop(next);
-    for (&u, p) in old_of_new.iter().zip(&cur) {
-        pos[u as usize] = *p;
-    }
-    let mut smooth = mesh.clone();
-    smooth.positions_mut().copy_from_slice(&pos);
-    (0..smooth.num_faces())
-        .into_par_iter()
-        .with_min_len(4096)
-        .map(|f| smooth.face_normal(FaceId::new(f)))
-        .collect()
 }
 
 #[cfg(test)]
