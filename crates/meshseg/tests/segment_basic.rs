@@ -249,6 +249,12 @@ fn large_part_behind_a_thin_section_is_kept() {
             .num_labels,
         2
     );
+    // A feature point alone on its component has no other feature point to march to: without
+    // the lone target (the farthest vertex) it has no march, and nothing is cut. (The shape
+    // that needs `Extension::LoneTarget`, which changes no model of the benchmark.)
+    let no_lone = plain.clone().without(meshseg::Extension::LoneTarget);
+    let s = meshseg::segment_with_features(&m, &topo, &lone, &no_lone).unwrap();
+    assert_eq!(s.num_labels, 1);
     // The large-part rule alone.
     let mut large = plain.clone();
     large.labels.max_first_part_fraction = 0.5;
