@@ -6,7 +6,6 @@ use std::path::PathBuf;
 use anyhow::{Context, Result};
 use meshseg::Preset;
 use meshseg::mds_features::feature_points;
-use meshseg::mesh::Topology;
 use meshseg::mesh::io::write_atomic;
 use serde_json::json;
 
@@ -50,7 +49,10 @@ pub fn run(args: Args) -> Result<()> {
         &meshseg::mesh::ReadOptions::DEFAULT.with_strict(args.strict),
     )?
     .0;
-    let topo = Topology::new(&mesh).with_context(|| args.mesh.display().to_string())?;
+    // The topology `segment` uses (non-manifold edges and duplicate faces accepted), as
+    // Python's `meshseg.features`.
+    let topo =
+        meshseg::segment::topology(&mesh).with_context(|| args.mesh.display().to_string())?;
     let features = feature_points(&mesh, &topo, &options)?;
     let points = &features.points;
     if let Some(ply) = &args.ply {

@@ -39,6 +39,18 @@ fn info_text_and_json() {
     assert_eq!(issue["severity"], "error");
 }
 
+/// `meshseg features` takes a mesh with a non-manifold edge, as `segment` and Python's
+/// `meshseg.features` do (it refused it once).
+#[test]
+fn features_of_a_mesh_with_a_non_manifold_edge() {
+    let mesh = malformed("non_manifold.off");
+    let o = run_ok("features", &[&mesh, &"--json"]);
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let points = v["features"].as_array().unwrap();
+    assert!(!points.is_empty(), "{v}");
+    assert!(points.iter().all(|p| p["vertex"].as_u64().unwrap() < 5));
+}
+
 #[test]
 fn info_errors_name_the_file() {
     for (name, fragment) in [
