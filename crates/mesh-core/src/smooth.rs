@@ -48,7 +48,7 @@ pub const MAX_PASSES: usize = 64;
 /// a mesh without edges, or one whose edges are longer than the scale.
 pub fn passes(mesh: &TriMesh, topo: &Topology, scale: f64) -> usize {
     let edges = topo.edges();
-    if !(scale > 0.0) || edges.is_empty() {
+    if scale.is_nan() || scale <= 0.0 || edges.is_empty() {
         return 0;
     }
     let pos = mesh.positions();
@@ -57,7 +57,7 @@ pub fn passes(mesh: &TriMesh, topo: &Topology, scale: f64) -> usize {
         .map(|&[a, b]| (pos[a as usize] - pos[b as usize]).length())
         .sum::<f64>()
         / edges.len() as f64;
-    if !(mean_edge > 0.0) {
+    if mean_edge.is_nan() || mean_edge <= 0.0 {
         return 0;
     }
     let radius = scale * mesh.total_area().sqrt();
