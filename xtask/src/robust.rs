@@ -150,38 +150,7 @@ impl Perturbation {
     }
 }
 
-/// SplitMix64 (Steele, Lea and Flood): a small, fast, seedable generator.
-#[derive(Clone, Debug)]
-pub struct Rng(u64);
-
-impl Rng {
-    /// A generator seeded with `seed`.
-    pub fn new(seed: u64) -> Self {
-        Self(seed)
-    }
-
-    /// The next 64 random bits.
-    pub fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-
-    /// Uniform in `[0, 1)`, 53 bits.
-    pub fn uniform(&mut self) -> f64 {
-        (self.next_u64() >> 11) as f64 * (1.0 / (1u64 << 53) as f64)
-    }
-
-    /// Two independent standard normal deviates (Box-Muller).
-    pub fn normal_pair(&mut self) -> (f64, f64) {
-        // 1 - u is in (0, 1], so the logarithm is finite.
-        let r = (-2.0 * (1.0 - self.uniform()).ln()).sqrt();
-        let t = std::f64::consts::TAU * self.uniform();
-        (r * t.cos(), r * t.sin())
-    }
-}
+pub use test_meshes::shapes::Rng;
 
 /// The seed of one model's perturbation: `seed`, the model id and the perturbation mixed by
 /// SplitMix64.
@@ -207,7 +176,7 @@ impl Motion {
     /// direction, drawn from `seed`.
     pub fn random(mesh: &TriMesh, seed: u64) -> Self {
         let mut r = Rng::new(seed);
-        let (u1, u2, u3) = (r.uniform(), r.uniform(), r.uniform());
+        let (u1, u2, u3) = (r.f64(), r.f64(), r.f64());
         let (a, b) = ((1.0 - u1).sqrt(), u1.sqrt());
         let (t2, t3) = (std::f64::consts::TAU * u2, std::f64::consts::TAU * u3);
         let rotation = [b * t3.cos(), a * t2.sin(), a * t2.cos(), b * t3.sin()];

@@ -3,13 +3,18 @@
 use mesh_core::{DVec3, TriMesh, VertexId};
 use std::f64::consts::TAU;
 
-/// A small deterministic generator (SplitMix64), so the fixtures need no dependency.
+/// SplitMix64 (Steele, Lea and Flood): a small, fast, seedable generator, so that the test
+/// shapes, the generated fixtures and xtask's perturbations need no dependency and draw the
+/// same numbers on every platform.
+#[derive(Clone, Debug)]
 pub struct Rng(u64);
 
 impl Rng {
+    /// A generator seeded with `seed`.
     pub fn new(seed: u64) -> Self {
         Self(seed)
     }
+    /// The next 64 random bits.
     pub fn next_u64(&mut self) -> u64 {
         self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
         let mut z = self.0;
@@ -17,9 +22,20 @@ impl Rng {
         z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
         z ^ (z >> 31)
     }
-    /// Uniform in [0, 1).
+    /// Uniform in `[0, 1)`, 53 bits.
     pub fn f64(&mut self) -> f64 {
         (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64
+    }
+    /// Uniform in `[-1, 1)`.
+    pub fn symmetric(&mut self) -> f64 {
+        self.f64() * 2.0 - 1.0
+    }
+    /// Two independent standard normal deviates (Box-Muller).
+    pub fn normal_pair(&mut self) -> (f64, f64) {
+        // 1 - u is in (0, 1], so the logarithm is finite.
+        let r = (-2.0 * (1.0 - self.f64()).ln()).sqrt();
+        let t = TAU * self.f64();
+        (r * t.cos(), r * t.sin())
     }
 }
 
