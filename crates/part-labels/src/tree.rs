@@ -45,6 +45,12 @@
 //! the automatic labelling's (refined); above it a dropped candidate's cut is its own,
 //! unrefined.
 //!
+//! **Salience cuts.** [`Cut::Salience`]`(t)` cuts the tree at a threshold on the salience
+//! itself, whatever the label rules decided: the roots, and every node (automatic segment or
+//! dropped candidate) whose salience is at least `t` and whose parent is in, so a part never
+//! comes without the part that holds it. The labelling at a lower `t` refines the one at a
+//! higher; its labels are numbered as above. ("Cut where salience >= t".)
+//!
 //! Everything is ordered by labels, face ids and candidate order: the tree does not depend on
 //! the thread count.
 
@@ -202,8 +208,12 @@ pub struct PartNode {
     pub kind: NodeKind,
     /// Where it came from (`None` for a segment no laid label explains).
     pub origin: Option<Origin>,
-    /// Its score (higher is stronger; see the module docs).
+    /// Its score (higher is stronger; see the module docs): its salience, plus
+    /// [`PartTree::THRESHOLD`] for the automatic labelling's segments.
     pub score: f64,
+    /// Its salience (module docs): of its region for a segment, of all its faces for a
+    /// dropped candidate. In `0..1`; what [`Cut::Salience`] cuts at.
+    pub salience: f64,
     /// The faces of its region at the level it appears.
     pub faces: usize,
     /// Its region's share of the mesh's area at the level it appears.
@@ -217,12 +227,18 @@ pub struct PartNode {
 }
 
 /// Which labelling to cut from a [`PartTree`].
-#[derive(Copy, Clone, Debug, PartialEq, Eq)]
+#[derive(Copy, Clone, Debug, PartialEq)]
 pub enum Cut {
     /// The automatic level: the nodes scoring at least [`PartTree::THRESHOLD`].
     Auto,
     /// A segment count, clamped to [`PartTree::min_parts`]`..=`[`PartTree::max_parts`].
     Parts(usize),
+    /// A salience threshold `t`: the roots, and every node with a level whose
+    /// [`PartNode::salience`] is at least `t` and whose parent is in (automatic segments and
+    /// dropped candidates alike). `t <= 0` gives [`PartTree::max_parts`] segments, `t` above
+    /// every salience (or NaN) the roots; the labelling at a lower `t` refines the one at a
+    /// higher.
+    Salience(f64),
 }
 
 /// The part tree of a segmentation (see the module docs). The default is the tree of nothing.
@@ -353,6 +369,7 @@ impl PartTree {
                     kind: origin.map_or(NodeKind::Body, &kind_of),
                     origin,
                     score: 0.0,
+                    salience: 0.0,
                     faces: seg_faces[l],
                     area: 0.0,
                     level: None,
@@ -494,7 +511,8 @@ impl PartTree {
         for l in 0..nl {
             nodes[l].area = share(region[l]);
             nodes[l].faces = region_faces[l];
-            nodes[l].score = Self::THRESHOLD + salience(nodes[l].area, region[l], perimeter[l]);
+            nodes[l].salience = salience(nodes[l].area, region[l], perimeter[l]);
+            nodes[l].score = Self::THRESHOLD + nodes[l].salience;
         }
         // Levels of the segments: roots, then the strongest ready node.
         let mut order: Vec<usize> = Vec::new();
@@ -579,6 +597,7 @@ impl PartTree {
             kind: d.kind,
             origin: Some(d.origin),
             score: 0.0,
+            salience: 0.0,
             faces: 0,
             area: 0.0,
             level: None,
@@ -591,6 +610,7 @@ impl PartTree {
             let taken_now = take(d, &holder);
             nodes[id].parent = taken_now.as_ref().map(|t| t.0);
             nodes[id].score = score;
+            nodes[id].salience = score;
             let Some((h, mine)) = taken_now else { continue };
             // A new segment, not a sliver of its host nor a crumb of itself: each side keeps at
             // least `min_share` of what it had (the label rules' own bound on a part's own
@@ -695,11 +715,11 @@ impl PartTree {
     /// The labelling at `cut`: one label per face, `0..n`, nested across counts (see the module
     /// docs).
     pub fn labels(&self, cut: Cut) -> Vec<u32> {
-        let n = self.nearest_parts(match cut {
-            Cut::Auto => self.auto_parts(),
-            Cut::Parts(n) => n,
-        });
-        let selected = self.selected(n);
+        let selected = match cut {
+            Cut::Auto => self.selected(self.nearest_parts(self.auto_parts())),
+            Cut::Parts(n) => self.selected(self.nearest_parts(n)),
+            Cut::Salience(t) => self.salient(t),
+        };
         // The nearest selected ancestor-or-self of every node.
         let mut up: Vec<usize> = (0..self.nodes.len()).collect();
         for (id, slot) in up.iter_mut().enumerate() {
@@ -722,7 +742,7 @@ impl PartTree {
             }
         }
         let mut holder: Vec<usize> = self.auto_labels.iter().map(|&l| l as usize).collect();
-        for &id in self.order.iter().take(n) {
+        for &id in self.order.iter().filter(|&&id| selected[id]) {
             if self.nodes[id].auto_label.is_none() {
                 number[id] = Some(next);
                 next += 1;
@@ -749,6 +769,23 @@ impl PartTree {
             s[id] = true;
         }
         s
+    }
+
+    /// Which nodes are in the labelling cut at salience `t` ([`Cut::Salience`]): the roots,
+    /// then in level order (a parent before its children) every node of salience at least `t`
+    /// whose parent is in.
+    fn salient(&self, t: f64) -> Vec<bool> {
+        let mut s = vec![false; self.nodes.len()];
+        for (k, &id) in self.order.iter().enumerate() {
+            let node = &self.nodes[id];
+            s[id] = k < self.roots || (node.salience >= t && node.parent.is_some_and(|p| s[p]));
+        }
+        s
+    }
+
+    /// The segment count of the labelling cut at salience `t` ([`Cut::Salience`]).
+    pub fn salience_parts(&self, t: f64) -> usize {
+        self.salient(t).iter().filter(|&&x| x).count()
     }
 }
 
@@ -1065,6 +1102,86 @@ mod tests {
         // Without the geometry every salience is 0 and the lower id comes first.
         let flat = build(None);
         assert_eq!(flat.nodes()[1].level, Some(2));
+    }
+
+    #[test]
+    fn a_salience_cut_takes_every_node_above_it_whose_parent_is_in() {
+        // Twelve squares: the body; an end part F (squares 0-3) and a middle part M (squares
+        // 8-9), both automatic; a merged candidate D (squares 1-5) whose host is F. D is more
+        // salient than F (more area, cut as sharply), F than M.
+        let mesh = strip(12);
+        let topo = Topology::new(&mesh).expect("manifold");
+        let labels: Vec<u32> = (0..24)
+            .map(|f| match f / 2 {
+                0..=3 => 1,
+                8 | 9 => 2,
+                _ => 0,
+            })
+            .collect();
+        let p = |index| Some(Origin::Proposal { index, outer: None });
+        let laid = Laid {
+            labels: labels.clone(),
+            origins: vec![Some(Origin::Body { component: 0 }), p(0), p(1)],
+            parents: vec![None, Some(0), Some(0)],
+        };
+        let len: Vec<f64> = topo
+            .edges()
+            .iter()
+            .map(|&[a, b]| {
+                mesh.position(mesh_core::VertexId(a))
+                    .distance(mesh.position(mesh_core::VertexId(b)))
+            })
+            .collect();
+        let d_faces: Vec<FaceId> = (2..12).map(FaceId).collect();
+        let dropped = [DroppedPart {
+            kind: NodeKind::Outer,
+            origin: Origin::Extra(0),
+            faces: &d_faces,
+            reason: Reason::Merged,
+        }];
+        let tree = PartTree::build(
+            &labels,
+            3,
+            &mesh.face_areas(),
+            topo.face_components(),
+            &laid,
+            kind,
+            &dropped,
+            0.15,
+            Some(&topo),
+            Some(&len),
+        );
+        let n = tree.nodes();
+        let (f, m, d) = (n[1].salience, n[2].salience, n[3].salience);
+        assert_eq!(n[3].parent, Some(1));
+        assert!(n[3].level.is_some());
+        assert!(d > f && f > m && m > 0.0, "{d} {f} {m}");
+        assert_eq!(n[1].score, PartTree::THRESHOLD + f);
+        assert_eq!(n[3].score, d);
+        let at = |t: f64| tree.labels(Cut::Salience(t));
+        // Above every salience: the body alone; at 0 every node with a level.
+        assert_eq!(at(1.0), vec![0; 24]);
+        assert_eq!(at(f64::NAN), vec![0; 24]);
+        assert_eq!(at(0.0), tree.labels(Cut::Parts(tree.max_parts())));
+        assert_eq!(count(&at(0.0)), 4);
+        // Between F and D: D is salient enough, but its parent F is out, so it is too.
+        assert_eq!(at((f + d) / 2.0), vec![0; 24]);
+        assert_eq!(tree.salience_parts((f + d) / 2.0), 1);
+        // Between M and F: F and D, not M; no part count cuts this labelling.
+        let fd = at((m + f) / 2.0);
+        assert_eq!(count(&fd), 3);
+        assert!((0..2).all(|x| fd[x] == 1) && (2..8).all(|x| fd[x] == 2));
+        assert!((8..24).all(|x| fd[x] == 0));
+        assert!((1..=4).all(|k| tree.labels(Cut::Parts(k)) != fd));
+        // As the threshold falls, each labelling refines the last, one count at a time.
+        let mut ts: Vec<f64> = n.iter().map(|x| x.salience).collect();
+        ts.push(1.0);
+        ts.sort_by(|a, b| b.total_cmp(a));
+        for w in ts.windows(2) {
+            let (hi, lo) = (at(w[0]), at(w[1]));
+            assert!(nests(&hi, &lo));
+            assert_eq!(count(&lo), tree.salience_parts(w[1]));
+        }
     }
 
     #[test]
