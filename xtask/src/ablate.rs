@@ -81,7 +81,7 @@ impl Run {
             without,
             overall: r.overall.ri,
             halves: r.halves.map(|[(_, a), (_, b)]| (a.ri, b.ri)),
-            categories: r.categories.iter().map(|c| (c.name, c.mean.ri)).collect(),
+            categories: bench_psb::output::category_ri(r),
             seconds: r.seconds,
         }
     }
@@ -215,20 +215,7 @@ pub fn markdown(runs: &[Run]) -> String {
         let halves = r
             .halves
             .map_or("".into(), |(a, b)| format!("{a:.4} / {b:.4}"));
-        let mut changes: Vec<(&str, f64)> = r
-            .categories
-            .iter()
-            .filter_map(|&(c, v)| base.category(c).map(|b| (c, v - b)))
-            .collect();
-        changes.sort_by(|a, b| b.1.total_cmp(&a.1).then(a.0.cmp(b.0)));
-        let worst = changes
-            .first()
-            .filter(|c| c.1 > 0.0)
-            .map_or("".into(), |c| format!("{} {:+.4}", c.0, c.1));
-        let best = changes
-            .last()
-            .filter(|c| c.1 < 0.0)
-            .map_or("".into(), |c| format!("{} {:+.4}", c.0, c.1));
+        let (worst, best) = bench_psb::output::most_changed(&base.categories, &r.categories);
         let _ = writeln!(
             s,
             "| {} | {:.4} | {:+.4} | {halves} | {worst} | {best} |",

@@ -54,6 +54,10 @@ pub struct Args {
     /// one (as `meshseg segment --parts`).
     #[arg(long, value_name = "N", value_parser = crate::segment::parts_parser, allow_negative_numbers = true)]
     parts: Option<usize>,
+    /// Write the labelling cut at salience T from the part tree instead of the automatic one
+    /// (as `meshseg segment --salience`).
+    #[arg(long, value_name = "T", value_parser = crate::segment::salience_parser, allow_negative_numbers = true, conflicts_with = "parts")]
+    salience: Option<f64>,
     /// Also write the part tree of each mesh as `OUT/<stem>.tree.json` (as `meshseg segment
     /// --tree`).
     #[arg(long)]
@@ -176,7 +180,11 @@ fn one(args: &Args, params: &Params, job: &Job) -> Result<Done> {
     let (mesh_path, seg_path) = (&job.mesh, &job.seg);
     let out = |ext: &str| job.output(ext);
     let name = mesh_path.display().to_string();
-    let (labels, num_labels) = crate::segment::labels_of(&seg, args.parts, mesh_path);
+    let (labels, num_labels) = crate::segment::labels_of(
+        &seg,
+        crate::segment::cut_of(args.parts, args.salience),
+        mesh_path,
+    );
     if args.tree {
         crate::segment::write_tree(&out("tree.json"), &seg, &name)?;
     }

@@ -51,6 +51,11 @@ pub struct Args {
     /// count it holds, with a warning. Applies to every output.
     #[arg(long, value_name = "N", value_parser = parts_parser, allow_negative_numbers = true)]
     parts: Option<usize>,
+    /// Cut the labelling at salience T from the part tree instead of the automatic one: every
+    /// part whose salience (its area share weighted by how far it protrudes, as in `--tree`)
+    /// is at least T and whose parent is in. Applies to every output.
+    #[arg(long, value_name = "T", value_parser = salience_parser, allow_negative_numbers = true, conflicts_with = "parts")]
+    salience: Option<f64>,
     /// Write the part tree as JSON: every candidate part with its parent, kind, score, size
     /// and the part count at which it appears (see `meshseg::explain` for the fields).
     #[arg(long, value_name = "FILE.json")]
@@ -138,7 +143,7 @@ pub fn run(args: Args) -> Result<()> {
         seg.features.len(),
         seg.num_labels
     );
-    let (labels, num_labels) = labels_of(&seg, args.parts, &args.mesh);
+    let (labels, num_labels) = labels_of(&seg, cut_of(args.parts, args.salience), &args.mesh);
     if let Some(path) = &args.tree {
         write_tree(path, &seg, &args.mesh.display().to_string())?;
         eprintln!(
@@ -229,7 +234,10 @@ pub fn run(args: Args) -> Result<()> {
         crate::render::write_html(
             &mesh,
             &labels,
-            Some((seg.tree(), args.parts.unwrap_or(seg.tree().auto_parts()))),
+            // A salience cut is no count of the slider: the page shows it alone.
+            args.salience
+                .is_none()
+                .then(|| (seg.tree(), args.parts.unwrap_or(seg.tree().auto_parts()))),
             reference.as_ref().map(|(n, r)| (n.as_ref(), *r)),
             ex.as_ref(),
             &args.mesh.display().to_string(),
@@ -322,25 +330,45 @@ pub fn parts_parser(s: &str) -> Result<usize, String> {
     }
 }
 
-/// The labels to write: the automatic ones, or with `--parts N` the labelling with `N`
-/// segments cut from the part tree (the nearest count it holds, with a warning).
+/// Parses `--salience`: a finite number.
+pub fn salience_parser(s: &str) -> Result<f64, String> {
+    match s.trim().parse::<f64>() {
+        Ok(t) if t.is_finite() => Ok(t),
+        _ => Err(format!(
+            "'{s}' is not a salience: give a number such as 0.01"
+        )),
+    }
+}
+
+/// The cut of `--parts N` or `--salience T` (`None`: the automatic labelling).
+pub fn cut_of(parts: Option<usize>, salience: Option<f64>) -> Option<meshseg::Cut> {
+    parts
+        .map(meshseg::Cut::Parts)
+        .or(salience.map(meshseg::Cut::Salience))
+}
+
+/// The labels to write: the automatic ones, or the labelling `cut` from the part tree (with
+/// `--parts N` the nearest count it holds, with a warning).
 pub fn labels_of(
     seg: &meshseg::Segmentation,
-    parts: Option<usize>,
+    cut: Option<meshseg::Cut>,
     mesh: &std::path::Path,
 ) -> (Vec<u32>, u32) {
-    let Some(n) = parts else {
-        return (seg.labels.clone(), seg.num_labels);
+    let labels = match cut {
+        None | Some(meshseg::Cut::Auto) => return (seg.labels.clone(), seg.num_labels),
+        Some(meshseg::Cut::Parts(n)) => {
+            let tree = seg.tree();
+            let (lo, hi, got) = (tree.min_parts(), tree.max_parts(), tree.nearest_parts(n));
+            if got != n {
+                eprintln!(
+                    "warning: {}: --parts {n}: the part tree holds {lo} to {hi} segments; writing {got}",
+                    mesh.display()
+                );
+            }
+            seg.labels_with_parts(n)
+        }
+        Some(meshseg::Cut::Salience(t)) => seg.labels_with_salience(t),
     };
-    let tree = seg.tree();
-    let (lo, hi, got) = (tree.min_parts(), tree.max_parts(), tree.nearest_parts(n));
-    if got != n {
-        eprintln!(
-            "warning: {}: --parts {n}: the part tree holds {lo} to {hi} segments; writing {got}",
-            mesh.display()
-        );
-    }
-    let labels = seg.labels_with_parts(n);
     let count = labels.iter().copied().max().map_or(0, |m| m + 1);
     (labels, count)
 }

@@ -168,3 +168,104 @@ fn batch_writes_the_counts_and_trees_segment_writes() {
         assert_eq!(a["nodes"], b["nodes"]);
     }
 }
+
+/// The segment count of the cut at salience `t` by the rule, from a `--tree` report: the
+/// roots, then in level order every node of salience at least `t` whose parent is in.
+fn salience_count(nodes: &[serde_json::Value], t: f64) -> usize {
+    let mut by_level: Vec<&serde_json::Value> =
+        nodes.iter().filter(|n| n["level"].is_u64()).collect();
+    by_level.sort_by_key(|n| n["level"].as_u64().unwrap());
+    let mut inside = vec![false; nodes.len()];
+    for n in by_level {
+        let id = n["id"].as_u64().unwrap() as usize;
+        inside[id] = match n["parent"].as_u64() {
+            None => true,
+            Some(p) => inside[p as usize] && n["salience"].as_f64().unwrap() >= t,
+        };
+    }
+    inside.iter().filter(|&&x| x).count()
+}
+
+#[test]
+fn a_salience_cut_writes_the_parts_at_or_above_it_and_batch_the_same() {
+    let dir = tempfile::tempdir().unwrap();
+    let tree = dir.path().join("tree.json");
+    run_ok("segment", &[&fixture("arm.off"), &"--tree", &tree]);
+    let report: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&tree).unwrap()).unwrap();
+    let nodes = report["nodes"].as_array().unwrap();
+    let (lo, hi) = (
+        report["min_parts"].as_u64().unwrap() as usize,
+        report["max_parts"].as_u64().unwrap() as usize,
+    );
+    let mut ts: Vec<f64> = nodes
+        .iter()
+        .filter(|n| n["parent"].is_u64())
+        .map(|n| n["salience"].as_f64().unwrap())
+        .collect();
+    assert!(ts.iter().all(|t| (0.0..1.0).contains(t)), "{ts:?}");
+    assert!(ts.iter().any(|&t| t > 0.0), "{ts:?}");
+    ts.extend([0.0, 1.0]);
+    ts.sort_by(|a, b| b.total_cmp(a));
+    ts.dedup();
+    let mut previous: Option<Vec<u32>> = None;
+    for t in ts {
+        let out = dir.path().join("cut.seg");
+        run_ok(
+            "segment",
+            &[
+                &fixture("arm.off"),
+                &"-o",
+                &out,
+                &"--salience",
+                &t.to_string(),
+            ],
+        );
+        let labels = read_labels(&out);
+        let n = labels.iter().collect::<BTreeSet<_>>().len();
+        assert_eq!(n, salience_count(nodes, t), "at {t}");
+        if t == 0.0 {
+            assert_eq!(n, hi);
+        }
+        if t == 1.0 {
+            assert_eq!(n, lo);
+        }
+        // A lower threshold refines the labelling of a higher one.
+        if let Some(p) = &previous {
+            let mut into = BTreeMap::new();
+            for (&c, &f) in p.iter().zip(&labels) {
+                assert_eq!(*into.entry(f).or_insert(c), c, "{t} nests");
+            }
+        }
+        previous = Some(labels);
+    }
+    // batch writes what segment writes.
+    let t = "0.01";
+    let single = dir.path().join("single.seg");
+    run_ok(
+        "segment",
+        &[&fixture("arm.off"), &"-o", &single, &"--salience", &t],
+    );
+    let out = dir.path().join("b");
+    run_ok(
+        "batch",
+        &[&fixture("arm.off"), &"--out-dir", &out, &"--salience", &t],
+    );
+    assert_eq!(
+        std::fs::read(out.join("arm.seg")).unwrap(),
+        std::fs::read(&single).unwrap()
+    );
+    // Not a number, or with --parts: refused, nothing written.
+    let bad = dir.path().join("bad.seg");
+    for args in [
+        vec!["--salience", "abc"],
+        vec!["--salience", "inf"],
+        vec!["--salience", "0.01", "--parts", "2"],
+    ] {
+        let mut all: Vec<Arg> = vec![&fixture("arm.off") as Arg, &"-o", &bad];
+        all.extend(args.iter().map(|a| a as Arg));
+        let r = run("segment", &all);
+        assert_fails_with(&r, &["--salience"]);
+        assert!(!bad.exists(), "{args:?} wrote {}", bad.display());
+    }
+}

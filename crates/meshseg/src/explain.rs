@@ -66,10 +66,11 @@
 //!   "mesh": "fixtures/mug.off", "faces": 4000, "threshold": 1.0,
 //!   "min_parts": 1, "auto_parts": 3, "max_parts": 5,
 //!   "nodes": [
-//!     {"id": 0, "parent": null, "kind": "body", "score": 2.0, "faces": 4000, "area": 1.0,
-//!      "level": 1, "reason": null, "label": 0, "feature": null, "children": [1, 2]},
-//!     {"id": 3, "parent": 0, "kind": "outer", "score": 0.41, "faces": 900, "area": 0.41,
-//!      "level": 4, "reason": "part-too-large", "label": null, "feature": 2, "children": []}
+//!     {"id": 0, "parent": null, "kind": "body", "score": 1.0, "salience": 0.0, "faces": 4000,
+//!      "area": 1.0, "level": 1, "reason": null, "label": 0, "feature": null, "children": [1, 2]},
+//!     {"id": 3, "parent": 0, "kind": "outer", "score": 0.33, "salience": 0.33, "faces": 900,
+//!      "area": 0.41, "level": 4, "reason": "part-too-large", "label": null, "feature": 2,
+//!      "children": []}
 //!   ]
 //! }
 //! ```
@@ -83,7 +84,9 @@
 //!     `"ring"` (a ring-like part, cut at both ends), `"outer"` (cut at a later boundary of a
 //!     feature point's march), `"handle"`, `"crease"`, `"axis"` (a step of an axis march).
 //!   - `score`: higher is a stronger part; the automatic labelling is the nodes at or above
-//!     `threshold`. `faces`, `area`: its region (it and the nodes it holds) at the level it
+//!     `threshold`. `salience`: its salience (`part_labels::tree`'s module docs), what
+//!     `meshseg segment --salience T` cuts at (the node is in where it is at least `T` and
+//!     its parent is in). `faces`, `area`: its region (it and the nodes it holds) at the level it
 //!     appears, as a face count and a fraction of the mesh's area.
 //!   - `level`: the part count at which it first appears (`meshseg segment --parts N` shows
 //!     the nodes of level at most `N`); `null` for a dropped candidate that can add no segment
@@ -413,6 +416,9 @@ pub struct TreeNode {
     pub kind: String,
     /// Its score (higher is stronger).
     pub score: f64,
+    /// Its salience ([`part_labels::PartNode::salience`]; 0 in reports written before it).
+    #[serde(default)]
+    pub salience: f64,
     /// Its region's face count at its level.
     pub faces: usize,
     /// Its region's fraction of the mesh's area at its level.
@@ -442,6 +448,7 @@ impl TreeReport {
                 parent: n.parent,
                 kind: n.kind.name().to_string(),
                 score: n.score,
+                salience: n.salience,
                 faces: n.faces,
                 area: n.area,
                 level: n.level,

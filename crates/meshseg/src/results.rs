@@ -164,6 +164,13 @@ impl Segmentation {
     pub fn labels_with_parts(&self, n: usize) -> Vec<u32> {
         self.tree.labels(Cut::Parts(n))
     }
+
+    /// The labelling cut from the part tree at salience `t` ([`Cut::Salience`]): every part
+    /// whose salience is at least `t` and whose parent is in, whatever the label rules
+    /// decided. A lower `t` refines the labelling of a higher one.
+    pub fn labels_with_salience(&self, t: f64) -> Vec<u32> {
+        self.tree.labels(Cut::Salience(t))
+    }
 }
 
 /// A piece cut off by closed loops of concave creases ([`part_labels::creases`]), laid as a

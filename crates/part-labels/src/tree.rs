@@ -163,6 +163,14 @@ pub enum Reason {
 }
 
 impl Reason {
+    /// Every reason, in declaration order.
+    pub const ALL: [Reason; 4] = [
+        Reason::TooLarge,
+        Reason::FlatSection,
+        Reason::Merged,
+        Reason::Neck,
+    ];
+
     /// A short lowercase name for reports.
     pub fn name(self) -> &'static str {
         match self {
@@ -720,6 +728,11 @@ impl PartTree {
             Cut::Parts(n) => self.selected(self.nearest_parts(n)),
             Cut::Salience(t) => self.salient(t),
         };
+        self.labels_of(&selected)
+    }
+
+    /// The labelling of the nodes `selected` (closed under parents, the roots in).
+    fn labels_of(&self, selected: &[bool]) -> Vec<u32> {
         // The nearest selected ancestor-or-self of every node.
         let mut up: Vec<usize> = (0..self.nodes.len()).collect();
         for (id, slot) in up.iter_mut().enumerate() {
@@ -771,16 +784,27 @@ impl PartTree {
         s
     }
 
-    /// Which nodes are in the labelling cut at salience `t` ([`Cut::Salience`]): the roots,
-    /// then in level order (a parent before its children) every node of salience at least `t`
-    /// whose parent is in.
+    /// Which nodes are in the labelling cut at salience `t` ([`Cut::Salience`]).
     fn salient(&self, t: f64) -> Vec<bool> {
+        self.select_where(|_, node| node.salience >= t)
+    }
+
+    /// The roots, then in level order (a parent before its children) every node with a level
+    /// that `keep` (given its id) takes and whose parent is in.
+    fn select_where(&self, keep: impl Fn(usize, &PartNode) -> bool) -> Vec<bool> {
         let mut s = vec![false; self.nodes.len()];
         for (k, &id) in self.order.iter().enumerate() {
             let node = &self.nodes[id];
-            s[id] = k < self.roots || (node.salience >= t && node.parent.is_some_and(|p| s[p]));
+            s[id] = k < self.roots || (node.parent.is_some_and(|p| s[p]) && keep(id, node));
         }
         s
+    }
+
+    /// The labelling of the roots and of every node (by level order, given its id) that
+    /// `keep` takes and whose parent is in: the cut of any rule that respects the tree, e.g.
+    /// `|_, n| n.salience >= t` for [`Cut::Salience`]. Numbered as [`Self::labels`].
+    pub fn labels_where(&self, keep: impl Fn(usize, &PartNode) -> bool) -> Vec<u32> {
+        self.labels_of(&self.select_where(keep))
     }
 
     /// The segment count of the labelling cut at salience `t` ([`Cut::Salience`]).

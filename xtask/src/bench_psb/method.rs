@@ -9,6 +9,7 @@ use anyhow::Result;
 use benchmark_eval::PsbDataset;
 use indicatif::ProgressBar;
 
+use super::output;
 use super::parts::{self, Protocol};
 use super::runner::{self, BenchResults};
 
@@ -133,6 +134,170 @@ pub fn run_preset_with_parts(
             })
         },
     )
+}
+
+/// What `--salience` thresholds, node by node of the part tree.
+#[derive(Copy, Clone, Debug, Default, PartialEq, Eq, clap::ValueEnum)]
+pub enum SalienceOf {
+    /// Its salience (`PartNode::salience`: the tree's `Cut::Salience`).
+    #[default]
+    Salience,
+    /// Its area share alone (`PartNode::area`), without the protrusion weight.
+    Share,
+    /// Its salience over the largest salience of the model's nodes with a level but the
+    /// roots.
+    Relative,
+}
+
+/// How `--salience` cuts: what it thresholds, and the dropped candidates it leaves out
+/// whatever their salience (by the label rule that dropped them).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct SalienceCut {
+    /// What is thresholded.
+    pub of: SalienceOf,
+    /// The candidates dropped for these reasons never enter.
+    pub skip: Vec<meshseg::part_labels::Reason>,
+}
+
+impl SalienceCut {
+    /// The labelling of `tree` cut at `t`: the roots and every node whose measure is at least
+    /// `t`, whose reason is not skipped and whose parent is in.
+    pub fn labels(&self, tree: &meshseg::PartTree, t: f64) -> Vec<u32> {
+        if self.of == SalienceOf::Salience && self.skip.is_empty() {
+            return tree.labels(meshseg::Cut::Salience(t));
+        }
+        let largest = tree
+            .nodes()
+            .iter()
+            .filter(|n| n.level.is_some() && n.parent.is_some())
+            .map(|n| n.salience)
+            .fold(0.0, f64::max);
+        tree.labels_where(|_, n| {
+            let value = match self.of {
+                SalienceOf::Salience => n.salience,
+                SalienceOf::Share => n.area,
+                SalienceOf::Relative if largest > 0.0 => n.salience / largest,
+                SalienceOf::Relative => 0.0,
+            };
+            value >= t && n.reason.is_none_or(|r| !self.skip.contains(&r))
+        })
+    }
+
+    /// How the method's name says it: ` of share`, ` relative`, ` skipping a,b` (empty for
+    /// the plain salience).
+    pub fn label(&self) -> String {
+        let mut s = match self.of {
+            SalienceOf::Salience => String::new(),
+            SalienceOf::Share => " of share".into(),
+            SalienceOf::Relative => " relative".into(),
+        };
+        if !self.skip.is_empty() {
+            let names: Vec<&str> = self.skip.iter().map(|r| r.name()).collect();
+            let _ = write!(s, " skipping {}", names.join(","));
+        }
+        s
+    }
+}
+
+/// Parses a reason of `--salience-skip` by its name (`part-too-large`, `flat-section`,
+/// `merged`, `uncut-neck`).
+pub fn reason_parser(s: &str) -> Result<meshseg::part_labels::Reason, String> {
+    use meshseg::part_labels::Reason;
+    Reason::ALL
+        .into_iter()
+        .find(|r| r.name() == s.trim())
+        .ok_or_else(|| {
+            let names: Vec<&str> = Reason::ALL.iter().map(|r| r.name()).collect();
+            format!("{s:?} is not one of {}", names.join(", "))
+        })
+}
+
+/// As [`run_preset`], scoring the automatic labelling and the labellings cut from each
+/// model's part tree at each salience threshold of `thresholds` as `how` says
+/// ([`SalienceCut::labels`]; on the coarse mesh with `coarse`, then carried back), each as a
+/// run of its own: the automatic run first (named as [`run_preset`]'s), then one per
+/// threshold, named `..., salience T` and [`SalienceCut::label`]. Each model is segmented
+/// once.
+#[allow(clippy::too_many_arguments)] // run_preset's, the thresholds and how to cut.
+pub fn run_preset_with_salience(
+    data: &PsbDataset,
+    models: &[u32],
+    preset: Preset,
+    without: &[meshseg::Extension],
+    coarse: Option<usize>,
+    thresholds: &[f64],
+    how: &SalienceCut,
+    progress: &ProgressBar,
+) -> Result<Vec<BenchResults>> {
+    let params = preset.params_without(without)?;
+    let auto = method_name(preset, without, coarse, None);
+    let names: Vec<String> = std::iter::once(auto.clone())
+        .chain(
+            thresholds
+                .iter()
+                .map(|t| format!("{auto}, salience {t}{}", how.label())),
+        )
+        .collect();
+    runner::run_segmenter_multi(data, models, &names, progress, |id, mesh| {
+        let (seg, nearest) = segment(id, mesh, &params, coarse)?;
+        let cuts = thresholds
+            .iter()
+            .map(|&t| carried(how.labels(seg.tree(), t), nearest.as_deref()));
+        let mut all = vec![carried(seg.labels.clone(), nearest.as_deref())];
+        all.extend(cuts);
+        Ok(all)
+    })
+}
+
+/// The salience sweep: for the automatic run (`runs[0]`) and each threshold's (the rest, as
+/// [`run_preset_with_salience`] returns them), the mean segment count scored, the RI error
+/// overall, against the automatic labelling's and in both halves, and the categories that lose
+/// and gain most against the automatic labelling (Markdown).
+pub fn salience_table(thresholds: &[f64], runs: &[BenchResults]) -> String {
+    let mut s = String::new();
+    let Some(auto) = runs.first() else {
+        return s;
+    };
+    let _ = writeln!(
+        s,
+        "| salience | segments | RI error | against automatic | half 1 | half 2 | most worse | most better |"
+    );
+    let _ = writeln!(s, "|---|---:|---:|---:|---:|---:|---|---|");
+    let name =
+        std::iter::once("automatic".to_string()).chain(thresholds.iter().map(|t| format!("{t}")));
+    for (label, r) in name.zip(runs) {
+        let segments =
+            r.models.iter().map(|m| m.segments).sum::<f64>() / r.models.len().max(1) as f64;
+        let (h1, h2) = r
+            .halves
+            .map_or((f64::NAN, f64::NAN), |[(_, a), (_, b)]| (a.ri, b.ri));
+        let (worst, best) =
+            output::most_changed(&output::category_ri(auto), &output::category_ri(r));
+        let _ = writeln!(
+            s,
+            "| {label} | {segments:.2} | {:.4} | {:+.4} | {h1:.4} | {h2:.4} | {worst} | {best} |",
+            r.overall.ri,
+            r.overall.ri - auto.overall.ri,
+        );
+    }
+    s
+}
+
+/// One row per run and category, then `overall` and the two halves: `salience,category,ri`
+/// (`salience` empty for the automatic labelling).
+pub fn salience_csv(thresholds: &[f64], runs: &[BenchResults]) -> String {
+    let mut s = String::from("salience,category,ri\n");
+    let name = std::iter::once(String::new()).chain(thresholds.iter().map(|t| format!("{t}")));
+    for (t, r) in name.zip(runs) {
+        for c in &r.categories {
+            let _ = writeln!(s, "{t},{},{}", c.name, c.mean.ri);
+        }
+        let _ = writeln!(s, "{t},overall,{}", r.overall.ri);
+        if let Some([(_, a), (_, b)]) = &r.halves {
+            let _ = writeln!(s, "{t},half 1,{}\n{t},half 2,{}", a.ri, b.ri);
+        }
+    }
+    s
 }
 
 /// The method's RI beside the None baseline's, per category and overall, with `worse` where

@@ -4,7 +4,8 @@
 //! ```text
 //! cargo xtask bench-psb [--data DIR] [--preset paper|default [--without NAME,...] |
 //!                       --baseline human|none | --segs SEGDIR] [--out DIR] [--models IDS]
-//!                       [--name NAME] [--parts by-segmentation|by-model|by-category|by-dataset]
+//!                       [--name NAME] [--parts by-segmentation|by-model|by-category|by-dataset
+//!                       | --salience T,...]
 //! ```
 //!
 //! - `--preset paper|default` (the default mode, `default` when nothing else is given):
@@ -22,6 +23,18 @@
 //! - `--out DIR`: where `summary.json`, `summary.md`, `per_model.csv` and `categories.csv`
 //!   go; default `target/bench-psb` in the workspace.
 //! - `--models IDS`: only these models (`1,2,5-9`).
+//! - `--salience T,...` (with `--preset`): each model is segmented once and scored at the
+//!   automatic level and at the labelling cut from its part tree at each salience threshold T
+//!   (`part_labels::Cut::Salience`: every part of salience at least T whose parent is in),
+//!   each as a run of its own. A table of the sweep (mean segments, RI error overall, against
+//!   the automatic labelling and in both halves, the categories that lose and gain most) is
+//!   printed and written to `salience.md`, every category's RI error of every run to
+//!   `salience.csv`. With one T the run is that threshold's (its table, files and report as
+//!   for the automatic labelling, the method named `..., salience T`); with several only the
+//!   sweep is written. `--salience-of share|relative` thresholds each node's area share
+//!   alone, or its salience over the model's largest (but the roots'), instead;
+//!   `--salience-skip REASON,...` leaves out the candidates the label rules dropped for these
+//!   reasons (`part-too-large`, `flat-section`, `merged`, `uncut-neck`).
 //! - `--parts PROTOCOL` (with `--preset`): the method is told the number of segments, in one
 //!   of Chen et al.'s four protocols ([`parts`]): each model is segmented once and, for each
 //!   human segmentation, scored with the labelling cut from its part tree at that reference's
@@ -124,6 +137,39 @@ pub struct Args {
     /// segmentations.
     #[arg(long, value_enum, value_name = "PROTOCOL", conflicts_with_all = ["segs", "baseline"])]
     pub parts: Option<parts::Protocol>,
+    /// Score the labellings cut from each model's part tree at these salience thresholds
+    /// (comma-separated, e.g. `0.005,0.01`): every part whose salience is at least T and
+    /// whose parent is in. Prints a sweep table against the automatic labelling (scored in the
+    /// same run); with one T, also its full table and report as for the automatic labelling.
+    #[arg(
+        long,
+        value_name = "T,...",
+        value_delimiter = ',',
+        value_parser = salience_parser,
+        conflicts_with_all = ["segs", "baseline", "parts"]
+    )]
+    pub salience: Vec<f64>,
+    /// What `--salience` thresholds: each node's salience, its area share alone, or its
+    /// salience over the model's largest (but the roots').
+    #[arg(
+        long,
+        value_enum,
+        value_name = "OF",
+        default_value = "salience",
+        requires = "salience"
+    )]
+    pub salience_of: method::SalienceOf,
+    /// With `--salience`: leave out the candidates the label rules dropped for these reasons
+    /// (comma-separated: part-too-large, flat-section, merged, uncut-neck), whatever their
+    /// salience.
+    #[arg(
+        long,
+        value_name = "REASON,...",
+        value_delimiter = ',',
+        value_parser = method::reason_parser,
+        requires = "salience"
+    )]
+    pub salience_skip: Vec<meshseg::part_labels::Reason>,
     /// Output folder (default: target/bench-psb in the workspace).
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
@@ -139,6 +185,14 @@ pub struct Args {
     /// Skip report.html (and the Human and None baselines it computes).
     #[arg(long)]
     pub no_report: bool,
+}
+
+/// Parses one `--salience` threshold: a finite number.
+pub fn salience_parser(s: &str) -> Result<f64, String> {
+    match s.trim().parse::<f64>() {
+        Ok(t) if t.is_finite() => Ok(t),
+        _ => Err(format!("{s:?} is not a finite number")),
+    }
 }
 
 /// Parses `1,2,5-9`.
@@ -218,6 +272,12 @@ pub fn run(args: Args) -> Result<()> {
     let data = PsbDataset::open(&data_dir)?;
     let models = select_models(&data, &data_dir, args.models.as_deref())?;
     let pb = progress_bar(args.quiet);
+    let out = args
+        .out
+        .clone()
+        .unwrap_or_else(|| workspace_root().join("target/bench-psb"));
+    let info = RunInfo::detect(&workspace_root());
+    let mut sweep = None;
     let results = match (&args.segs, args.baseline) {
         (Some(dir), _) => {
             let name = args.name.clone().unwrap_or_else(|| {
@@ -231,6 +291,40 @@ pub fn run(args: Args) -> Result<()> {
         (None, None) => {
             let preset = args.preset.unwrap_or(method::Preset::Default);
             match args.parts {
+                None if !args.salience.is_empty() => {
+                    let t = &args.salience;
+                    let mut runs = method::run_preset_with_salience(
+                        &data,
+                        &models,
+                        preset,
+                        &args.without,
+                        args.coarse,
+                        t,
+                        &method::SalienceCut {
+                            of: args.salience_of,
+                            skip: args.salience_skip.clone(),
+                        },
+                        &pb,
+                    )?;
+                    let table = method::salience_table(t, &runs);
+                    std::fs::create_dir_all(&out)
+                        .with_context(|| format!("creating {}", out.display()))?;
+                    for (file, text) in [
+                        ("salience.md", table.clone()),
+                        ("salience.csv", method::salience_csv(t, &runs)),
+                    ] {
+                        let p = out.join(file);
+                        std::fs::write(&p, text)
+                            .with_context(|| format!("writing {}", p.display()))?;
+                        eprintln!("wrote {}", p.display());
+                    }
+                    if t.len() > 1 {
+                        print!("{table}");
+                        return Ok(());
+                    }
+                    sweep = Some(table);
+                    runs.pop().context("the threshold's run")?
+                }
                 None => {
                     method::run_preset(&data, &models, preset, &args.without, args.coarse, &pb)?
                 }
@@ -261,14 +355,12 @@ pub fn run(args: Args) -> Result<()> {
     if let (Some(name), None) = (&args.name, &args.segs) {
         results.method = name.clone();
     }
-    let out = args
-        .out
-        .clone()
-        .unwrap_or_else(|| workspace_root().join("target/bench-psb"));
-    let info = RunInfo::detect(&workspace_root());
     print!("{}", output::table(&results));
     if let Some(v) = &versus {
         print!("\n{v}");
+    }
+    if let Some(t) = &sweep {
+        print!("\n{t}");
     }
     let written = output::write_outputs(&results, &info, &out)?;
     for p in written {

@@ -190,6 +190,31 @@ fn full(v: Option<f64>) -> String {
     v.map_or_else(String::new, |x| format!("{x}"))
 }
 
+/// The categories whose RI error changes most from `base` to `run` (each `(category, RI
+/// error)`; categories `base` lacks are left out): the most worse and the most better, as
+/// `Name +0.0123` (empty when none is worse, or better). Ties: the first name.
+pub fn most_changed(base: &[(&str, f64)], run: &[(&str, f64)]) -> (String, String) {
+    let mut changes: Vec<(&str, f64)> = run
+        .iter()
+        .filter_map(|&(c, v)| base.iter().find(|b| b.0 == c).map(|b| (c, v - b.1)))
+        .collect();
+    changes.sort_by(|a, b| b.1.total_cmp(&a.1).then(a.0.cmp(b.0)));
+    let worst = changes
+        .first()
+        .filter(|c| c.1 > 0.0)
+        .map_or(String::new(), |c| format!("{} {:+.4}", c.0, c.1));
+    let best = changes
+        .last()
+        .filter(|c| c.1 < 0.0)
+        .map_or(String::new(), |c| format!("{} {:+.4}", c.0, c.1));
+    (worst, best)
+}
+
+/// Each category's RI error, in category order.
+pub fn category_ri(r: &BenchResults) -> Vec<(&'static str, f64)> {
+    r.categories.iter().map(|c| (c.name, c.mean.ri)).collect()
+}
+
 /// The per-category and overall table as printed (4 decimals; the files keep full precision),
 /// followed by the published Rand Index anchors.
 pub fn table(r: &BenchResults) -> String {

@@ -144,34 +144,74 @@ fn run_models<F>(
 where
     F: Fn(u32) -> Result<ModelResult> + Sync,
 {
+    let mut runs = run_models_multi(data, models, &[method.to_string()], progress, |id| {
+        per_model(id).map(|r| vec![r])
+    })?;
+    runs.pop().context("one run")
+}
+
+/// As [`run_models`] for `per_model` returning one result per method of `methods` (in that
+/// order): one [`BenchResults`] per method, each aggregated on its own.
+fn run_models_multi<F>(
+    data: &PsbDataset,
+    models: &[u32],
+    methods: &[String],
+    progress: &ProgressBar,
+    per_model: F,
+) -> Result<Vec<BenchResults>>
+where
+    F: Fn(u32) -> Result<Vec<ModelResult>> + Sync,
+{
     if models.is_empty() {
         bail!("no models to evaluate in {}", data.root().display());
     }
     let start = Instant::now();
     progress.set_length(models.len() as u64);
-    let mut results = models
+    let results = models
         .par_iter()
         .map(|&id| {
-            let r = per_model(id).with_context(|| format!("model {id}"));
+            let r = per_model(id)
+                .and_then(|rs| {
+                    if rs.len() == methods.len() {
+                        Ok(rs)
+                    } else {
+                        bail!("{} results for {} methods", rs.len(), methods.len())
+                    }
+                })
+                .with_context(|| format!("model {id}"));
             progress.inc(1);
             r
         })
         .collect::<Result<Vec<_>>>()?;
     progress.finish_and_clear();
-    results.sort_by_key(|r| r.id);
-    let per: Vec<(u32, Scores)> = results.iter().map(|r| (r.id, r.scores)).collect();
-    let agg = aggregate(&per);
-    Ok(BenchResults {
-        method: method.to_string(),
-        data: data.root().to_path_buf(),
-        models: results,
-        categories: agg.categories,
-        overall: agg.overall.context("no models")?,
-        halves: halves(&per),
-        seconds: start.elapsed().as_secs_f64(),
-        threads: rayon::current_num_threads(),
-        parts: None,
-    })
+    let seconds = start.elapsed().as_secs_f64();
+    let mut by_method: Vec<Vec<ModelResult>> =
+        vec![Vec::with_capacity(models.len()); methods.len()];
+    for rs in results {
+        for (k, r) in rs.into_iter().enumerate() {
+            by_method[k].push(r);
+        }
+    }
+    methods
+        .iter()
+        .zip(by_method)
+        .map(|(method, mut results)| {
+            results.sort_by_key(|r| r.id);
+            let per: Vec<(u32, Scores)> = results.iter().map(|r| (r.id, r.scores)).collect();
+            let agg = aggregate(&per);
+            Ok(BenchResults {
+                method: method.clone(),
+                data: data.root().to_path_buf(),
+                models: results,
+                categories: agg.categories,
+                overall: agg.overall.context("no models")?,
+                halves: halves(&per),
+                seconds,
+                threads: rayon::current_num_threads(),
+                parts: None,
+            })
+        })
+        .collect()
 }
 
 /// Segments every model of `models` with `segmenter` (given the model id and its mesh) and
@@ -189,36 +229,66 @@ pub fn run_segmenter_with_id<F>(
 where
     F: Fn(u32, &TriMesh) -> Result<Vec<u32>> + Sync,
 {
-    run_models(data, models, method, progress, |id| {
+    let mut runs = run_segmenter_multi(data, models, &[method.to_string()], progress, |id, m| {
+        segmenter(id, m).map(|l| vec![l])
+    })?;
+    runs.pop().context("one run")
+}
+
+/// As [`run_segmenter_with_id`] for a segmenter that returns several labellings of each
+/// model, one per method of `methods` in that order (e.g. the cuts of one part tree at several
+/// salience thresholds): each is scored against all the model's references, as a run of its
+/// own, and one [`BenchResults`] comes back per method. The model is loaded and segmented once;
+/// every run records the same load and segmentation seconds, and its own evaluation's.
+pub fn run_segmenter_multi<F>(
+    data: &PsbDataset,
+    models: &[u32],
+    methods: &[String],
+    progress: &ProgressBar,
+    segmenter: F,
+) -> Result<Vec<BenchResults>>
+where
+    F: Fn(u32, &TriMesh) -> Result<Vec<Vec<u32>>> + Sync,
+{
+    run_models_multi(data, models, methods, progress, |id| {
         let (model, load_seconds) = timed(|| data.load_model(id));
         let model = model?;
-        let (labels, segment_seconds) = timed(|| segmenter(id, &model.mesh));
-        let labels = labels.context("segmenting")?;
-        let (evaluated, eval_seconds) = timed(|| -> Result<_> {
+        let (labellings, segment_seconds) = timed(|| segmenter(id, &model.mesh));
+        let labellings = labellings.context("segmenting")?;
+        let (prepared, refs_seconds) = timed(|| -> Result<_> {
             let em = EvalMesh::new(&model.mesh, &model.topology)?;
             let refs = model
                 .references
                 .iter()
                 .map(|(_, l)| em.prepare(l))
                 .collect::<Result<Vec<_>, _>>()?;
-            let seg = em.prepare_normalized(&labels)?;
-            Ok((seg.num_segments(), evaluate_model(&em, &seg, &refs)?))
+            Ok((em, refs))
         });
-        let (segments, scores) = evaluated?;
-        Ok(ModelResult {
-            id,
-            category: category(id).unwrap_or("Other"),
-            faces: model.mesh.num_faces(),
-            references: model.references.len(),
-            segments: segments as f64,
-            scores: scores.mean,
-            per_reference: scores.per_reference,
-            labels: Some(labels),
-            load_seconds,
-            segment_seconds,
-            eval_seconds,
-            parts: None,
-        })
+        let (em, refs) = prepared?;
+        labellings
+            .into_iter()
+            .map(|labels| {
+                let (evaluated, eval_seconds) = timed(|| -> Result<_> {
+                    let seg = em.prepare_normalized(&labels)?;
+                    Ok((seg.num_segments(), evaluate_model(&em, &seg, &refs)?))
+                });
+                let (segments, scores) = evaluated?;
+                Ok(ModelResult {
+                    id,
+                    category: category(id).unwrap_or("Other"),
+                    faces: model.mesh.num_faces(),
+                    references: model.references.len(),
+                    segments: segments as f64,
+                    scores: scores.mean,
+                    per_reference: scores.per_reference,
+                    labels: Some(labels),
+                    load_seconds,
+                    segment_seconds,
+                    eval_seconds: refs_seconds + eval_seconds,
+                    parts: None,
+                })
+            })
+            .collect()
     })
 }
 
