@@ -300,6 +300,9 @@ fn bench_psb_runs_on_the_distributed_archive_layout() {
         quiet: true,
         no_report: true,
         parts: None,
+        salience: Vec::new(),
+        salience_of: Default::default(),
+        salience_skip: Vec::new(),
     })
     .unwrap();
     let summary: Value =
@@ -539,6 +542,9 @@ fn bench_psb_with_parts_scores_labellings_cut_to_the_count() {
         quiet: true,
         no_report: true,
         parts: Some(Protocol::Model),
+        salience: Vec::new(),
+        salience_of: Default::default(),
+        salience_skip: Vec::new(),
     })
     .unwrap();
     let summary: Value =
@@ -555,4 +561,64 @@ fn bench_psb_with_parts_scores_labellings_cut_to_the_count() {
     // Three parts against the three-part human segmentation score differently from six.
     let ri = summary["per_model"]["21"]["ri"].as_f64().unwrap();
     assert_ne!(ri, auto.models[0].scores.ri);
+}
+
+/// `--salience` on the starfish fixture as a Cup (its ground truth as the reference): the
+/// automatic run is `run_preset`'s, a threshold of 0 cuts every node of the tree, one above
+/// every salience the body alone (the None baseline's score), and the sweep table and CSV
+/// have a row per run.
+#[test]
+fn bench_psb_with_salience_scores_each_threshold_as_a_run() {
+    use super::method::{Preset, SalienceCut, SalienceOf, run_preset, run_preset_with_salience};
+    let d = tempfile::tempdir().unwrap();
+    let s = d.path().join("seg/21");
+    std::fs::create_dir_all(&s).unwrap();
+    std::fs::create_dir_all(d.path().join("off")).unwrap();
+    std::fs::copy(
+        test_meshes::fixture("starfish.off"),
+        d.path().join("off/21.off"),
+    )
+    .unwrap();
+    let truth = mesh_core::read_seg(test_meshes::fixture("starfish.seg"), None).unwrap();
+    std::fs::write(s.join("21_0.seg"), seg(&truth)).unwrap();
+    let data = PsbDataset::open(d.path()).unwrap();
+    let pb = ProgressBar::hidden();
+    let auto = run_preset(&data, &[21], Preset::Default, &[], None, &pb).unwrap();
+    let none = runner::run_none_baseline(&data, &[21], &pb).unwrap();
+    let ts = [0.0, 0.01, 1.0];
+    let runs = run_preset_with_salience(
+        &data,
+        &[21],
+        Preset::Default,
+        &[],
+        None,
+        &ts,
+        &SalienceCut::default(),
+        &pb,
+    )
+    .unwrap();
+    assert_eq!(runs.len(), 4);
+    assert_eq!(runs[0].method, auto.method);
+    assert_eq!(runs[0].models[0].labels, auto.models[0].labels);
+    assert_eq!(runs[0].overall.ri, auto.overall.ri);
+    assert_eq!(runs[1].method, "marching-plane-default, salience 0");
+    // At 0: the tree's most parts, as the library cuts them.
+    let mesh = data.load_model(21).unwrap().mesh;
+    let seg = meshseg::segment(&mesh, &meshseg::Params::DEFAULT).unwrap();
+    let most = seg.labels_with_parts(seg.tree().max_parts());
+    assert_eq!(runs[1].models[0].labels.as_ref(), Some(&most));
+    assert_eq!(runs[3].models[0].segments, 1.0);
+    assert_eq!(runs[3].overall.ri, none.overall.ri);
+    // The share of each node instead: at 1.0 still the body alone (no part is the whole mesh).
+    let share = SalienceCut {
+        of: SalienceOf::Share,
+        skip: Vec::new(),
+    };
+    assert_eq!(share.labels(seg.tree(), 1.0), vec![0; mesh.num_faces()]);
+    assert_eq!(share.labels(seg.tree(), 0.0), most);
+    let table = super::method::salience_table(&ts, &runs);
+    assert_eq!(table.lines().count(), 2 + 4, "{table}");
+    assert!(table.lines().nth(2).unwrap().starts_with("| automatic | 6.00 |"), "{table}");
+    let csv = super::method::salience_csv(&ts, &runs);
+    assert!(csv.contains(&format!("1,overall,{}\n", none.overall.ri)), "{csv}");
 }
