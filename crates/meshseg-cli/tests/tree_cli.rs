@@ -6,7 +6,7 @@ mod common;
 
 use std::collections::{BTreeMap, BTreeSet};
 
-use common::{assert_fails_with, fixture, run, run_ok, stderr};
+use common::{Arg, assert_fails_with, fixture, run, run_ok, stderr};
 
 fn read_labels(path: &std::path::Path) -> Vec<u32> {
     std::fs::read_to_string(path)
@@ -257,12 +257,13 @@ fn a_salience_cut_writes_the_parts_at_or_above_it_and_batch_the_same() {
     );
     // Not a number, or with --parts: refused, nothing written.
     let bad = dir.path().join("bad.seg");
+    let arm = fixture("arm.off");
     for args in [
         vec!["--salience", "abc"],
         vec!["--salience", "inf"],
         vec!["--salience", "0.01", "--parts", "2"],
     ] {
-        let mut all: Vec<Arg> = vec![&fixture("arm.off") as Arg, &"-o", &bad];
+        let mut all: Vec<Arg> = vec![&arm, &"-o", &bad];
         all.extend(args.iter().map(|a| a as Arg));
         let r = run("segment", &all);
         assert_fails_with(&r, &["--salience"]);
