@@ -618,7 +618,17 @@ fn bench_psb_with_salience_scores_each_threshold_as_a_run() {
     assert_eq!(share.labels(seg.tree(), 0.0), most);
     let table = super::method::salience_table(&ts, &runs);
     assert_eq!(table.lines().count(), 2 + 4, "{table}");
-    assert!(table.lines().nth(2).unwrap().starts_with("| automatic | 6.00 |"), "{table}");
+    assert!(
+        table
+            .lines()
+            .nth(2)
+            .unwrap()
+            .starts_with("| automatic | 6.00 |"),
+        "{table}"
+    );
     let csv = super::method::salience_csv(&ts, &runs);
-    assert!(csv.contains(&format!("1,overall,{}\n", none.overall.ri)), "{csv}");
+    assert!(
+        csv.contains(&format!("1,overall,{}\n", none.overall.ri)),
+        "{csv}"
+    );
 }
