@@ -49,7 +49,10 @@
 //! itself, whatever the label rules decided: the roots, and every node (automatic segment or
 //! dropped candidate) whose salience is at least `t` and whose parent is in, so a part never
 //! comes without the part that holds it. The labelling at a lower `t` refines the one at a
-//! higher; its labels are numbered as above. ("Cut where salience >= t".)
+//! higher; its labels are numbered as above. ("Cut where salience >= t".) It is not the
+//! automatic level: on the benchmark no threshold does as well, since the most salient nodes a
+//! threshold lets in are candidates the label rules drop for their flat section or their size
+//! (`docs/tuning-log.md`).
 //!
 //! Everything is ordered by labels, face ids and candidate order: the tree does not depend on
 //! the thread count.
