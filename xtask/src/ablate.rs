@@ -17,7 +17,8 @@
 //!   it).
 //!
 //! A complete run (every model of the data, every extension) also runs the paper preset and
-//! writes `docs/results.md` in the workspace (or the file of `--results`): the date, the git
+//! writes its section of `docs/results.md` in the workspace (or of the file of `--results`),
+//! between two marker comments, leaving the rest of the page as it is: the date, the git
 //! revision and the data folder it was measured on (as `--data` gave it), the leave-one-out
 //! table and the paper and default presets per category. The rows come from
 //! `meshseg::Extension::ALL`, so a new extension gets its row without editing this file.
@@ -130,7 +131,7 @@ pub fn run(args: Args) -> Result<()> {
         let pb = bench_psb::progress_bar(args.quiet);
         let paper = method::run_preset(&data, &models, method::Preset::Paper, &[], None, &pb)?;
         pb.finish_and_clear();
-        let page = results_page(&Measured {
+        let section = results_page(&Measured {
             date,
             revision: info.git_revision,
             // As given on the command line, else the default relative to the workspace: no
@@ -147,6 +148,12 @@ pub fn run(args: Args) -> Result<()> {
             std::fs::create_dir_all(parent)
                 .with_context(|| format!("creating {}", parent.display()))?;
         }
+        let page = match std::fs::read_to_string(path) {
+            Ok(p) => p,
+            Err(e) if e.kind() == std::io::ErrorKind::NotFound => String::new(),
+            Err(e) => return Err(e).with_context(|| format!("reading {}", path.display())),
+        };
+        let page = splice(&page, &section).with_context(|| format!("in {}", path.display()))?;
         mesh_core::io::write_atomic(path, |w| w.write_all(page.as_bytes()))
             .with_context(|| format!("writing {}", path.display()))?;
         eprintln!("wrote {}", path.display());
@@ -353,11 +360,11 @@ pub struct Measured<'a> {
 /// and default presets per category.
 pub fn results_page(m: &Measured) -> String {
     let mut s = String::new();
-    let _ = writeln!(s, "# Results\n");
+    let _ = writeln!(s, "{BEGIN}");
     let _ = writeln!(
         s,
-        "Written by `cargo xtask ablate` (xtask/src/ablate.rs); do not edit by hand, run the \
-         command again.\n"
+        "Written by `cargo xtask ablate` (xtask/src/ablate.rs), down to the marker that ends its \
+         section; do not edit by hand, run the command again.\n"
     );
     let _ = writeln!(s, "- Measured: {}", m.date);
     let _ = writeln!(s, "- Revision: `{}`", m.revision);
@@ -370,6 +377,7 @@ pub fn results_page(m: &Measured) -> String {
     let _ = writeln!(s, "## The default without each extension\n");
     s.push_str(&markdown(m.runs));
     let Some(base) = m.runs.iter().find(|r| r.without.is_none()) else {
+        let _ = writeln!(s, "{END}");
         return s;
     };
     let _ = writeln!(s, "\n## The paper and default presets per category\n");
@@ -388,7 +396,21 @@ pub fn results_page(m: &Measured) -> String {
         let _ = writeln!(s, "| first half | {pa:.4} | {da:.4} |");
         let _ = writeln!(s, "| second half | {pb:.4} | {db:.4} |");
     }
+    let _ = writeln!(s, "{END}");
     s
+}
+
+/// The first line of ablate's section of the results page.
+pub const BEGIN: &str = "<!-- ablate: begin (written by `cargo xtask ablate`) -->";
+/// Its last line.
+pub const END: &str = "<!-- ablate: end -->";
+
+/// The results page `page` (empty when there is none yet) with ablate's section replaced by
+/// `section` (from [`results_page`]), or put in after the page's title; the other sections
+/// (the robustness tables, the tables written by hand) stay as they are.
+pub fn splice(page: &str, section: &str) -> Result<String> {
+    let page = if page.is_empty() { "# Results\n" } else { page };
+    crate::results_page::splice(page, section, BEGIN, END, crate::results_page::Place::Top)
 }
 
 /// The UTC calendar day of `t`, `YYYY-MM-DD`.
@@ -491,6 +513,35 @@ mod tests {
             page.contains("| second half | 0.2000 | 0.1000 |\n"),
             "{page}"
         );
+    }
+
+    #[test]
+    fn ablate_replaces_only_its_own_section() {
+        let runs = [run(None, 0.10, 0.10)];
+        let paper = run(None, 0.2, 0.3);
+        let measured = |date: &str| Measured {
+            date: date.into(),
+            revision: "abc123".into(),
+            data: PathBuf::from("../shared/psb"),
+            models: 2,
+            runs: &runs,
+            paper: &paper,
+        };
+        let first = results_page(&measured("2026-12-17"));
+        assert!(first.starts_with(BEGIN) && first.ends_with(&format!("{END}\n")));
+        // A new page: the title, then the section.
+        let page = splice("", &first).unwrap();
+        assert!(
+            page.starts_with("# Results\n\n<!-- ablate: begin"),
+            "{page}"
+        );
+        // Other sections after it stay, and a second run replaces only its own.
+        let page = format!("{page}\n<!-- robust: begin -->\nrobust tables\n<!-- robust: end -->\n");
+        let second = results_page(&measured("2026-12-22"));
+        let again = splice(&page, &second).unwrap();
+        assert!(again.contains("- Measured: 2026-12-22") && !again.contains("2026-12-17"));
+        assert!(again.ends_with("<!-- robust: begin -->\nrobust tables\n<!-- robust: end -->\n"));
+        assert_eq!(again.matches(BEGIN).count(), 1);
     }
 
     #[test]

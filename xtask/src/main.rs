@@ -10,6 +10,7 @@ mod features;
 mod fixtures;
 mod golden;
 mod report;
+mod results_page;
 mod robust;
 mod scale;
 

@@ -665,26 +665,10 @@ pub fn results_section(
     s
 }
 
-/// `page` with its robustness section replaced by `section`, or with `section` appended.
+/// `page` with its robustness section replaced by `section`, or with `section` appended
+/// ([`crate::results_page::splice`]).
 pub fn splice(page: &str, section: &str) -> Result<String> {
-    match (page.find(BEGIN), page.find(END)) {
-        (Some(b), Some(e)) if b < e => {
-            let after = &page[e + END.len()..];
-            let after = after.strip_prefix('\n').unwrap_or(after);
-            Ok(format!("{}{section}{after}", &page[..b]))
-        }
-        (None, None) => {
-            let sep = if page.is_empty() || page.ends_with("\n\n") {
-                ""
-            } else if page.ends_with('\n') {
-                "\n"
-            } else {
-                "\n\n"
-            };
-            Ok(format!("{page}{sep}{section}"))
-        }
-        _ => bail!("the results page has one robustness marker without the other"),
-    }
+    crate::results_page::splice(page, section, BEGIN, END, crate::results_page::Place::End)
 }
 
 /// The selected models: `--models`, then every `--every`-th of them.
