@@ -698,6 +698,19 @@ impl PySegmentation {
         Ok(labels_out(py, self.seg.labels_with_parts(n)))
     }
 
+    fn labels_with_salience<'py>(
+        &self,
+        py: Python<'py>,
+        t: f64,
+    ) -> PyResult<Bound<'py, PyArray1<i32>>> {
+        if t.is_nan() {
+            return Err(value_error(
+                "the salience threshold must be a number, not NaN",
+            ));
+        }
+        Ok(labels_out(py, self.seg.labels_with_salience(t)))
+    }
+
     fn features<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<i64>> {
         PyArray1::from_vec(
             py,
@@ -756,6 +769,10 @@ impl PySegmentation {
         d.set_item(
             "score",
             PyArray1::from_vec(py, nodes.iter().map(|n| n.score).collect()),
+        )?;
+        d.set_item(
+            "salience",
+            PyArray1::from_vec(py, nodes.iter().map(|n| n.salience).collect()),
         )?;
         d.set_item(
             "faces",

@@ -394,6 +394,16 @@ def test_segmentation_object_as_the_cli(tmp_path):
     assert parts[0].parent is None and all(p.parent is not None for p in parts[1:])
     for n in range(t.min_parts, t.max_parts + 1):
         assert np.array_equal(seg.labels_with_parts(n), meshseg.segment(mesh, parts=n))
+    # The salience cut, as `meshseg segment --salience T` writes it.
+    assert t.salience.tolist() == [n["salience"] for n in report["nodes"]]
+    thresholds = sorted(set(t.salience.tolist()))
+    for thr in [0.0, thresholds[len(thresholds) // 2], 1.0]:
+        cut = tmp_path / f"s{thr}.seg"
+        run_cli("segment", path, "-o", cut, "--salience", str(thr))
+        assert labels_bytes(seg.labels_with_salience(thr)) == cut.read_bytes()
+    assert len(set(seg.labels_with_salience(1.0).tolist())) == t.min_parts
+    with pytest.raises(ValueError):
+        seg.labels_with_salience(float("nan"))
     # Another preset on the same Mesh.
     paper = run_cli("segment", path, "-o", tmp_path / "p.seg", "--preset", "paper")
     assert labels_bytes(meshseg.segmentation(mesh, preset="paper").labels) == (

@@ -146,12 +146,15 @@ class Tree:
     count at which the node first appears, -1 for none), ``reason`` (why the automatic
     labelling leaves it out, ``None`` for its segments), ``label`` (``int64``: its automatic
     label, -1 for a dropped candidate), ``feature`` (``int64``: the feature point it was
-    marched from, -1 for none). ``min_parts``..``max_parts``: the counts
-    ``labels_with_parts`` cuts exactly."""
+    marched from, -1 for none), ``salience`` (``float64``: the node's salience alone, the
+    area share weighted by how far it protrudes from its cut, which
+    ``Segmentation.labels_with_salience`` thresholds). ``min_parts``..``max_parts``: the
+    counts ``labels_with_parts`` cuts exactly."""
 
     parent: np.ndarray
     kind: List[str]
     score: np.ndarray
+    salience: np.ndarray
     faces: np.ndarray
     area: np.ndarray
     level: np.ndarray
@@ -241,6 +244,13 @@ class Segmentation:
         ``n`` where the tree holds that many, else the nearest count it holds, with a
         ``UserWarning``. Raises ``ValueError`` below 1."""
         return self._inner.labels_with_parts(_parts(n))
+
+    def labels_with_salience(self, t: float) -> np.ndarray:
+        """The labelling cut from the part tree at salience ``t`` (``int32`` per face, as
+        ``meshseg segment --salience T``): the roots and every node whose salience is at least
+        ``t`` and whose parent is in. Not the automatic labelling, which the label rules decide
+        (``labels``). Raises ``ValueError`` for NaN."""
+        return self._inner.labels_with_salience(float(t))
 
     def node_faces(self, node: int) -> np.ndarray:
         """The face ids (``int64``) of tree node ``node``'s region at its level."""
