@@ -93,6 +93,10 @@ pub struct Args {
     /// The results page for --write-results.
     #[arg(long, value_name = "FILE", requires = "write_results")]
     pub results: Option<PathBuf>,
+    /// Also write every perturbed mesh, `<out>/meshes/<id>-<perturbation>.off` (to look at
+    /// or segment a model that moves: `meshseg segment ... --explain`).
+    #[arg(long)]
+    pub keep_meshes: bool,
     /// No progress bar.
     #[arg(long)]
     pub quiet: bool,
@@ -231,6 +235,17 @@ pub fn with_noise(mesh: &TriMesh, sigma: f64, seed: u64) -> Result<TriMesh> {
     Ok(TriMesh::new(pos, mesh.faces().to_vec())?)
 }
 
+/// Model `id`'s mesh under perturbation `p` with `seed`.
+pub fn perturbed_mesh(mesh: &TriMesh, id: u32, p: Perturbation, seed: u64) -> Result<TriMesh> {
+    let s = model_seed(seed, id, p);
+    Ok(match p {
+        Perturbation::Rigid => Motion::random(mesh, s).mesh(mesh)?,
+        Perturbation::Noise01 => with_noise(mesh, 0.1, s)?,
+        Perturbation::Noise03 => with_noise(mesh, 0.3, s)?,
+        Perturbation::Subdivide => crate::scale::subdivide(mesh)?,
+    })
+}
+
 /// The labels of the perturbed mesh, on the original mesh's faces.
 pub fn perturbed_labels(
     mesh: &TriMesh,
@@ -239,13 +254,7 @@ pub fn perturbed_labels(
     seed: u64,
     params: &Params,
 ) -> Result<Vec<u32>> {
-    let s = model_seed(seed, id, p);
-    let m = match p {
-        Perturbation::Rigid => Motion::random(mesh, s).mesh(mesh)?,
-        Perturbation::Noise01 => with_noise(mesh, 0.1, s)?,
-        Perturbation::Noise03 => with_noise(mesh, 0.3, s)?,
-        Perturbation::Subdivide => crate::scale::subdivide(mesh)?,
-    };
+    let m = perturbed_mesh(mesh, id, p, seed)?;
     let labels = segment(&m, params).with_context(|| format!("the {} mesh", p.key()))?;
     Ok(match p {
         Perturbation::Subdivide => crate::scale::map_back(&labels, 1, mesh.num_faces()),
@@ -707,6 +716,21 @@ pub fn measure(
     Ok(rows)
 }
 
+/// Writes every perturbed mesh of `models` into `dir` as `<id>-<perturbation>.off`.
+pub fn write_meshes(data: &PsbDataset, models: &[u32], seed: u64, dir: &Path) -> Result<()> {
+    std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
+    models.par_iter().try_for_each(|&id| -> Result<()> {
+        let model = data.load_model(id).with_context(|| format!("model {id}"))?;
+        for p in Perturbation::ALL {
+            let m = perturbed_mesh(&model.mesh, id, p, seed)?;
+            let path = dir.join(format!("{id}-{}.off", p.key()));
+            mesh_core::io::write_mesh(&path, &m)
+                .with_context(|| format!("writing {}", path.display()))?;
+        }
+        Ok(())
+    })
+}
+
 /// `cargo xtask robust`.
 pub fn run(args: Args) -> Result<()> {
     let data_dir = match &args.data {
@@ -738,6 +762,11 @@ pub fn run(args: Args) -> Result<()> {
     }
     let pb = bench_psb::progress_bar(args.quiet);
     let rows = measure(&data, &models, &params, args.seed, &pb)?;
+    if args.keep_meshes {
+        let dir = out.join("meshes");
+        write_meshes(&data, &models, args.seed, &dir)?;
+        eprintln!("wrote the perturbed meshes into {}", dir.display());
+    }
     let table = markdown(&rows, args.seed, &method);
     print!("{table}");
     let data_abs = std::fs::canonicalize(&data_dir).unwrap_or_else(|_| data_dir.clone());

@@ -72,12 +72,28 @@ pub(crate) fn component_vertices(topo: &Topology) -> Vec<Vec<VertexId>> {
     out
 }
 
-/// Index of the largest value, ties to the smallest index. `None` for an empty slice.
+/// Relative tolerance within which two distances are a tie for farthest-point sampling: a
+/// later vertex replaces the farthest so far only when it is farther by more than this
+/// fraction. A mirror-symmetric mesh has pairs of vertices at exactly the same distance, which
+/// the rounding of a rotated copy orders either way (landmark 35 of PSB 249 was 2514 or 2320
+/// with a rotation, moving the approximate mean distances by 1e-3 and the first feature
+/// point); within the tolerance the lower index wins, whatever the rounding. Fast marching
+/// and Dijkstra are exact to about 1e-13 of the distances, far below it.
+pub const FARTHEST_TIE: f64 = 1e-9;
+
+/// Whether `x` beats the best value `best` so far (`best` within [`FARTHEST_TIE`] of it keeps
+/// its place).
+fn farther(x: f64, best: f64) -> bool {
+    x > best + FARTHEST_TIE * best.abs()
+}
+
+/// Index of the largest value, ties (within [`FARTHEST_TIE`]) to the smallest index. `None`
+/// for an empty slice.
 fn argmax(values: &[f64]) -> Option<usize> {
     let mut best: Option<usize> = None;
     for (i, &x) in values.iter().enumerate() {
         match best {
-            Some(b) if values[b] >= x => {}
+            Some(b) if !farther(x, values[b]) => {}
             _ => best = Some(i),
         }
     }
@@ -115,8 +131,8 @@ fn component_fields(
     while landmarks.len() < count {
         let l = landmarks.len() as u32;
         let f = gather(geo.field(vertices[next]));
-        // The distance to the nearest landmark so far, and its argmax (ties to the smallest
-        // index, as `argmax`), in one pass.
+        // The distance to the nearest landmark so far, and its argmax (ties within
+        // `FARTHEST_TIE` to the smallest index, as `argmax`), in one pass.
         let mut best: Option<usize> = None;
         for i in 0..n {
             if f[i] < min_d[i] {
@@ -124,7 +140,7 @@ fn component_fields(
                 nearest[i] = l;
             }
             match best {
-                Some(b) if min_d[b] >= min_d[i] => {}
+                Some(b) if !farther(min_d[i], min_d[b]) => {}
                 _ => best = Some(i),
             }
         }
@@ -206,4 +222,21 @@ pub fn exact_mean_distance(
         a += vareas[v.to_usize()];
     }
     if a > 0.0 { s / a } else { 0.0 }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn near_ties_go_to_the_lowest_index() {
+        // Two distances equal but for rounding (a mirror pair of a rotated mesh): the first.
+        assert_eq!(argmax(&[0.5, 2.0, 2.0 + 4e-16, 1.0]), Some(1));
+        assert_eq!(argmax(&[0.5, 2.0 + 4e-16, 2.0, 1.0]), Some(1));
+        // A real difference still wins.
+        assert_eq!(argmax(&[0.5, 2.0, 2.0 + 1e-6, 1.0]), Some(2));
+        assert_eq!(argmax(&[]), None);
+        assert!(farther(1.0 + 2e-9, 1.0) && !farther(1.0 + 5e-10, 1.0));
+        assert!(farther(1e-300, 0.0) && !farther(0.0, 0.0));
+    }
 }

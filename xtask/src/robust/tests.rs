@@ -234,3 +234,39 @@ fn the_section_is_appended_once_and_then_replaced() {
     );
     assert!(splice(&format!("{page}{BEGIN}\n"), &b).is_err());
 }
+
+#[test]
+fn the_perturbed_meshes_are_written_as_measured() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::create_dir_all(dir.path().join("off")).unwrap();
+    std::fs::create_dir_all(dir.path().join("seg/1")).unwrap();
+    let stick = fixture("stick");
+    mesh_core::io::write_mesh(dir.path().join("off/1.off"), &stick).unwrap();
+    let zeros: String = (0..stick.num_faces()).map(|_| "0\n").collect();
+    std::fs::write(dir.path().join("seg/1/1_0.seg"), zeros).unwrap();
+    let data = PsbDataset::open(dir.path()).unwrap();
+    let out = dir.path().join("meshes");
+    write_meshes(&data, &[1], 5, &out).unwrap();
+    for p in Perturbation::ALL {
+        let written = mesh_core::io::read_mesh(out.join(format!("1-{}.off", p.key()))).unwrap();
+        let made = perturbed_mesh(&stick, 1, p, 5).unwrap();
+        assert_eq!(written.faces(), made.faces(), "{}", p.key());
+        let far = written
+            .positions()
+            .iter()
+            .zip(made.positions())
+            .map(|(a, b)| (*a - *b).length())
+            .fold(0.0, f64::max);
+        assert!(
+            far <= 1e-9 * made.bounding_box().diagonal().max(1.0),
+            "{}: {far}",
+            p.key()
+        );
+    }
+    assert_ne!(
+        perturbed_mesh(&stick, 1, Perturbation::Noise01, 5)
+            .unwrap()
+            .positions(),
+        stick.positions()
+    );
+}
