@@ -2,7 +2,7 @@
 //! moved, made noisy or subdivided, and what that does to the benchmark score.
 //!
 //! ```text
-//! cargo xtask robust [--data DIR] [--preset paper|default] [--without NAME,...]
+//! cargo xtask robust [--data DIR] [--preset paper|default] [--without NAME,...] [--keep-meshes]
 //!                    [--models IDS] [--every K] [--seed N] [--out DIR] [--write-results]
 //! ```
 //!
