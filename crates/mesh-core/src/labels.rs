@@ -247,11 +247,7 @@ pub fn merge_crumbs(
     let (edge_off, edge_faces) = faces_of_edges(topo);
     let face_area = mesh.face_areas();
     let normals = mesh.face_normals();
-    let edge_len: Vec<f64> = topo
-        .edges()
-        .iter()
-        .map(|&[a, b]| mesh.positions()[a as usize].distance(mesh.positions()[b as usize]))
-        .collect();
+    let edge_len = topo.edge_lengths(mesh);
     let mut merged = 0;
     for (_, l, c) in order {
         // Measured now: it may have grown by absorbing crumbs, or have been absorbed.

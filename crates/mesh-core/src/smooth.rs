@@ -4,7 +4,7 @@
 //!
 //! One pass moves every vertex a fraction `lambda = 0.5` towards the mean of its neighbours,
 //! then `mu = -0.53` back (Taubin 1995): a low-pass filter that removes the wiggles of a few
-//! edges and, unlike plain Laplacian smoothing, does not shrink the shape. A pass spreads over
+//! edges and, unlike plain Laplacian smoothing, hardly shrinks the shape. A pass spreads over
 //! about one edge, and `n` passes over about `sqrt(n)` edges, so a scale `s` (a fraction of
 //! the square root of the area) takes `(s * sqrt(area) / mean edge length)^2` passes, rounded
 //! and at most [`MAX_PASSES`]: the same radius on a mesh and on its subdivision, as far as
@@ -47,16 +47,10 @@ pub const MAX_PASSES: usize = 64;
 /// How many passes [`taubin`] makes at `scale` on `mesh` (module docs): 0 for a scale of 0,
 /// a mesh without edges, or one whose edges are longer than the scale.
 pub fn passes(mesh: &TriMesh, topo: &Topology, scale: f64) -> usize {
-    let edges = topo.edges();
-    if scale.is_nan() || scale <= 0.0 || edges.is_empty() {
+    if scale.is_nan() || scale <= 0.0 || topo.num_edges() == 0 {
         return 0;
     }
-    let pos = mesh.positions();
-    let mean_edge = edges
-        .iter()
-        .map(|&[a, b]| (pos[a as usize] - pos[b as usize]).length())
-        .sum::<f64>()
-        / edges.len() as f64;
+    let mean_edge = topo.edge_lengths(mesh).iter().sum::<f64>() / topo.num_edges() as f64;
     if mean_edge.is_nan() || mean_edge <= 0.0 {
         return 0;
     }
@@ -72,8 +66,12 @@ pub fn passes(mesh: &TriMesh, topo: &Topology, scale: f64) -> usize {
 /// The vertex positions of `mesh` after Taubin smoothing at `scale` times the square root of
 /// its area (module docs); the positions as they are when that takes no pass.
 pub fn taubin(mesh: &TriMesh, topo: &Topology, scale: f64) -> Vec<DVec3> {
+    taubin_passes(mesh, topo, passes(mesh, topo, scale))
+}
+
+/// [`taubin`] with its number of passes given.
+fn taubin_passes(mesh: &TriMesh, topo: &Topology, passes: usize) -> Vec<DVec3> {
     let mut pos = mesh.positions().to_vec();
-    let passes = passes(mesh, topo, scale);
     if passes == 0 {
         return pos;
     }
@@ -116,10 +114,11 @@ pub fn taubin(mesh: &TriMesh, topo: &Topology, scale: f64) -> Vec<DVec3> {
 /// `mesh` with its vertices smoothed by [`taubin`] at `scale` (the same faces); `None` when
 /// that takes no pass.
 pub fn smoothed(mesh: &TriMesh, topo: &Topology, scale: f64) -> Option<TriMesh> {
-    if passes(mesh, topo, scale) == 0 {
+    let passes = passes(mesh, topo, scale);
+    if passes == 0 {
         return None;
     }
-    let pos = taubin(mesh, topo, scale);
+    let pos = taubin_passes(mesh, topo, passes);
     let mut out = mesh.clone();
     out.positions_mut().copy_from_slice(&pos);
     Some(out)

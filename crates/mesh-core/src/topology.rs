@@ -297,6 +297,16 @@ impl Topology {
         &self.edges
     }
 
+    /// The length of every edge of `mesh` (the mesh this topology was built from), in edge
+    /// order.
+    pub fn edge_lengths(&self, mesh: &TriMesh) -> Vec<f64> {
+        let pos = mesh.positions();
+        self.edges
+            .iter()
+            .map(|&[a, b]| pos[a as usize].distance(pos[b as usize]))
+            .collect()
+    }
+
     /// The two end vertices of edge `e` (smaller id first).
     #[inline]
     pub fn edge_vertices(&self, e: EdgeId) -> [VertexId; 2] {

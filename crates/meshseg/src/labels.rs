@@ -220,17 +220,6 @@ pub(crate) fn build_tree(
         &parts,
         min_share,
         Some(topo),
-        Some(&edge_lengths(mesh, topo)),
+        Some(&topo.edge_lengths(mesh)),
     )
-}
-
-/// The length of every edge of `topo`, in its edge order.
-fn edge_lengths(mesh: &TriMesh, topo: &Topology) -> Vec<f64> {
-    topo.edges()
-        .iter()
-        .map(|&[a, b]| {
-            mesh.position(mesh_core::VertexId(a))
-                .distance(mesh.position(mesh_core::VertexId(b)))
-        })
-        .collect()
 }

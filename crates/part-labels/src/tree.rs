@@ -1091,14 +1091,7 @@ mod tests {
             origins: vec![Some(Origin::Body { component: 0 }), p(0), p(1)],
             parents: vec![None, Some(0), Some(0)],
         };
-        let len: Vec<f64> = topo
-            .edges()
-            .iter()
-            .map(|&[a, b]| {
-                mesh.position(mesh_core::VertexId(a))
-                    .distance(mesh.position(mesh_core::VertexId(b)))
-            })
-            .collect();
+        let len = topo.edge_lengths(&mesh);
         let build = |geometry: Option<(&Topology, &[f64])>| {
             PartTree::build(
                 &labels,
@@ -1151,14 +1144,7 @@ mod tests {
             origins: vec![Some(Origin::Body { component: 0 }), p(0), p(1)],
             parents: vec![None, Some(0), Some(0)],
         };
-        let len: Vec<f64> = topo
-            .edges()
-            .iter()
-            .map(|&[a, b]| {
-                mesh.position(mesh_core::VertexId(a))
-                    .distance(mesh.position(mesh_core::VertexId(b)))
-            })
-            .collect();
+        let len = topo.edge_lengths(&mesh);
         let d_faces: Vec<FaceId> = (2..12).map(FaceId).collect();
         let dropped = [DroppedPart {
             kind: NodeKind::Outer,
