@@ -242,30 +242,7 @@ fn standard_views_and_grids() {
 
 /// An axis-aligned box mesh `[0, sx] x [0, sy] x [0, sz]` (12 faces).
 fn cuboid(sx: f64, sy: f64, sz: f64) -> TriMesh {
-    let p: Vec<[f64; 3]> = (0..8)
-        .map(|i| {
-            [
-                if i & 1 != 0 { sx } else { 0.0 },
-                if i & 2 != 0 { sy } else { 0.0 },
-                if i & 4 != 0 { sz } else { 0.0 },
-            ]
-        })
-        .collect();
-    let f = [
-        [0, 2, 1],
-        [1, 2, 3],
-        [4, 5, 6],
-        [5, 7, 6],
-        [0, 1, 4],
-        [1, 5, 4],
-        [2, 6, 3],
-        [3, 6, 7],
-        [0, 4, 2],
-        [2, 4, 6],
-        [1, 3, 5],
-        [3, 7, 5],
-    ];
-    TriMesh::from_arrays(&p, &f).unwrap()
+    test_meshes::shapes::cuboid(DVec3::ZERO, DVec3::new(sx, sy, sz))
 }
 
 /// Width and height of the non-background pixels' bounding box.

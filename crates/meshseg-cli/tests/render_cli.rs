@@ -5,34 +5,14 @@ mod common;
 use std::path::Path;
 
 use common::{Arg, assert_fails_with, fixture, run, run_ok, write};
+use meshseg::mesh::DVec3;
 use meshseg::render::RgbImage;
 
 /// A 2 x 1 x 4 box as OFF (12 faces); faces 0..6 get label 0, the rest label 1.
 fn write_box(dir: &Path) -> (std::path::PathBuf, std::path::PathBuf) {
-    let mut off = String::from("OFF\n8 12 0\n");
-    for i in 0..8 {
-        let x = if i & 1 != 0 { 2.0 } else { 0.0 };
-        let y = if i & 2 != 0 { 1.0 } else { 0.0 };
-        let z = if i & 4 != 0 { 4.0 } else { 0.0 };
-        off.push_str(&format!("{x} {y} {z}\n"));
-    }
-    for f in [
-        [0, 2, 1],
-        [1, 2, 3],
-        [4, 5, 6],
-        [5, 7, 6],
-        [0, 1, 4],
-        [1, 5, 4],
-        [2, 6, 3],
-        [3, 6, 7],
-        [0, 4, 2],
-        [2, 4, 6],
-        [1, 3, 5],
-        [3, 7, 5],
-    ] {
-        off.push_str(&format!("3 {} {} {}\n", f[0], f[1], f[2]));
-    }
-    let mesh = write(dir, "box.off", &off);
+    let cuboid = test_meshes::shapes::cuboid(DVec3::ZERO, DVec3::new(2.0, 1.0, 4.0));
+    let mesh = dir.join("box.off");
+    meshseg::mesh::io::write_mesh(&mesh, &cuboid).unwrap();
     let seg = write(dir, "box.seg", "0\n0\n0\n0\n0\n0\n1\n1\n1\n1\n1\n1\n");
     (mesh, seg)
 }

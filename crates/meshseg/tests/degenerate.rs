@@ -61,52 +61,20 @@ fn an_overflowing_extent_is_refused() {
 /// segment, and a needle as long is refused.
 #[test]
 fn the_bound_is_per_piece() {
-    let cube = |o: DVec3, s: f64| {
-        let p: Vec<DVec3> = (0..8)
-            .map(|i| o + s * DVec3::new((i & 1) as f64, ((i >> 1) & 1) as f64, (i >> 2) as f64))
-            .collect();
-        let f: Vec<[u32; 3]> = vec![
-            [0, 2, 1],
-            [1, 2, 3],
-            [4, 5, 6],
-            [5, 7, 6],
-            [0, 1, 4],
-            [1, 5, 4],
-            [2, 6, 3],
-            [3, 6, 7],
-            [0, 4, 2],
-            [2, 4, 6],
-            [1, 3, 5],
-            [3, 7, 5],
-        ];
-        (p, f)
-    };
-    let join = |parts: Vec<(Vec<DVec3>, Vec<[u32; 3]>)>| {
-        let (mut p, mut f) = (Vec::new(), Vec::new());
-        for (pp, ff) in parts {
-            let n = p.len() as u32;
-            p.extend(pp);
-            f.extend(ff.into_iter().map(|t| t.map(|v| v + n)));
-        }
-        TriMesh::new(p, f).unwrap()
-    };
+    let cube = |size: DVec3| test_meshes::shapes::cuboid(DVec3::ZERO, size);
     // Apart by 10^6 of their size: the whole mesh is far more than the bound across.
     let far = 1e6;
-    let scene = join(vec![
-        cube(DVec3::ZERO, 1.0),
-        cube(DVec3::new(far, 0.0, 0.0), 1.0),
-    ]);
+    let scene = test_meshes::shapes::concat(
+        &cube(DVec3::ONE),
+        &cube(DVec3::ONE),
+        DVec3::new(far, 0.0, 0.0),
+    );
     let step = meshseg::plane_march::marching_step(0.25, scene.total_area());
     assert!(scene.bounding_box().diagonal() > MAX_STEPS_PER_PIECE * step);
     let seg = segment(&scene, &Params::DEFAULT).expect("two cubes far apart segment");
     assert_eq!(seg.labels.len(), 24);
     // One box as long as the scene and 1e-6 thick: refused.
-    let (p, f) = cube(DVec3::ZERO, 1.0);
-    let p: Vec<DVec3> = p
-        .into_iter()
-        .map(|q| DVec3::new(q.x * far, q.y * 1e-6, q.z * 1e-6))
-        .collect();
-    let needle = TriMesh::new(p, f).unwrap();
+    let needle = cube(DVec3::new(far, 1e-6, 1e-6));
     assert!(matches!(
         segment(&needle, &Params::DEFAULT),
         Err(SegmentError::Degenerate { .. })

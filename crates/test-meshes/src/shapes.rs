@@ -216,6 +216,33 @@ pub fn starfish(level: u32, arms: usize, length: f64) -> (TriMesh, Vec<u32>) {
     (TriMesh::new(q, f).unwrap(), tips)
 }
 
+/// An axis-aligned box from `min` to `min + size`, 8 vertices (vertex `i` at `min` plus
+/// `size` on the axes of the set bits of `i`: x = 1, y = 2, z = 4) and 12 outward faces, two
+/// per side in the order -z, +z, -y, +y, -x, +x.
+pub fn cuboid(min: DVec3, size: DVec3) -> TriMesh {
+    let p: Vec<DVec3> = (0..8)
+        .map(|i| {
+            let on = |bit: u32| if i & bit != 0 { 1.0 } else { 0.0 };
+            min + size * DVec3::new(on(1), on(2), on(4))
+        })
+        .collect();
+    let f = vec![
+        [0, 2, 1],
+        [1, 2, 3],
+        [4, 5, 6],
+        [5, 7, 6],
+        [0, 1, 4],
+        [1, 5, 4],
+        [2, 6, 3],
+        [3, 6, 7],
+        [0, 4, 2],
+        [2, 4, 6],
+        [1, 3, 5],
+        [3, 7, 5],
+    ];
+    TriMesh::new(p, f).unwrap()
+}
+
 /// Two meshes side by side as one mesh with two components (the second shifted by `offset`).
 pub fn concat(a: &TriMesh, b: &TriMesh, offset: DVec3) -> TriMesh {
     let n = a.num_vertices() as u32;
