@@ -59,3 +59,28 @@ def batch(dataset, tmp_path_factory):
     records = {r["mesh"]: r for r in json.loads(p.stdout)}
     assert len(records) == len(paths)
     return out, records
+
+
+def files_of(d):
+    """The files of folder `d` by name, with their bytes (hidden files left out)."""
+    return {p.name: p.read_bytes() for p in sorted(d.iterdir()) if not p.name.startswith(".")}
+
+
+def assert_same_outcomes(records, batch, dataset):
+    """`records` (of `meshseg.batch` or `meshseg.ray.segment_dataset` over the dataset) are in
+    input order and report what `meshseg batch` reported for every mesh, the broken one's
+    error included."""
+    _, batch_records = batch
+    paths = sorted(str(p) for p in dataset.iterdir())
+    assert [r["path"] for r in records] == paths  # input order
+    broken = str(dataset / "broken.off")
+    for r in records:
+        b = batch_records[r["path"]]
+        if r["path"] == broken:
+            assert r["error"] == b["error"]
+            assert r["error"].startswith(broken + ": line 1:")
+            assert r["faces"] is None and r["segments"] is None
+        else:
+            assert r["error"] is None, r["error"]
+            assert (r["faces"], r["segments"]) == (b["faces"], b["labels_count"])
+            assert r["seconds"] > 0 and not r["skipped"]

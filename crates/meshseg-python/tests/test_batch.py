@@ -5,15 +5,11 @@ import threading
 import pytest
 
 import meshseg
-from conftest import MESHES
-
-
-def files_of(d):
-    return {p.name: p.read_bytes() for p in sorted(d.iterdir()) if not p.name.startswith(".")}
+from conftest import MESHES, assert_same_outcomes, files_of
 
 
 def test_same_files_and_errors_as_the_command_line(dataset, batch, tmp_path):
-    batch_out, batch_records = batch
+    batch_out, _ = batch
     paths = sorted(str(p) for p in dataset.iterdir())
     out = tmp_path / "py"
     seen = []
@@ -26,23 +22,12 @@ def test_same_files_and_errors_as_the_command_line(dataset, batch, tmp_path):
     records = meshseg.batch(
         paths, out, outputs=("seg", "ply", "glb"), threads=2, progress=progress
     )
-    assert [r["path"] for r in records] == paths  # input order
     assert files_of(out) == files_of(batch_out)
     assert len(files_of(out)) == 3 * len(MESHES)
     assert sorted(p for p, _, _ in seen) == paths
     assert sorted(n for _, n, _ in seen) == list(range(1, len(paths) + 1))
     assert {t for _, _, t in seen} == {len(paths)}
-    broken = str(dataset / "broken.off")
-    for r in records:
-        b = batch_records[r["path"]]
-        if r["path"] == broken:
-            assert r["error"] == b["error"]
-            assert r["error"].startswith(broken + ": line 1:")
-            assert r["faces"] is None and r["segments"] is None
-        else:
-            assert r["error"] is None, r["error"]
-            assert (r["faces"], r["segments"]) == (b["faces"], b["labels_count"])
-            assert r["seconds"] > 0 and not r["skipped"]
+    assert_same_outcomes(records, batch, dataset)
 
 
 def test_a_folder_skip_existing_and_bad_arguments(dataset, tmp_path):

@@ -7,7 +7,7 @@ import pytest
 ray = pytest.importorskip("ray")
 
 import meshseg.ray  # noqa: E402
-from conftest import MESHES  # noqa: E402
+from conftest import MESHES, assert_same_outcomes, files_of  # noqa: E402
 
 
 @pytest.fixture(scope="module", autouse=True)
@@ -18,29 +18,14 @@ def local_ray():
     ray.shutdown()
 
 
-def files_of(d):
-    return {p.name: p.read_bytes() for p in sorted(d.iterdir()) if not p.name.startswith(".")}
-
-
 def test_same_files_as_batch_and_a_broken_mesh_reported(dataset, batch, tmp_path):
-    batch_out, batch_records = batch
+    batch_out, _ = batch
     paths = sorted(str(p) for p in dataset.iterdir())
     out = tmp_path / "ray"
     records = meshseg.ray.segment_dataset(paths, out, outputs=("seg", "ply", "glb"))
-    assert [r["path"] for r in records] == paths  # input order
     assert files_of(out) == files_of(batch_out)
     assert len(files_of(out)) == 3 * len(MESHES)
-    broken = str(dataset / "broken.off")
-    for r in records:
-        b = batch_records[r["path"]]
-        if r["path"] == broken:
-            assert r["error"] == b["error"]
-            assert r["error"].startswith(broken + ": line 1:")
-            assert r["faces"] is None and r["segments"] is None
-        else:
-            assert r["error"] is None, r["error"]
-            assert (r["faces"], r["segments"]) == (b["faces"], b["labels_count"])
-            assert r["seconds"] > 0 and not r["skipped"]
+    assert_same_outcomes(records, batch, dataset)
 
 
 def test_a_folder_as_input_and_resume_with_skip_existing(dataset, batch, tmp_path):
