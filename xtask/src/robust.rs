@@ -246,16 +246,14 @@ pub fn perturbed_mesh(mesh: &TriMesh, id: u32, p: Perturbation, seed: u64) -> Re
     })
 }
 
-/// The labels of the perturbed mesh, on the original mesh's faces.
-pub fn perturbed_labels(
+/// The labels of `perturbed` (`mesh` under `p`), on `mesh`'s faces.
+fn labels_of_perturbed(
     mesh: &TriMesh,
-    id: u32,
+    perturbed: &TriMesh,
     p: Perturbation,
-    seed: u64,
     params: &Params,
 ) -> Result<Vec<u32>> {
-    let m = perturbed_mesh(mesh, id, p, seed)?;
-    let labels = segment(&m, params).with_context(|| format!("the {} mesh", p.key()))?;
+    let labels = segment(perturbed, params).with_context(|| format!("the {} mesh", p.key()))?;
     Ok(match p {
         Perturbation::Subdivide => crate::scale::map_back(&labels, 1, mesh.num_faces()),
         _ => labels,
@@ -297,8 +295,14 @@ pub struct ModelRow {
     pub perturbed: [Measure; 4],
 }
 
-/// Measures one model: its unperturbed labels and those of every perturbation.
-pub fn measure_model(model: &PsbModel, params: &Params, seed: u64) -> Result<ModelRow> {
+/// Measures one model: its unperturbed labels and those of every perturbation; with `keep`,
+/// each perturbed mesh is also written there as `<id>-<perturbation>.off`.
+pub fn measure_model(
+    model: &PsbModel,
+    params: &Params,
+    seed: u64,
+    keep: Option<&Path>,
+) -> Result<ModelRow> {
     let em = EvalMesh::new(&model.mesh, &model.topology)?;
     let refs = model
         .references
@@ -314,7 +318,13 @@ pub fn measure_model(model: &PsbModel, params: &Params, seed: u64) -> Result<Mod
         score: 0.0,
     }; 4];
     for (slot, p) in perturbed.iter_mut().zip(Perturbation::ALL) {
-        let labels = perturbed_labels(&model.mesh, model.id, p, seed, params)?;
+        let m = perturbed_mesh(&model.mesh, model.id, p, seed)?;
+        if let Some(dir) = keep {
+            let path = dir.join(format!("{}-{}.off", model.id, p.key()));
+            mesh_core::io::write_mesh(&path, &m)
+                .with_context(|| format!("writing {}", path.display()))?;
+        }
+        let labels = labels_of_perturbed(&model.mesh, &m, p, params)?;
         let seg = em.prepare_normalized(&labels)?;
         *slot = Measure {
             change: labels_ri(&em, &base, &labels)?,
@@ -687,12 +697,14 @@ fn selection(data: &PsbDataset, data_dir: &Path, args: &Args) -> Result<Vec<u32>
     Ok(models.into_iter().step_by(k).collect())
 }
 
-/// Measures every model of `models` (in parallel, collected by id).
+/// Measures every model of `models` (in parallel, collected by id), writing the perturbed
+/// meshes into `keep` when given ([`measure_model`]).
 pub fn measure(
     data: &PsbDataset,
     models: &[u32],
     params: &Params,
     seed: u64,
+    keep: Option<&Path>,
     progress: &indicatif::ProgressBar,
 ) -> Result<Vec<ModelRow>> {
     if models.is_empty() {
@@ -705,7 +717,7 @@ pub fn measure(
             let r = data
                 .load_model(id)
                 .map_err(anyhow::Error::from)
-                .and_then(|m| measure_model(&m, params, seed))
+                .and_then(|m| measure_model(&m, params, seed, keep))
                 .with_context(|| format!("model {id}"));
             progress.inc(1);
             r
@@ -714,21 +726,6 @@ pub fn measure(
     progress.finish_and_clear();
     rows.sort_by_key(|r| r.id);
     Ok(rows)
-}
-
-/// Writes every perturbed mesh of `models` into `dir` as `<id>-<perturbation>.off`.
-pub fn write_meshes(data: &PsbDataset, models: &[u32], seed: u64, dir: &Path) -> Result<()> {
-    std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
-    models.par_iter().try_for_each(|&id| -> Result<()> {
-        let model = data.load_model(id).with_context(|| format!("model {id}"))?;
-        for p in Perturbation::ALL {
-            let m = perturbed_mesh(&model.mesh, id, p, seed)?;
-            let path = dir.join(format!("{id}-{}.off", p.key()));
-            mesh_core::io::write_mesh(&path, &m)
-                .with_context(|| format!("writing {}", path.display()))?;
-        }
-        Ok(())
-    })
 }
 
 /// `cargo xtask robust`.
@@ -761,10 +758,12 @@ pub fn run(args: Args) -> Result<()> {
         );
     }
     let pb = bench_psb::progress_bar(args.quiet);
-    let rows = measure(&data, &models, &params, args.seed, &pb)?;
-    if args.keep_meshes {
-        let dir = out.join("meshes");
-        write_meshes(&data, &models, args.seed, &dir)?;
+    let keep = args.keep_meshes.then(|| out.join("meshes"));
+    if let Some(dir) = &keep {
+        std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
+    }
+    let rows = measure(&data, &models, &params, args.seed, keep.as_deref(), &pb)?;
+    if let Some(dir) = &keep {
         eprintln!("wrote the perturbed meshes into {}", dir.display());
     }
     let table = markdown(&rows, args.seed, &method);

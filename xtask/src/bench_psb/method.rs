@@ -163,9 +163,6 @@ impl SalienceCut {
     /// The labelling of `tree` cut at `t`: the roots and every node whose measure is at least
     /// `t`, whose reason is not skipped and whose parent is in.
     pub fn labels(&self, tree: &meshseg::PartTree, t: f64) -> Vec<u32> {
-        if self.of == SalienceOf::Salience && self.skip.is_empty() {
-            return tree.labels(meshseg::Cut::Salience(t));
-        }
         let largest = tree
             .nodes()
             .iter()

@@ -481,6 +481,24 @@ fn each_reference_is_scored_at_its_count() {
     assert!(csv.lines().nth(1).unwrap().ends_with(",2,2,1"), "{csv}");
 }
 
+/// The starfish fixture's ground truth (a body and five arms).
+fn starfish_truth() -> Vec<u32> {
+    mesh_core::read_seg(test_meshes::fixture("starfish.seg"), None).unwrap()
+}
+
+/// A benchmark folder in `dir` holding the starfish fixture as model 21 (a Cup) with
+/// `references` as its human segmentations.
+fn starfish_as_cup(dir: &Path, references: &[&[u32]]) -> PsbDataset {
+    let s = dir.join("seg/21");
+    std::fs::create_dir_all(&s).unwrap();
+    std::fs::create_dir_all(dir.join("off")).unwrap();
+    std::fs::copy(test_meshes::fixture("starfish.off"), dir.join("off/21.off")).unwrap();
+    for (k, r) in references.iter().enumerate() {
+        std::fs::write(s.join(format!("21_{k}.seg")), seg(r)).unwrap();
+    }
+    PsbDataset::open(dir).unwrap()
+}
+
 /// `--parts` on the starfish fixture (a body and five arms) as a Cup, with its ground truth
 /// (6 segments) and a coarser human segmentation (3: arms 2-5 merged into one label) as
 /// references: the method is segmented once and scored at the counts asked for, cut from its
@@ -490,20 +508,10 @@ fn bench_psb_with_parts_scores_labellings_cut_to_the_count() {
     use super::method::{Preset, run_preset, run_preset_with_parts};
     use super::parts::Protocol;
     let d = tempfile::tempdir().unwrap();
-    let s = d.path().join("seg/21");
-    std::fs::create_dir_all(&s).unwrap();
-    std::fs::create_dir_all(d.path().join("off")).unwrap();
-    std::fs::copy(
-        test_meshes::fixture("starfish.off"),
-        d.path().join("off/21.off"),
-    )
-    .unwrap();
-    let truth = mesh_core::read_seg(test_meshes::fixture("starfish.seg"), None).unwrap();
+    let truth = starfish_truth();
     assert_eq!(benchmark_eval::compact_labels(&truth).1, 6);
     let coarse: Vec<u32> = truth.iter().map(|&l| l.min(2)).collect();
-    std::fs::write(s.join("21_0.seg"), seg(&truth)).unwrap();
-    std::fs::write(s.join("21_1.seg"), seg(&coarse)).unwrap();
-    let data = PsbDataset::open(d.path()).unwrap();
+    let data = starfish_as_cup(d.path(), &[&truth, &coarse]);
     let pb = ProgressBar::hidden();
 
     // By segmentation: the ground truth at 6 parts, the automatic count here, so it is scored
@@ -571,17 +579,7 @@ fn bench_psb_with_parts_scores_labellings_cut_to_the_count() {
 fn bench_psb_with_salience_scores_each_threshold_as_a_run() {
     use super::method::{Preset, SalienceCut, SalienceOf, run_preset, run_preset_with_salience};
     let d = tempfile::tempdir().unwrap();
-    let s = d.path().join("seg/21");
-    std::fs::create_dir_all(&s).unwrap();
-    std::fs::create_dir_all(d.path().join("off")).unwrap();
-    std::fs::copy(
-        test_meshes::fixture("starfish.off"),
-        d.path().join("off/21.off"),
-    )
-    .unwrap();
-    let truth = mesh_core::read_seg(test_meshes::fixture("starfish.seg"), None).unwrap();
-    std::fs::write(s.join("21_0.seg"), seg(&truth)).unwrap();
-    let data = PsbDataset::open(d.path()).unwrap();
+    let data = starfish_as_cup(d.path(), &[&starfish_truth()]);
     let pb = ProgressBar::hidden();
     let auto = run_preset(&data, &[21], Preset::Default, &[], None, &pb).unwrap();
     let none = runner::run_none_baseline(&data, &[21], &pb).unwrap();

@@ -5,6 +5,17 @@ fn fixture(name: &str) -> TriMesh {
     mesh_core::io::read_mesh(&path).unwrap()
 }
 
+/// The labels of the perturbed mesh, on the original mesh's faces.
+fn perturbed_labels(
+    mesh: &TriMesh,
+    id: u32,
+    p: Perturbation,
+    seed: u64,
+    params: &Params,
+) -> Result<Vec<u32>> {
+    labels_of_perturbed(mesh, &perturbed_mesh(mesh, id, p, seed)?, p, params)
+}
+
 fn eval_mesh_ri(mesh: &TriMesh, a: &[u32], b: &[u32]) -> f64 {
     let topo = mesh_core::Topology::new(mesh).unwrap();
     let em = EvalMesh::new(mesh, &topo).unwrap();
@@ -246,7 +257,9 @@ fn the_perturbed_meshes_are_written_as_measured() {
     std::fs::write(dir.path().join("seg/1/1_0.seg"), zeros).unwrap();
     let data = PsbDataset::open(dir.path()).unwrap();
     let out = dir.path().join("meshes");
-    write_meshes(&data, &[1], 5, &out).unwrap();
+    std::fs::create_dir_all(&out).unwrap();
+    let model = data.load_model(1).unwrap();
+    measure_model(&model, &Params::DEFAULT, 5, Some(&out)).unwrap();
     for p in Perturbation::ALL {
         let written = mesh_core::io::read_mesh(out.join(format!("1-{}.off", p.key()))).unwrap();
         let made = perturbed_mesh(&stick, 1, p, 5).unwrap();
