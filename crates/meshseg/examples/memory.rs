@@ -104,9 +104,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let solver = stage(&mut rows, "fmm solver", || {
         meshseg::geodesic::FmmSolver::new(&mesh, &topo)
     });
-    // In the order `meshseg::segment` runs them: the handles, then the marches.
+    // In the order `meshseg::segment` runs them: the handles, the crease loops, the marches.
     let mut handles = stage(&mut rows, "handles", || {
         meshseg::segment::find_handles(&mesh, &topo, &solver, &params)
+    });
+    let mut creases = stage(&mut rows, "crease parts", || {
+        meshseg::segment::find_creases(&mesh, &topo, &params)
     });
     let mut results = stage(&mut rows, "marches (all features)", || {
         (0..features.features.len())
@@ -118,7 +121,14 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     drop(solver);
     breakdown(&results, nf);
     let labels = stage(&mut rows, "labels", || {
-        meshseg::assign_labels(&mesh, &topo, &mut results, &mut handles, &params)
+        meshseg::assign_labels(
+            &mesh,
+            &topo,
+            &mut results,
+            &mut handles,
+            &mut creases,
+            &params,
+        )
     });
     println!(
         "{path}: {nf} faces, {} vertices, {} feature points, {} labels",

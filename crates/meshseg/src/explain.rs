@@ -127,7 +127,7 @@ pub struct Explain {
     /// The handles found from the topology ([`crate::Params::handles`]).
     #[serde(default)]
     pub handles: Vec<ExplainHandle>,
-    /// The crease-loop parts ([`part_labels::LabelOptions::creases`]).
+    /// The crease-loop parts ([`crate::Params::creases`]).
     #[serde(default)]
     pub creases: Vec<ExplainCrease>,
     /// Number of labels in the output, the body included.

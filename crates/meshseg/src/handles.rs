@@ -1,10 +1,27 @@
-//! Handles found from the topology ([`Params::handles`]), each cut at both ends by the §3.6
-//! loop without a feature point.
+//! The parts found without a feature point: handles found from the topology
+//! ([`Params::handles`]), each cut at both ends by the §3.6 loop, and the pieces closed loops
+//! of concave creases cut off ([`Params::creases`]).
 
 use mesh_core::{Topology, TriMesh, VertexId};
 
 use crate::params::Params;
-use crate::results::HandleResult;
+use crate::results::{CreaseResult, HandleResult};
+
+/// The crease-loop parts of [`Params::creases`] ([`part_labels::crease_parts`]), none when it
+/// is off; by component, then largest first.
+pub fn find_creases(mesh: &TriMesh, topo: &Topology, params: &Params) -> Vec<CreaseResult> {
+    let Some(options) = &params.creases else {
+        return Vec::new();
+    };
+    part_labels::crease_parts(mesh, topo, options)
+        .into_iter()
+        .map(|part| CreaseResult {
+            part,
+            dropped: None,
+            label: None,
+        })
+        .collect()
+}
 
 /// The handles of [`Params::handles`], none when it is off. Serial and in a fixed order;
 /// `solver` is the pipeline's fast-marching solver on `mesh`.

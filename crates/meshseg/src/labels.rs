@@ -1,13 +1,13 @@
 //! Parts become labels, in one place: the parts of the marches, the handles and the crease
-//! loops merged into one label per face by the label rules ([`assign_labels`],
-//! [`part_labels::assign_labels_with`], with the axis marches splitting segments), tidied
-//! once on the given mesh (duplicate faces take their twin's label, crumbs merge:
+//! loops merged into one label per face by the label rules ([`assign_labels`]: laid down by
+//! [`part_labels::lay_parts`], split by the axis marches, finished by
+//! [`part_labels::Laying::finish`]), tidied once on the given mesh (duplicate faces take their twin's label, crumbs merge:
 //! [`mesh_core::labels::tidy`]), and the part tree built from them ([`build_tree`],
 //! [`part_labels::tree`]), from which every labelling is cut.
 
-use mesh_core::labels::{CrumbOptions, tidy};
+use mesh_core::labels::tidy;
 use mesh_core::{FaceId, Topology, TriMesh};
-use part_labels::{Candidate, DroppedPart, Laid, NodeKind, Origin, PartTree, Proposal, Rejection};
+use part_labels::{Candidate, DroppedPart, Laid, NodeKind, Origin, PartTree, Proposal, Verdict};
 
 use crate::params::Params;
 use crate::results::{
@@ -22,68 +22,69 @@ pub struct Assigned {
     pub labels: Vec<u32>,
     /// The number of labels.
     pub num_labels: u32,
-    /// The crease-loop parts ([`part_labels::LabelOptions::creases`]) with their labels.
-    pub creases: Vec<CreaseResult>,
     /// The labels as the rules laid them, the part tree's skeleton ([`part_labels::Laid`]).
     pub laid: Laid,
 }
 
-/// The parts of `results` and `handles` merged into one label per face by
-/// [`part_labels::assign_labels_with`]; records each part's label or why it has none in
-/// `results` and `handles`.
+/// The parts of `results`, `handles` and `creases` merged into one label per face by the label
+/// rules: laid down ([`part_labels::lay_parts`]), split along their own axes
+/// ([`Params::axis`], [`plane_march::axis_split`]), finished ([`part_labels::Laying::finish`]).
+/// Records each part's label, or why it has none, in `results`, `handles` and `creases`.
 pub fn assign_labels(
     mesh: &TriMesh,
     topo: &Topology,
     results: &mut [FeatureResult],
     handles: &mut [HandleResult],
+    creases: &mut [CreaseResult],
     params: &Params,
 ) -> Assigned {
     let proposals: Vec<Proposal<'_>> = results.iter().map(proposal).collect();
+    // `extra` is aligned with `handles`: every handle kept by `find_handles` has a part.
     let extra: Vec<Candidate<'_>> = handles
         .iter()
         .filter_map(|h| own_candidate(&h.handle.extraction))
         .collect();
-    // Axis marches split the segments once the parts and bodies are labelled.
-    let split = |labels: &mut Vec<u32>, next: u32| match &params.axis {
-        Some(a) => plane_march::axis_split(mesh, labels, &(0..next).collect::<Vec<_>>(), next, a),
-        None => next,
-    };
-    let labelling =
-        part_labels::assign_labels_with(mesh, topo, &proposals, &extra, &params.labels, split);
-    drop((proposals, extra));
-    let dropped = |r: Rejection| match r {
-        Rejection::TooLarge => Dropped::TooLarge,
-        Rejection::FlatSection => Dropped::FlatSection,
-        _ => Dropped::Merged,
-    };
+    let crease_parts: Vec<Candidate<'_>> = creases
+        .iter()
+        .map(|c| Candidate::without_section(&c.part.faces, c.part.area))
+        .collect();
+    let mut laying = part_labels::lay_parts(
+        mesh,
+        topo,
+        &proposals,
+        &extra,
+        &crease_parts,
+        &params.labels,
+    );
+    drop((proposals, extra, crease_parts));
+    if let Some(a) = &params.axis {
+        laying.split(|labels, next| {
+            plane_march::axis_split(mesh, labels, &(0..next).collect::<Vec<_>>(), next, a)
+        });
+    }
+    let labelling = laying.finish(mesh, topo, &params.labels);
+    let dropped = |v: &Verdict| v.rejected.map(Dropped::Rule);
     for (res, v) in results.iter_mut().zip(&labelling.verdicts) {
         res.label = v.own.label;
-        if let Some(r) = v.own.rejected {
-            res.dropped = Some(dropped(r));
+        if let Some(d) = dropped(&v.own) {
+            res.dropped = Some(d);
         }
         for (o, w) in res.outer.iter_mut().zip(&v.outer) {
             o.label = w.label;
-            o.dropped = w.rejected.map(dropped);
+            o.dropped = dropped(w);
         }
     }
-    // `extra` is aligned with `handles`: every handle kept by `find_handles` has a part.
     for (h, v) in handles.iter_mut().zip(&labelling.extra) {
         h.label = v.label;
-        h.dropped = v.rejected.map(dropped);
+        h.dropped = dropped(v);
     }
-    let creases = labelling
-        .creases
-        .into_iter()
-        .map(|(part, v)| CreaseResult {
-            part,
-            label: v.label,
-            dropped: v.rejected.map(dropped),
-        })
-        .collect();
+    for (c, v) in creases.iter_mut().zip(&labelling.creases) {
+        c.label = v.label;
+        c.dropped = dropped(v);
+    }
     Assigned {
         labels: labelling.labels,
         num_labels: labelling.num_labels,
-        creases,
         laid: labelling.laid,
     }
 }
@@ -91,20 +92,15 @@ pub fn assign_labels(
 /// The last label step on the given mesh: duplicates take their twin's label, crumbs (segments
 /// too small to be parts, see [`mesh_core::labels`]) join the neighbour they share the longest
 /// boundary with, objects being the mesh's components joined across non-manifold edges. The
-/// labels recorded in `seg`'s results, handles and crease parts follow. Crumbs merge only with
-/// [`part_labels::LabelOptions::merge_fragments`] (the default preset's, not the paper's).
+/// labels recorded in `seg`'s results, handles and crease parts follow. Crumbs are those of
+/// [`Params::crumbs`].
 pub(crate) fn tidy_labels(
     mesh: &TriMesh,
     topo: &Topology,
     seg: &mut Segmentation,
     params: &Params,
 ) {
-    let crumbs = if params.labels.merge_fragments {
-        CrumbOptions::DEFAULT
-    } else {
-        CrumbOptions::PAPER
-    };
-    let report = tidy(mesh, topo, &mut seg.labels, seg.num_labels, &crumbs);
+    let report = tidy(mesh, topo, &mut seg.labels, seg.num_labels, &params.crumbs);
     let map = |l: &mut Option<u32>| *l = l.and_then(|l| report.map(l));
     for r in &mut seg.results {
         map(&mut r.label);
@@ -160,12 +156,7 @@ pub(crate) fn build_tree(
             None => faces.to_vec(),
         }
     };
-    let reason = |d: Option<Dropped>| match d {
-        Some(Dropped::TooLarge) => Some(part_labels::Reason::TooLarge),
-        Some(Dropped::FlatSection) => Some(part_labels::Reason::FlatSection),
-        Some(Dropped::Merged) => Some(part_labels::Reason::Merged),
-        _ => None,
-    };
+    let reason = |d: Option<Dropped>| d.and_then(Dropped::reason);
     // (kind, origin, faces, reason) of every dropped candidate, in result order.
     let mut dropped: Vec<(NodeKind, Origin, Vec<FaceId>, part_labels::Reason)> = Vec::new();
     for (index, r) in seg.results.iter().enumerate() {

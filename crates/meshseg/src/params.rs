@@ -8,7 +8,8 @@
 //! [`Params::without`] switches off; [`Preset`] names the two presets for command lines.
 
 use mds_features::FeatureOptions;
-use part_labels::LabelOptions;
+use mesh_core::labels::CrumbOptions;
+use part_labels::{CreaseOptions, LabelOptions};
 use plane_march::{AxisMarch, NeckCandidates, OuterOptions, TargetOptions};
 use ring_parts::RingOptions;
 use ring_parts::handles::HandleOptions;
@@ -39,6 +40,13 @@ pub struct Params {
     /// point (a vase's handle on a coarse mesh, a chair's frame). `None` in the paper, which
     /// starts the §3.6 loop only from feature points.
     pub handles: Option<HandleOptions>,
+    /// Crease-loop parts (`part-labels`' creases module): the pieces closed loops of sharp
+    /// concave creases cut off, found beside the handles without a feature point and laid with
+    /// them. `None` in the paper, whose parts all start from feature points.
+    pub creases: Option<CreaseOptions>,
+    /// Crumbs (`mesh-core`'s labels module): segments too small to be parts join the neighbour
+    /// they share the longest boundary with, in the last label step on the given mesh.
+    pub crumbs: CrumbOptions,
     /// The global stages (feature points, marching targets) on a simplified proxy of meshes
     /// above a size bound ([`crate::proxy`]); `None` computes them on the full mesh whatever
     /// its size, as the paper's parameters do.
@@ -57,6 +65,8 @@ impl Params {
         labels: LabelOptions::PAPER,
         axis: None,
         handles: None,
+        creases: None,
+        crumbs: CrumbOptions::PAPER,
         proxy: None,
     };
 
@@ -70,6 +80,8 @@ impl Params {
         labels: LabelOptions::DEFAULT,
         axis: Some(AxisMarch::DEFAULT),
         handles: Some(HandleOptions::DEFAULT),
+        creases: Some(CreaseOptions::DEFAULT),
+        crumbs: CrumbOptions::DEFAULT,
         proxy: Some(ProxyOptions::DEFAULT),
     };
 
@@ -98,7 +110,10 @@ impl Params {
             Extension::Neck => march.boundary.neck = paper.ring.march.boundary.neck,
             Extension::CircleNormals => march.circle_normals = paper.ring.march.circle_normals,
             Extension::Tilt => self.ring.tilt = paper.ring.tilt,
-            Extension::MergeFragments => labels.merge_fragments = paper.labels.merge_fragments,
+            Extension::MergeFragments => {
+                labels.merge_fragments = paper.labels.merge_fragments;
+                self.crumbs = paper.crumbs;
+            }
             Extension::OuterParts => self.outer.max_parts = paper.outer.max_parts,
             Extension::OuterNecks => self.outer.neck = paper.outer.neck,
             Extension::LoneTarget => self.targets.lone_target = paper.targets.lone_target,
@@ -115,7 +130,7 @@ impl Params {
             Extension::Refine => labels.refine = paper.labels.refine,
             Extension::AxisMarch => self.axis = paper.axis,
             Extension::Handles => self.handles = paper.handles,
-            Extension::CreaseParts => labels.creases = paper.labels.creases,
+            Extension::CreaseParts => self.creases = paper.creases,
             Extension::Proxy => self.proxy = paper.proxy,
         }
         self
@@ -170,7 +185,8 @@ pub enum Extension {
     CircleNormals,
     /// Cuts tilted along slanted boundaries ([`ring_parts::Tilt`]).
     Tilt,
-    /// Fragments merged into their neighbours ([`LabelOptions::merge_fragments`]).
+    /// Fragments merged into their neighbours ([`LabelOptions::merge_fragments`]), and crumbs
+    /// into theirs on the given mesh ([`Params::crumbs`]).
     MergeFragments,
     /// Outer parts ([`OuterOptions::max_parts`]).
     OuterParts,
@@ -198,7 +214,7 @@ pub enum Extension {
     /// Handles found from the topology and cut at both ends ([`Params::handles`]).
     Handles,
     /// Pieces cut off by closed loops of sharp concave edges laid as parts
-    /// ([`LabelOptions::creases`], `part_labels::creases`).
+    /// ([`Params::creases`], `part_labels::creases`).
     CreaseParts,
     /// Feature points and marching targets of meshes above 100,000 faces computed on a
     /// simplified proxy of 40,000 ([`Params::proxy`], [`crate::proxy`]).

@@ -101,12 +101,9 @@ pub enum Dropped {
     NoTarget,
     /// The march or cut gave no part (see the extraction's outcome).
     NoPart(Outcome),
-    /// The part is larger than [`part_labels::LabelOptions::max_part_fraction`] of the component.
-    TooLarge,
-    /// Most of the part lies in smaller parts; it merged into one of them.
-    Merged,
-    /// It was cut along a long thin section ([`part_labels::LabelOptions::min_compactness`]).
-    FlatSection,
+    /// A label rule dropped the part it cut ([`part_labels::Reason`]: too large, cut along a
+    /// flat section, or merged into a smaller one).
+    Rule(part_labels::Reason),
 }
 
 impl Dropped {
@@ -115,9 +112,15 @@ impl Dropped {
         match self {
             Dropped::NoTarget => "no-target",
             Dropped::NoPart(o) => o.name(),
-            Dropped::TooLarge => "part-too-large",
-            Dropped::Merged => "merged",
-            Dropped::FlatSection => "flat-section",
+            Dropped::Rule(r) => r.name(),
+        }
+    }
+
+    /// The label rule's reason, if a rule dropped the part.
+    pub fn reason(self) -> Option<part_labels::Reason> {
+        match self {
+            Dropped::Rule(r) => Some(r),
+            _ => None,
         }
     }
 }
@@ -141,7 +144,7 @@ pub struct Segmentation {
     /// The handles found from the topology ([`crate::Params::handles`]), by component, then by
     /// loop length.
     pub handles: Vec<HandleResult>,
-    /// The pieces closed loops of concave creases cut off ([`part_labels::LabelOptions::creases`]),
+    /// The pieces closed loops of concave creases cut off ([`crate::Params::creases`]),
     /// by component, then largest first.
     pub creases: Vec<CreaseResult>,
     /// The part tree ([`part_labels::tree`]) on the given mesh's faces: every candidate part

@@ -18,17 +18,19 @@
 //! 3. **Parts.** With [`Params::handles`], the handles found from the topology (module
 //!    `handles`, [`ring_parts::handles::find_handles`]), each cut at both ends by the §3.6 loop
 //!    without a feature point (first, so that the search's scratch is freed before the
-//!    marches' results are held). Then per feature point, in parallel ([`march_feature`],
+//!    marches' results are held); with [`Params::creases`], the pieces closed loops of concave
+//!    creases cut off ([`find_creases`], [`part_labels::crease_parts`]). Then per feature point, in parallel ([`march_feature`],
 //!    module `march`): a geodesic distance field from it ([`geodesic::FmmSolver`]) and paths
 //!    to the other feature points of its component; the target among them by §3.2
 //!    ([`plane_march::choose_target`]); the march, the boundary and the cut, repeated for
 //!    ring-like parts (§3.3–3.6, [`ring_parts::extract_part_in_field`]); and the outer parts
 //!    further along the same march ([`plane_march::outer_parts`]). **New kinds of parts are
 //!    found here.**
-//! 4. **Labels** ([`assign_labels`], module `labels`): the parts merged into one label per
-//!    face by the label rules ([`part_labels::assign_labels_with`]), with the pieces closed
-//!    loops of concave creases cut off laid beside the handles, the axis marches splitting
-//!    segments, then refined onto creases.
+//! 4. **Labels** ([`assign_labels`], module `labels`): the parts laid down as one label per
+//!    face by the label rules ([`part_labels::lay_parts`]; the crease parts beside the
+//!    handles), the segments split along their own axes ([`Params::axis`],
+//!    [`plane_march::axis_split`]), then fragments merged and boundaries refined onto creases
+//!    ([`part_labels::Laying::finish`]).
 //! 5. **On the given mesh's faces**: the labels come back to the given mesh (a duplicate
 //!    taking its twin's label), are tidied once (crumbs merge, [`mesh_core::labels::tidy`]),
 //!    and the part tree is built from them ([`Segmentation::tree`]). **Labels are made here
@@ -48,7 +50,7 @@ use mesh_core::{Topology, TriMesh, VertexId};
 use rayon::prelude::*;
 
 pub use crate::global::global_stages;
-pub use crate::handles::find_handles;
+pub use crate::handles::{find_creases, find_handles};
 pub use crate::input::{MAX_STEPS_PER_PIECE, SegmentError, topology};
 pub use crate::labels::{Assigned, assign_labels};
 pub use crate::march::{march_feature, march_feature_with};
@@ -180,8 +182,9 @@ fn pipeline(
             (global?, solver)
         }
     };
-    // 3. Parts: the handles, then the marches.
+    // 3. Parts: the handles and the crease loops, then the marches.
     let mut handles = find_handles(work, work_topo, &solver, params);
+    let mut creases = find_creases(work, work_topo, params);
     let mut results: Vec<FeatureResult> = (0..global.features.len())
         .into_par_iter()
         .map(|i| march_feature_with(work, work_topo, &solver, &global, i, params))
@@ -191,9 +194,15 @@ fn pipeline(
     let Assigned {
         labels,
         num_labels,
-        creases,
         mut laid,
-    } = assign_labels(work, work_topo, &mut results, &mut handles, params);
+    } = assign_labels(
+        work,
+        work_topo,
+        &mut results,
+        &mut handles,
+        &mut creases,
+        params,
+    );
     // 5. On the given mesh's faces: tidied once, the tree built.
     let (labels, features) = match &sheets {
         Some(s) => {

@@ -275,7 +275,9 @@ fn large_part_behind_a_thin_section_is_kept() {
     assert_eq!(s.num_labels, 1);
     assert_eq!(
         s.results[0].dropped,
-        Some(meshseg::segment::Dropped::TooLarge)
+        Some(meshseg::segment::Dropped::Rule(
+            meshseg::part_labels::Reason::TooLarge
+        ))
     );
 }
 
@@ -334,7 +336,9 @@ fn a_head_larger_than_the_body_is_still_a_part() {
     assert_eq!(p.num_labels, 1);
     assert_eq!(
         p.results[0].dropped,
-        Some(meshseg::segment::Dropped::TooLarge)
+        Some(meshseg::segment::Dropped::Rule(
+            meshseg::part_labels::Reason::TooLarge
+        ))
     );
 }
 

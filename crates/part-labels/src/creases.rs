@@ -11,7 +11,7 @@
 //! component's area are parts. A crease loop with a gap lets the flood through, so only
 //! closed loops cut: on smooth organic shapes the rule finds nothing.
 //!
-//! The paper has no such rule (its parts start from feature points). [`crate::assign_labels_with`]
+//! The paper has no such rule (its parts start from feature points). [`crate::lay_parts`]
 //! lays the crease parts beside the handles, on the faces the feature points' parts left in
 //! a body, under the same size and overlap rules.
 

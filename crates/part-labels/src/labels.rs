@@ -45,9 +45,8 @@ use std::collections::BTreeMap;
 
 use mesh_core::{FaceId, Topology, TriMesh};
 
-use crate::creases::{CreaseOptions, CreasePart, crease_parts};
+use crate::laid::{Laid, Origin, Reason};
 use crate::refine::{Refine, refine_labels};
-use crate::tree::{Laid, Origin};
 
 /// Options of [`assign_labels`] (see the module docs).
 #[derive(Copy, Clone, Debug, PartialEq)]
@@ -88,11 +87,6 @@ pub struct LabelOptions {
     ///
     /// Default value: `Some(Refine::DEFAULT)` (in [`LabelOptions::PAPER`]: `None`).
     pub refine: Option<Refine>,
-    /// Crease-loop parts ([`crate::creases`]), laid with the `extra` parts of
-    /// [`assign_labels_with`], if set.
-    ///
-    /// Default value: `Some(CreaseOptions::DEFAULT)` (in [`LabelOptions::PAPER`]: `None`).
-    pub creases: Option<CreaseOptions>,
 }
 
 impl LabelOptions {
@@ -107,7 +101,6 @@ impl LabelOptions {
         large_part_section: 0.01,
         min_compactness: 0.0,
         refine: None,
-        creases: None,
     };
 
     /// The recommended values.
@@ -120,7 +113,6 @@ impl LabelOptions {
         large_part_section: 0.02,
         min_compactness: 0.2,
         refine: Some(Refine::DEFAULT),
-        creases: Some(CreaseOptions::DEFAULT),
     };
 }
 
@@ -144,6 +136,18 @@ pub struct Candidate<'a> {
     pub section_compactness: f64,
 }
 
+impl<'a> Candidate<'a> {
+    /// A part cut along no section (a crease-loop piece): its faces and area.
+    pub fn without_section(faces: &'a [FaceId], area: f64) -> Self {
+        Candidate {
+            faces,
+            area,
+            section_area: 0.0,
+            section_compactness: f64::INFINITY,
+        }
+    }
+}
+
 /// The parts of one feature point: its own part (if its march cut one) and its outer parts,
 /// innermost first.
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -154,25 +158,14 @@ pub struct Proposal<'a> {
     pub outer: Vec<Candidate<'a>>,
 }
 
-/// Why a proposed part has no label of its own.
-#[derive(Copy, Clone, Debug, PartialEq, Eq)]
-#[non_exhaustive]
-pub enum Rejection {
-    /// Larger than the size rules allow.
-    TooLarge,
-    /// Cut along a flat section.
-    FlatSection,
-    /// Most of it lies in smaller parts; it merged into one of them.
-    Merged,
-}
-
 /// What became of one proposed part.
 #[derive(Copy, Clone, Debug, Default, PartialEq, Eq)]
 pub struct Verdict {
     /// Its label in the final labelling, if it has one.
     pub label: Option<u32>,
-    /// Why it has none, if a rule rejected it.
-    pub rejected: Option<Rejection>,
+    /// Why it has none, if a rule rejected it ([`Reason::TooLarge`], [`Reason::FlatSection`]
+    /// or [`Reason::Merged`]).
+    pub rejected: Option<Reason>,
 }
 
 /// The verdicts on one [`Proposal`].
@@ -194,10 +187,10 @@ pub struct Labelling {
     pub num_labels: u32,
     /// One entry per proposal, in order.
     pub verdicts: Vec<ProposalVerdict>,
-    /// One entry per part of [`assign_labels_with`]'s `extra`, in order.
+    /// One entry per part of [`lay_parts`]' `extra`, in order.
     pub extra: Vec<Verdict>,
-    /// The crease-loop parts ([`LabelOptions::creases`]) with their verdicts.
-    pub creases: Vec<(CreasePart, Verdict)>,
+    /// One entry per part of [`lay_parts`]' `creases`, in order.
+    pub creases: Vec<Verdict>,
     /// The labels as the rules laid them, before fragments merged and boundaries were
     /// refined, with their origins and nesting: the skeleton of the part tree
     /// ([`crate::tree`]).
@@ -205,79 +198,157 @@ pub struct Labelling {
 }
 
 /// The label rules of the module docs, applied to one proposal per feature point (in feature
-/// order).
+/// order): [`lay_parts`] without extra parts, then [`Laying::finish`].
 pub fn assign_labels(
     mesh: &TriMesh,
     topo: &Topology,
     proposals: &[Proposal<'_>],
     options: &LabelOptions,
 ) -> Labelling {
-    assign_labels_with(mesh, topo, proposals, &[], options, |_, next| next)
+    lay_parts(mesh, topo, proposals, &[], &[], options).finish(mesh, topo, options)
 }
 
-/// [`assign_labels`] with two more kinds of input:
+/// The parts laid down as labels, before fragments merge and boundaries are refined
+/// ([`lay_parts`]); [`Laying::split`] may split its segments, [`Laying::finish`] ends the
+/// rules.
+#[derive(Clone, Debug)]
+pub struct Laying {
+    /// One label per face.
+    labels: Vec<u32>,
+    /// The next free label.
+    next: u32,
+    /// The origin of each label laid so far.
+    origins: Vec<Option<Origin>>,
+    /// (label, the part holding it, its component) of every laid part.
+    part_parent: Vec<(u32, Option<u32>, usize)>,
+    /// Each component's body label.
+    body_of: Vec<Option<u32>>,
+    /// (label, the label it was split from) of every split-off label.
+    split_from: Vec<(u32, u32)>,
+    verdicts: Vec<ProposalVerdict>,
+    extra: Vec<Verdict>,
+    creases: Vec<Verdict>,
+}
+
+/// The component of a part (of its first face) and each component's area.
+struct Components<'a> {
+    of_face: &'a [u32],
+    area: Vec<f64>,
+}
+
+impl Components<'_> {
+    fn of(&self, part: &Candidate<'_>) -> usize {
+        part.faces
+            .first()
+            .map_or(0, |f| self.of_face[f.to_usize()] as usize)
+    }
+}
+
+/// Lays the parts down as labels (the first rules of the module docs: size, flatness, nesting
+/// and overlap, merged parts, numbering, several components):
 ///
-/// - `extra`: parts found without a feature point (a handle found from the topology). They
-///   obey a feature point's own part's size and flatness rules, and are laid after the
-///   proposals' parts have their labels, smallest first, on the faces still in a body; one
-///   of which other parts already hold more than `1 - min_own_fraction` of the area is
-///   dropped ([`Rejection::Merged`]) rather than merged: it was found from a feature point
-///   too, and the rest is a sliver. Kept ones are numbered after the proposals' parts.
-/// - `split(labels, num_labels)` runs once the parts and the bodies are labelled, before
-///   fragments are merged and boundaries refined, and returns the new label count (labels it
-///   adds are `num_labels..`). The facade splits segments along their own axis there
-///   (`plane_march::axis_split`).
-pub fn assign_labels_with(
+/// - `proposals`: one per feature point, in feature order;
+/// - `extra`: parts found without a feature point (a handle found from the topology), and
+///   `creases`: the pieces closed loops of concave creases cut off ([`crate::crease_parts`],
+///   as [`Candidate::without_section`]). Both obey a feature point's own part's size and
+///   flatness rules, and are laid after the proposals' parts have their labels, smallest
+///   first (ties: `extra` before `creases`, then their order), on the faces still in a body;
+///   one of which other parts already hold more than `1 - min_own_fraction` of the area is
+///   dropped ([`Reason::Merged`]) rather than merged: it was found from a feature point too,
+///   and the rest is a sliver. Kept ones are numbered after the proposals' parts.
+pub fn lay_parts(
     mesh: &TriMesh,
     topo: &Topology,
     proposals: &[Proposal<'_>],
     extra: &[Candidate<'_>],
+    creases: &[Candidate<'_>],
     options: &LabelOptions,
-    split: impl FnOnce(&mut Vec<u32>, u32) -> u32,
-) -> Labelling {
-    let nf = mesh.num_faces();
+) -> Laying {
     let face_area = mesh.face_areas();
     let comp = topo.face_components();
-    let mut comp_area = vec![0.0; topo.num_components()];
-    for f in 0..nf {
-        comp_area[comp[f] as usize] += face_area[f];
+    let mut area = vec![0.0; topo.num_components()];
+    for (f, &c) in comp.iter().enumerate() {
+        area[c as usize] += face_area[f];
     }
+    let comps = Components {
+        of_face: comp,
+        area,
+    };
+    let (mut verdicts, parts) = judge_proposals(proposals, &comps, options);
+    let mut laying = lay_proposals(proposals, parts, &mut verdicts, &face_area, &comps, options);
+    laying.verdicts = verdicts;
+    let candidates: Vec<Candidate<'_>> = extra.iter().chain(creases).copied().collect();
+    let mut verdicts = lay_extra(
+        &mut laying,
+        &candidates,
+        extra.len(),
+        &face_area,
+        &comps,
+        options,
+    );
+    laying.creases = verdicts.split_off(extra.len());
+    laying.extra = verdicts;
+    lay_bodies(&mut laying, topo, comp);
+    laying
+}
+
+/// The size and flatness rules on every proposal: the verdicts, and the parts that pass as
+/// (proposal index, 0 for the own part or 1 + outer index, area), smallest first (ties by
+/// feature order).
+fn judge_proposals(
+    proposals: &[Proposal<'_>],
+    comps: &Components<'_>,
+    options: &LabelOptions,
+) -> (Vec<ProposalVerdict>, Vec<(usize, usize, f64)>) {
     let mut verdicts: Vec<ProposalVerdict> = vec![ProposalVerdict::default(); proposals.len()];
-    // Candidate parts: (proposal index, 0 for the own part or 1 + outer index, area).
     let mut parts: Vec<(usize, usize, f64)> = Vec::new();
     for (r, prop) in proposals.iter().enumerate() {
         let Some(own) = prop.own.as_ref() else {
             continue;
         };
-        let c = own.faces.first().map_or(0, |f| comp[f.to_usize()] as usize);
-        let ca = comp_area[c];
+        let ca = comps.area[comps.of(own)];
         let fits = |area: f64, section: f64| {
             area <= options.max_part_fraction * ca
                 || (area <= options.large_part_fraction * ca
                     && section <= options.large_part_section * ca)
         };
         if !(fits(own.area, own.section_area) || own.area <= options.max_first_part_fraction * ca) {
-            verdicts[r].own.rejected = Some(Rejection::TooLarge);
+            verdicts[r].own.rejected = Some(Reason::TooLarge);
             continue;
         }
         if own.section_compactness < options.min_compactness {
-            verdicts[r].own.rejected = Some(Rejection::FlatSection);
+            verdicts[r].own.rejected = Some(Reason::FlatSection);
             continue;
         }
         parts.push((r, 0, own.area));
         verdicts[r].outer = vec![Verdict::default(); prop.outer.len()];
         for (i, o) in prop.outer.iter().enumerate() {
             if !fits(o.area, o.section_area) {
-                verdicts[r].outer[i].rejected = Some(Rejection::TooLarge);
+                verdicts[r].outer[i].rejected = Some(Reason::TooLarge);
             } else if o.section_compactness < options.min_compactness {
-                verdicts[r].outer[i].rejected = Some(Rejection::FlatSection);
+                verdicts[r].outer[i].rejected = Some(Reason::FlatSection);
             } else {
                 parts.push((r, i + 1, o.area));
             }
         }
     }
-    // Smallest first; ties by feature order.
     parts.sort_by(|a, b| a.2.total_cmp(&b.2).then(a.0.cmp(&b.0)).then(a.1.cmp(&b.1)));
+    (verdicts, parts)
+}
+
+/// Lays the proposals' `parts` (from [`judge_proposals`]) down, smallest first: a face in
+/// several parts belongs to the smallest, a part left with too little of its own merges into
+/// the one covering most of it. Numbers the kept parts `1..=n` in feature order (a feature's
+/// own part before its outer parts) and records their laid parents.
+fn lay_proposals(
+    proposals: &[Proposal<'_>],
+    parts: Vec<(usize, usize, f64)>,
+    verdicts: &mut [ProposalVerdict],
+    face_area: &[f64],
+    comps: &Components<'_>,
+    options: &LabelOptions,
+) -> Laying {
+    let nf = face_area.len();
     let candidate = |r: usize, outer: usize| -> &Candidate<'_> {
         match outer {
             0 => proposals[r]
@@ -327,7 +398,7 @@ pub fn assign_labels_with(
                     }
                 }
             }
-            verdict_mut(&mut verdicts, r, outer).rejected = Some(Rejection::Merged);
+            verdict_mut(verdicts, r, outer).rejected = Some(Reason::Merged);
         } else {
             let mut cover: BTreeMap<u32, f64> = BTreeMap::new();
             for f in part.faces {
@@ -357,17 +428,17 @@ pub fn assign_labels_with(
         .collect();
     kept.sort();
     let mut label_of_part = vec![0u32; parts.len()];
-    // The laid labels' origins (label 0, the first body, is filled in below).
+    // The laid labels' origins (label 0, the first body, is filled in by `lay_bodies`).
     let mut origins: Vec<Option<Origin>> = vec![None];
     let mut next = 1u32;
     for &(r, outer, pi) in &kept {
         // A kept part may have lost every face to smaller ones only if min_own_fraction is 0.
         if !owner.contains(&(pi as u32)) {
-            verdict_mut(&mut verdicts, r, outer).rejected = Some(Rejection::Merged);
+            verdict_mut(verdicts, r, outer).rejected = Some(Reason::Merged);
             continue;
         }
         label_of_part[pi] = next;
-        verdict_mut(&mut verdicts, r, outer).label = Some(next);
+        verdict_mut(verdicts, r, outer).label = Some(next);
         origins.push(Some(Origin::Proposal {
             index: r,
             outer: outer.checked_sub(1),
@@ -375,7 +446,7 @@ pub fn assign_labels_with(
         next += 1;
     }
     // Each part's laid parent: the label of the smallest part holding most of it that kept
-    // one, else (resolved below) its component's body.
+    // one, else (resolved in `Laying::finish`) its component's body.
     let mut part_parent: Vec<(u32, Option<u32>, usize)> = Vec::new();
     for &(r, outer, pi) in &kept {
         let l = label_of_part[pi];
@@ -389,19 +460,18 @@ pub fn assign_labels_with(
             }
             q = parent_part[p];
         }
-        let part = candidate(r, outer);
-        let c = part
-            .faces
-            .first()
-            .map_or(0, |f| comp[f.to_usize()] as usize);
-        part_parent.push((l, q.map(|p| label_of_part[p]), c));
+        part_parent.push((
+            l,
+            q.map(|p| label_of_part[p]),
+            comps.of(candidate(r, outer)),
+        ));
     }
     for (pi, m) in merged_into.iter().enumerate() {
         if let Some(into) = m {
             label_of_part[pi] = label_of_part[*into];
         }
     }
-    let mut labels: Vec<u32> = owner
+    let labels: Vec<u32> = owner
         .iter()
         .map(|&o| {
             if o == FREE {
@@ -411,55 +481,77 @@ pub fn assign_labels_with(
             }
         })
         .collect();
-    // The parts found without a feature point: `extra`, then the crease-loop parts.
-    let crease_list = match &options.creases {
-        Some(c) => crease_parts(mesh, topo, c),
-        None => Vec::new(),
-    };
-    let laid: Vec<Candidate<'_>> = extra
-        .iter()
-        .copied()
-        .chain(crease_list.iter().map(|c| Candidate {
-            faces: &c.faces,
-            area: c.area,
-            section_area: 0.0,
-            section_compactness: f64::INFINITY,
-        }))
-        .collect();
-    let mut extra_verdicts = vec![Verdict::default(); laid.len()];
-    let mut order: Vec<usize> = (0..laid.len()).collect();
-    order.sort_by(|&a, &b| laid[a].area.total_cmp(&laid[b].area).then(a.cmp(&b)));
+    Laying {
+        labels,
+        next,
+        origins,
+        part_parent,
+        body_of: Vec::new(),
+        split_from: Vec::new(),
+        verdicts: Vec::new(),
+        extra: Vec::new(),
+        creases: Vec::new(),
+    }
+}
+
+/// Lays the parts found without a feature point (`candidates`: the first `num_extra` are
+/// [`lay_parts`]' `extra`, the rest its `creases`) on the faces still in a body, smallest
+/// first; returns their verdicts in order.
+fn lay_extra(
+    laying: &mut Laying,
+    candidates: &[Candidate<'_>],
+    num_extra: usize,
+    face_area: &[f64],
+    comps: &Components<'_>,
+    options: &LabelOptions,
+) -> Vec<Verdict> {
+    let mut verdicts = vec![Verdict::default(); candidates.len()];
+    let mut order: Vec<usize> = (0..candidates.len()).collect();
+    order.sort_by(|&a, &b| {
+        candidates[a]
+            .area
+            .total_cmp(&candidates[b].area)
+            .then(a.cmp(&b))
+    });
+    let labels = &mut laying.labels;
     for i in order {
-        let p = &laid[i];
-        let c = p.faces.first().map_or(0, |f| comp[f.to_usize()] as usize);
-        if p.area > options.max_first_part_fraction * comp_area[c] {
-            extra_verdicts[i].rejected = Some(Rejection::TooLarge);
+        let p = &candidates[i];
+        let c = comps.of(p);
+        if p.area > options.max_first_part_fraction * comps.area[c] {
+            verdicts[i].rejected = Some(Reason::TooLarge);
             continue;
         }
         if p.section_compactness < options.min_compactness {
-            extra_verdicts[i].rejected = Some(Rejection::FlatSection);
+            verdicts[i].rejected = Some(Reason::FlatSection);
             continue;
         }
         let free = || p.faces.iter().filter(|f| labels[f.to_usize()] == 0);
         let own: f64 = free().map(|f| face_area[f.to_usize()]).sum();
         if own == 0.0 || p.area - own > options.min_own_fraction * p.area {
-            extra_verdicts[i].rejected = Some(Rejection::Merged);
+            verdicts[i].rejected = Some(Reason::Merged);
             continue;
         }
         let faces: Vec<FaceId> = free().copied().collect();
+        let next = laying.next;
         for f in faces {
             labels[f.to_usize()] = next;
         }
-        extra_verdicts[i].label = Some(next);
-        origins.push(Some(if i < extra.len() {
+        verdicts[i].label = Some(next);
+        laying.origins.push(Some(if i < num_extra {
             Origin::Extra(i)
         } else {
-            Origin::Crease(i - extra.len())
+            Origin::Crease(i - num_extra)
         }));
-        part_parent.push((next, None, c));
-        next += 1;
+        laying.part_parent.push((next, None, c));
+        laying.next += 1;
     }
-    let (after_bodies, body_of) = label_other_bodies(topo, comp, &mut labels, next);
+    verdicts
+}
+
+/// The bodies: the first component's is label 0, every other component's gets its own label
+/// after the parts (module docs).
+fn lay_bodies(laying: &mut Laying, topo: &Topology, comp: &[u32]) {
+    let (after_bodies, body_of) = label_other_bodies(topo, comp, &mut laying.labels, laying.next);
     let mut other_bodies: Vec<(u32, usize)> = body_of
         .iter()
         .enumerate()
@@ -467,76 +559,111 @@ pub fn assign_labels_with(
         .collect();
     other_bodies.sort_unstable();
     for (l, c) in other_bodies {
-        debug_assert_eq!(origins.len(), l as usize);
-        origins.push(Some(Origin::Body {
+        debug_assert_eq!(laying.origins.len(), l as usize);
+        laying.origins.push(Some(Origin::Body {
             component: c as u32,
         }));
     }
     if let Some(c) = body_of.iter().position(|&l| l == Some(0)) {
-        origins[0] = Some(Origin::Body {
+        laying.origins[0] = Some(Origin::Body {
             component: c as u32,
         });
     }
-    next = after_bodies;
-    let before_split = labels.clone();
-    let split_from = next;
-    next = split(&mut labels, next);
-    let mut parents: Vec<Option<u32>> = vec![None; next as usize];
-    origins.resize(next as usize, None);
-    for (l, p, c) in part_parent {
-        parents[l as usize] = p.or(body_of[c]);
+    laying.next = after_bodies;
+    laying.body_of = body_of;
+}
+
+impl Laying {
+    /// One label per face, as laid so far.
+    pub fn labels(&self) -> &[u32] {
+        &self.labels
     }
-    if next > split_from {
+
+    /// The number of labels laid so far (`0..num_labels`).
+    pub fn num_labels(&self) -> u32 {
+        self.next
+    }
+
+    /// Splits segments: `split(labels, num_labels)` relabels faces and returns the new label
+    /// count (labels it adds are `num_labels..`). Each new label is recorded as split off the
+    /// laid label most of its faces had ([`Origin::Axis`]). The facade splits segments along
+    /// their own axis here (`plane_march::axis_split`).
+    pub fn split(&mut self, split: impl FnOnce(&mut Vec<u32>, u32) -> u32) {
+        let before = self.labels.clone();
+        let first = self.next;
+        self.next = split(&mut self.labels, first);
+        if self.next <= first {
+            return;
+        }
         let mut from: Vec<BTreeMap<u32, usize>> =
-            vec![BTreeMap::new(); (next - split_from) as usize];
-        for (f, &l) in labels.iter().enumerate() {
-            if l >= split_from {
-                *from[(l - split_from) as usize]
-                    .entry(before_split[f])
-                    .or_default() += 1;
+            vec![BTreeMap::new(); (self.next - first) as usize];
+        for (f, &l) in self.labels.iter().enumerate() {
+            if l >= first {
+                *from[(l - first) as usize].entry(before[f]).or_default() += 1;
             }
         }
         for (k, votes) in from.iter().enumerate() {
             if let Some((&p, _)) = votes.iter().max_by(|a, b| a.1.cmp(b.1).then(b.0.cmp(a.0))) {
-                let l = split_from as usize + k;
-                origins[l] = Some(Origin::Axis { from: p });
-                parents[l] = Some(p);
+                self.split_from.push((first + k as u32, p));
             }
         }
     }
-    drop(before_split);
-    let laid = Laid {
-        labels: labels.clone(),
-        origins,
-        parents,
-    };
-    if options.merge_fragments {
-        merge_fragments(topo, &face_area, &mut labels);
-    }
-    if let Some(r) = &options.refine {
-        refine_labels(mesh, topo, &mut labels, r);
+
+    /// The last rules (module docs: fragments, refinement, the body is 0) on the laid labels.
+    pub fn finish(self, mesh: &TriMesh, topo: &Topology, options: &LabelOptions) -> Labelling {
+        let Laying {
+            mut labels,
+            mut next,
+            mut origins,
+            part_parent,
+            body_of,
+            split_from,
+            mut verdicts,
+            mut extra,
+            mut creases,
+        } = self;
+        let face_area = mesh.face_areas();
+        let mut parents: Vec<Option<u32>> = vec![None; next as usize];
+        origins.resize(next as usize, None);
+        for (l, p, c) in part_parent {
+            parents[l as usize] = p.or(body_of[c]);
+        }
+        for (l, p) in split_from {
+            origins[l as usize] = Some(Origin::Axis { from: p });
+            parents[l as usize] = Some(p);
+        }
+        let laid = Laid {
+            labels: labels.clone(),
+            origins,
+            parents,
+        };
         if options.merge_fragments {
             merge_fragments(topo, &face_area, &mut labels);
         }
-    }
-    if nf > 0 && !labels.contains(&0) {
-        next = largest_segment_is_zero(
-            &mut labels,
-            &face_area,
-            &mut verdicts,
-            &mut extra_verdicts,
-            next,
-        );
-    }
-    tracing::debug!(parts = parts.len(), labels = next, "labels assigned");
-    let crease_verdicts = extra_verdicts.split_off(extra.len());
-    Labelling {
-        labels,
-        num_labels: next,
-        verdicts,
-        extra: extra_verdicts,
-        creases: crease_list.into_iter().zip(crease_verdicts).collect(),
-        laid,
+        if let Some(r) = &options.refine {
+            refine_labels(mesh, topo, &mut labels, r);
+            if options.merge_fragments {
+                merge_fragments(topo, &face_area, &mut labels);
+            }
+        }
+        if !labels.is_empty() && !labels.contains(&0) {
+            next = largest_segment_is_zero(
+                &mut labels,
+                &face_area,
+                &mut verdicts,
+                &mut [&mut extra[..], &mut creases[..]],
+                next,
+            );
+        }
+        tracing::debug!(labels = next, "labels assigned");
+        Labelling {
+            labels,
+            num_labels: next,
+            verdicts,
+            extra,
+            creases,
+            laid,
+        }
     }
 }
 
@@ -593,7 +720,7 @@ fn largest_segment_is_zero(
     labels: &mut [u32],
     face_area: &[f64],
     verdicts: &mut [ProposalVerdict],
-    extra: &mut [Verdict],
+    extra: &mut [&mut [Verdict]],
     num_labels: u32,
 ) -> u32 {
     let mut area = vec![0.0; num_labels as usize];
@@ -621,7 +748,7 @@ fn largest_segment_is_zero(
             o.label = o.label.map(map);
         }
     }
-    for v in extra.iter_mut() {
+    for v in extra.iter_mut().flat_map(|e| e.iter_mut()) {
         v.label = v.label.map(map);
     }
     num_labels - 1
@@ -776,15 +903,16 @@ mod tests {
             merge_fragments: false,
             ..LabelOptions::DEFAULT
         };
-        let l = assign_labels_with(&mesh, &topo, &proposals, &extra, &options, |_, n| n);
+        let l = lay_parts(&mesh, &topo, &proposals, &extra, &[], &options)
+            .finish(&mesh, &topo, &options);
         assert_eq!(l.verdicts[0].own.label, Some(1));
         // A third of `covered` lies in the proposal's part, more than `min_own_fraction`:
         // dropped, not merged (its free faces stay in the body).
-        assert_eq!(l.extra[0].rejected, Some(Rejection::Merged));
+        assert_eq!(l.extra[0].rejected, Some(Reason::Merged));
         assert_eq!(l.extra[0].label, None);
         assert_eq!(l.extra[1].label, Some(2));
-        assert_eq!(l.extra[2].rejected, Some(Rejection::TooLarge));
-        assert_eq!(l.extra[3].rejected, Some(Rejection::FlatSection));
+        assert_eq!(l.extra[2].rejected, Some(Reason::TooLarge));
+        assert_eq!(l.extra[3].rejected, Some(Reason::FlatSection));
         assert_eq!(l.num_labels, 3);
         for f in 0..20 {
             let want = match f {
@@ -795,7 +923,7 @@ mod tests {
             assert_eq!(l.labels[f], want, "face {f}");
         }
         // Without the proposal, `covered` is free: laid after `free` (smallest first).
-        let l = assign_labels_with(&mesh, &topo, &[], &extra, &options, |_, n| n);
+        let l = lay_parts(&mesh, &topo, &[], &extra, &[], &options).finish(&mesh, &topo, &options);
         assert_eq!(l.extra[1].label, Some(1));
         assert_eq!(l.extra[0].label, Some(2));
     }

@@ -35,6 +35,7 @@
 
 pub mod creases;
 pub mod labels;
+pub mod laid;
 mod maxflow;
 pub mod refine;
 pub mod tree;
@@ -44,8 +45,9 @@ mod test_meshes;
 
 pub use creases::{CreaseOptions, CreasePart, crease_parts};
 pub use labels::{
-    Candidate, LabelOptions, Labelling, Proposal, ProposalVerdict, Rejection, Verdict,
-    assign_labels, assign_labels_with, merge_fragments,
+    Candidate, LabelOptions, Labelling, Laying, Proposal, ProposalVerdict, Verdict, assign_labels,
+    lay_parts, merge_fragments,
 };
+pub use laid::{Laid, Origin, Reason};
 pub use refine::{Refine, refine_labels};
-pub use tree::{Cut, DroppedPart, Laid, NodeKind, Origin, PartNode, PartTree, Reason};
+pub use tree::{Cut, DroppedPart, NodeKind, PartNode, PartTree};
