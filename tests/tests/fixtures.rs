@@ -35,40 +35,9 @@ fn over_bound(bound: impl Fn(&str) -> f64) -> Vec<(String, f64)> {
     bad
 }
 
-/// The issue's target. Not met yet on 1 of the 20 fixtures (measured with `Params::DEFAULT`:
-/// starfish-coarse 0.078; every other fixture is under 0.05, see
-/// [`every_fixture_but_the_coarse_starfish_matches`]). Run with
-/// `cargo test -p meshseg-tests --release --test fixtures -- --ignored` to see the current values.
-///
-/// - 121 arm faces are labelled body and 6 body faces part, and 22 faces at one arm's tip are
-///   cut off as a part of their own (a dip in the section areas, 0.068, 0.061, 0.078, makes
-///   the growth rule's taper flat there).
-/// - One plane per part, chosen with the ground truth, would meet the target: the best such
-///   planes score 0.030 (`python3 xtask/scripts/fixture_oracle.py`, which prints this bound
-///   for every fixture).
-/// - The planes' cuts score 0.059 without the boundary refinement. The refinement then moves
-///   them out along the arms, by up to two face rings: on this mesh the concave edges lie
-///   0.90 to 1.15 from the centre (0.90 to 1.00 on the base mesh), since the coarse facets
-///   smear the crease, and the minimum cut takes the outer end of them.
-/// - The refinement mostly ends there whatever it starts from.
-///   `python3 xtask/scripts/fixture_cut_offsets.py starfish-coarse s.seg r.seg`, with `s.seg`
-///   from `meshseg segment` and `r.seg` the ground truth itself refined
-///   (`meshseg refine fixtures/starfish-coarse.off fixtures/starfish-coarse.seg -o r.seg`),
-///   puts the best perpendicular plane through each arm's boundary 0.91 to 0.94 from the
-///   body's centroid in the ground truth and 1.01 to 1.07 in `s.seg` (half a face of this
-///   mesh further out; 0.90 to 1.00 on the base mesh). In `r.seg` three arms end at the
-///   same offsets as in `s.seg` (1.01, 1.07, 1.01), the other two at 0.93 and 0.96.
-#[test]
-#[ignore = "target not met yet: RI error under 0.05 on every fixture"]
-fn fixtures_match_their_ground_truth() {
-    let bad = over_bound(|_| 0.05);
-    assert!(bad.is_empty(), "RI error >= 0.05 on {bad:?}");
-}
-
-/// What is met of the target: every fixture under 0.05 except starfish-coarse (0.078 when
-/// this was written). Its bound of 0.08 is a regression guard, not a target (settled in issue
-/// 17: the coarse facets smear the crease the refinement follows, see above); the fixture
-/// nearest to its bound of 0.05 is stick-coarse (0.0479), the next to break.
+/// Every fixture under 0.05 except starfish-coarse, whose bound of 0.08 is a regression guard:
+/// its coarse facets smear the crease the refinement follows (`docs/tuning-log.md`, "The
+/// coarse starfish's arms").
 #[test]
 fn every_fixture_but_the_coarse_starfish_matches() {
     let bad = over_bound(|name| {

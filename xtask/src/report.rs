@@ -926,10 +926,7 @@ mod tests {
 
     #[test]
     fn report_loads_in_headless_chromium() {
-        let Some(exe) = test_meshes::chromium() else {
-            eprintln!(
-                "skipping report_loads_in_headless_chromium: no chromium on PATH (apt-get install -y chromium)"
-            );
+        let Some(exe) = test_meshes::chromium_or_skip("report_loads_in_headless_chromium") else {
             return;
         };
         let Some(report) = fixture_report() else {

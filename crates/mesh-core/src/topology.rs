@@ -66,7 +66,9 @@ pub struct Topology {
 }
 
 impl Topology {
-    /// Builds the topology with default options.
+    /// Builds the topology with default options: a non-manifold edge is an error. For meshes
+    /// from the wild, `Topology::with_options(mesh, TopologyOptions::LENIENT)` accepts them (it
+    /// is the topology `meshseg::segment` builds, `meshseg::segment::topology`).
     ///
     /// # Errors
     /// [`MeshError::NonManifoldEdge`] for the first edge (in edge order) shared by three or more

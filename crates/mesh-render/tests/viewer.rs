@@ -138,10 +138,7 @@ fn page_is_small_and_refuses_bad_labels() {
 
 #[test]
 fn view_draws_in_headless_chromium() {
-    let Some(exe) = test_meshes::chromium() else {
-        eprintln!(
-            "skipping view_draws_in_headless_chromium: no chromium on PATH (apt-get install -y chromium)"
-        );
+    let Some(exe) = test_meshes::chromium_or_skip("view_draws_in_headless_chromium") else {
         return;
     };
     for script in [

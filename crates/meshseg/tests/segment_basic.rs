@@ -365,7 +365,22 @@ fn a_surface_pinched_along_an_edge_segments() {
         }
     }
     let mesh = meshseg::mesh::TriMesh::from_arrays(&positions, &faces).unwrap();
+    // The split: one non-manifold edge, cut apart into a manifold mesh of the same faces.
+    let sheets = meshseg::mesh::sheets::split(&mesh).expect("the pinched edge is split");
+    assert_eq!(sheets.non_manifold_edges, 1);
+    assert_eq!(sheets.mesh.num_faces(), mesh.num_faces());
+    assert!(sheets.duplicates.is_empty());
+    meshseg::mesh::Topology::new(&sheets.mesh).expect("the split mesh is manifold");
     let seg = meshseg::segment(&mesh, &meshseg::Params::DEFAULT).unwrap();
     assert_eq!(seg.labels.len(), mesh.num_faces());
     assert!(seg.labels.iter().all(|&l| l < seg.num_labels));
+    // The labels are those of the split mesh, carried back face by face.
+    let on_sheets = meshseg::segment(&sheets.mesh, &meshseg::Params::DEFAULT).unwrap();
+    let back: Vec<u32> = (0..mesh.num_faces())
+        .map(|f| {
+            let g = sheets.face_origin.iter().position(|&o| o as usize == f);
+            on_sheets.labels[g.expect("every face is in the split mesh")]
+        })
+        .collect();
+    assert_eq!(seg.labels, back);
 }

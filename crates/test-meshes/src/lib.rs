@@ -48,6 +48,27 @@ pub fn fixture(name: &str) -> PathBuf {
 
 /// Headless Chromium on `PATH`, if any (the browser tests skip without it).
 pub fn chromium() -> Option<PathBuf> {
+    find_chromium()
+}
+
+/// [`chromium`] for a test that needs it: `None` (the test skips, saying so) when there is
+/// none, but a panic under `MESHSEG_REQUIRE_CHROMIUM=1`, which `.ci/run` sets after installing
+/// Chromium, so that a browser test in CI cannot pass by skipping.
+///
+/// # Panics
+/// Under `MESHSEG_REQUIRE_CHROMIUM=1` without Chromium on `PATH`.
+pub fn chromium_or_skip(test: &str) -> Option<PathBuf> {
+    let exe = find_chromium();
+    if exe.is_none() {
+        if std::env::var_os("MESHSEG_REQUIRE_CHROMIUM").is_some_and(|v| v == "1") {
+            panic!("{test}: MESHSEG_REQUIRE_CHROMIUM=1 but no chromium on PATH");
+        }
+        eprintln!("skipping {test}: no chromium on PATH (apt-get install -y chromium)");
+    }
+    exe
+}
+
+fn find_chromium() -> Option<PathBuf> {
     let path = std::env::var_os("PATH")?;
     ["chromium", "chromium-browser", "google-chrome"]
         .iter()
