@@ -486,58 +486,55 @@ pub fn viewer_html(page: &ViewerPage) -> Result<String, RenderError> {
         ViewerScript::Inline => "the viewer script".to_string(),
         ViewerScript::Beside(src) => html_escape(src).replace('\'', "\\'"),
     };
-    Ok(format!(
-        r#"<!DOCTYPE html>
-<html lang="en">
-<head>
-<meta charset="utf-8">
-<meta name="viewport" content="width=device-width, initial-scale=1">
-<title>{title}</title>
-<style>
-html, body {{ margin: 0; height: 100%; font: 14px sans-serif; background: rgb({r},{g},{b}); color: #222; }}
-body {{ display: flex; flex-direction: column; }}
-#bar {{ padding: 6px 10px; display: flex; gap: 14px; align-items: center; flex-wrap: wrap; border-bottom: 1px solid #ddd; }}
-#names {{ display: flex; }}
-.pane {{ flex: 1; padding: 4px 10px; }}
-.sw {{ display: inline-block; width: 10px; height: 10px; margin-right: 2px; border: 1px solid #0003; }}
-#main {{ flex: 1; display: flex; min-height: 0; }}
-#view {{ flex: 1; display: flex; flex-direction: column; min-width: 0; }}
-#meshseg-canvas {{ flex: 1; width: 100%; min-height: 0; display: block; touch-action: none; }}
-#meshseg-status {{ color: #b00; }}
-#meshseg-parts {{ vertical-align: middle; }}
-#meshseg-tree {{ width: 30em; max-width: 40%; overflow: auto; border-left: 1px solid #ddd; padding: 4px 8px; font-size: 12px; }}
-#meshseg-tree table {{ border-collapse: collapse; width: 100%; }}
-#meshseg-tree td, #meshseg-tree th {{ padding: 1px 4px; text-align: right; white-space: nowrap; }}
-#meshseg-tree td:nth-child(3), #meshseg-tree td:nth-child(8) {{ text-align: left; }}
-#meshseg-tree tr {{ color: #999; }}
-#meshseg-tree tr.in {{ color: #222; background: #eef4ff; }}
-</style>
-</head>
-<body>
-<div id="bar"><b>{title}</b>
-{slider}{toggles}<button id="meshseg-reset" type="button">reset view</button>
-<span>drag: orbit, wheel: zoom, right drag: pan</span>
-<span id="meshseg-status">loading…</span></div>
-<div id="main"><div id="view">
-<div id="names">{captions}</div>
-<canvas id="meshseg-canvas"></canvas>
-</div>
-{tree_list}</div>
-<script type="application/json" id="meshseg-data">{json}</script>
-{script}
-<script>
-if (window.MeshsegViewer) {{ window.MeshsegViewer.start(); }} else {{
-  document.body.setAttribute("data-viewer-status", "error: {missing} did not load");
-  document.getElementById("meshseg-status").textContent = "error: {missing} did not load";
-}}
-</script>
-</body>
-</html>
-"#,
-        r = bg[0],
-        g = bg[1],
-        b = bg[2],
+    let (r, g, b) = (bg[0].to_string(), bg[1].to_string(), bg[2].to_string());
+    Ok(fill_template(
+        PAGE_TEMPLATE,
+        &[
+            ("title", &title),
+            ("r", &r),
+            ("g", &g),
+            ("b", &b),
+            ("slider", &slider),
+            ("toggles", &toggles),
+            ("captions", &captions),
+            ("tree_list", &tree_list),
+            ("json", &json),
+            ("script", &script),
+            ("missing", &missing),
+        ],
     ))
+}
+
+/// The page around the viewer (`viewer/page.html`): its `@name@` markers are filled by
+/// [`fill_template`].
+const PAGE_TEMPLATE: &str = include_str!("../viewer/page.html");
+
+/// `template` with every `@name@` marker replaced by its value from `values`, in one pass (a
+/// value is never searched for markers). An unknown marker is left as it is.
+fn fill_template(template: &str, values: &[(&str, &str)]) -> String {
+    let mut out =
+        String::with_capacity(template.len() + values.iter().map(|v| v.1.len()).sum::<usize>());
+    let mut rest = template;
+    while let Some(i) = rest.find('@') {
+        out.push_str(&rest[..i]);
+        let after = &rest[i + 1..];
+        let value = after.find('@').and_then(|j| {
+            let name = &after[..j];
+            values.iter().find(|v| v.0 == name).map(|v| (v.1, j))
+        });
+        match value {
+            Some((v, j)) => {
+                out.push_str(v);
+                rest = &after[j + 1..];
+            }
+            None => {
+                out.push('@');
+                rest = after;
+            }
+        }
+    }
+    out.push_str(rest);
+    out
 }
 
 fn pane_of(pane: &ViewerPane, faces: usize) -> Result<PaneData, RenderError> {
