@@ -75,10 +75,8 @@ pub(crate) fn component_vertices(topo: &Topology) -> Vec<Vec<VertexId>> {
 /// Relative tolerance within which two distances are a tie for farthest-point sampling: a
 /// later vertex replaces the farthest so far only when it is farther by more than this
 /// fraction. A mirror-symmetric mesh has pairs of vertices at exactly the same distance, which
-/// the rounding of a rotated copy orders either way (landmark 35 of PSB 249 was 2514 or 2320
-/// with a rotation, moving the approximate mean distances by 1e-3 and the first feature
-/// point); within the tolerance the lower index wins, whatever the rounding. With it, 249's
-/// approximate mean distances and its rotated copy's agree to 2e-15 (relative).
+/// the rounding of a rotated copy would order either way; within the tolerance the lower index
+/// wins, whatever the rounding (measured in `docs/tuning-log.md`, "Farthest-point landmarks").
 pub const FARTHEST_TIE: f64 = 1e-9;
 
 /// Whether `x` beats the best value `best` so far (`best` within [`FARTHEST_TIE`] of it keeps

@@ -23,8 +23,7 @@
 //! round a spike of the surface) is a crumb whatever its shape. So is every segment of fewer
 //! than [`CrumbOptions::min_faces`] (4) faces, whatever the object's size: on an object of
 //! fewer than 4,000 faces 0.1 % is under 4 faces, and a segment of 1 to 3 faces inside an
-//! object is never a part (issue 26: a 3-face segment on a 286-face mesh; the two triangles of
-//! a quad that is an object of its own given two labels). The bound for every object is
+//! object is never a part. The bound for every object is
 //! therefore: no segment of fewer than `max(4, 0.001 n)` faces, nor one of fewer than
 //! `0.01 n` faces flatter than `Q = 1`, on an object of `n` faces, unless it is the whole
 //! object (so an object of fewer than 8 faces is one segment, unless a piece meets the rest only
@@ -81,10 +80,9 @@ pub struct CrumbOptions {
 
 impl CrumbOptions {
     /// The recommended options: crumbs are the segments under 1 % of their object's faces that
-    /// are no rounder than a flat piece (`Q < 1`), and every segment under 0.1 % whatever its
-    /// shape (issue 20: no segment of a few faces that is not an object of its own; the
-    /// slivers the axis march and the refinement leave are such segments), and every segment
-    /// of 1 to 3 faces on objects of any size (issue 26).
+    /// are no rounder than a flat piece (`Q < 1`), every segment under 0.1 % whatever its
+    /// shape (the slivers the axis march and the refinement leave are such segments), and
+    /// every segment of 1 to 3 faces on objects of any size.
     pub const DEFAULT: Self = Self {
         min_fraction: 0.01,
         max_quotient: 1.0,
