@@ -4,7 +4,7 @@
 use std::path::Path;
 
 use mesh_core::io::{
-    Format, ReadOptions, Weld, read_mesh_with, write_mesh_as, write_mesh_with_labels,
+    Format, ReadOptions, WarningKind, Weld, read_mesh_with, write_mesh_as, write_mesh_with_labels,
 };
 use mesh_core::palette::label_color;
 use mesh_core::{DVec3, FaceId, MeshError, Topology, TriMesh, read_mesh, write_mesh};
@@ -152,6 +152,12 @@ fn welding_is_reported_and_can_be_switched_off() {
     let w = report.weld.unwrap();
     assert_eq!((w.vertices_before, w.vertices_after, w.merged), (24, 6, 18));
     assert_eq!(welded.num_vertices(), 6);
+    // Exact copies, merged with a warning that counts them; none under strict.
+    let kinds: Vec<_> = report.warnings.iter().map(|w| (w.kind, w.count)).collect();
+    assert_eq!(kinds, [(WarningKind::DuplicatePositionsWelded, 18)]);
+    let (strict, report) = read_mesh_with(&path, &ReadOptions::STRICT).unwrap();
+    assert_eq!((strict, report.weld.unwrap().merged), (welded.clone(), 18));
+    assert!(report.warnings.is_empty());
     let (raw, report) =
         read_mesh_with(&path, &ReadOptions::DEFAULT.with_weld(Weld::Never)).unwrap();
     assert!(report.weld.is_none());
@@ -165,6 +171,10 @@ fn welding_is_reported_and_can_be_switched_off() {
     let (r, report) = read_mesh_with(&off, &ReadOptions::DEFAULT).unwrap();
     assert_eq!(report.weld.unwrap().merged, 18);
     assert_eq!(report.warnings.len(), 1);
+    assert_eq!(
+        report.warnings[0].kind,
+        WarningKind::DuplicatePositionsWelded
+    );
     assert_eq!(r.num_vertices(), 6);
     let (r, report) = read_mesh_with(&off, &ReadOptions::STRICT).unwrap();
     assert!(report.weld.is_none());

@@ -168,7 +168,8 @@ fn ply_lines_with_undeclared_values() {
 #[test]
 fn soups_are_welded_unless_strict() {
     for name in ["soup.off", "soup.ply"] {
-        let m = lenient(name, WarningKind::SoupWelded, 1, None);
+        // 36 corners of 8 positions: 28 exact copies.
+        let m = lenient(name, WarningKind::DuplicatePositionsWelded, 28, None);
         assert_eq!(m.num_vertices(), 8, "{name}");
         assert_eq!(m.num_faces(), 12, "{name}");
         // The same triangles, corner by corner.
@@ -184,20 +185,41 @@ fn soups_are_welded_unless_strict() {
     }
 }
 
+/// Two unit squares, written as `x y z nx ny nz`: the second shares the first's vertex 2 but
+/// has its own copy (vertex 4, with another normal, `-0.0` for one zero) of vertex 1, as an
+/// exporter splits a normal seam on part of a surface.
+const SPLIT: &[u8] = b"OFF\n7 2 0\n0 0 0  0 0 1\n1 0 0  0 0 1\n1 1 0  0 0 1\n0 1 0  0 0 1\n\
+1 0 -0  1 0 0\n2 0 0  1 0 0\n2 1 0  1 0 0\n4 0 1 2 3\n4 4 5 6 2\n";
+
 #[test]
-fn indexed_files_that_share_vertices_are_not_renumbered() {
-    // A mesh whose faces share vertices loads exactly as written (no weld), even with
-    // coincident unshared positions elsewhere.
-    let src = b"OFF\n7 2 0\n0 0 0\n1 0 0\n0 1 0\n1 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n3 1 3 2\n";
-    let (m, report) = parse_mesh(src, Format::Off, &ReadOptions::DEFAULT).unwrap();
+fn indexed_files_have_their_exact_copies_merged_unless_strict() {
+    let (m, report) = parse_mesh(SPLIT, Format::Off, &ReadOptions::DEFAULT).unwrap();
+    let kinds: Vec<(WarningKind, usize)> =
+        report.warnings.iter().map(|w| (w.kind, w.count)).collect();
+    assert_eq!(kinds, [(WarningKind::DuplicatePositionsWelded, 1)]);
+    assert_eq!(report.weld.unwrap().merged, 1);
+    assert_eq!(m.num_vertices(), 6);
+    // The squares now share their whole edge, faces in the file's order.
+    assert_eq!(m.faces(), &[[0, 1, 2], [0, 2, 3], [1, 4, 5], [1, 5, 2]]);
+    assert_eq!(mesh_core::Topology::new(&m).unwrap().num_edges(), 9);
+    // Strict: as written, the edge twice.
+    let (raw, report) = parse_mesh(SPLIT, Format::Off, &ReadOptions::STRICT).unwrap();
     assert!(report.weld.is_none() && report.warnings.is_empty());
+    assert_eq!(raw.num_vertices(), 7);
+    assert_eq!(mesh_core::Topology::new(&raw).unwrap().num_edges(), 10);
+}
+
+#[test]
+fn indexed_files_keep_near_vertices_apart() {
+    // The copy 1e-9 away (under the near tolerance): the file's polygons share a vertex, so
+    // it is not a soup, and only exact copies merge.
+    let near = String::from_utf8(SPLIT.to_vec())
+        .unwrap()
+        .replace("1 0 -0  1 0 0", "1.000000001 0 0  1 0 0");
+    let (m, report) = parse_mesh(near.as_bytes(), Format::Off, &ReadOptions::DEFAULT).unwrap();
+    assert!(report.warnings.is_empty(), "{:?}", report.warnings);
+    assert_eq!(report.weld.unwrap().merged, 0);
     assert_eq!(m.num_vertices(), 7);
-    assert_eq!(
-        m,
-        parse_mesh(src, Format::Off, &ReadOptions::STRICT)
-            .unwrap()
-            .0
-    );
 }
 
 #[test]

@@ -14,20 +14,34 @@
 //! | STL | ASCII, binary | binary (`f32`, no labels) | hand-written |
 //! | glTF/GLB | via `gltf` | one node + mesh + material per label | default scene, node transforms applied |
 //!
-//! **Welding.** STL stores every triangle with its own three corners, OBJ files written
-//! per-face-vertex (and glTF files split at normal/UV seams) do the same, so their triangles
-//! come in unconnected. By default ([`Weld::Auto`]) coincident positions of those formats are
-//! merged: exact copies (bitwise after mapping `-0.0` to `0.0`) and near-coincident vertices,
-//! within [`NEAR_TOLERANCE`] (`1e-6`) of the bounding box diagonal ([`weld_near`], whose docs
-//! say why: STL's `float32` corners of the same point can differ in their last bits). Face
-//! order is kept, vertices are numbered by their first occurrence, and [`ReadReport::weld`]
-//! says how many were merged; merging vertices that are not exact copies gives a
-//! [`WarningKind::NearCoincidentWelded`] warning with their count. A strict read welds exact
-//! copies only. OFF
-//! and PLY are indexed formats whose vertex numbering is kept as it is, unless no vertex is
-//! used by two of the file's polygons (a triangle soup, as some exporters write PLY and OFF):
-//! then they are welded too, and a [`WarningKind::SoupWelded`] warning says so. A file whose
-//! polygons share vertices loads exactly as written. [`Weld::Always`] welds every file.
+//! **Welding.** One weld runs after every reader, in two steps on the same union of vertex
+//! groups ([`weld_near`]):
+//!
+//! 1. **Exact copies**: vertices at bit-identical positions (`-0.0` equal to `0.0`) are merged,
+//!    in every format and whatever else the file gives them (normals, texture coordinates,
+//!    colours), with a [`WarningKind::DuplicatePositionsWelded`] warning counting them. For
+//!    the geometry we segment a vertex written twice at one position is one point: exporters
+//!    write one vertex per corner wherever the normal or the texture coordinate changes
+//!    (split normals, UV seams, CAD faces meshed one by one), and every such seam would
+//!    otherwise cut the surface. STL stores every triangle with its own three corners, and OBJ
+//!    (as tobj numbers it) and glTF split at seams too. A hash table of the positions' bit
+//!    patterns, one pass in vertex order ([`weld_exact`]).
+//! 2. **Near-coincident vertices**, within [`NEAR_TOLERANCE`] (`1e-6`) of the bounding box
+//!    diagonal ([`weld_near`], whose docs say why: STL's `float32` corners of the same point
+//!    can differ in their last bits), in the formats that store unconnected corners (OBJ,
+//!    STL, glTF, GLB: [`Format::stores_unconnected_corners`]) and in OFF and PLY polygon
+//!    soups (no vertex used by two of the file's polygons), with a
+//!    [`WarningKind::NearCoincidentWelded`] warning counting them. An indexed OFF or PLY
+//!    file whose polygons share vertices says which vertices are one: its other near
+//!    vertices are kept apart.
+//!
+//! Face order and corner order are kept (labels stay one per face of the file), vertices are
+//! numbered by their first occurrence, and [`ReadReport::weld`] says how many were merged.
+//! [`ReadOptions::strict`] keeps the vertices of OFF and PLY files as written, and welds the
+//! exact copies of the formats that store unconnected corners only (without them an STL file
+//! is a heap of loose triangles). [`Weld::Always`] applies both steps to every format,
+//! [`Weld::Never`] neither. The benchmark's OFF files share their vertices and hold no two
+//! at one position, so they load exactly as written.
 //!
 //! **Leniency.** The readers accept the harmless deviations that trimesh and MeshLab accept,
 //! and say what they did: one [`ReadWarning`] per kind of deviation ([`WarningKind`]) with its
@@ -42,13 +56,14 @@
 //! | OBJ face with fewer than three corners | `obj_short_face.obj` | skips the face ([`WarningKind::ObjShortFace`]) |
 //! | ASCII PLY line with more values than the header declares | `ply_extra_values.ply` | skips the extra values to the end of the line ([`WarningKind::PlyExtraValues`]) |
 //! | OBJ `mtllib` naming a missing file, `usemtl` naming nothing | `obj_missing_material.obj` | skips the lines, reads the faces ([`WarningKind::ObjMaterialSkipped`]) |
-//! | PLY/OFF whose polygons share no vertex | `soup.ply`, `soup.off` | welds ([`WarningKind::SoupWelded`]) |
+//! | vertices written twice at one position (soups, split normals or UV seams, CAD faces meshed apart) | `soup.ply`, `soup.off`, `quad-soup.ply`, `split-normals.ply`, `cad-seams.ply` | merges them ([`WarningKind::DuplicatePositionsWelded`]) |
 //! | corners of a welded file a few `float32` bits apart | `riser.stl`, `pocket.ply` | merges them within `1e-6` of the diagonal ([`WarningKind::NearCoincidentWelded`]) |
 //!
-//! Truly broken files are still errors: indices out of range, non-finite coordinates,
-//! truncated files, malformed numbers. [`ReadOptions::strict`] turns the leniency off: every
-//! case above is then refused with the error the reader gave before it was lenient (soups
-//! are not welded, and welding merges exact copies only).
+//! Truly broken files are still errors: indices out of range, non-finite coordinates (refused
+//! by every reader before the weld), truncated files, malformed numbers.
+//! [`ReadOptions::strict`] turns the leniency off: every case above is then refused with the
+//! error the reader gave before it was lenient (OFF and PLY vertices are kept as written, and
+//! the other formats' welding merges exact copies only).
 //!
 //! **Errors** are [`MeshError`]s wrapped in [`MeshError::InFile`] naming the file, with the
 //! 1-based line (text formats), the byte offset (binary formats), the face index or the glTF
@@ -147,8 +162,10 @@ impl Format {
         }
     }
 
-    /// Whether [`Weld::Auto`] welds this format (the formats that store unconnected corners).
-    pub fn welds_by_default(self) -> bool {
+    /// Whether the format stores unconnected corners (OBJ, STL, glTF, GLB): [`Weld::Auto`]
+    /// welds their near-coincident vertices as well as their exact copies, and welds their
+    /// exact copies under [`ReadOptions::strict`] too (module docs).
+    pub fn stores_unconnected_corners(self) -> bool {
         matches!(self, Format::Obj | Format::Stl | Format::Gltf | Format::Glb)
     }
 }
@@ -166,16 +183,19 @@ impl std::fmt::Display for Format {
     }
 }
 
-/// When to merge exactly coincident vertex positions after reading.
+/// When to merge coincident vertex positions after reading (module docs).
 #[derive(Copy, Clone, Debug, PartialEq, Eq, Default)]
 #[non_exhaustive]
 pub enum Weld {
-    /// Weld the formats that store unconnected corners (OBJ, STL, glTF, GLB), and OFF and PLY
-    /// files whose polygons share no vertex (triangle soups); keep the vertex numbering of
-    /// every other OFF and PLY file. The default.
+    /// Merge exact copies in every format; merge near-coincident vertices too in the formats
+    /// that store unconnected corners ([`Format::stores_unconnected_corners`]) and in OFF and
+    /// PLY polygon soups (no vertex used by two polygons). Under [`ReadOptions::strict`]: exact
+    /// copies of the formats that store unconnected corners only; OFF and PLY as written. The
+    /// default.
     #[default]
     Auto,
-    /// Weld every format.
+    /// Merge exact copies and near-coincident vertices in every format (exact copies only
+    /// under [`ReadOptions::strict`]).
     Always,
     /// Never weld: vertices are exactly as the reader produced them.
     Never,
@@ -190,8 +210,9 @@ pub struct ReadOptions {
     /// Whether to weld coincident positions. Default value: [`Weld::Auto`].
     pub weld: Weld,
     /// Refuse the harmless deviations the readers otherwise accept with a warning (see the
-    /// module docs), with the errors they gave before they accepted them, and do not weld OFF
-    /// or PLY soups under [`Weld::Auto`]. Default value: `false`.
+    /// module docs), with the errors they gave before they accepted them, and keep the
+    /// vertices of OFF and PLY files as written under [`Weld::Auto`] (only the formats that
+    /// store unconnected corners are welded, exact copies only). Default value: `false`.
     pub strict: bool,
 }
 
@@ -356,6 +377,14 @@ pub fn parse_mesh(
     Ok((mesh, report))
 }
 
+/// Which weld [`parse_impl`] runs.
+#[derive(Copy, Clone, PartialEq, Eq)]
+enum WeldMode {
+    None,
+    Exact,
+    Near,
+}
+
 fn parse_impl(
     bytes: &[u8],
     format: Format,
@@ -370,44 +399,68 @@ fn parse_impl(
         Format::Stl => stl::parse_stl_counted(bytes)?,
         Format::Gltf | Format::Glb => gltf_io::parse_gltf_counted(bytes, base)?,
     };
-    let soup = !options.strict && parsed.soup && !format.welds_by_default();
-    let do_weld = match options.weld {
-        Weld::Auto => format.welds_by_default() || soup,
-        Weld::Always => true,
-        Weld::Never => false,
+    // One weld for every format: exact copies always (unless strict), near-coincident
+    // vertices too where corners are stored unconnected (module docs).
+    let corners = format.stores_unconnected_corners();
+    let soup = parsed.soup && !corners;
+    let mode = match (options.weld, options.strict) {
+        (Weld::Never, _) => WeldMode::None,
+        (Weld::Auto, true) if !corners => WeldMode::None,
+        (Weld::Auto | Weld::Always, true) => WeldMode::Exact,
+        (Weld::Auto, false) if !corners && !soup => WeldMode::Exact,
+        (Weld::Auto | Weld::Always, false) => WeldMode::Near,
     };
-    let (mesh, weld) = if do_weld {
-        let (m, r) = if options.strict {
-            weld_exact(&parsed.mesh)
-        } else {
-            weld_near(&parsed.mesh)
-        };
-        if r.merged_near > 0 {
-            ctx.note(WarningKind::NearCoincidentWelded, None, None, || {
-                format!(
-                    "{} vertices within {:e} of another (1e-6 of the bounding box diagonal) merged into it; {} merged in all ({} to {})",
-                    r.merged_near,
-                    near_tolerance(&parsed.mesh),
-                    r.merged,
-                    r.vertices_before,
-                    r.vertices_after
-                )
-            });
-        }
-        if r.merged > 0 {
-            tracing::debug!(merged = r.merged, "welded coincident vertices");
-            if soup {
-                ctx.note(WarningKind::SoupWelded, None, None, || {
-                    format!(
-                        "no vertex is shared by two polygons (a triangle soup): welded {} coincident vertices ({} to {})",
-                        r.merged, r.vertices_before, r.vertices_after
-                    )
-                });
+    let (mesh, weld) = match mode {
+        WeldMode::None => (parsed.mesh, None),
+        WeldMode::Exact | WeldMode::Near => {
+            let (m, r) = if mode == WeldMode::Exact {
+                weld_exact(&parsed.mesh)
+            } else {
+                weld_near(&parsed.mesh)
+            };
+            let exact = r.merged - r.merged_near;
+            if exact > 0 && !options.strict {
+                ctx.note_n(
+                    WarningKind::DuplicatePositionsWelded,
+                    exact,
+                    None,
+                    None,
+                    || {
+                        format!(
+                            "a vertex at exactly the position of an earlier one merged into it{}",
+                            if soup {
+                                " (the file is a polygon soup: no vertex is shared by two polygons)"
+                            } else {
+                                ""
+                            }
+                        )
+                    },
+                );
             }
+            if r.merged_near > 0 {
+                ctx.note_n(
+                    WarningKind::NearCoincidentWelded,
+                    r.merged_near,
+                    None,
+                    None,
+                    || {
+                        format!(
+                            "a vertex within {:e} of another (1e-6 of the bounding box diagonal) merged into it",
+                            near_tolerance(&parsed.mesh),
+                        )
+                    },
+                );
+            }
+            if r.merged > 0 {
+                tracing::debug!(
+                    merged = r.merged,
+                    before = r.vertices_before,
+                    after = r.vertices_after,
+                    "welded coincident vertices"
+                );
+            }
+            (m, Some(r))
         }
-        (m, Some(r))
-    } else {
-        (parsed.mesh, None)
     };
     let warnings = ctx.finish();
     Ok((

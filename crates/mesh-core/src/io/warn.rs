@@ -22,11 +22,13 @@ pub enum WarningKind {
     /// ASCII PLY: an element's line carries more values than the header declares; the extra
     /// values were skipped.
     PlyExtraValues,
-    /// OFF or PLY: no vertex is shared by two polygons (a triangle soup); coincident
-    /// positions were welded.
-    SoupWelded,
+    /// Vertices at exactly the position of an earlier vertex (bit for bit, `-0.0` equal to
+    /// `0.0`) were merged into it, whatever the format and whatever else the file gives them
+    /// (normals, texture coordinates, colours); the count is the number of vertices merged.
+    DuplicatePositionsWelded,
     /// Welding merged vertices that were not exact copies of another but within the weld
-    /// tolerance (`1e-6` of the bounding box diagonal, see [`crate::io::weld_near`]).
+    /// tolerance (`1e-6` of the bounding box diagonal, see [`crate::io::weld_near`]); the
+    /// count is the number of vertices merged.
     NearCoincidentWelded,
 }
 
@@ -40,7 +42,7 @@ impl WarningKind {
             WarningKind::ObjShortFace => "obj-short-face",
             WarningKind::ObjMaterialSkipped => "obj-material-skipped",
             WarningKind::PlyExtraValues => "ply-extra-values",
-            WarningKind::SoupWelded => "soup-welded",
+            WarningKind::DuplicatePositionsWelded => "duplicate-positions-welded",
             WarningKind::NearCoincidentWelded => "near-coincident-welded",
         }
     }

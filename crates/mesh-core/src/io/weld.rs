@@ -14,6 +14,9 @@
 //! `1e-6` of the part's size are merged, but such a wall cannot be told from noise in
 //! `float32` anyway.
 
+use std::collections::HashMap;
+use std::hash::BuildHasherDefault;
+
 use glam::DVec3;
 
 use crate::mesh::TriMesh;
@@ -57,7 +60,8 @@ fn bounds(pos: &[DVec3]) -> (DVec3, DVec3) {
 /// The bit pattern used as the weld key: `-0.0` and `0.0` are the same position.
 #[inline]
 fn key(p: DVec3) -> [u64; 3] {
-    // Adding +0.0 maps -0.0 to +0.0 and leaves every other finite value unchanged.
+    // Adding +0.0 maps -0.0 to +0.0 and leaves every other value unchanged (NaN stays NaN:
+    // never met here, since meshes and readers refuse it, and harmless as a key).
     [
         (p.x + 0.0).to_bits(),
         (p.y + 0.0).to_bits(),
@@ -65,49 +69,84 @@ fn key(p: DVec3) -> [u64; 3] {
     ]
 }
 
-/// Merges vertices with exactly equal positions.
+/// The hasher of the weld keys: each word folded in with splitmix64's finaliser, so that
+/// coordinates on a lattice (whose low significand bits are all zero) still spread over the
+/// table. Which vertex represents a group does not depend on the hash (module docs).
+#[derive(Default)]
+struct KeyHasher(u64);
+
+impl std::hash::Hasher for KeyHasher {
+    #[inline]
+    fn write_u64(&mut self, x: u64) {
+        let mut z = (self.0 ^ x).wrapping_add(0x9e37_79b9_7f4a_7c15);
+        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+        self.0 = z ^ (z >> 31);
+    }
+
+    #[inline]
+    fn write_usize(&mut self, x: usize) {
+        self.write_u64(x as u64);
+    }
+
+    fn write(&mut self, bytes: &[u8]) {
+        for chunk in bytes.chunks(8) {
+            let mut word = [0u8; 8];
+            word[..chunk.len()].copy_from_slice(chunk);
+            self.write_u64(u64::from_le_bytes(word));
+        }
+    }
+
+    #[inline]
+    fn finish(&self) -> u64 {
+        self.0
+    }
+}
+
+/// Merges vertices with exactly equal positions (bit for bit, `-0.0` equal to `0.0`), whatever
+/// else the file said about them.
 ///
 /// Face order and corner order are kept; each group of coincident vertices becomes the one with
 /// the smallest index, and the surviving vertices keep their relative order (so a mesh without
 /// coincident vertices comes back unchanged). Unused vertices are kept. Faces whose corners
 /// collapse onto one vertex are kept too (they are degenerate and [`crate::validate()`] reports
-/// them). Deterministic: it sorts, it does not hash.
+/// them). Deterministic: one pass in vertex order over a hash table of the positions' bit
+/// patterns, keeping each position's first vertex, so the result does not depend on the hash.
+/// A mesh whose coordinates were made non-finite through [`TriMesh::positions_mut`] (which
+/// [`TriMesh::new`] and every reader refuse) comes back unwelded rather than panicking.
 pub fn weld_exact(mesh: &TriMesh) -> (TriMesh, WeldReport) {
+    if let Some(unwelded) = non_finite(mesh) {
+        return unwelded;
+    }
     let canon = exact_canon(mesh.positions());
     apply(mesh, &canon, 0)
 }
 
 /// Per vertex, the smallest index with exactly the same position.
 fn exact_canon(pos: &[DVec3]) -> Vec<u32> {
-    let n = pos.len();
-    let keys: Vec<[u64; 3]> = pos.iter().map(|&p| key(p)).collect();
-    let mut order: Vec<u32> = (0..n as u32).collect();
-    order.sort_unstable_by_key(|&i| (keys[i as usize], i));
-    // canon[i]: the smallest index with the same key.
-    let mut canon: Vec<u32> = (0..n as u32).collect();
-    let mut i = 0;
-    while i < n {
-        let rep = order[i];
-        let mut j = i + 1;
-        while j < n && keys[order[j] as usize] == keys[rep as usize] {
-            canon[order[j] as usize] = rep;
-            j += 1;
-        }
-        i = j;
-    }
-    canon
+    let mut first: HashMap<[u64; 3], u32, BuildHasherDefault<KeyHasher>> =
+        HashMap::with_capacity_and_hasher(pos.len(), BuildHasherDefault::default());
+    pos.iter()
+        .enumerate()
+        .map(|(v, &p)| *first.entry(key(p)).or_insert(v as u32))
+        .collect()
 }
 
 /// Merges vertices closer than [`NEAR_TOLERANCE`] times the bounding box diagonal (module
-/// docs), and exact copies.
+/// docs), and exact copies (a mesh with non-finite coordinates comes back unwelded, as in
+/// [`weld_exact`]).
 ///
 /// Two vertices are merged when every coordinate differs by at most the tolerance and so do,
 /// in a chain, the vertices between them (the groups are the connected components of the
 /// "within tolerance" relation); each group becomes its vertex with the smallest index, at
 /// that vertex's position. Otherwise as [`weld_exact`], which it equals on a mesh without
-/// near-coincident vertices. Deterministic: the vertices are sorted into grid cells of the
-/// tolerance's size and compared with those of the neighbouring cells; no hashing.
+/// near-coincident vertices. Exact copies are grouped first (as [`weld_exact`]); then one
+/// vertex per group takes part in the near search. Deterministic: those vertices are sorted
+/// into grid cells of the tolerance's size and compared with those of the neighbouring cells.
 pub fn weld_near(mesh: &TriMesh) -> (TriMesh, WeldReport) {
+    if let Some(unwelded) = non_finite(mesh) {
+        return unwelded;
+    }
     let pos = mesh.positions();
     let n = pos.len();
     let exact = exact_canon(pos);
@@ -167,6 +206,21 @@ pub fn weld_near(mesh: &TriMesh) -> (TriMesh, WeldReport) {
         .collect();
     let kept = (0..n).filter(|&v| canon[v] as usize == v).count();
     apply(mesh, &canon, exact_kept - kept)
+}
+
+/// `mesh` unwelded when a coordinate is not finite (only possible through
+/// [`TriMesh::positions_mut`]).
+fn non_finite(mesh: &TriMesh) -> Option<(TriMesh, WeldReport)> {
+    let n = mesh.num_vertices();
+    (!mesh.positions().iter().all(|p| p.is_finite())).then(|| {
+        let report = WeldReport {
+            vertices_before: n,
+            vertices_after: n,
+            merged: 0,
+            merged_near: 0,
+        };
+        (mesh.clone(), report)
+    })
 }
 
 /// The mesh with every vertex replaced by `canon[v]` (its group's smallest index, at most
@@ -275,5 +329,59 @@ mod tests {
             *p *= 1e-6;
         }
         assert_eq!(weld_near(&tiny).1.merged_near, 2);
+    }
+
+    #[test]
+    fn non_finite_coordinates_come_back_unwelded() {
+        // Readers and `TriMesh::new` refuse them; `positions_mut` can still make them.
+        for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+            let mut m = two_squares(1e-6);
+            m.positions_mut()[7].z = bad;
+            for (w, r) in [weld_exact(&m), weld_near(&m)] {
+                assert_eq!((r.merged, r.vertices_after), (0, 8));
+                assert_eq!(w.faces(), m.faces());
+            }
+        }
+    }
+
+    #[test]
+    fn the_first_copy_represents_its_group_in_any_order() {
+        // Positions on a lattice (zero low bits), each written three times, shuffled.
+        let mut pts = Vec::new();
+        for i in 0..20 {
+            for j in 0..20 {
+                pts.push([0.5 * i as f64, -0.25 * j as f64, 0.0]);
+            }
+        }
+        let n = pts.len();
+        let mut order: Vec<usize> = (0..3 * n).map(|k| k % n).collect();
+        let mut s = 7u64;
+        for k in (1..order.len()).rev() {
+            s = s
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            order.swap(k, (s >> 33) as usize % (k + 1));
+        }
+        let positions: Vec<[f64; 3]> = order.iter().map(|&k| pts[k]).collect();
+        let faces: Vec<[u32; 3]> = (0..positions.len() as u32 / 3)
+            .map(|f| [3 * f, 3 * f + 1, 3 * f + 2])
+            .collect();
+        let m = TriMesh::from_arrays(&positions, &faces).unwrap();
+        let (w, r) = weld_exact(&m);
+        assert_eq!((r.merged, w.num_vertices()), (2 * n, n));
+        // Survivors in order of first occurrence; every corner keeps its position.
+        let mut seen = std::collections::HashSet::new();
+        let firsts: Vec<DVec3> = m
+            .positions()
+            .iter()
+            .copied()
+            .filter(|p| seen.insert(p.to_array().map(f64::to_bits)))
+            .collect();
+        assert_eq!(w.positions(), &firsts[..]);
+        for (a, b) in w.faces().iter().zip(m.faces()) {
+            for k in 0..3 {
+                assert_eq!(w.positions()[a[k] as usize], m.positions()[b[k] as usize]);
+            }
+        }
     }
 }
