@@ -100,7 +100,11 @@ fn a_triangle_soup_segments_as_the_indexed_mesh() {
         let mut bytes = Vec::new();
         write_off(&mut bytes, &TriMesh::from_arrays(&corners, &faces).unwrap()).unwrap();
         let (soup, report) = parse_mesh(&bytes, Format::Off, &ReadOptions::DEFAULT).unwrap();
-        assert_eq!(report.warnings[0].kind, WarningKind::SoupWelded, "{name}");
+        assert_eq!(
+            report.warnings[0].kind,
+            WarningKind::DuplicatePositionsWelded,
+            "{name}"
+        );
         assert_eq!(soup.num_vertices(), mesh.num_vertices(), "{name}");
         let (a, b) = (labels(&mesh), labels(&soup));
         let e = ri_error(&a, &b);
@@ -261,7 +265,7 @@ fn info_lists_read_warnings_and_strict_refuses() {
         "{text}"
     );
     assert!(
-        text.contains("read warning:  no vertex is shared"),
+        text.contains("read warning:  a vertex at exactly the position of an earlier one"),
         "{text}"
     );
     let o = run("info", &[&file, &"--strict"]);
@@ -310,21 +314,20 @@ fn issue_26_files_segment_without_tiny_segments() {
     use meshseg::mesh::read_mesh_with;
     // (file, warnings, pieces after the default read, whether a strict read (exact welding
     // only) leaves it in more pieces)
+    const BOTH: &[WarningKind] = &[
+        WarningKind::DuplicatePositionsWelded,
+        WarningKind::NearCoincidentWelded,
+    ];
     let cases: [(&str, &[WarningKind], usize, bool); 6] = [
-        ("capsule.obj", &[], 1, false),
-        ("riser.stl", &[WarningKind::NearCoincidentWelded], 1, true),
         (
-            "pocket.ply",
-            &[WarningKind::NearCoincidentWelded, WarningKind::SoupWelded],
-            1,
-            true,
-        ),
-        (
-            "thin-slab.stl",
-            &[WarningKind::NearCoincidentWelded],
+            "capsule.obj",
+            &[WarningKind::DuplicatePositionsWelded],
             1,
             false,
         ),
+        ("riser.stl", BOTH, 1, true),
+        ("pocket.ply", BOTH, 1, true),
+        ("thin-slab.stl", BOTH, 1, false),
         ("polygons.ply", &[], 498, false),
         ("part-286.ply", &[], 1, false),
     ];
@@ -431,5 +434,121 @@ fn meshes_with_collapsed_edges_segment() {
         let seg = segment(&damaged, &Params::DEFAULT).unwrap_or_else(|e| panic!("{name}: {e}"));
         assert_eq!(seg.labels.len(), damaged.num_faces(), "{name}");
         assert!(seg.labels.iter().all(|&l| l < seg.num_labels), "{name}");
+    }
+}
+
+/// `meshseg info --json` of `file` (with `--strict` when `strict`).
+fn info_json(file: &std::path::Path, strict: bool) -> serde_json::Value {
+    let o = if strict {
+        run_ok("info", &[&file, &"--json", &"--strict"])
+    } else {
+        run_ok("info", &[&file, &"--json"])
+    };
+    serde_json::from_slice(&o.stdout).unwrap()
+}
+
+/// The labels `meshseg segment` writes for `file`.
+fn segment_cli(file: &std::path::Path) -> Vec<u32> {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("s.seg");
+    run_ok("segment", &[&file, &"-o", &out]);
+    meshseg::mesh::read_seg(&out, None).unwrap()
+}
+
+/// The count after `element vertex` in a PLY header.
+fn ply_vertex_count(file: &std::path::Path) -> u64 {
+    let bytes = std::fs::read(file).unwrap();
+    let head = String::from_utf8_lossy(&bytes[..bytes.len().min(1000)]).into_owned();
+    head.lines()
+        .find_map(|l| l.strip_prefix("element vertex ")?.trim().parse().ok())
+        .unwrap()
+}
+
+/// `mesh` written with shared vertices, built here independently of the reader's weld: one
+/// vertex per distinct position, numbered in the order of the positions' bit patterns (not
+/// the file's), the faces in order.
+fn shared_vertices(mesh: &TriMesh) -> TriMesh {
+    let bits = |p: DVec3| [p.x + 0.0, p.y + 0.0, p.z + 0.0].map(f64::to_bits);
+    let ids: std::collections::BTreeMap<[u64; 3], u32> = mesh
+        .positions()
+        .iter()
+        .map(|&p| (bits(p), 0))
+        .collect::<std::collections::BTreeMap<_, _>>()
+        .into_keys()
+        .zip(0..)
+        .collect();
+    let positions: Vec<[f64; 3]> = ids.keys().map(|k| k.map(f64::from_bits)).collect();
+    let faces: Vec<[u32; 3]> = mesh
+        .faces()
+        .iter()
+        .map(|t| t.map(|v| ids[&bits(mesh.positions()[v as usize])]))
+        .collect();
+    TriMesh::from_arrays(&positions, &faces).unwrap()
+}
+
+/// Issue 37: files whose vertices an exporter wrote twice (per corner of a polygon soup with
+/// normals and texture coordinates, at split normal seams, at the seams of CAD faces) read
+/// as one piece, segment exactly as the same mesh written with shared vertices (and as the
+/// committed fixture they were made from) without a segment of 1 to 3 faces, and keep their
+/// vertices as written under `--strict`.
+#[test]
+fn split_vertices_read_as_one_piece_unless_strict() {
+    use meshseg::mesh::read_mesh_with;
+    // (file, the fixture it was made from, pieces as written: every polygon of the soup on
+    // its own, the riser's 10 planar faces; the vase's creases cut loops around its parts)
+    let cases = [
+        (
+            "quad-soup.ply",
+            Some("starfish-coarse.off"),
+            Some("polygons"),
+        ),
+        ("split-normals.ply", Some("vase-coarse.off"), None),
+        ("cad-seams.ply", None, Some("10")),
+    ];
+    for (name, source, pieces) in cases {
+        let file = wild_file(name);
+        let v = info_json(&file, false);
+        assert_eq!(v["components"], 1, "{name}");
+        assert_eq!(v["boundary_edges"], 0, "{name}: closed once welded");
+        let merged = v["welded_vertices"].as_u64().unwrap();
+        assert!(merged > 0, "{name}");
+        assert_eq!(v["read_warnings"].as_array().unwrap().len(), 1, "{name}");
+        let w = &v["read_warnings"][0];
+        assert_eq!(w["kind"], "duplicate-positions-welded", "{name}");
+        assert_eq!(w["count"], merged, "{name}");
+        assert_eq!(
+            v["vertices"].as_u64().unwrap() + merged,
+            ply_vertex_count(&file),
+            "{name}"
+        );
+        // Strict: the file's vertices as written, its seams open.
+        let s = info_json(&file, true);
+        assert_eq!(s["vertices"], ply_vertex_count(&file), "{name}");
+        assert_eq!(s["welded_vertices"], 0, "{name}");
+        assert!(s["read_warnings"].as_array().unwrap().is_empty(), "{name}");
+        assert!(s["boundary_edges"].as_u64().unwrap() > 0, "{name}");
+        let pieces_as_written = s["components"].as_u64().unwrap();
+        match pieces {
+            Some("polygons") => assert_eq!(s["components"], s["polygons_in_file"], "{name}"),
+            Some(n) => assert_eq!(pieces_as_written.to_string(), n, "{name}"),
+            None => assert!(pieces_as_written > 1, "{name}"),
+        }
+        // The labels: the same as the mesh with shared vertices, renumbered.
+        let labels = segment_cli(&file);
+        let (raw, _) = read_mesh_with(&file, &ReadOptions::STRICT).unwrap();
+        let dir = tempfile::tempdir().unwrap();
+        let shared = dir.path().join("shared.off");
+        meshseg::mesh::write_mesh(&shared, &shared_vertices(&raw)).unwrap();
+        assert_eq!(
+            ri_error(&labels, &segment_cli(&shared)),
+            0.0,
+            "{name}: against the mesh with shared vertices"
+        );
+        if let Some(src) = source {
+            let src = meshseg_tests::fixture(src);
+            assert_eq!(ri_error(&labels, &segment_cli(&src)), 0.0, "{name}");
+        }
+        let (mesh, _) = read_mesh_with(&file, &ReadOptions::DEFAULT).unwrap();
+        assert_eq!(assert_no_tiny_segments(&mesh, &labels, name), 1, "{name}");
     }
 }

@@ -19,8 +19,8 @@ pub struct Args {
     #[arg(long, default_value_t = 5)]
     max_issues: usize,
     /// Refuse files with harmless deviations that are otherwise read with a warning (see
-    /// `meshseg info`), weld exact copies only (not near-coincident vertices), and do not weld
-    /// OFF/PLY triangle soups.
+    /// `meshseg info`), and keep the vertices as written: OFF and PLY unwelded, STL, OBJ and
+    /// glTF with exact copies merged only (no near-coincident vertices).
     #[arg(long)]
     strict: bool,
 }
