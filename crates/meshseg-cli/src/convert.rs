@@ -22,7 +22,7 @@ pub struct Args {
     /// Read the input as this format instead of guessing from its extension.
     #[arg(long, value_parser = parse_format)]
     from: Option<Format>,
-    /// Do not merge coincident vertices of STL, OBJ and glTF input (welding keeps the face
+    /// Do not merge coincident vertices of the input, in any format (welding keeps the face
     /// order, so a `.seg` file still matches).
     #[arg(long)]
     no_weld: bool,
