@@ -22,13 +22,13 @@ pub struct Args {
     /// Read the input as this format instead of guessing from its extension.
     #[arg(long, value_parser = parse_format)]
     from: Option<Format>,
-    /// Do not merge coincident vertices of STL, OBJ and glTF input (welding keeps the face
+    /// Do not merge coincident vertices of the input, in any format (welding keeps the face
     /// order, so a `.seg` file still matches).
     #[arg(long)]
     no_weld: bool,
     /// Refuse files with harmless deviations that are otherwise read with a warning (see
-    /// `meshseg info`), weld exact copies only (not near-coincident vertices), and do not weld
-    /// OFF/PLY triangle soups.
+    /// `meshseg info`), and keep the vertices as written: OFF and PLY unwelded, STL, OBJ and
+    /// glTF with exact copies merged only (no near-coincident vertices).
     #[arg(long)]
     strict: bool,
 }
