@@ -4,13 +4,13 @@
 //! runs on wild meshes (duplicate faces, crumbs over the objects joined at non-manifold edges),
 //! with a labelling derived from the face indices.
 
-use mesh_core::io::{Format, ReadOptions, parse_mesh};
-use mesh_core::labels::{CrumbOptions, tidy};
-use mesh_core::{Topology, TopologyOptions};
+use meshseg_mesh_core::io::{Format, ReadOptions, parse_mesh};
+use meshseg_mesh_core::labels::{CrumbOptions, tidy};
+use meshseg_mesh_core::{Topology, TopologyOptions};
 
 pub fn check(data: &[u8], format: Format) {
     if let Ok((mesh, _)) = parse_mesh(data, format, &ReadOptions::DEFAULT) {
-        let _ = mesh_core::validate(&mesh);
+        let _ = meshseg_mesh_core::validate(&mesh);
         if let Ok(topo) = Topology::with_options(&mesh, TopologyOptions::LENIENT) {
             let mut labels: Vec<u32> = (0..mesh.num_faces() as u32).map(|f| f % 3).collect();
             let n = labels.iter().max().map_or(0, |m| m + 1);
@@ -20,6 +20,6 @@ pub fn check(data: &[u8], format: Format) {
         }
     }
     if let Ok((mesh, _)) = parse_mesh(data, format, &ReadOptions::STRICT) {
-        let _ = mesh_core::validate(&mesh);
+        let _ = meshseg_mesh_core::validate(&mesh);
     }
 }

@@ -3,7 +3,7 @@
 //! tidied (see `common.rs`).
 
 use libfuzzer_sys::fuzz_target;
-use mesh_core::io::Format;
+use meshseg_mesh_core::io::Format;
 
 #[path = "common.rs"]
 mod common;

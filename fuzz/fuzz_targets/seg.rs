@@ -4,6 +4,6 @@
 use libfuzzer_sys::fuzz_target;
 
 fuzz_target!(|data: &[u8]| {
-    let _ = mesh_core::seg::parse_seg(data, None);
-    let _ = mesh_core::seg::parse_seg(data, Some(8));
+    let _ = meshseg_mesh_core::seg::parse_seg(data, None);
+    let _ = meshseg_mesh_core::seg::parse_seg(data, Some(8));
 });

@@ -58,12 +58,13 @@ fn manifests() -> BTreeMap<String, Package> {
             let Some(path) = d["path"].as_str() else {
                 continue;
             };
-            let key = d["rename"].as_str().or(d["name"].as_str()).unwrap();
-            // The naming rule the tables rely on: a dependency's key is its crate's folder.
-            assert_eq!(
-                Path::new(path).file_name().unwrap().to_str().unwrap(),
-                key,
-                "{name}: the dependency key {key:?} is not the folder name of {path}"
+            let key = d["name"].as_str().unwrap();
+            // The naming rule the tables rely on: a dependency's key is its package's name (no
+            // renames), so the `use` lines say what a user outside the workspace writes.
+            assert!(
+                d["rename"].is_null(),
+                "{name}: the dependency on {key} ({path}) is renamed to {}",
+                d["rename"]
             );
             match d["kind"].as_str() {
                 Some("dev") => dev_deps.insert(key.to_string()),
@@ -167,13 +168,10 @@ fn the_package_table_matches_the_manifests() {
 
 #[test]
 fn the_dependency_table_matches_the_manifests() {
-    let by_folder: BTreeMap<String, Package> = manifests()
-        .into_values()
-        .map(|p| (folder_name(&p.folder), p))
-        .collect();
+    let by_folder = manifests();
     let rows = table(
         &architecture(),
-        "| crate | depends on (internal) | dev-dependencies (internal) |",
+        "| package | depends on (internal) | dev-dependencies (internal) |",
     );
     let mut seen = BTreeSet::new();
     for row in &rows {
@@ -181,7 +179,7 @@ fn the_dependency_table_matches_the_manifests() {
         let name = names(&row[0]).pop().unwrap_or_else(|| panic!("{row:?}"));
         let p = by_folder
             .get(&name)
-            .unwrap_or_else(|| panic!("ARCHITECTURE.md names {name:?}, no crate folder is"));
+            .unwrap_or_else(|| panic!("ARCHITECTURE.md names {name:?}, no package is"));
         let deps: BTreeSet<String> = names(&row[1]).into_iter().collect();
         let dev: BTreeSet<String> = names(&row[2]).into_iter().collect();
         assert_eq!(deps, p.deps, "{name}: dependencies");
@@ -198,8 +196,8 @@ fn the_dependency_table_matches_the_manifests() {
 fn published_crates_depend_on_published_crates_only() {
     let packages = manifests();
     let published: BTreeMap<String, bool> = packages
-        .values()
-        .map(|p| (folder_name(&p.folder), p.published))
+        .iter()
+        .map(|(name, p)| (name.clone(), p.published))
         .collect();
     for (name, p) in packages.iter().filter(|(_, p)| p.published) {
         for d in &p.deps {
@@ -209,4 +207,49 @@ fn published_crates_depend_on_published_crates_only() {
             );
         }
     }
+}
+
+/// What a user outside the workspace does: a crate that depends on one stage crate by path
+/// (its package name) compiles with `use meshseg_geodesic::...`, as with every crate on the
+/// registry. Checked offline against the workspace's own lock file.
+#[test]
+fn a_stage_crate_is_used_by_its_package_name_from_outside() {
+    let meta = meshseg_tests::workspace_metadata();
+    let root = Path::new(meta["workspace_root"].as_str().unwrap());
+    let dir = tempfile::tempdir().unwrap();
+    let geodesic = root.join("crates/geodesic");
+    let core = root.join("crates/mesh-core");
+    std::fs::write(
+        dir.path().join("Cargo.toml"),
+        format!(
+            "[package]\nname = \"outside\"\nversion = \"0.0.0\"\nedition = \"2024\"\n\n\
+             [dependencies]\nmeshseg-geodesic = {{ path = {:?} }}\n\
+             meshseg-mesh-core = {{ path = {:?} }}\n\n[workspace]\n",
+            geodesic.to_str().unwrap(),
+            core.to_str().unwrap()
+        ),
+    )
+    .unwrap();
+    std::fs::create_dir(dir.path().join("src")).unwrap();
+    std::fs::write(
+        dir.path().join("src/main.rs"),
+        "use meshseg_geodesic::fmm;\nuse meshseg_mesh_core::{Topology, TriMesh, VertexId};\n\n\
+         fn main() {\n    let m = TriMesh::from_arrays(&[[0.0; 3], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]], \
+         &[[0, 1, 2]]).unwrap();\n    let t = Topology::new(&m).unwrap();\n    \
+         println!(\"{:?}\", fmm(&m, &t, &[VertexId(0)]));\n}\n",
+    )
+    .unwrap();
+    std::fs::copy(root.join("Cargo.lock"), dir.path().join("Cargo.lock")).unwrap();
+    let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
+    let out = std::process::Command::new(cargo)
+        .args(["check", "--offline", "--quiet", "--manifest-path"])
+        .arg(dir.path().join("Cargo.toml"))
+        .env("CARGO_TARGET_DIR", root.join("target/outside-check"))
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "the outside crate did not compile:\n{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
 }

@@ -8,9 +8,9 @@
 use std::collections::BTreeMap;
 use std::path::Path;
 
-use benchmark_eval::{EvalMesh, Metric, PsbDataset, evaluate_model};
 use meshseg::mesh::{read_mesh, read_seg};
 use meshseg::{Params, segment};
+use meshseg_benchmark_eval::{EvalMesh, Metric, PsbDataset, evaluate_model};
 use meshseg_tests::{fixture, run_ok};
 use serde_json::Value;
 

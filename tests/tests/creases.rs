@@ -1,4 +1,4 @@
-//! Crease-loop parts ([`part_labels::creases`], `Extension::CreaseParts`) in the pipeline, on
+//! Crease-loop parts ([`meshseg_part_labels::creases`], `Extension::CreaseParts`) in the pipeline, on
 //! two benchmark models whose parts meet the body along closed concave creases and have no
 //! tip: a machined part (326, Mech) and a bearing (342, Bearing). Without the rule one comes
 //! out as a single segment and the other with its rings merged.
@@ -7,14 +7,14 @@ use meshseg::mesh::{read_mesh, read_seg};
 use meshseg::{Extension, Params, segment};
 
 /// The mean Rand Index error of `labels` against the model's human segmentations.
-fn mean_ri(psb: &benchmark_eval::PsbDataset, id: u32, labels: &[u32]) -> f64 {
+fn mean_ri(psb: &meshseg_benchmark_eval::PsbDataset, id: u32, labels: &[u32]) -> f64 {
     let refs = psb.reference_paths(id).unwrap();
     assert!(!refs.is_empty(), "model {id} has no references");
     let sum: f64 = refs
         .iter()
         .map(|r| {
             let truth = read_seg(r, Some(labels.len())).unwrap();
-            benchmark_eval::rand_index(labels, &truth).unwrap()
+            meshseg_benchmark_eval::rand_index(labels, &truth).unwrap()
         })
         .sum();
     sum / refs.len() as f64
@@ -27,7 +27,7 @@ fn crease_loops_cut_the_parts_of_a_machined_part_and_a_bearing() {
     else {
         return;
     };
-    let psb = benchmark_eval::PsbDataset::open(&dir).unwrap();
+    let psb = meshseg_benchmark_eval::PsbDataset::open(&dir).unwrap();
     let without = Params::DEFAULT.without(Extension::CreaseParts);
     for id in [326, 342] {
         let mesh = read_mesh(psb.mesh_path(id)).unwrap();

@@ -14,7 +14,7 @@ fn ri_error(name: &str, params: &Params) -> (f64, u32) {
     let mesh = read_mesh(dir.join(format!("{name}.off"))).unwrap();
     let truth = read_seg(dir.join(format!("{name}.seg")), Some(mesh.num_faces())).unwrap();
     let seg = segment(&mesh, params).unwrap();
-    let ri = benchmark_eval::rand_index(&seg.labels, &truth).unwrap();
+    let ri = meshseg_benchmark_eval::rand_index(&seg.labels, &truth).unwrap();
     (ri, seg.num_labels)
 }
 
@@ -79,7 +79,7 @@ fn mug_handle_is_one_part_cut_at_both_ends() {
             .count();
         let iou = inter as f64 / union as f64;
         assert!(iou > 0.7, "{name}: handle IoU {iou:.3}");
-        let e = benchmark_eval::rand_index(&seg.labels, &truth).unwrap();
+        let e = meshseg_benchmark_eval::rand_index(&seg.labels, &truth).unwrap();
         assert!(e < 0.05, "{name}: RI error {e:.4}");
     }
 }
@@ -110,7 +110,7 @@ fn boundaries_components_and_partless_meshes_segment() {
     let two = read_mesh(dir.join("two-starfish.off")).unwrap();
     let truth = read_seg(dir.join("two-starfish.seg"), Some(two.num_faces())).unwrap();
     let seg = segment(&two, &Params::DEFAULT).unwrap();
-    let e = benchmark_eval::rand_index(&seg.labels, &truth).unwrap();
+    let e = meshseg_benchmark_eval::rand_index(&seg.labels, &truth).unwrap();
     eprintln!("two-starfish RI error {e:.4} labels {}", seg.num_labels);
     // Each starfish alone scores under 0.05 (above); two of them side by side as well as one
     // (measured 0.0185).

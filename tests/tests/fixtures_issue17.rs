@@ -23,7 +23,7 @@ fn ri_error(name: &str, params: &Params) -> (f64, u32) {
     let mesh = read_mesh(dir.join(format!("{name}.off"))).unwrap();
     let truth = read_seg(dir.join(format!("{name}.seg")), Some(mesh.num_faces())).unwrap();
     let seg = segment(&mesh, params).unwrap();
-    let ri = benchmark_eval::rand_index(&seg.labels, &truth).unwrap();
+    let ri = meshseg_benchmark_eval::rand_index(&seg.labels, &truth).unwrap();
     eprintln!("{name:12} RI error {ri:.4} labels {}", seg.num_labels);
     (ri, seg.num_labels)
 }

@@ -51,7 +51,7 @@ fn a_proxied_segmentation_finds_the_ground_truths_parts() {
         }
         let seg = segment_with_global(&mesh, &topo, &global, &params).unwrap();
         assert_eq!(seg, segment(&mesh, &params).unwrap(), "{name}");
-        let e = benchmark_eval::rand_index(&seg.labels, &truth).unwrap();
+        let e = meshseg_benchmark_eval::rand_index(&seg.labels, &truth).unwrap();
         eprintln!("{name}: proxy of {proxy_faces} faces, RI error {e:.4}");
         assert!(e < 0.05, "{name}: RI error {e:.4} on a proxy");
     }

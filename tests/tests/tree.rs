@@ -187,7 +187,7 @@ fn fingers_nest_in_a_hand_in_an_arm_on_a_body() {
             .collect()
     };
     let ri = |n: usize, keep: &[u32]| {
-        benchmark_eval::rand_index(&seg.labels_with_parts(n), &merged(keep)).unwrap()
+        meshseg_benchmark_eval::rand_index(&seg.labels_with_parts(n), &merged(keep)).unwrap()
     };
     assert!(ri(1, &[0]) < 1e-12);
     assert!(ri(2, &[0, 1]) < 0.03, "{}", ri(2, &[0, 1]));

@@ -19,7 +19,7 @@ fn labels(mesh: &TriMesh) -> Vec<u32> {
 
 /// Rand index error between two labellings of the same faces.
 fn ri_error(a: &[u32], b: &[u32]) -> f64 {
-    benchmark_eval::rand_index(a, b).unwrap()
+    meshseg_benchmark_eval::rand_index(a, b).unwrap()
 }
 
 /// Every segment (faces of one label within one object) has at least 1 % of its object's

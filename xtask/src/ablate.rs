@@ -27,8 +27,8 @@ use std::fmt::Write as _;
 use std::path::PathBuf;
 
 use anyhow::{Context, Result};
-use benchmark_eval::PsbDataset;
 use meshseg::Extension;
+use meshseg_benchmark_eval::PsbDataset;
 
 use crate::bench_psb::{self, method, output::RunInfo, runner::BenchResults};
 
@@ -154,7 +154,7 @@ pub fn run(args: Args) -> Result<()> {
             Err(e) => return Err(e).with_context(|| format!("reading {}", path.display())),
         };
         let page = splice(&page, &section).with_context(|| format!("in {}", path.display()))?;
-        mesh_core::io::write_atomic(path, |w| w.write_all(page.as_bytes()))
+        meshseg_mesh_core::io::write_atomic(path, |w| w.write_all(page.as_bytes()))
             .with_context(|| format!("writing {}", path.display()))?;
         eprintln!("wrote {}", path.display());
     }
@@ -165,7 +165,7 @@ pub fn run(args: Args) -> Result<()> {
         ("ablation.svg", svg(&runs)),
     ] {
         let path = out.join(name);
-        mesh_core::io::write_atomic(&path, |w| w.write_all(text.as_bytes()))
+        meshseg_mesh_core::io::write_atomic(&path, |w| w.write_all(text.as_bytes()))
             .with_context(|| format!("writing {}", path.display()))?;
         eprintln!("wrote {}", path.display());
     }

@@ -17,7 +17,7 @@
 //!
 //! The meshes: every mesh file directly in the fixtures folder (default `fixtures/` of the
 //! workspace) and in its `wild/` folder, read as the command line reads them (the default
-//! [`mesh_core::io::ReadOptions`]; a file the readers refuse is listed as such), and every
+//! [`meshseg_mesh_core::io::ReadOptions`]; a file the readers refuse is listed as such), and every
 //! `off/<id>.off` of the benchmark folder (`--data`, default `../shared/psb` beside the
 //! workspace; skipped with a note when there is none). Each damaged mesh is segmented by
 //! [`meshseg::segment`] with the default and the paper presets inside
@@ -35,8 +35,8 @@ use std::path::{Path, PathBuf};
 use std::sync::Mutex;
 
 use anyhow::{Context, Result, bail};
-use mesh_core::TriMesh;
 use meshseg::Params;
+use meshseg_mesh_core::TriMesh;
 use rayon::prelude::*;
 
 use crate::bench_psb::{self, output::RunInfo};
@@ -248,7 +248,10 @@ pub struct Row {
 
 /// Reads `path`, damages it and segments it with both presets.
 pub fn run_one(name: &str, path: &Path, fraction: f64, seed: u64) -> Row {
-    let mesh = match mesh_core::io::read_mesh_with(path, &mesh_core::io::ReadOptions::DEFAULT) {
+    let mesh = match meshseg_mesh_core::io::read_mesh_with(
+        path,
+        &meshseg_mesh_core::io::ReadOptions::DEFAULT,
+    ) {
         Ok((m, _)) => m,
         Err(e) => {
             return Row {
@@ -368,7 +371,7 @@ pub fn run(args: Args) -> Result<()> {
     let data = args.data.clone().or_else(bench_psb::default_data_dir);
     match &data {
         Some(d) => {
-            let ds = benchmark_eval::PsbDataset::open(d)
+            let ds = meshseg_benchmark_eval::PsbDataset::open(d)
                 .with_context(|| format!("opening the benchmark folder {}", d.display()))?;
             for &id in ds.models() {
                 inputs.push((format!("psb/{id}"), ds.mesh_path(id)));
@@ -454,7 +457,7 @@ mod tests {
 
     #[test]
     fn collapse_renames_ends_and_keeps_faces() {
-        let mesh = mesh_core::io::read_mesh(fixture("mug.off")).expect("the mug fixture");
+        let mesh = meshseg_mesh_core::io::read_mesh(fixture("mug.off")).expect("the mug fixture");
         let (damaged, k) = collapse_edges(&mesh, 0.02, 7);
         let e = edges(&mesh).len();
         assert_eq!(k, (0.02 * e as f64).round() as usize);

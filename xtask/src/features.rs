@@ -8,11 +8,11 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Instant;
 
 use anyhow::{Context, Result, bail};
-use mds_features::{
+use meshseg_mds_features::{
     FeatureOptions, Features, Metric, exact_mean_distance, feature_points, filter_radius,
 };
-use mesh_core::io::write_atomic;
-use mesh_core::{Topology, TriMesh, read_mesh, read_seg};
+use meshseg_mesh_core::io::write_atomic;
+use meshseg_mesh_core::{Topology, TriMesh, read_mesh, read_seg};
 use rayon::prelude::*;
 use serde_json::json;
 

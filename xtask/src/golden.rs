@@ -11,9 +11,9 @@
 use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result, bail};
-use mesh_core::io::write_atomic;
-use mesh_core::{read_mesh, read_seg};
-use mesh_render::{Overlay, RenderOptions, RgbImage, View, render};
+use meshseg_mesh_core::io::write_atomic;
+use meshseg_mesh_core::{read_mesh, read_seg};
+use meshseg_mesh_render::{Overlay, RenderOptions, RgbImage, View, render};
 
 /// The fixtures drawn (one of each shape; variants would add little).
 pub const CASES: &[&str] = &[

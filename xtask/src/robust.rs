@@ -44,9 +44,11 @@ use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result, bail};
-use benchmark_eval::{EvalMesh, PsbDataset, PsbModel, Segmentation, category, evaluate_model};
-use mesh_core::{DVec3, TriMesh};
 use meshseg::Params;
+use meshseg_benchmark_eval::{
+    EvalMesh, PsbDataset, PsbModel, Segmentation, category, evaluate_model,
+};
+use meshseg_mesh_core::{DVec3, TriMesh};
 use rayon::prelude::*;
 use serde_json::{Value, json};
 
@@ -321,7 +323,7 @@ pub fn measure_model(
         let m = perturbed_mesh(&model.mesh, model.id, p, seed)?;
         if let Some(dir) = keep {
             let path = dir.join(format!("{}-{}.off", model.id, p.key()));
-            mesh_core::io::write_mesh(&path, &m)
+            meshseg_mesh_core::io::write_mesh(&path, &m)
                 .with_context(|| format!("writing {}", path.display()))?;
         }
         let labels = labels_of_perturbed(&model.mesh, &m, p, params)?;
@@ -375,7 +377,10 @@ fn group(name: &str, rows: &[&ModelRow]) -> Group {
 
 /// Per category in the benchmark's order (then `Other`), then `overall`.
 pub fn groups(rows: &[ModelRow]) -> Vec<Group> {
-    let mut names: Vec<&str> = benchmark_eval::CATEGORIES.iter().map(|c| c.0).collect();
+    let mut names: Vec<&str> = meshseg_benchmark_eval::CATEGORIES
+        .iter()
+        .map(|c| c.0)
+        .collect();
     names.push("Other");
     let mut out: Vec<Group> = names
         .iter()
@@ -780,7 +785,7 @@ pub fn run(args: Args) -> Result<()> {
         ("robust.svg", svg(&rows)),
     ] {
         let path = out.join(name);
-        mesh_core::io::write_atomic(&path, |w| w.write_all(text.as_bytes()))
+        meshseg_mesh_core::io::write_atomic(&path, |w| w.write_all(text.as_bytes()))
             .with_context(|| format!("writing {}", path.display()))?;
         eprintln!("wrote {}", path.display());
     }
@@ -818,7 +823,7 @@ pub fn run(args: Args) -> Result<()> {
             Err(e) => return Err(e).with_context(|| format!("reading {}", path.display())),
         };
         let page = splice(&page, &section).with_context(|| format!("in {}", path.display()))?;
-        mesh_core::io::write_atomic(&path, |w| w.write_all(page.as_bytes()))
+        meshseg_mesh_core::io::write_atomic(&path, |w| w.write_all(page.as_bytes()))
             .with_context(|| format!("writing {}", path.display()))?;
         eprintln!("wrote {}", path.display());
     }

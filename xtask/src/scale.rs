@@ -8,7 +8,7 @@
 //! run; `meshseg info` on the same file is timed the same way as the reference cost of
 //! loading the file and building its topology. The labels of level `k` are mapped back to
 //! the level-0 faces by majority over each face's `4^k` children (ties to the smaller label)
-//! and compared with level 0's labels by the Rand Index error (`benchmark_eval::rand_index`).
+//! and compared with level 0's labels by the Rand Index error (`meshseg_benchmark_eval::rand_index`).
 //!
 //! The subdivided files are deleted once segmented unless `--keep` is given (to profile a
 //! level on its own, e.g. with `cargo run --release -p meshseg --example memory -- FILE`,
@@ -26,7 +26,7 @@ use std::time::Instant;
 
 use anyhow::{Context, Result, bail};
 use clap::Parser;
-use mesh_core::{DVec3, TriMesh};
+use meshseg_mesh_core::{DVec3, TriMesh};
 
 /// Arguments of `cargo xtask scale`.
 #[derive(Parser)]
@@ -196,7 +196,7 @@ pub fn run(args: Args) -> Result<()> {
         .map_or_else(|| "mesh".into(), |s| s.to_string_lossy().into_owned());
     std::fs::create_dir_all(&args.out_dir)
         .with_context(|| format!("creating {}", args.out_dir.display()))?;
-    let mut mesh = mesh_core::io::read_mesh(&mesh_path)
+    let mut mesh = meshseg_mesh_core::io::read_mesh(&mesh_path)
         .with_context(|| format!("reading {}", mesh_path.display()))?;
     let faces0 = mesh.num_faces();
     let mut rows: Vec<Row> = Vec::new();
@@ -207,7 +207,7 @@ pub fn run(args: Args) -> Result<()> {
         }
         let file = args.out_dir.join(format!("{stem}-L{level}.off"));
         let seg = args.out_dir.join(format!("{stem}-L{level}.seg"));
-        mesh_core::io::write_mesh(&file, &mesh)
+        meshseg_mesh_core::io::write_mesh(&file, &mesh)
             .with_context(|| format!("writing {}", file.display()))?;
         eprintln!(
             "level {level}: {} faces, {} vertices: segmenting",
@@ -225,7 +225,7 @@ pub fn run(args: Args) -> Result<()> {
         )?;
         eprintln!("level {level}: info");
         let info = measure(Command::new(&bin).arg("info").arg(&file))?;
-        let labels = mesh_core::read_seg(&seg, Some(mesh.num_faces()))
+        let labels = meshseg_mesh_core::read_seg(&seg, Some(mesh.num_faces()))
             .with_context(|| format!("reading {}", seg.display()))?;
         let mut distinct = labels.clone();
         distinct.sort_unstable();
@@ -234,7 +234,7 @@ pub fn run(args: Args) -> Result<()> {
         if level == 0 {
             labels0 = back.clone();
         }
-        let ri_error = benchmark_eval::rand_index(&back, &labels0)?;
+        let ri_error = meshseg_benchmark_eval::rand_index(&back, &labels0)?;
         rows.push(Row {
             level,
             faces: mesh.num_faces(),

@@ -3,7 +3,7 @@
 //!
 //! - `dijkstra_baseline`: one multi-source Dijkstra from the reference's cut vertices, the
 //!   unit the other timings are compared with (a full evaluation needs two).
-//! - `evaluate_full`: [`benchmark_eval::evaluate`] after the protocol's normalisation, from
+//! - `evaluate_full`: [`meshseg_benchmark_eval::evaluate`] after the protocol's normalisation, from
 //!   label arrays to scores (areas, average radius, both distance fields, the table).
 //! - `evaluate_prepared`: [`EvalMesh::evaluate`] on prepared segmentations (what each extra
 //!   reference costs once the per-mesh and per-segmentation work is done).
@@ -13,8 +13,8 @@
 
 use std::path::PathBuf;
 
-use benchmark_eval::{EvalMesh, PsbDataset, evaluate, normalize_segmentation};
 use criterion::{Criterion, criterion_group, criterion_main};
+use meshseg_benchmark_eval::{EvalMesh, PsbDataset, evaluate, normalize_segmentation};
 
 fn data_dir() -> Option<PathBuf> {
     let dir = std::env::var_os("PSB_DIR")
@@ -48,7 +48,7 @@ fn bench(c: &mut Criterion) {
     let mut g = c.benchmark_group(format!("psb_{id}_{faces}_faces"));
     g.sample_size(20);
     g.bench_function("dijkstra_baseline", |b| {
-        b.iter(|| geodesic::dijkstra(mesh, topo, r.cut_vertices()))
+        b.iter(|| meshseg_geodesic::dijkstra(mesh, topo, r.cut_vertices()))
     });
     g.bench_function("evaluate_full", |b| {
         b.iter(|| {

@@ -2,7 +2,7 @@
 
 use crate::error::EvalError;
 use crate::evaluate::{EvalMesh, Scores, Segmentation};
-use mesh_core::{Topology, TriMesh};
+use meshseg_mesh_core::{Topology, TriMesh};
 
 /// The benchmark's 19 categories, each 20 consecutive model ids starting at `first`
 /// (`first..first + 20`). Ids 261–280 (Spring) are not part of the benchmark.

@@ -1,6 +1,6 @@
 //! Cut Discrepancy: how far the segment boundaries of two segmentations are from each other.
 
-use mesh_core::{Topology, TriMesh, VertexId};
+use meshseg_mesh_core::{Topology, TriMesh, VertexId};
 
 use crate::error::EvalError;
 
@@ -8,7 +8,7 @@ use crate::error::EvalError;
 /// interior edges whose two faces have different labels.
 ///
 /// Boundary edges are never cut edges. On a non-manifold edge (allowed by
-/// [`mesh_core::TopologyOptions::allow_non_manifold`]) only the first two faces count.
+/// [`meshseg_mesh_core::TopologyOptions::allow_non_manifold`]) only the first two faces count.
 ///
 /// # Errors
 /// [`EvalError::LabelCount`] if `labels` does not have one label per face of `topo`.
@@ -49,7 +49,7 @@ pub fn average_radius(mesh: &TriMesh, areas: &[f64]) -> f64 {
     let g = centroids
         .iter()
         .zip(areas)
-        .fold(mesh_core::DVec3::ZERO, |s, (&c, &a)| s + a * c)
+        .fold(meshseg_mesh_core::DVec3::ZERO, |s, (&c, &a)| s + a * c)
         / total;
     centroids
         .iter()
@@ -81,7 +81,7 @@ pub(crate) fn pooled(
 /// benchmark's evaluator).
 ///
 /// `C1`, `C2` are the [`cut_vertices`] of S1 and S2; `d1`, `d2` are multi-source Dijkstra
-/// distances along mesh edges (Euclidean edge lengths, [`geodesic::dijkstra`], not geodesics)
+/// distances along mesh edges (Euclidean edge lengths, [`meshseg_geodesic::dijkstra`], not geodesics)
 /// to `C1` and `C2`. The score is **one pooled mean over both sets** (not the mean of the two
 /// directional means), divided by the mesh's [`average_radius`]:
 ///
@@ -112,7 +112,7 @@ pub fn cut_discrepancy(
             area: areas.iter().sum(),
         });
     }
-    let d1 = geodesic::dijkstra(mesh, topo, &c1);
-    let d2 = geodesic::dijkstra(mesh, topo, &c2);
+    let d1 = meshseg_geodesic::dijkstra(mesh, topo, &c1);
+    let d2 = meshseg_geodesic::dijkstra(mesh, topo, &c2);
     Ok(pooled(&c1, &d1, &c2, &d2, radius))
 }

@@ -2,7 +2,7 @@
 
 use std::path::PathBuf;
 
-use mesh_core::MeshError;
+use meshseg_mesh_core::MeshError;
 
 /// Everything that can go wrong evaluating segmentations.
 #[derive(Debug, thiserror::Error)]

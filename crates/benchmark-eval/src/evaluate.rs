@@ -1,7 +1,7 @@
 //! Per-mesh precomputation and the full set of scores of one segmentation against one
 //! reference.
 
-use mesh_core::{Topology, TriMesh, VertexId};
+use meshseg_mesh_core::{Topology, TriMesh, VertexId};
 
 use crate::contingency::{Contingency, Marginals};
 use crate::cut::{average_radius, cut_vertices, pooled};
@@ -269,7 +269,7 @@ impl<'a> EvalMesh<'a> {
         let cut_distances = if cut_vertices.is_empty() {
             Vec::new()
         } else {
-            geodesic::dijkstra(self.mesh, self.topo, &cut_vertices)
+            meshseg_geodesic::dijkstra(self.mesh, self.topo, &cut_vertices)
         };
         let (labels, num_segments) = compact_labels(labels);
         let marginals = Marginals::new(&self.areas, &labels, num_segments);

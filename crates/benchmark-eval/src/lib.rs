@@ -6,8 +6,8 @@
 //! included, so that numbers can be compared with published ones.
 //!
 //! ```
-//! use benchmark_eval::{evaluate, normalize_segmentation};
-//! use mesh_core::{Topology, TriMesh};
+//! use meshseg_benchmark_eval::{evaluate, normalize_segmentation};
+//! use meshseg_mesh_core::{Topology, TriMesh};
 //!
 //! // An octahedron: four faces on top (z > 0), four below.
 //! let mesh = TriMesh::from_arrays(
@@ -64,7 +64,7 @@
 //! integer arithmetic before the final divisions.
 //!
 //! ## Dependencies
-//! `mesh-core` (mesh, [`mesh_core::Topology`], `.seg` files), `geodesic` (the multi-source
+//! `mesh-core` (mesh, [`meshseg_mesh_core::Topology`], `.seg` files), `geodesic` (the multi-source
 //! Dijkstra for CD, shared with the rest of the workspace rather than copied), `thiserror`
 //! (the [`EvalError`] enum), `tracing` (debug logs, no printing).
 

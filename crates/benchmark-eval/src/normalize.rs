@@ -2,7 +2,7 @@
 
 use std::collections::HashMap;
 
-use mesh_core::Topology;
+use meshseg_mesh_core::Topology;
 
 use crate::error::EvalError;
 

@@ -8,7 +8,7 @@
 
 use std::path::{Path, PathBuf};
 
-use mesh_core::{Topology, TopologyOptions, TriMesh, read_mesh, read_seg};
+use meshseg_mesh_core::{Topology, TopologyOptions, TriMesh, read_mesh, read_seg};
 
 use crate::error::EvalError;
 
@@ -192,7 +192,7 @@ impl PsbDataset {
         }
         let bad = || {
             EvalError::Mesh(
-                mesh_core::MeshError::Parse {
+                meshseg_mesh_core::MeshError::Parse {
                     line: 1,
                     message: "expected an OFF header (OFF nv nf ne)".into(),
                 }

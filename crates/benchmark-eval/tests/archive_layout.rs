@@ -4,7 +4,7 @@
 
 use std::path::Path;
 
-use benchmark_eval::{EvalError, PsbDataset};
+use meshseg_benchmark_eval::{EvalError, PsbDataset};
 
 /// `root/data/off/{1,21}.off` (the stick figure and the mug) and their `.seg` files as
 /// `root/data/seg/Benchmark/<id>/<id>_0.seg`; a decoy algorithm folder beside `Benchmark`
@@ -44,7 +44,7 @@ fn the_distributed_archive_opens_from_its_root_or_its_data_folder() {
             dir.path().join("data/seg/Benchmark")
         );
         let mug = data.load_model(21).unwrap();
-        let truth = mesh_core::read_seg(test_meshes::fixture("mug.seg"), None).unwrap();
+        let truth = meshseg_mesh_core::read_seg(test_meshes::fixture("mug.seg"), None).unwrap();
         assert_eq!(mug.mesh.num_faces(), truth.len());
         assert_eq!(mug.references.len(), 1);
         assert_eq!(mug.references[0].1, truth);

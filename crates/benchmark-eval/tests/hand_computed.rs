@@ -1,10 +1,10 @@
 //! Known answers on a tiny mesh, worked out by hand (the derivations are in the comments).
 
-use benchmark_eval::{
+use meshseg_benchmark_eval::{
     EvalError, EvalMesh, average_radius, consistency_errors, cut_discrepancy, cut_vertices,
     evaluate, hamming_distance, normalize_segmentation, rand_index,
 };
-use mesh_core::{Topology, TriMesh, VertexId};
+use meshseg_mesh_core::{Topology, TriMesh, VertexId};
 
 /// An octahedron with its top apex raised to z = 2:
 /// v0 (1,0,0), v1 (0,1,0), v2 (-1,0,0), v3 (0,-1,0), v4 (0,0,2) top, v5 (0,0,-1) bottom.

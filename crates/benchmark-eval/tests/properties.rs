@@ -1,8 +1,8 @@
 //! Metric invariants (proptest): identical inputs score 0, label permutations change nothing,
 //! RI/HD/CD/GCE/LCE are symmetric while Rm and Rf swap, and normalisation only splits.
 
-use benchmark_eval::{EvalMesh, Scores, compact_labels, evaluate, normalize_segmentation};
-use mesh_core::{Topology, TriMesh};
+use meshseg_benchmark_eval::{EvalMesh, Scores, compact_labels, evaluate, normalize_segmentation};
+use meshseg_mesh_core::{Topology, TriMesh};
 use proptest::prelude::*;
 
 const NU: usize = 6;
@@ -116,7 +116,7 @@ proptest! {
         for (metric, v) in a.iter() {
             if let Some(v) = v {
                 prop_assert!(v >= 0.0, "{metric:?} = {v}");
-                if metric != benchmark_eval::Metric::Cd {
+                if metric != meshseg_benchmark_eval::Metric::Cd {
                     prop_assert!(v <= 1.0, "{metric:?} = {v}");
                 }
             }
@@ -150,7 +150,7 @@ proptest! {
             let mut count = 0;
             while let Some(f) = stack.pop() {
                 count += 1;
-                for g in t.face_neighbors(mesh_core::FaceId::new(f)) {
+                for g in t.face_neighbors(meshseg_mesh_core::FaceId::new(f)) {
                     let g = g.to_usize();
                     if n[g] == seg && !seen[g] {
                         seen[g] = true;

@@ -1,7 +1,9 @@
 //! On the real benchmark (skipped with a message when the data is absent): one human
 //! segmentation of a model against another, and the dataset reader.
 
-use benchmark_eval::{EvalError, EvalMesh, PsbDataset, human_baseline, normalize_segmentation};
+use meshseg_benchmark_eval::{
+    EvalError, EvalMesh, PsbDataset, human_baseline, normalize_segmentation,
+};
 
 /// The benchmark (see `test_meshes::psb_or_skip`: skipped without it, unless
 /// `MESHSEG_REQUIRE_PSB=1`).
@@ -59,7 +61,7 @@ fn human_files_are_normalised() {
     let model = data.load_model(data.models()[0]).unwrap();
     for (p, labels) in &model.references {
         let n = normalize_segmentation(&model.topology, labels).unwrap();
-        let k = |l: &[u32]| benchmark_eval::compact_labels(l).1;
+        let k = |l: &[u32]| meshseg_benchmark_eval::compact_labels(l).1;
         assert_eq!(
             k(&n),
             k(labels),

@@ -10,8 +10,8 @@
 use std::path::PathBuf;
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use geodesic::{FmmOptions, FmmSolver, Source};
-use mesh_core::{Topology, TriMesh, VertexId};
+use meshseg_geodesic::{FmmOptions, FmmSolver, Source};
+use meshseg_mesh_core::{Topology, TriMesh, VertexId};
 
 fn data_dir() -> Option<PathBuf> {
     let dir = std::env::var_os("PSB_DIR")
@@ -52,7 +52,7 @@ fn meshes(dir: &std::path::Path) -> Vec<(String, TriMesh)> {
     chosen
         .into_iter()
         .filter_map(|p| {
-            let m = mesh_core::read_mesh(&p).ok()?;
+            let m = meshseg_mesh_core::read_mesh(&p).ok()?;
             let name = p.file_stem()?.to_string_lossy().into_owned();
             Some((format!("{name} ({} faces)", m.num_faces()), m))
         })
@@ -72,9 +72,9 @@ fn bench(c: &mut Criterion) {
         let mut g = c.benchmark_group(format!("geodesic/{name}"));
         g.sample_size(20);
         g.bench_function("dijkstra single source", |b| {
-            b.iter(|| geodesic::dijkstra(&mesh, &topo, &[src]))
+            b.iter(|| meshseg_geodesic::dijkstra(&mesh, &topo, &[src]))
         });
-        let dijkstra = geodesic::DijkstraSolver::new(&mesh, &topo);
+        let dijkstra = meshseg_geodesic::DijkstraSolver::new(&mesh, &topo);
         g.bench_function("dijkstra single source, solver built once", |b| {
             b.iter(|| dijkstra.solve(&[src]))
         });
@@ -82,12 +82,12 @@ fn bench(c: &mut Criterion) {
             b.iter(|| solver.solve(&[Source::Vertex(src)], &FmmOptions::DEFAULT))
         });
         g.bench_function("fmm single source with set-up", |b| {
-            b.iter(|| geodesic::fmm(&mesh, &topo, &[src]))
+            b.iter(|| meshseg_geodesic::fmm(&mesh, &topo, &[src]))
         });
         let many: Vec<VertexId> = (0..200).map(|i| VertexId::new(i * n / 200)).collect();
         g.sample_size(10);
         g.bench_function("fmm 200 sources in parallel", |b| {
-            b.iter(|| geodesic::fmm_many(&mesh, &topo, &many))
+            b.iter(|| meshseg_geodesic::fmm_many(&mesh, &topo, &many))
         });
         g.finish();
     }

@@ -14,22 +14,22 @@
 use std::io::Write;
 use std::time::Instant;
 
-use geodesic::{FmmOptions, FmmSolver, Source, Update};
-use mesh_core::{Topology, VertexId};
+use meshseg_geodesic::{FmmOptions, FmmSolver, Source, Update};
+use meshseg_mesh_core::{Topology, VertexId};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let args: Vec<String> = std::env::args().skip(1).collect();
     if args.len() < 3 {
         return Err("usage: peer_timing MESH SOURCES OUT_PREFIX [REPEATS]".into());
     }
-    let mesh = mesh_core::read_mesh(&args[0])?;
+    let mesh = meshseg_mesh_core::read_mesh(&args[0])?;
     let topo = Topology::new(&mesh)?;
     let sources: Vec<VertexId> = args[1]
         .split(',')
         .map(|s| s.trim().parse::<u32>().map(VertexId))
         .collect::<Result<_, _>>()?;
     let repeats: usize = args.get(3).map(|s| s.parse()).transpose()?.unwrap_or(5);
-    geodesic::check_sources(
+    meshseg_geodesic::check_sources(
         &mesh,
         &sources
             .iter()
@@ -68,7 +68,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         let t = Instant::now();
         let fields: Vec<Vec<f64>> = sources
             .iter()
-            .map(|&s| geodesic::dijkstra(&mesh, &topo, &[s]))
+            .map(|&s| meshseg_geodesic::dijkstra(&mesh, &topo, &[s]))
             .collect();
         dij_best = dij_best.min(t.elapsed().as_secs_f64() / sources.len() as f64);
         dij_fields = fields;

@@ -3,7 +3,7 @@
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
 
-use mesh_core::{Topology, TriMesh, VertexId};
+use meshseg_mesh_core::{Topology, TriMesh, VertexId};
 
 /// Heap entry ordered so that the smallest `(distance, vertex)` pops first.
 #[derive(Copy, Clone, PartialEq)]
@@ -88,8 +88,8 @@ fn run(
 /// once.
 ///
 /// ```
-/// use geodesic::DijkstraSolver;
-/// use mesh_core::{Topology, TriMesh, VertexId};
+/// use meshseg_geodesic::DijkstraSolver;
+/// use meshseg_mesh_core::{Topology, TriMesh, VertexId};
 ///
 /// let mesh = TriMesh::from_arrays(
 ///     &[[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]],
@@ -100,7 +100,7 @@ fn run(
 /// let solver = DijkstraSolver::new(&mesh, &topo);
 /// let d = solver.solve(&[VertexId(0)]);
 /// assert_eq!(d, vec![0.0, 1.0, 1.0]);
-/// assert_eq!(d, geodesic::dijkstra(&mesh, &topo, &[VertexId(0)]));
+/// assert_eq!(d, meshseg_geodesic::dijkstra(&mesh, &topo, &[VertexId(0)]));
 /// ```
 #[derive(Clone, Debug)]
 pub struct DijkstraSolver<'a> {

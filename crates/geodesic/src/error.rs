@@ -1,6 +1,6 @@
 //! The crate's error type.
 
-use mesh_core::{FaceId, VertexId};
+use meshseg_mesh_core::{FaceId, VertexId};
 
 /// Everything that can go wrong computing distances or tracing paths.
 ///

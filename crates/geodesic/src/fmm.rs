@@ -50,19 +50,19 @@
 //! each vertex, and the virtual triangles) is computed once by [`FmmSolver::new`] and stored
 //! per vertex (24 bytes per face corner, `f32`), so that the loop reads memory sequentially.
 //! The solver numbers the vertices internally along a Morton curve of their positions
-//! ([`mesh_core::order`]), so that the rows and distances of vertices frozen one after the other are
+//! ([`meshseg_mesh_core::order`]), so that the rows and distances of vertices frozen one after the other are
 //! near each other in memory whatever the order of the mesh file; sources, targets and the
 //! output are translated, and ties still go to the smaller id of the input mesh. Frozen
 //! vertices are marked by the sign bit of their distance. A query allocates its working
 //! distances and output, the heap (with a position per vertex) and (with several sources)
 //! the front labels.
 
-use mesh_core::{DVec3, FaceId, Topology, TriMesh, VertexId};
+use meshseg_mesh_core::{DVec3, FaceId, Topology, TriMesh, VertexId};
 use rayon::prelude::*;
 
 use crate::error::GeodesicError;
 use crate::heap::IndexedHeap;
-use mesh_core::order::morton_order;
+use meshseg_mesh_core::order::morton_order;
 
 /// Maximum number of faces unfolded when looking for the virtual vertex of an obtuse corner.
 pub const MAX_UNFOLD: usize = 16;
@@ -301,7 +301,7 @@ struct Virt {
 #[derive(Clone, Debug)]
 pub struct FmmSolver<'a> {
     mesh: &'a TriMesh,
-    /// The internal vertex order ([`mesh_core::order`]): every array below is indexed by the
+    /// The internal vertex order ([`meshseg_mesh_core::order`]): every array below is indexed by the
     /// internal id and holds internal ids.
     old_of_new: Vec<u32>,
     new_of_old: Vec<u32>,
@@ -533,8 +533,8 @@ impl<'a> FmmSolver<'a> {
     /// instead of the whole ball.
     ///
     /// ```
-    /// use geodesic::{FmmOptions, FmmSolver, Source};
-    /// use mesh_core::{DVec3, Topology, TriMesh, VertexId};
+    /// use meshseg_geodesic::{FmmOptions, FmmSolver, Source};
+    /// use meshseg_mesh_core::{DVec3, Topology, TriMesh, VertexId};
     ///
     /// // A strip of four triangles along x.
     /// let positions: Vec<DVec3> = (0..6)
@@ -552,7 +552,7 @@ impl<'a> FmmSolver<'a> {
     /// assert_eq!(seen[0], VertexId(0));
     /// assert_eq!(mesh.position(*seen.last().unwrap()).x, 1.0);
     /// assert!(d[4].is_infinite() && d[5].is_infinite()); // never reached
-    /// # Ok::<(), mesh_core::MeshError>(())
+    /// # Ok::<(), meshseg_mesh_core::MeshError>(())
     /// ```
     pub fn solve_visit(
         &self,

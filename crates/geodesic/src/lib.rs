@@ -19,7 +19,7 @@
 //! Everything is deterministic: the same input gives the same bits, with any number of threads.
 //!
 //! ```
-//! use mesh_core::{TriMesh, Topology, VertexId};
+//! use meshseg_mesh_core::{TriMesh, Topology, VertexId};
 //!
 //! // A unit square of two triangles.
 //! let mesh = TriMesh::from_arrays(
@@ -27,15 +27,15 @@
 //!     &[[0, 1, 2], [0, 2, 3]],
 //! )?;
 //! let topo = Topology::new(&mesh)?;
-//! let d = geodesic::fmm(&mesh, &topo, &[VertexId(0)]);
+//! let d = meshseg_geodesic::fmm(&mesh, &topo, &[VertexId(0)]);
 //! assert_eq!(d[0], 0.0);
 //! assert!((d[2] - 2f64.sqrt()).abs() < 1e-6);
 //!
 //! // Distances from the far corner, and the path from the origin back to it.
-//! let d = geodesic::fmm(&mesh, &topo, &[VertexId(2)]);
-//! let path = geodesic::trace_path(&mesh, &topo, &d, VertexId(0))?;
+//! let d = meshseg_geodesic::fmm(&mesh, &topo, &[VertexId(2)]);
+//! let path = meshseg_geodesic::trace_path(&mesh, &topo, &d, VertexId(0))?;
 //! assert!((path.length() - 2f64.sqrt()).abs() < 1e-6);
-//! assert_eq!(path.points.last().unwrap().location, geodesic::Location::Vertex(VertexId(2)));
+//! assert_eq!(path.points.last().unwrap().location, meshseg_geodesic::Location::Vertex(VertexId(2)));
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 //!

@@ -13,7 +13,7 @@
 //! computed by [`crate::fmm()`] or [`crate::dijkstra`] is a source vertex (distance 0). For point
 //! sources ([`crate::Source::Point`]) the path ends at the nearest corner of the source's face.
 
-use mesh_core::{DVec3, EdgeId, FaceId, Topology, TriMesh, VertexId};
+use meshseg_mesh_core::{DVec3, EdgeId, FaceId, Topology, TriMesh, VertexId};
 
 use crate::error::GeodesicError;
 

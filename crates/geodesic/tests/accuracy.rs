@@ -8,8 +8,8 @@
 mod common;
 
 use common::*;
-use geodesic::{FmmOptions, Source, Update, dijkstra, fmm, fmm_with};
-use mesh_core::{TriMesh, VertexId};
+use meshseg_geodesic::{FmmOptions, Source, Update, dijkstra, fmm, fmm_with};
+use meshseg_mesh_core::{TriMesh, VertexId};
 
 struct Errs {
     fmm: (f64, f64),
@@ -17,7 +17,7 @@ struct Errs {
     dijkstra: (f64, f64),
 }
 
-fn measure(m: &TriMesh, s: VertexId, exact: impl Fn(mesh_core::DVec3) -> f64) -> Errs {
+fn measure(m: &TriMesh, s: VertexId, exact: impl Fn(meshseg_mesh_core::DVec3) -> f64) -> Errs {
     let t = topo(m);
     let ex: Vec<f64> = m.positions().iter().map(|&p| exact(p)).collect();
     let planar = fmm_with(
@@ -51,7 +51,7 @@ fn flat_irregular_triangulation_is_euclidean() {
         let c = m.position(s);
         // The irregular grids have many obtuse corners: check the unfolding found them.
         let t = topo(&m);
-        let (obtuse, split) = geodesic::FmmSolver::new(&m, &t).obtuse_corners();
+        let (obtuse, split) = meshseg_geodesic::FmmSolver::new(&m, &t).obtuse_corners();
         assert!(obtuse > m.num_faces() / 10, "{obtuse} obtuse corners");
         assert!(
             split as f64 >= 0.95 * obtuse as f64,
@@ -146,7 +146,7 @@ fn cylinder_is_unrolled_distance() {
 fn point_source_inside_a_face() {
     let (m, _) = flat_irregular(16, 11);
     let t = topo(&m);
-    let face = mesh_core::FaceId(77);
+    let face = meshseg_mesh_core::FaceId(77);
     let bary = [0.2, 0.5, 0.3];
     let [a, b, c] = m.triangle(face);
     let p = a * bary[0] + b * bary[1] + c * bary[2];

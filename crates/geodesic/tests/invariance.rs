@@ -1,8 +1,8 @@
 //! Fast marching measures the surface, not its placement: a rotated, scaled and moved mesh
 //! gets the same distances (times the scale) up to rounding.
 
-use geodesic::fmm;
-use mesh_core::{DVec3, Topology, TriMesh, VertexId};
+use meshseg_geodesic::fmm;
+use meshseg_mesh_core::{DVec3, Topology, TriMesh, VertexId};
 use test_meshes::shapes::closed_cylinder;
 
 /// `x -> s R x + t` with `R` the rotation of `angle` radians about `axis`.

@@ -3,8 +3,8 @@
 mod common;
 
 use common::*;
-use geodesic::{GeodesicError, Location, dijkstra, fmm, resample, trace_path};
-use mesh_core::{DVec3, Topology, TriMesh, VertexId};
+use meshseg_geodesic::{GeodesicError, Location, dijkstra, fmm, resample, trace_path};
+use meshseg_mesh_core::{DVec3, Topology, TriMesh, VertexId};
 
 /// The distance field's interpolated value at a path point.
 fn value_at(m: &TriMesh, t: &Topology, d: &[f64], loc: Location) -> f64 {
@@ -24,7 +24,13 @@ fn value_at(m: &TriMesh, t: &Topology, d: &[f64], loc: Location) -> f64 {
 
 /// Structural checks: starts at `from`, ends at a source, values strictly decrease, positions
 /// agree with locations.
-fn check_path(m: &TriMesh, t: &Topology, d: &[f64], from: VertexId, path: &geodesic::GeodesicPath) {
+fn check_path(
+    m: &TriMesh,
+    t: &Topology,
+    d: &[f64],
+    from: VertexId,
+    path: &meshseg_geodesic::GeodesicPath,
+) {
     let pts = &path.points;
     assert_eq!(pts[0].location, Location::Vertex(from));
     let last = pts.last().unwrap();

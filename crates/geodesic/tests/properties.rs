@@ -5,8 +5,8 @@
 mod common;
 
 use common::*;
-use geodesic::{FmmOptions, Source, dijkstra, fmm, fmm_many, fmm_with};
-use mesh_core::{DVec3, Topology, TriMesh, VertexId};
+use meshseg_geodesic::{FmmOptions, Source, dijkstra, fmm, fmm_many, fmm_with};
+use meshseg_mesh_core::{DVec3, Topology, TriMesh, VertexId};
 use proptest::prelude::*;
 
 /// Two disjoint components: a jittered sphere and a flat patch with a boundary.
@@ -164,7 +164,7 @@ fn stop_rules() {
 fn visiting_solve_freezes_in_distance_order_and_stops_when_asked() {
     let m = jittered_sphere(3, 0.3, 5);
     let t = topo(&m);
-    let solver = geodesic::FmmSolver::new(&m, &t);
+    let solver = meshseg_geodesic::FmmSolver::new(&m, &t);
     let s = [Source::Vertex(VertexId(0))];
     let options = FmmOptions::DEFAULT.with_max_distance(1.5);
     let full = solver.solve(&s, &options);
@@ -206,7 +206,7 @@ fn invalid_sources_are_ignored_or_reported() {
     let bad = [
         Source::Vertex(VertexId(10_000)),
         Source::Point {
-            face: mesh_core::FaceId(0),
+            face: meshseg_mesh_core::FaceId(0),
             barycentric: [0.5, 0.6, 0.1],
         },
     ];
@@ -215,21 +215,24 @@ fn invalid_sources_are_ignored_or_reported() {
             .iter()
             .all(|x| x.is_infinite())
     );
-    let e = geodesic::check_sources(&m, &bad[..1]).unwrap_err();
+    let e = meshseg_geodesic::check_sources(&m, &bad[..1]).unwrap_err();
     assert!(e.to_string().contains("10000"), "{e}");
     assert!(matches!(
-        geodesic::check_sources(&m, &bad[1..]),
-        Err(geodesic::GeodesicError::BadBarycentric { .. })
+        meshseg_geodesic::check_sources(&m, &bad[1..]),
+        Err(meshseg_geodesic::GeodesicError::BadBarycentric { .. })
     ));
-    let e = geodesic::check_sources(
+    let e = meshseg_geodesic::check_sources(
         &m,
         &[Source::Point {
-            face: mesh_core::FaceId(999),
+            face: meshseg_mesh_core::FaceId(999),
             barycentric: [1.0, 0.0, 0.0],
         }],
     )
     .unwrap_err();
-    assert!(matches!(e, geodesic::GeodesicError::FaceOutOfRange { .. }));
+    assert!(matches!(
+        e,
+        meshseg_geodesic::GeodesicError::FaceOutOfRange { .. }
+    ));
     // Empty meshes and empty source lists.
     let empty = TriMesh::default();
     assert!(fmm(&empty, &topo(&empty), &[]).is_empty());
@@ -286,7 +289,7 @@ proptest! {
         meshes.push(("stretched grid", TriMesh::new(stretched, faces).unwrap()));
         for (name, m) in meshes {
             let t = topo(&m);
-            let solver = geodesic::DijkstraSolver::new(&m, &t);
+            let solver = meshseg_geodesic::DijkstraSolver::new(&m, &t);
             let s: Vec<VertexId> = picks.iter().map(|&p| VertexId::new(p % m.num_vertices())).collect();
             let a = solver.solve(&s);
             let b = dijkstra(&m, &t, &s);

@@ -4,8 +4,8 @@
 //! a key only decreases, which the paper preset's feature stage tripped on
 //! `fixtures/wild/capsule.obj`).
 
-use geodesic::{FmmOptions, FmmSolver, Source};
-use mesh_core::{Topology, TopologyOptions, TriMesh, VertexId};
+use meshseg_geodesic::{FmmOptions, FmmSolver, Source};
+use meshseg_mesh_core::{Topology, TopologyOptions, TriMesh, VertexId};
 use test_meshes::shapes::closed_cylinder;
 
 fn solve(mesh: &TriMesh, source: u32) -> Vec<f64> {

@@ -10,10 +10,10 @@
 use std::path::PathBuf;
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use mds_features::{
+use meshseg_mds_features::{
     FeatureOptions, candidates, coarse_points, embed, feature_points, filter, landmark_fields,
 };
-use mesh_core::{Topology, read_mesh};
+use meshseg_mesh_core::{Topology, read_mesh};
 
 fn psb_dir() -> Option<PathBuf> {
     let dir = std::env::var_os("PSB_DIR")

@@ -3,7 +3,7 @@
 
 use std::time::Instant;
 
-use mesh_core::{Topology, VertexId, read_mesh};
+use meshseg_mesh_core::{Topology, VertexId, read_mesh};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let path = std::env::args()
@@ -13,18 +13,18 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let topo = Topology::new(&mesh)?;
     let n = 20;
     let t = Instant::now();
-    let solver = geodesic::FmmSolver::new(&mesh, &topo);
+    let solver = meshseg_geodesic::FmmSolver::new(&mesh, &topo);
     let setup = t.elapsed();
     let t = Instant::now();
     for i in 0..n {
         let v = VertexId::new(i * mesh.num_vertices() / n);
-        std::hint::black_box(solver.solve(&[v.into()], &geodesic::FmmOptions::DEFAULT));
+        std::hint::black_box(solver.solve(&[v.into()], &meshseg_geodesic::FmmOptions::DEFAULT));
     }
     let fmm = t.elapsed() / n as u32;
     let t = Instant::now();
     for i in 0..n {
         let v = VertexId::new(i * mesh.num_vertices() / n);
-        std::hint::black_box(geodesic::dijkstra(&mesh, &topo, &[v]));
+        std::hint::black_box(meshseg_geodesic::dijkstra(&mesh, &topo, &[v]));
     }
     let dij = t.elapsed() / n as u32;
     println!(

@@ -3,8 +3,8 @@
 
 use std::time::Instant;
 
-use mds_features::{FeatureOptions, coarse_points, embed, filter, landmark_fields};
-use mesh_core::{Topology, read_mesh};
+use meshseg_mds_features::{FeatureOptions, coarse_points, embed, filter, landmark_fields};
+use meshseg_mesh_core::{Topology, read_mesh};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut args = std::env::args().skip(1);
@@ -39,7 +39,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     println!("{} coarse points, {} features", coarse.len(), points.len());
     if std::env::var_os("VERBOSE").is_some() {
         for (c, pts) in fields.components.iter().zip(&coarse.components) {
-            let r = mds_features::filter_radius(c.area, &o);
+            let r = meshseg_mds_features::filter_radius(c.area, &o);
             println!(
                 "component {}: area {:.4}, radius {:.4}",
                 c.component, c.area, r
@@ -51,7 +51,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 loop {
                     let mut best = cur;
                     for &w in topo.vertex_neighbors(c.vertices[cur]) {
-                        if let Some(lw) = c.local(mesh_core::VertexId(w)) {
+                        if let Some(lw) = c.local(meshseg_mesh_core::VertexId(w)) {
                             if c.mean_distance[lw] > c.mean_distance[best] {
                                 best = lw;
                             }

@@ -1,7 +1,7 @@
 //! Stage 1: connected components, farthest-point landmarks and their geodesic fields, and the
 //! approximate sum of geodesic distances.
 
-use mesh_core::{Topology, TriMesh, VertexId};
+use meshseg_mesh_core::{Topology, TriMesh, VertexId};
 
 use crate::FeatureOptions;
 use crate::geo::Geo;
@@ -11,7 +11,7 @@ use crate::geo::Geo;
 /// All per-vertex arrays are indexed by the *local* index of a vertex in [`Self::vertices`].
 #[derive(Clone, Debug)]
 pub struct ComponentFields {
-    /// The component's index in [`mesh_core::Topology::face_components`] numbering.
+    /// The component's index in [`meshseg_mesh_core::Topology::face_components`] numbering.
     pub component: usize,
     /// The component's vertices, ascending.
     pub vertices: Vec<VertexId>,
@@ -50,7 +50,7 @@ pub struct LandmarkFields {
 fn vertex_areas(mesh: &TriMesh) -> Vec<f64> {
     let mut a = vec![0.0; mesh.num_vertices()];
     for (f, tri) in mesh.faces().iter().enumerate() {
-        let fa = mesh.face_area(mesh_core::FaceId::new(f)) / 3.0;
+        let fa = mesh.face_area(meshseg_mesh_core::FaceId::new(f)) / 3.0;
         for &v in tri {
             a[v as usize] += fa;
         }

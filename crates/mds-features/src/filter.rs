@@ -3,7 +3,7 @@
 
 use std::collections::BinaryHeap;
 
-use mesh_core::{DVec3, Topology, TriMesh, VertexId};
+use meshseg_mesh_core::{DVec3, Topology, TriMesh, VertexId};
 
 use crate::fields::{ComponentFields, LandmarkFields};
 use crate::geo::Geo;

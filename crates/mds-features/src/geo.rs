@@ -1,7 +1,7 @@
 //! The geodesic distance functions this crate calls, in one place (see [`Metric`]).
 
-use geodesic::{DijkstraSolver, FmmOptions, FmmSolver, Source};
-use mesh_core::{Topology, TriMesh, VertexId};
+use meshseg_geodesic::{DijkstraSolver, FmmOptions, FmmSolver, Source};
+use meshseg_mesh_core::{Topology, TriMesh, VertexId};
 
 use crate::Metric;
 

@@ -2,7 +2,7 @@
 
 use std::collections::HashMap;
 
-use mesh_core::{DVec3, VertexId};
+use meshseg_mesh_core::{DVec3, VertexId};
 use parry3d_f64::math::Vector3;
 
 use crate::fields::LandmarkFields;
@@ -32,7 +32,7 @@ impl CoarsePoints {
 /// ([`crate::ComponentFields::mean_distance`]) is larger than that of each of its edge
 /// neighbours (ties go to the smaller vertex id), ascending: the candidates
 /// [`crate::Candidates::HullAndMaxima`] adds to the hull's corners.
-pub fn score_maxima(topo: &mesh_core::Topology, fields: &LandmarkFields) -> CoarsePoints {
+pub fn score_maxima(topo: &meshseg_mesh_core::Topology, fields: &LandmarkFields) -> CoarsePoints {
     let (off, nbr, _) = topo.vertex_graph();
     let mut local = vec![u32::MAX; topo.num_vertices()];
     let components = fields

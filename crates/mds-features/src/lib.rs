@@ -5,8 +5,8 @@
 //! which follows Katz, Leifman & Tal (2005).
 //!
 //! ```
-//! use mesh_core::{TriMesh, Topology};
-//! use mds_features::{feature_points, FeatureOptions};
+//! use meshseg_mesh_core::{TriMesh, Topology};
+//! use meshseg_mds_features::{feature_points, FeatureOptions};
 //!
 //! // A tetrahedron: too small to have parts, but a valid input.
 //! let mesh = TriMesh::from_arrays(
@@ -142,7 +142,7 @@ pub use hull::{CoarsePoints, coarse_points, hull_corners, score_maxima};
 pub use mds::{ComponentEmbedding, Embedding, embed, embed_component};
 pub use options::{Candidates, FeatureOptions, Metric, Selection};
 
-use mesh_core::{Topology, TriMesh, VertexId};
+use meshseg_mesh_core::{Topology, TriMesh, VertexId};
 
 /// Every stage's result of [`feature_points`].
 #[derive(Clone, Debug)]
@@ -240,8 +240,8 @@ pub fn candidates(
 
 /// One full fast-marching distance field (length `mesh.num_vertices()`, `f64::INFINITY` off
 /// the point's component) from each feature point, in the order given, computed in parallel
-/// (`geodesic::fmm_many`; bit-identical whatever the thread count).
+/// (`meshseg_geodesic::fmm_many`; bit-identical whatever the thread count).
 pub fn feature_fields(mesh: &TriMesh, topo: &Topology, points: &[FeaturePoint]) -> Vec<Vec<f64>> {
     let sources: Vec<VertexId> = points.iter().map(|p| p.vertex).collect();
-    geodesic::fmm_many(mesh, topo, &sources)
+    meshseg_geodesic::fmm_many(mesh, topo, &sources)
 }

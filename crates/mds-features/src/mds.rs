@@ -1,7 +1,7 @@
 //! Stage 2: landmark multidimensional scaling (de Silva & Tenenbaum 2004) of the geodesic
 //! distances.
 
-use mesh_core::DVec3;
+use meshseg_mesh_core::DVec3;
 use nalgebra::{DMatrix, SymmetricEigen};
 
 use crate::fields::{ComponentFields, LandmarkFields};
@@ -137,7 +137,7 @@ pub fn embed(fields: &LandmarkFields, dim: usize) -> Embedding {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use mesh_core::VertexId;
+    use meshseg_mesh_core::VertexId;
 
     /// Landmark MDS of exact Euclidean distances reproduces the point set up to a rigid motion.
     #[test]

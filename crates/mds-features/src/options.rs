@@ -8,7 +8,7 @@
 /// `with_*` setters:
 ///
 /// ```
-/// use mds_features::FeatureOptions;
+/// use meshseg_mds_features::FeatureOptions;
 /// let o = FeatureOptions::DEFAULT.with_landmarks(64).with_radius_factor(3.0);
 /// assert_eq!(o.landmarks, 64);
 /// assert_eq!(FeatureOptions::PAPER.min_protrusion, 0.0);
@@ -182,9 +182,9 @@ impl FeatureOptions {
 #[derive(Copy, Clone, Debug, PartialEq, Eq)]
 #[non_exhaustive]
 pub enum Metric {
-    /// Fast marching on the triangles (`geodesic::FmmSolver`): surface distances.
+    /// Fast marching on the triangles (`meshseg_geodesic::FmmSolver`): surface distances.
     FastMarching,
-    /// Shortest paths along mesh edges (`geodesic::dijkstra`): a few percent longer than
+    /// Shortest paths along mesh edges (`meshseg_geodesic::dijkstra`): a few percent longer than
     /// surface distances, depending on edge directions, and less than half the cost.
     EdgeDijkstra,
 }
@@ -202,7 +202,7 @@ pub enum Selection {
     ///
     /// Cost: the candidates are tested from the highest score down, each by fast marching
     /// that stops at the first vertex scoring higher
-    /// (`geodesic::FmmSolver::solve_visit`), which on a candidate that is no maximum is
+    /// (`meshseg_geodesic::FmmSolver::solve_visit`), which on a candidate that is no maximum is
     /// usually a neighbour; vertices a test reached are within `r` of a higher candidate and
     /// are not tested again. The survivors are those of marching each candidate's whole ball
     /// (no vertex in the ball scores higher), at a fraction of its cost on meshes with many

@@ -5,8 +5,8 @@ mod common;
 
 use std::path::PathBuf;
 
-use mds_features::{FeatureOptions, feature_points};
-use mesh_core::{Topology, VertexId, read_mesh};
+use meshseg_mds_features::{FeatureOptions, feature_points};
+use meshseg_mesh_core::{Topology, VertexId, read_mesh};
 
 fn fixtures() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../fixtures")
@@ -52,7 +52,7 @@ fn check_shapes(shapes: &[&str], options: &FeatureOptions) -> f64 {
         let scale = mesh.total_area().sqrt();
         let mut used = vec![false; found.len()];
         for &t in &tips {
-            let d = geodesic::dijkstra(&mesh, &topo, &[VertexId(t)]);
+            let d = meshseg_geodesic::dijkstra(&mesh, &topo, &[VertexId(t)]);
             let (i, dist) = found
                 .iter()
                 .enumerate()

@@ -3,8 +3,8 @@
 
 mod common;
 
-use mds_features::{FeatureOptions, feature_points};
-use mesh_core::{Topology, read_mesh};
+use meshseg_mds_features::{FeatureOptions, feature_points};
+use meshseg_mesh_core::{Topology, read_mesh};
 
 #[test]
 fn pliers_have_four_ends() {

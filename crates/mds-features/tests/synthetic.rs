@@ -4,10 +4,10 @@
 mod common;
 
 use common::{concat, icosphere, starfish};
-use mds_features::{
+use meshseg_mds_features::{
     Candidates, FeatureError, FeatureOptions, exact_mean_distance, feature_fields, feature_points,
 };
-use mesh_core::{DVec3, Topology, TriMesh, VertexId};
+use meshseg_mesh_core::{DVec3, Topology, TriMesh, VertexId};
 
 /// Asserts that `points` match `tips` one to one, each within `tol` (geodesic) of its tip.
 fn assert_tips(mesh: &TriMesh, topo: &Topology, points: &[VertexId], tips: &[u32], tol: f64) {
@@ -18,7 +18,7 @@ fn assert_tips(mesh: &TriMesh, topo: &Topology, points: &[VertexId], tips: &[u32
     );
     let mut used = vec![false; points.len()];
     for &t in tips {
-        let d = geodesic::dijkstra(mesh, topo, &[VertexId(t)]);
+        let d = meshseg_geodesic::dijkstra(mesh, topo, &[VertexId(t)]);
         let (best, dist) = points
             .iter()
             .enumerate()
@@ -135,7 +135,7 @@ fn features_per_component() {
     let topo = Topology::new(&mesh).unwrap();
     let f = feature_points(&mesh, &topo, &FeatureOptions::DEFAULT).unwrap();
     assert_eq!(f.fields.components.len(), 2);
-    let (in_a, in_b): (Vec<&mds_features::FeaturePoint>, Vec<_>) =
+    let (in_a, in_b): (Vec<&meshseg_mds_features::FeaturePoint>, Vec<_>) =
         f.points.iter().partition(|p| p.vertex.0 < n);
     assert!(
         in_a.iter()

@@ -14,8 +14,8 @@ use std::path::{Path, PathBuf};
 
 use criterion::measurement::{Measurement, ValueFormatter};
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
-use mesh_core::io::parse_off;
-use mesh_core::{Topology, read_mesh};
+use meshseg_mesh_core::io::parse_off;
+use meshseg_mesh_core::{Topology, read_mesh};
 
 fn largest_psb_mesh() -> Option<(PathBuf, usize)> {
     let root = match std::env::var_os("PSB_DIR") {

@@ -12,8 +12,8 @@ use crate::{FaceId, TriMesh};
 /// corner) the result can be NaN: the regions' divisions become `0 / 0`.
 ///
 /// ```
-/// use mesh_core::DVec3;
-/// use mesh_core::geometry::point_triangle_distance;
+/// use meshseg_mesh_core::DVec3;
+/// use meshseg_mesh_core::geometry::point_triangle_distance;
 ///
 /// let tri = [DVec3::ZERO, DVec3::X, DVec3::Y];
 /// assert_eq!(point_triangle_distance(DVec3::new(0.2, 0.2, 1.0), tri), 1.0);
@@ -71,8 +71,8 @@ pub fn point_triangle_distance(p: DVec3, [a, b, c]: [DVec3; 3]) -> f64 {
 /// the mean of the three values.
 ///
 /// ```
-/// use mesh_core::DVec3;
-/// use mesh_core::geometry::interpolate_on_triangle;
+/// use meshseg_mesh_core::DVec3;
+/// use meshseg_mesh_core::geometry::interpolate_on_triangle;
 ///
 /// let tri = [DVec3::ZERO, DVec3::X, DVec3::Y];
 /// let v = interpolate_on_triangle([0.0, 1.0, 2.0], tri, DVec3::new(0.5, 0.25, 3.0));
@@ -103,8 +103,8 @@ pub fn interpolate_on_triangle(values: [f64; 3], tri: [DVec3; 3], p: DVec3) -> f
 /// the sign and ratios are meant to be used; the factor six is left in to save a division.)
 ///
 /// ```
-/// use mesh_core::TriMesh;
-/// use mesh_core::geometry::six_signed_volume;
+/// use meshseg_mesh_core::TriMesh;
+/// use meshseg_mesh_core::geometry::six_signed_volume;
 ///
 /// // A tetrahedron with outward faces: volume 1/6.
 /// let mesh = TriMesh::from_arrays(
@@ -112,7 +112,7 @@ pub fn interpolate_on_triangle(values: [f64; 3], tri: [DVec3; 3], p: DVec3) -> f
 ///     &[[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]],
 /// )?;
 /// assert!((six_signed_volume(&mesh) - 1.0).abs() < 1e-15);
-/// # Ok::<(), mesh_core::MeshError>(())
+/// # Ok::<(), meshseg_mesh_core::MeshError>(())
 /// ```
 pub fn six_signed_volume(mesh: &TriMesh) -> f64 {
     (0..mesh.num_faces())
@@ -157,7 +157,7 @@ pub fn second_moments(mesh: &TriMesh) -> Option<(DVec3, [[f64; 3]; 3])> {
 /// (a vector is 0 only for a matrix that is not finite).
 ///
 /// ```
-/// use mesh_core::geometry::symmetric_eigen;
+/// use meshseg_mesh_core::geometry::symmetric_eigen;
 ///
 /// let [(l1, v1), (l2, _), (l3, v3)] =
 ///     symmetric_eigen([[2.0, 0.0, 0.0], [0.0, 5.0, 0.0], [0.0, 0.0, 1.0]]);

@@ -34,8 +34,8 @@
 //! as the objects' shares do.
 //!
 //! ```
-//! use mesh_core::{TriMesh, Topology};
-//! use mesh_core::labels::{CrumbOptions, merge_crumbs};
+//! use meshseg_mesh_core::{TriMesh, Topology};
+//! use meshseg_mesh_core::labels::{CrumbOptions, merge_crumbs};
 //!
 //! // A square of four triangles around its centre, one labelled 1 among faces labelled 0:
 //! // with a threshold of 30 % of the object's faces, the lone face (25 %, flat) is a crumb.
@@ -47,7 +47,7 @@
 //! let mut labels = vec![0, 0, 0, 1];
 //! let merged = merge_crumbs(&mesh, &topo, &mut labels, &CrumbOptions::DEFAULT.with_min_fraction(0.3));
 //! assert_eq!((merged, labels), (1, vec![0, 0, 0, 0]));
-//! # Ok::<(), mesh_core::MeshError>(())
+//! # Ok::<(), meshseg_mesh_core::MeshError>(())
 //! ```
 
 use std::collections::BTreeMap;

@@ -21,7 +21,7 @@
 //! duplicate faces dropped and the faces cut apart at every non-manifold edge.
 //!
 //! ```
-//! use mesh_core::{TriMesh, Topology};
+//! use meshseg_mesh_core::{TriMesh, Topology};
 //!
 //! // A tetrahedron.
 //! let mesh = TriMesh::from_arrays(
@@ -32,7 +32,7 @@
 //! assert_eq!(topo.num_edges(), 6);
 //! assert!(topo.is_closed());
 //! assert_eq!(topo.euler_characteristic(), 2);
-//! # Ok::<(), mesh_core::MeshError>(())
+//! # Ok::<(), meshseg_mesh_core::MeshError>(())
 //! ```
 //!
 //! ## Choices

@@ -177,7 +177,7 @@ impl TriMesh {
     /// the vertices they use, renumbered in `order`, and the map back to this mesh's vertices.
     ///
     /// ```
-    /// use mesh_core::{TriMesh, VertexId, VertexOrder};
+    /// use meshseg_mesh_core::{TriMesh, VertexId, VertexOrder};
     ///
     /// let mesh = TriMesh::from_arrays(
     ///     &[[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
@@ -188,7 +188,7 @@ impl TriMesh {
     /// assert_eq!(last.to_full, [VertexId(1), VertexId(2), VertexId(3)]);
     /// let last = mesh.submesh([[3, 1, 2]], VertexOrder::Ascending)?;
     /// assert_eq!(last.mesh.faces(), &[[2, 0, 1]]);
-    /// # Ok::<(), mesh_core::MeshError>(())
+    /// # Ok::<(), meshseg_mesh_core::MeshError>(())
     /// ```
     ///
     /// # Errors

@@ -24,7 +24,7 @@
 //! hash).
 //!
 //! ```
-//! use mesh_core::{TriMesh, sheets};
+//! use meshseg_mesh_core::{TriMesh, sheets};
 //!
 //! // Three triangles on the edge (0, 1): a fan, one non-manifold edge.
 //! let mesh = TriMesh::from_arrays(
@@ -37,7 +37,7 @@
 //! assert_eq!(s.mesh.num_vertices(), 5 + 4);
 //! assert_eq!(s.mesh.faces()[0], [0, 1, 2]);
 //! assert_eq!(s.to_original(&[7, 8, 9]), [7, 8, 9]);
-//! # Ok::<(), mesh_core::MeshError>(())
+//! # Ok::<(), meshseg_mesh_core::MeshError>(())
 //! ```
 
 use crate::ids::FaceId;

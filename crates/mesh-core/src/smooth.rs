@@ -18,7 +18,7 @@
 //! count.
 //!
 //! ```
-//! use mesh_core::{Topology, TriMesh, smooth};
+//! use meshseg_mesh_core::{Topology, TriMesh, smooth};
 //!
 //! let mesh = TriMesh::from_arrays(
 //!     &[[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
@@ -30,7 +30,7 @@
 //! // A scale of the mesh's size moves the corners towards each other.
 //! let moved = smooth::taubin(&mesh, &topo, 1.0);
 //! assert_ne!(moved, mesh.positions());
-//! # Ok::<(), mesh_core::MeshError>(())
+//! # Ok::<(), meshseg_mesh_core::MeshError>(())
 //! ```
 
 use rayon::prelude::*;

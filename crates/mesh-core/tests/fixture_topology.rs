@@ -7,7 +7,7 @@
 
 use std::path::{Path, PathBuf};
 
-use mesh_core::{EdgeId, Topology, read_mesh};
+use meshseg_mesh_core::{EdgeId, Topology, read_mesh};
 
 #[test]
 fn closed_fixtures_have_the_expected_topology() {
@@ -57,7 +57,7 @@ fn closed_fixtures_have_the_expected_topology() {
         assert_eq!(topo.boundary_loops().len(), loops, "{name}");
         assert_eq!(topo.num_components(), components, "{name}");
         assert_eq!(topo.euler_characteristic(), chi, "{name}");
-        let report = mesh_core::validate(&mesh);
+        let report = meshseg_mesh_core::validate(&mesh);
         assert!(
             report.degenerate_faces().is_empty(),
             "{name}: degenerate faces"

@@ -3,7 +3,7 @@
 
 use std::path::PathBuf;
 
-use mesh_core::{MeshError, Topology, read_mesh, read_seg};
+use meshseg_mesh_core::{MeshError, Topology, read_mesh, read_seg};
 
 fn fixture(name: &str) -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
@@ -87,9 +87,11 @@ fn seg_files() {
 fn obj_files() {
     // Skipped with a warning by default (fixtures/wild), refused when strict.
     let path = fixture("two_corner_face.obj");
-    let (m, report) = mesh_core::read_mesh_with(&path, &mesh_core::ReadOptions::DEFAULT).unwrap();
+    let (m, report) =
+        meshseg_mesh_core::read_mesh_with(&path, &meshseg_mesh_core::ReadOptions::DEFAULT).unwrap();
     assert_eq!((m.num_faces(), report.warnings.len()), (1, 1));
-    let e = mesh_core::read_mesh_with(&path, &mesh_core::ReadOptions::STRICT).unwrap_err();
+    let e = meshseg_mesh_core::read_mesh_with(&path, &meshseg_mesh_core::ReadOptions::STRICT)
+        .unwrap_err();
     assert!(e.to_string().contains("face 1 has 2 corners"), "{e}");
     assert!(matches!(e.kind(), MeshError::Parse { line: 6, .. }), "{e}");
     let e = expect_err(

@@ -4,8 +4,8 @@
 use std::path::{Path, PathBuf};
 use std::sync::Mutex;
 
-use mesh_core::Topology;
-use mesh_core::io::{ReadOptions, read_mesh_with};
+use meshseg_mesh_core::Topology;
+use meshseg_mesh_core::io::{ReadOptions, read_mesh_with};
 
 /// The meshes' folder: `off/`, or `data/off/` in the archive as distributed.
 fn psb_off_dir(test: &str) -> Option<PathBuf> {

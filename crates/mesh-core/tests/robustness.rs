@@ -1,12 +1,12 @@
 //! No parser panics on any input: random bytes and mutated valid files for every format.
 //! (Errors are fine; what is checked is that parsing returns.)
 
-use mesh_core::TriMesh;
-use mesh_core::io::{
+use meshseg_mesh_core::TriMesh;
+use meshseg_mesh_core::io::{
     Format, ReadOptions, parse_mesh, write_glb, write_gltf, write_obj, write_off, write_ply,
     write_stl,
 };
-use mesh_core::seg::parse_seg;
+use meshseg_mesh_core::seg::parse_seg;
 use proptest::prelude::*;
 
 fn sample() -> TriMesh {

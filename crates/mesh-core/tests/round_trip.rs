@@ -3,11 +3,11 @@
 
 use std::path::Path;
 
-use mesh_core::io::{
+use meshseg_mesh_core::io::{
     Format, ReadOptions, Weld, read_mesh_with, write_mesh_as, write_mesh_with_labels,
 };
-use mesh_core::palette::label_color;
-use mesh_core::{DVec3, FaceId, MeshError, Topology, TriMesh, read_mesh, write_mesh};
+use meshseg_mesh_core::palette::label_color;
+use meshseg_mesh_core::{DVec3, FaceId, MeshError, Topology, TriMesh, read_mesh, write_mesh};
 
 /// A closed octahedron with coordinates that are exact `f32` values (multiples of 1/8), so
 /// that the `f32` formats (STL, glTF) round-trip exactly, with faces in a scrambled order.

@@ -4,8 +4,8 @@
 
 use std::path::PathBuf;
 
-use mesh_core::io::{ReadOptions, WarningKind, parse_mesh};
-use mesh_core::{Format, MeshError, TriMesh, read_mesh_with};
+use meshseg_mesh_core::io::{ReadOptions, WarningKind, parse_mesh};
+use meshseg_mesh_core::{Format, MeshError, TriMesh, read_mesh_with};
 
 fn fixture(name: &str) -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
@@ -28,7 +28,7 @@ fn assert_cube(m: &TriMesh, name: &str) {
     assert_eq!(m.num_faces(), c.num_faces(), "{name}");
     assert_eq!(m.num_vertices(), c.num_vertices(), "{name}");
     for f in 0..c.num_faces() {
-        let f = mesh_core::FaceId::new(f);
+        let f = meshseg_mesh_core::FaceId::new(f);
         assert_eq!(m.triangle(f), c.triangle(f), "{name}: face {f:?}");
     }
 }
@@ -173,7 +173,7 @@ fn soups_are_welded_unless_strict() {
         assert_eq!(m.num_faces(), 12, "{name}");
         // The same triangles, corner by corner.
         assert_cube(&m, name);
-        let topo = mesh_core::Topology::new(&m).unwrap();
+        let topo = meshseg_mesh_core::Topology::new(&m).unwrap();
         assert!(topo.is_closed(), "{name}");
         let (raw, report) = read_mesh_with(fixture(name), &ReadOptions::STRICT).unwrap();
         assert_eq!(raw.num_vertices(), 36, "{name}");

@@ -8,8 +8,8 @@
 use std::path::PathBuf;
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use mesh_core::{TriMesh, read_mesh};
-use mesh_render::{Overlay, RenderOptions, View, render};
+use meshseg_mesh_core::{TriMesh, read_mesh};
+use meshseg_mesh_render::{Overlay, RenderOptions, View, render};
 
 fn psb_dir() -> Option<PathBuf> {
     let dir = std::env::var_os("PSB_DIR")

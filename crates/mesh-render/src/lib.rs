@@ -5,8 +5,8 @@
 //! image, optionally with feature points and cut contours drawn on top, and writes PNG.
 //!
 //! ```
-//! use mesh_core::{TriMesh, DVec3};
-//! use mesh_render::{render, Overlay, OverlayPoint, RenderOptions, View};
+//! use meshseg_mesh_core::{TriMesh, DVec3};
+//! use meshseg_mesh_render::{render, Overlay, OverlayPoint, RenderOptions, View};
 //!
 //! // A tetrahedron with two segments.
 //! let mesh = TriMesh::from_arrays(
@@ -35,7 +35,7 @@
 //!   2x2 grid with the last cell empty; in 384x128: a 3x1 row).
 //! - **Shading:** flat per face, `ambient + (1 - ambient) * |n . l|` with `l` a directional
 //!   light in camera space ([`RenderOptions::light`]); two-sided, so inconsistently oriented
-//!   meshes still read. The base colour is [`mesh_core::palette::label_color`] of the face's
+//!   meshes still read. The base colour is [`meshseg_mesh_core::palette::label_color`] of the face's
 //!   label (label 0, the body, is a neutral grey), or the body grey without labels.
 //! - **Outlines** (optional, on by default): a pixel is darkened where its right or lower
 //!   neighbour shows another label, the background, or a surface more than
@@ -73,8 +73,8 @@ mod raster;
 mod svg;
 mod viewer;
 
-use mesh_core::palette::label_color;
-use mesh_core::{DVec3, TriMesh};
+use meshseg_mesh_core::palette::label_color;
+use meshseg_mesh_core::{DVec3, TriMesh};
 
 pub use error::RenderError;
 pub use image::RgbImage;
@@ -426,7 +426,7 @@ impl Camera {
 /// Renders `mesh` from `views` into one image of `options.width x options.height`.
 ///
 /// `labels` gives one segment label per face (colours from
-/// [`mesh_core::palette::label_color`]); without it every face has the body colour.
+/// [`meshseg_mesh_core::palette::label_color`]); without it every face has the body colour.
 ///
 /// # Errors
 /// [`RenderError::LabelCount`] when `labels` does not have one entry per face,

@@ -12,14 +12,14 @@
 //! let svg = r#"<svg xmlns="http://www.w3.org/2000/svg" width="120" height="40">
 //!   <text x="10" y="28" font-family="sans-serif" font-size="20" fill="rgb(200,0,0)">Hello</text>
 //! </svg>"#;
-//! let img = mesh_render::svg_to_image(svg, 1.0, [255, 255, 255])?;
+//! let img = meshseg_mesh_render::svg_to_image(svg, 1.0, [255, 255, 255])?;
 //! assert_eq!((img.width(), img.height()), (120, 40));
 //! // The text is drawn: some pixels are red.
 //! let red = (0..40).flat_map(|y| (0..120).map(move |x| (x, y)))
 //!     .filter(|&(x, y)| img.get(x, y) == Some([200, 0, 0]))
 //!     .count();
 //! assert!(red > 20);
-//! # Ok::<(), mesh_render::RenderError>(())
+//! # Ok::<(), meshseg_mesh_render::RenderError>(())
 //! ```
 
 use std::sync::{Arc, OnceLock};

@@ -1,14 +1,14 @@
 //! Interactive 3D views of segmented meshes: one self-contained HTML page per mesh.
 //!
 //! [`viewer_html`] writes a page that shows the mesh with one colour per segment (the palette
-//! of the PNG previews, [`mesh_core::palette::label_color`]), orbit (left drag), zoom (wheel),
+//! of the PNG previews, [`meshseg_mesh_core::palette::label_color`]), orbit (left drag), zoom (wheel),
 //! pan (right drag), one or more segmentations side by side that turn together (ours and the
 //! human one), and overlay layers (feature points, cut contours) that checkboxes switch on
 //! and off.
 //!
 //! ```
-//! use mesh_core::{DVec3, TriMesh};
-//! use mesh_render::{OverlayPoint, ViewerLayer, ViewerPage, ViewerPane, ViewerScript, viewer_html};
+//! use meshseg_mesh_core::{DVec3, TriMesh};
+//! use meshseg_mesh_render::{OverlayPoint, ViewerLayer, ViewerPage, ViewerPane, ViewerScript, viewer_html};
 //!
 //! let mesh = TriMesh::from_arrays(
 //!     &[[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
@@ -26,7 +26,7 @@
 //! assert!(html.contains("<canvas id=\"meshseg-canvas\""));
 //! // The page loads the shared bundle from beside it: write it there once.
 //! let dir = std::env::temp_dir();
-//! std::fs::write(dir.join("meshseg-viewer.js"), mesh_render::VIEWER_SCRIPT)?;
+//! std::fs::write(dir.join("meshseg-viewer.js"), meshseg_mesh_render::VIEWER_SCRIPT)?;
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 //!
@@ -56,7 +56,7 @@
 //! ../shared/psb/off/1.off --html 1.html --reference ../shared/psb/seg/1/1_0.seg`).
 //!
 //! ## The part-count slider
-//! A pane may carry a part tree ([`ViewerTree`], from `part_labels::PartTree`) whose automatic
+//! A pane may carry a part tree ([`ViewerTree`], from `meshseg_part_labels::PartTree`) whose automatic
 //! labelling is the pane's `labels` (node `l` is label `l`). The page then has a slider from
 //! the tree's fewest to most parts, opening at [`ViewerTree::start`] (or at the `N` of a
 //! `#parts=N` in its URL; moving the slider writes it there), with the automatic count marked,
@@ -87,8 +87,8 @@
 
 use base64::Engine as _;
 use base64::engine::general_purpose::STANDARD as B64;
-use mesh_core::TriMesh;
-use mesh_core::palette::label_color;
+use meshseg_mesh_core::TriMesh;
+use meshseg_mesh_core::palette::label_color;
 use serde::Serialize;
 
 use crate::{Orientation, OverlayPoint, OverlayPolyline, RenderError};
@@ -139,7 +139,7 @@ impl ViewerLayer {
     }
 }
 
-/// One node of a [`ViewerTree`] (a part tree's node, as `part_labels::PartTree` has it).
+/// One node of a [`ViewerTree`] (a part tree's node, as `meshseg_part_labels::PartTree` has it).
 #[derive(Clone, Debug, PartialEq)]
 pub struct ViewerTreeNode {
     /// Its parent's id (`None` for a root).
@@ -165,7 +165,7 @@ pub struct ViewerTreeNode {
 
 /// A part tree for a pane's slider: the pane's labels are its automatic labelling (node `l`
 /// is label `l`), and the page cuts the labelling with `n` segments from it by the rule of
-/// `part_labels::PartTree::labels` (see the module docs).
+/// `meshseg_part_labels::PartTree::labels` (see the module docs).
 #[derive(Clone, Debug, PartialEq)]
 pub struct ViewerTree {
     /// The nodes, by id: the automatic labelling's segments first, then the dropped candidates.
@@ -616,7 +616,7 @@ impl ViewerTree {
         self.order.len()
     }
 
-    /// `n` clamped to the counts the tree holds, as `part_labels::PartTree::labels` does.
+    /// `n` clamped to the counts the tree holds, as `meshseg_part_labels::PartTree::labels` does.
     pub fn clamp(&self, n: usize) -> usize {
         n.clamp(self.min_parts, self.max_parts().max(self.min_parts))
     }

@@ -8,8 +8,8 @@
 
 use std::path::Path;
 
-use mesh_core::{read_mesh, read_seg};
-use mesh_render::{Overlay, RenderOptions, RgbImage, View, render};
+use meshseg_mesh_core::{read_mesh, read_seg};
+use meshseg_mesh_render::{Overlay, RenderOptions, RgbImage, View, render};
 
 #[test]
 fn golden_images_match_fresh_renders() {

@@ -1,7 +1,7 @@
 //! Behaviour of the renderer on small meshes built in code.
 
-use mesh_core::{DVec3, TriMesh, palette::label_color};
-use mesh_render::{
+use meshseg_mesh_core::{DVec3, TriMesh, palette::label_color};
+use meshseg_mesh_render::{
     Orientation, Overlay, OverlayDepth, OverlayPoint, OverlayPolyline, RenderError, RenderOptions,
     RgbImage, View, render, tile_grid,
 };

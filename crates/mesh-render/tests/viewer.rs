@@ -8,9 +8,9 @@
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
-use mesh_core::palette::label_color;
-use mesh_core::{DVec3, TriMesh, read_mesh, read_seg};
-use mesh_render::{
+use meshseg_mesh_core::palette::label_color;
+use meshseg_mesh_core::{DVec3, TriMesh, read_mesh, read_seg};
+use meshseg_mesh_render::{
     OverlayPoint, OverlayPolyline, RgbImage, VIEWER_SCRIPT, VIEWER_SCRIPT_NAME, ViewerLayer,
     ViewerPage, ViewerPane, ViewerScript, viewer_html,
 };
@@ -132,7 +132,7 @@ fn page_is_small_and_refuses_bad_labels() {
     let page = ViewerPage::new("x", &mesh).with_pane(ViewerPane::new("bad", Some(&labels)));
     assert!(matches!(
         viewer_html(&page),
-        Err(mesh_render::RenderError::LabelCount { .. })
+        Err(meshseg_mesh_render::RenderError::LabelCount { .. })
     ));
 }
 

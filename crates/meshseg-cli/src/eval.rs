@@ -4,8 +4,8 @@
 use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result, bail};
-use benchmark_eval::{Metric, Scores, evaluate_labels, seg_files};
 use meshseg::mesh::{Topology, TopologyOptions, read_mesh, read_seg};
+use meshseg_benchmark_eval::{Metric, Scores, evaluate_labels, seg_files};
 use serde_json::{Map, Value, json};
 
 /// Arguments of `meshseg eval`.

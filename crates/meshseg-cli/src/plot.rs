@@ -3,7 +3,7 @@
 //! marked (the paper's Fig. 6 (b) and (d)).
 //!
 //! SVG output has titles, axis ticks and labels. PNG output is that SVG drawn by
-//! `mesh_render::svg_to_image` (resvg, with the DejaVu Sans bundled in mesh-render), so both
+//! `meshseg_mesh_render::svg_to_image` (resvg, with the DejaVu Sans bundled in mesh-render), so both
 //! say the same.
 
 use std::fmt::Write as _;

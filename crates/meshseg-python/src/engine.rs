@@ -20,10 +20,10 @@
 
 use std::path::Path;
 
-use mesh_core::{MeshError, Topology, TopologyOptions, TriMesh, VertexId};
 pub use meshseg::Params;
 pub use meshseg::batch::{BatchOptions, Done, Outcome, Progress};
 use meshseg::{Extension, Preset};
+use meshseg_mesh_core::{MeshError, Topology, TopologyOptions, TriMesh, VertexId};
 
 /// The parameters of `--preset PRESET --without A,B` ([`Preset::params_without`]), or its
 /// message for a bad one.
@@ -52,7 +52,7 @@ pub fn extension_names() -> Vec<&'static str> {
 
 /// Reads a mesh as the CLI does (format from the extension).
 pub fn read(path: &Path) -> Result<TriMesh, MeshError> {
-    mesh_core::read_mesh(path)
+    meshseg_mesh_core::read_mesh(path)
 }
 
 /// Segments a mesh as `meshseg segment` does: one label per face. With `threads`, the work
@@ -113,17 +113,17 @@ fn on_threads<T: Send>(threads: Option<usize>, f: impl FnOnce() -> T + Send) -> 
 /// Writes the mesh coloured by `labels` (format by extension: `.ply` per-face colours, `.glb`
 /// one node per segment, ...), as `meshseg segment --ply/--glb`.
 pub fn write_labelled(path: &Path, mesh: &TriMesh, labels: &[u32]) -> Result<(), MeshError> {
-    mesh_core::io::write_mesh_with_labels(path, mesh, Some(labels))
+    meshseg_mesh_core::io::write_mesh_with_labels(path, mesh, Some(labels))
 }
 
 /// Writes a `.seg` file (one label per line), as `meshseg segment -o`.
 pub fn write_seg(path: &Path, labels: &[u32]) -> Result<(), MeshError> {
-    mesh_core::write_seg(path, labels)
+    meshseg_mesh_core::write_seg(path, labels)
 }
 
 /// Reads a `.seg` file, checked against `num_faces` when given.
 pub fn read_seg(path: &Path, num_faces: Option<usize>) -> Result<Vec<u32>, MeshError> {
-    mesh_core::read_seg(path, num_faces)
+    meshseg_mesh_core::read_seg(path, num_faces)
 }
 
 /// One feature point: vertex, position, score.
@@ -134,7 +134,8 @@ pub fn features(mesh: &TriMesh, preset: &str) -> Result<Vec<FeaturePoint>, Strin
     let options = preset_without(preset, &[])?.0.params().features;
     // The topology `segment` uses: non-manifold edges and duplicate faces are accepted.
     let topo = meshseg::segment::topology(mesh).map_err(|e| e.to_string())?;
-    let found = mds_features::feature_points(mesh, &topo, &options).map_err(|e| e.to_string())?;
+    let found =
+        meshseg_mds_features::feature_points(mesh, &topo, &options).map_err(|e| e.to_string())?;
     Ok(found
         .points
         .iter()
@@ -166,13 +167,13 @@ pub fn distance(mesh: &TriMesh, sources: &[u32], method: &str) -> Result<Vec<f64
     let topo = lenient_topology(mesh)?;
     let sources: Vec<VertexId> = sources.iter().map(|&v| VertexId(v)).collect();
     Ok(if method == "fmm" {
-        let s: Vec<geodesic::Source> = sources
+        let s: Vec<meshseg_geodesic::Source> = sources
             .iter()
-            .map(|&v| geodesic::Source::Vertex(v))
+            .map(|&v| meshseg_geodesic::Source::Vertex(v))
             .collect();
-        geodesic::fmm_with(mesh, &topo, &s, &geodesic::FmmOptions::DEFAULT)
+        meshseg_geodesic::fmm_with(mesh, &topo, &s, &meshseg_geodesic::FmmOptions::DEFAULT)
     } else {
-        geodesic::dijkstra(mesh, &topo, &sources)
+        meshseg_geodesic::dijkstra(mesh, &topo, &sources)
     })
 }
 
@@ -197,7 +198,7 @@ pub fn evaluate(
     references: &[Vec<u32>],
     raw: bool,
 ) -> Result<Evaluation, String> {
-    use benchmark_eval::{Scores as S, evaluate_labels};
+    use meshseg_benchmark_eval::{Scores as S, evaluate_labels};
     let topo = lenient_topology(mesh)?;
     let result =
         evaluate_labels(mesh, &topo, labels, references, raw).map_err(|e| e.to_string())?;
@@ -306,11 +307,11 @@ pub fn batch(
         let s = batch::read_and_segment(job, params, false).map_err(|e| batch::message(&e))?;
         let labels = &s.segmentation.labels;
         for ext in extras {
-            mesh_core::io::write_mesh_with_labels(job.output(ext), &s.mesh, Some(labels))
+            meshseg_mesh_core::io::write_mesh_with_labels(job.output(ext), &s.mesh, Some(labels))
                 .map_err(|e| batch::message(&e))?;
         }
         // The labels last, as the command line: a `.seg` present means all the files are.
-        mesh_core::write_seg(&job.seg, labels).map_err(|e| batch::message(&e))?;
+        meshseg_mesh_core::write_seg(&job.seg, labels).map_err(|e| batch::message(&e))?;
         Ok(Done::Segmented {
             faces: s.mesh.num_faces(),
             labels: s.segmentation.num_labels,

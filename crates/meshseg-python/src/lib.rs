@@ -15,7 +15,7 @@
 
 use std::path::PathBuf;
 
-use mesh_core::{DVec3, MeshError, TriMesh};
+use meshseg_mesh_core::{DVec3, MeshError, TriMesh};
 use numpy::{
     PyArray1, PyArray2, PyArrayDescrMethods, PyArrayMethods, PyUntypedArray, PyUntypedArrayMethods,
 };

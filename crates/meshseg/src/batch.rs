@@ -41,8 +41,8 @@ use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Instant;
 
-use mesh_core::io::Format;
-use mesh_core::{ReadOptions, TriMesh};
+use meshseg_mesh_core::io::Format;
+use meshseg_mesh_core::{ReadOptions, TriMesh};
 use rayon::prelude::*;
 
 use crate::params::Params;
@@ -111,7 +111,7 @@ pub enum BatchError {
 pub enum FileError {
     /// The mesh cannot be read (the message names the file and the line or element).
     #[error(transparent)]
-    Read(#[from] mesh_core::MeshError),
+    Read(#[from] meshseg_mesh_core::MeshError),
     /// The mesh was read but cannot be segmented.
     #[error("segmenting {}", path.display())]
     Segment {
@@ -123,7 +123,7 @@ pub enum FileError {
 }
 
 /// The file extensions a folder is searched for (lower case, no dot): those of every format
-/// [`mesh_core::read_mesh`] reads (`off`, `obj`, `ply`, `stl`, `gltf`, `glb`).
+/// [`meshseg_mesh_core::read_mesh`] reads (`off`, `obj`, `ply`, `stl`, `gltf`, `glb`).
 pub fn mesh_extensions() -> Vec<&'static str> {
     Format::ALL.iter().map(|f| f.extension()).collect()
 }
@@ -398,7 +398,8 @@ pub struct Segmented {
 /// [`FileError`].
 pub fn read_and_segment(job: &Job, params: &Params, strict: bool) -> Result<Segmented, FileError> {
     let t = Instant::now();
-    let mesh = mesh_core::read_mesh_with(&job.mesh, &ReadOptions::DEFAULT.with_strict(strict))?.0;
+    let mesh =
+        meshseg_mesh_core::read_mesh_with(&job.mesh, &ReadOptions::DEFAULT.with_strict(strict))?.0;
     let segmentation = crate::segment(&mesh, params).map_err(|source| FileError::Segment {
         path: job.mesh.clone(),
         source,

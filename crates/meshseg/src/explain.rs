@@ -35,9 +35,9 @@
 //!     `skipped`: why there is no boundary (`"first-area-too-large"`, `"no-boundary"`,
 //!     `"path-too-short"`), or `null`; `contour`: the boundary cross-section's points (empty
 //!     without a boundary). This is the planar cut, turned by `tilt` degrees about a point
-//!     of the marching plane's contour when [`ring_parts::RingOptions::tilt`] tilted it
+//!     of the marching plane's contour when [`meshseg_ring_parts::RingOptions::tilt`] tilted it
 //!     (`tilt` is `null` otherwise; the areas are the untilted planes'). With
-//!     [`part_labels::LabelOptions::refine`] the labels' boundary is then moved onto the crease next to
+//!     [`meshseg_part_labels::LabelOptions::refine`] the labels' boundary is then moved onto the crease next to
 //!     it, so it may run a little off the contour.
 //!   - `outcome`: how the feature point's extraction ended (`"separated"`, `"not-separated"`,
 //!     `"empty-part"`, or a `skipped` reason), then `dropped`: why its part is not in the
@@ -58,7 +58,7 @@
 //! ## The part tree (`--tree FILE.json`)
 //!
 //! [`TreeReport::new`] turns a segmentation's part tree ([`crate::Segmentation::tree`],
-//! [`part_labels::tree`]) into plain serde structs; `meshseg segment --tree FILE.json` writes
+//! [`meshseg_part_labels::tree`]) into plain serde structs; `meshseg segment --tree FILE.json` writes
 //! them as JSON:
 //!
 //! ```json
@@ -84,7 +84,7 @@
 //!     `"ring"` (a ring-like part, cut at both ends), `"outer"` (cut at a later boundary of a
 //!     feature point's march), `"handle"`, `"crease"`, `"axis"` (a step of an axis march).
 //!   - `score`: higher is a stronger part; the automatic labelling is the nodes at or above
-//!     `threshold`. `salience`: its salience (`part_labels::tree`'s module docs), what
+//!     `threshold`. `salience`: its salience (`meshseg_part_labels::tree`'s module docs), what
 //!     `meshseg segment --salience T` cuts at (the node is in where it is at least `T` and
 //!     its parent is in). `faces`, `area`: its region (it and the nodes it holds) at the level it
 //!     appears, as a face count and a fraction of the mesh's area.
@@ -225,7 +225,7 @@ pub struct ExplainPath {
     /// The part's label, if it has one.
     pub label: Option<u32>,
     /// The outer parts cut further along this march (first march only; see
-    /// [`plane_march::OuterOptions`]).
+    /// [`meshseg_plane_march::OuterOptions`]).
     #[serde(default)]
     pub outer: Vec<ExplainOuter>,
 }
@@ -376,7 +376,10 @@ impl Explain {
 
 /// The section march `round` of `ex` actually cut along: the tilted cut on the first round
 /// when it was tilted, else the march's boundary section (`None` without a boundary).
-fn cut_section(ex: &ring_parts::Extraction, round: usize) -> Option<&plane_march::CrossSection> {
+fn cut_section(
+    ex: &meshseg_ring_parts::Extraction,
+    round: usize,
+) -> Option<&meshseg_plane_march::CrossSection> {
     match &ex.tilt {
         Some(t) if round == 0 => Some(&t.section),
         _ => ex.marches[round]
@@ -416,7 +419,7 @@ pub struct TreeNode {
     pub kind: String,
     /// Its score (higher is stronger).
     pub score: f64,
-    /// Its salience ([`part_labels::PartNode::salience`]; 0 in reports written before it).
+    /// Its salience ([`meshseg_part_labels::PartNode::salience`]; 0 in reports written before it).
     #[serde(default)]
     pub salience: f64,
     /// Its region's face count at its level.
@@ -455,7 +458,7 @@ impl TreeReport {
                 reason: n.reason.map(|r| r.name().to_string()),
                 label: n.auto_label,
                 feature: match n.origin {
-                    Some(part_labels::Origin::Proposal { index, .. }) => {
+                    Some(meshseg_part_labels::Origin::Proposal { index, .. }) => {
                         seg.results.get(index).map(|r| r.feature)
                     }
                     _ => None,
@@ -466,7 +469,7 @@ impl TreeReport {
         TreeReport {
             mesh: mesh_name.to_string(),
             faces: seg.labels.len(),
-            threshold: part_labels::PartTree::THRESHOLD,
+            threshold: meshseg_part_labels::PartTree::THRESHOLD,
             min_parts: tree.min_parts(),
             auto_parts: tree.auto_parts(),
             max_parts: tree.max_parts(),

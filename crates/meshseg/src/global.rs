@@ -1,7 +1,7 @@
 //! The resolution-independent stages: the feature points (§3.1) and, on a proxy of a large
 //! mesh ([`crate::proxy`]), each one's marching target (§3.2).
 
-use mesh_core::{Topology, TriMesh};
+use meshseg_mesh_core::{Topology, TriMesh};
 
 use crate::input::SegmentError;
 use crate::params::Params;
@@ -24,7 +24,7 @@ pub fn global_stages(
     {
         return Ok(global);
     }
-    let found = mds_features::feature_points(mesh, topo, &params.features)?;
+    let found = meshseg_mds_features::feature_points(mesh, topo, &params.features)?;
     let features: Vec<Feature> = found
         .points
         .iter()

@@ -2,18 +2,18 @@
 //! ([`Params::handles`]), each cut at both ends by the §3.6 loop, and the pieces closed loops
 //! of concave creases cut off ([`Params::creases`]).
 
-use mesh_core::{Topology, TriMesh, VertexId};
+use meshseg_mesh_core::{Topology, TriMesh, VertexId};
 
 use crate::params::Params;
 use crate::results::{CreaseResult, HandleResult};
 
-/// The crease-loop parts of [`Params::creases`] ([`part_labels::crease_parts`]), none when it
+/// The crease-loop parts of [`Params::creases`] ([`meshseg_part_labels::crease_parts`]), none when it
 /// is off; by component, then largest first.
 pub fn find_creases(mesh: &TriMesh, topo: &Topology, params: &Params) -> Vec<CreaseResult> {
     let Some(options) = &params.creases else {
         return Vec::new();
     };
-    part_labels::crease_parts(mesh, topo, options)
+    meshseg_part_labels::crease_parts(mesh, topo, options)
         .into_iter()
         .map(|part| CreaseResult {
             part,
@@ -28,7 +28,7 @@ pub fn find_creases(mesh: &TriMesh, topo: &Topology, params: &Params) -> Vec<Cre
 pub fn find_handles(
     mesh: &TriMesh,
     topo: &Topology,
-    solver: &geodesic::FmmSolver<'_>,
+    solver: &meshseg_geodesic::FmmSolver<'_>,
     params: &Params,
 ) -> Vec<HandleResult> {
     let Some(options) = &params.handles else {
@@ -43,7 +43,7 @@ pub fn find_handles(
             crate::paths::path_between(m, t, a, b)
         }
     };
-    ring_parts::handles::find_handles(mesh, topo, &mut find, &params.ring, options)
+    meshseg_ring_parts::handles::find_handles(mesh, topo, &mut find, &params.ring, options)
         .into_iter()
         .filter(|h| h.extraction.part.is_some())
         .map(|handle| HandleResult {

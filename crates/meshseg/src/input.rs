@@ -1,7 +1,7 @@
 //! What the pipeline takes in: the errors of [`crate::segment()`], the checks of its input and
 //! the topology it segments on.
 
-use mesh_core::{DVec3, FaceId, Topology, TopologyOptions, TriMesh, VertexId};
+use meshseg_mesh_core::{DVec3, FaceId, Topology, TopologyOptions, TriMesh, VertexId};
 
 use crate::params::Params;
 use crate::results::Feature;
@@ -12,7 +12,7 @@ use crate::results::Feature;
 pub enum SegmentError {
     /// The mesh's connectivity could not be built.
     #[error(transparent)]
-    Mesh(#[from] mesh_core::MeshError),
+    Mesh(#[from] meshseg_mesh_core::MeshError),
     /// A feature point names no vertex of the mesh.
     #[error("feature point {index}: vertex {vertex} is out of range ({num_vertices} vertices)")]
     FeatureOutOfRange {
@@ -25,7 +25,7 @@ pub enum SegmentError {
     },
     /// The feature stage failed.
     #[error(transparent)]
-    Features(#[from] mds_features::FeatureError),
+    Features(#[from] meshseg_mds_features::FeatureError),
     /// The mesh has no face: there is nothing to segment.
     #[error("the mesh has no faces")]
     EmptyMesh,
@@ -63,7 +63,7 @@ pub enum SegmentError {
     },
 }
 
-/// The most marching steps ([`plane_march::marching_step`], from the mesh's total area) that
+/// The most marching steps ([`meshseg_plane_march::marching_step`], from the mesh's total area) that
 /// the bounding box diagonal of one connected piece may span; above it the mesh is refused
 /// ([`SegmentError::Degenerate`]). On the benchmark's meshes the whole mesh's diagonal is at
 /// most 167 steps (model 124); a cylinder of `r` by `L` spans about `23 sqrt(L / r)` steps, so
@@ -90,7 +90,7 @@ pub(crate) fn check_extent(
     let factor = params.axis.map_or(params.ring.march.step_factor, |a| {
         a.step_factor.min(params.ring.march.step_factor)
     });
-    let step = plane_march::marching_step(factor, area);
+    let step = meshseg_plane_march::marching_step(factor, area);
     // Per piece: the bounding box of its faces' corners, and its lowest face.
     let comps = topo.face_components();
     let mut boxes: Vec<Option<(DVec3, DVec3, usize)>> = vec![None; topo.num_components()];

@@ -1,13 +1,15 @@
 //! Parts become labels, in one place: the parts of the marches, the handles and the crease
 //! loops merged into one label per face by the label rules ([`assign_labels`]: laid down by
-//! [`part_labels::lay_parts`], split by the axis marches, finished by
-//! [`part_labels::Laying::finish`]), tidied once on the given mesh (duplicate faces take their twin's label, crumbs merge:
-//! [`mesh_core::labels::tidy`]), and the part tree built from them ([`build_tree`],
-//! [`part_labels::tree`]), from which every labelling is cut.
+//! [`meshseg_part_labels::lay_parts`], split by the axis marches, finished by
+//! [`meshseg_part_labels::Laying::finish`]), tidied once on the given mesh (duplicate faces take their twin's label, crumbs merge:
+//! [`meshseg_mesh_core::labels::tidy`]), and the part tree built from them ([`build_tree`],
+//! [`meshseg_part_labels::tree`]), from which every labelling is cut.
 
-use mesh_core::labels::tidy;
-use mesh_core::{FaceId, Topology, TriMesh};
-use part_labels::{Candidate, DroppedPart, Laid, NodeKind, Origin, PartTree, Proposal, Verdict};
+use meshseg_mesh_core::labels::tidy;
+use meshseg_mesh_core::{FaceId, Topology, TriMesh};
+use meshseg_part_labels::{
+    Candidate, DroppedPart, Laid, NodeKind, Origin, PartTree, Proposal, Verdict,
+};
 
 use crate::params::Params;
 use crate::results::{
@@ -22,13 +24,13 @@ pub struct Assigned {
     pub labels: Vec<u32>,
     /// The number of labels.
     pub num_labels: u32,
-    /// The labels as the rules laid them, the part tree's skeleton ([`part_labels::Laid`]).
+    /// The labels as the rules laid them, the part tree's skeleton ([`meshseg_part_labels::Laid`]).
     pub laid: Laid,
 }
 
 /// The parts of `results`, `handles` and `creases` merged into one label per face by the label
-/// rules: laid down ([`part_labels::lay_parts`]), split along their own axes
-/// ([`Params::axis`], [`plane_march::axis_split`]), finished ([`part_labels::Laying::finish`]).
+/// rules: laid down ([`meshseg_part_labels::lay_parts`]), split along their own axes
+/// ([`Params::axis`], [`meshseg_plane_march::axis_split`]), finished ([`meshseg_part_labels::Laying::finish`]).
 /// Records each part's label, or why it has none, in `results`, `handles` and `creases`.
 pub fn assign_labels(
     mesh: &TriMesh,
@@ -48,7 +50,7 @@ pub fn assign_labels(
         .iter()
         .map(|c| Candidate::without_section(&c.part.faces, c.part.area))
         .collect();
-    let mut laying = part_labels::lay_parts(
+    let mut laying = meshseg_part_labels::lay_parts(
         mesh,
         topo,
         &proposals,
@@ -59,7 +61,7 @@ pub fn assign_labels(
     drop((proposals, extra, crease_parts));
     if let Some(a) = &params.axis {
         laying.split(|labels, next| {
-            plane_march::axis_split(mesh, labels, &(0..next).collect::<Vec<_>>(), next, a)
+            meshseg_plane_march::axis_split(mesh, labels, &(0..next).collect::<Vec<_>>(), next, a)
         });
     }
     let labelling = laying.finish(mesh, topo, &params.labels);
@@ -90,7 +92,7 @@ pub fn assign_labels(
 }
 
 /// The last label step on the given mesh: duplicates take their twin's label, crumbs (segments
-/// too small to be parts, see [`mesh_core::labels`]) join the neighbour they share the longest
+/// too small to be parts, see [`meshseg_mesh_core::labels`]) join the neighbour they share the longest
 /// boundary with, objects being the mesh's components joined across non-manifold edges. The
 /// labels recorded in `seg`'s results, handles and crease parts follow. Crumbs are those of
 /// [`Params::crumbs`].
@@ -138,10 +140,10 @@ fn kind_of(seg: &Segmentation, origin: Origin) -> NodeKind {
     }
 }
 
-/// The part tree of `seg` on `mesh`'s faces ([`part_labels::PartTree::build`]), from its
+/// The part tree of `seg` on `mesh`'s faces ([`meshseg_part_labels::PartTree::build`]), from its
 /// (tidied) labels, the laid labels `laid` and the candidates the rules dropped. `face_of`
 /// maps a face of the mesh the parts were found on to `mesh`'s (the sheets' split,
-/// [`mesh_core::sheets::Sheets::face_origin`]), `None` when they are the same mesh.
+/// [`meshseg_mesh_core::sheets::Sheets::face_origin`]), `None` when they are the same mesh.
 pub(crate) fn build_tree(
     mesh: &TriMesh,
     topo: &Topology,
@@ -158,7 +160,7 @@ pub(crate) fn build_tree(
     };
     let reason = |d: Option<Dropped>| d.and_then(Dropped::reason);
     // (kind, origin, faces, reason) of every dropped candidate, in result order.
-    let mut dropped: Vec<(NodeKind, Origin, Vec<FaceId>, part_labels::Reason)> = Vec::new();
+    let mut dropped: Vec<(NodeKind, Origin, Vec<FaceId>, meshseg_part_labels::Reason)> = Vec::new();
     for (index, r) in seg.results.iter().enumerate() {
         if let (Some(why), Some(part)) = (
             reason(r.dropped),
@@ -169,7 +171,7 @@ pub(crate) fn build_tree(
         }
         for (neck, n) in r.necks.iter().enumerate() {
             let origin = Origin::Neck { index, neck };
-            let why = part_labels::Reason::Neck;
+            let why = meshseg_part_labels::Reason::Neck;
             dropped.push((NodeKind::Neck, origin, map(&n.part.faces), why));
         }
         for (o, outer) in r.outer.iter().enumerate() {

@@ -62,17 +62,17 @@
 //! (the JSON report of why each cut is where it is).
 
 #[doc(inline)]
-pub use geodesic;
+pub use meshseg_geodesic as geodesic;
 #[doc(inline)]
-pub use mds_features;
+pub use meshseg_mds_features as mds_features;
 #[doc(inline)]
-pub use mesh_core as mesh;
+pub use meshseg_mesh_core as mesh;
 #[doc(inline)]
-pub use part_labels;
+pub use meshseg_part_labels as part_labels;
 #[doc(inline)]
-pub use plane_march;
+pub use meshseg_plane_march as plane_march;
 #[doc(inline)]
-pub use ring_parts;
+pub use meshseg_ring_parts as ring_parts;
 
 // Layers, each calling only those above it: leaves (`params`, `results`, `input`), the
 // helpers of the stages (`paths`, `targets`), the global stages (`proxy`, `global`), the parts
@@ -93,9 +93,9 @@ mod targets;
 
 #[cfg(feature = "render")]
 #[doc(inline)]
-pub use mesh_render as render;
+pub use meshseg_mesh_render as render;
+pub use meshseg_part_labels::{Cut, NodeKind, PartNode, PartTree};
 pub use params::{Extension, Params, Preset, PresetError, UnknownExtension};
-pub use part_labels::{Cut, NodeKind, PartNode, PartTree};
 pub use segment::{
     Assigned, CreaseResult, GlobalStages, HandleResult, MAX_STEPS_PER_PIECE, SegmentError,
     Segmentation, TargetChoice, assign_labels, global_stages, march_feature, march_feature_with,

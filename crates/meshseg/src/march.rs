@@ -1,12 +1,12 @@
 //! One feature point's march (step 3 of [`crate::segment`](mod@crate::segment)'s module docs): its
-//! distance field, its marching target (§3.2, [`plane_march::choose_target`]), the marches and
-//! cuts of the §3.6 loop ([`ring_parts::extract_part_in_field`]) and the outer parts further
-//! along the march ([`plane_march::outer_parts`]); the result keeps only what the labels and
+//! distance field, its marching target (§3.2, [`meshseg_plane_march::choose_target`]), the marches and
+//! cuts of the §3.6 loop ([`meshseg_ring_parts::extract_part_in_field`]) and the outer parts further
+//! along the march ([`meshseg_plane_march::outer_parts`]); the result keeps only what the labels and
 //! the reports need.
 
-use mesh_core::{Topology, TriMesh, VertexId};
-use plane_march::TargetChoice;
-use ring_parts::{Outcome, extract_part_in_field};
+use meshseg_mesh_core::{Topology, TriMesh, VertexId};
+use meshseg_plane_march::TargetChoice;
+use meshseg_ring_parts::{Outcome, extract_part_in_field};
 
 use crate::params::Params;
 use crate::results::{
@@ -19,7 +19,7 @@ use crate::targets::choose_target;
 pub fn march_feature(
     mesh: &TriMesh,
     topo: &Topology,
-    solver: &geodesic::FmmSolver<'_>,
+    solver: &meshseg_geodesic::FmmSolver<'_>,
     features: &[Feature],
     i: usize,
     params: &Params,
@@ -32,7 +32,7 @@ pub fn march_feature(
 pub fn march_feature_with(
     mesh: &TriMesh,
     topo: &Topology,
-    solver: &geodesic::FmmSolver<'_>,
+    solver: &meshseg_geodesic::FmmSolver<'_>,
     global: &GlobalStages,
     i: usize,
     params: &Params,
@@ -44,7 +44,7 @@ pub fn march_feature_with(
 fn march_feature_from(
     mesh: &TriMesh,
     topo: &Topology,
-    solver: &geodesic::FmmSolver<'_>,
+    solver: &meshseg_geodesic::FmmSolver<'_>,
     features: &[Feature],
     i: usize,
     chosen: Option<&TargetChoice>,
@@ -102,7 +102,7 @@ fn march_feature_from(
         && ex.marches.len() == 1
         && let Some(inner) = ex.part.as_ref()
     {
-        let cuts = plane_march::outer_parts(
+        let cuts = meshseg_plane_march::outer_parts(
             mesh,
             topo,
             &ex.marches[0].march,
@@ -130,7 +130,7 @@ fn march_feature_from(
             .last()
             .map_or(ex.marches[0].march.boundary, |o| Some(o.boundary));
         if let Some(after) = after {
-            necks = plane_march::neck_cuts(
+            necks = meshseg_plane_march::neck_cuts(
                 mesh,
                 topo,
                 &ex.marches[0].march,
@@ -174,6 +174,6 @@ fn component_area(mesh: &TriMesh, topo: &Topology, v: VertexId) -> f64 {
     };
     (0..mesh.num_faces())
         .filter(|&f| comp[f] == c)
-        .map(|f| mesh.face_area(mesh_core::FaceId(f as u32)))
+        .map(|f| mesh.face_area(meshseg_mesh_core::FaceId(f as u32)))
         .sum()
 }

@@ -7,12 +7,12 @@
 //! Each way the default goes beyond the paper is an [`Extension`] that
 //! [`Params::without`] switches off; [`Preset`] names the two presets for command lines.
 
-use mds_features::FeatureOptions;
-use mesh_core::labels::CrumbOptions;
-use part_labels::{CreaseOptions, LabelOptions};
-use plane_march::{AxisMarch, NeckCandidates, OuterOptions, TargetOptions};
-use ring_parts::RingOptions;
-use ring_parts::handles::HandleOptions;
+use meshseg_mds_features::FeatureOptions;
+use meshseg_mesh_core::labels::CrumbOptions;
+use meshseg_part_labels::{CreaseOptions, LabelOptions};
+use meshseg_plane_march::{AxisMarch, NeckCandidates, OuterOptions, TargetOptions};
+use meshseg_ring_parts::RingOptions;
+use meshseg_ring_parts::handles::HandleOptions;
 
 /// Parameters of [`crate::segment()`]: one options struct per stage.
 #[derive(Clone, Debug, PartialEq)]
@@ -167,23 +167,23 @@ pub enum Extension {
     /// ([`FeatureOptions`]'s `snap_to_maximum`, `metric`, `selection`, `min_protrusion`).
     FeatureFilter,
     /// The score's local maxima as feature candidates beside the MDS hull's corners
-    /// ([`mds_features::Candidates::HullAndMaxima`]).
+    /// ([`meshseg_mds_features::Candidates::HullAndMaxima`]).
     MaximaCandidates,
-    /// Backward plane normals ([`plane_march::NormalMode::Backward`]).
+    /// Backward plane normals ([`meshseg_plane_march::NormalMode::Backward`]).
     BackwardNormals,
     /// The boundary tested from the 5th section (`first_k = 4`).
     FirstK,
     /// The first-area rule on the smallest of the first 8 sections, with the limit 0.05
     /// instead of 0.03 (`first_area_samples`, `max_first_area`).
     FirstArea,
-    /// The growth rule beside eq. (3) ([`plane_march::Growth`]), for the first boundary and
+    /// The growth rule beside eq. (3) ([`meshseg_plane_march::Growth`]), for the first boundary and
     /// the outer parts.
     Growth,
-    /// A neck where no other rule finds a boundary ([`plane_march::Neck`]).
+    /// A neck where no other rule finds a boundary ([`meshseg_plane_march::Neck`]).
     Neck,
-    /// Circle normals at blunt tips ([`plane_march::CircleNormals`]).
+    /// Circle normals at blunt tips ([`meshseg_plane_march::CircleNormals`]).
     CircleNormals,
-    /// Cuts tilted along slanted boundaries ([`ring_parts::Tilt`]).
+    /// Cuts tilted along slanted boundaries ([`meshseg_ring_parts::Tilt`]).
     Tilt,
     /// Fragments merged into their neighbours ([`LabelOptions::merge_fragments`]), and crumbs
     /// into theirs on the given mesh ([`Params::crumbs`]).
@@ -214,7 +214,7 @@ pub enum Extension {
     /// Handles found from the topology and cut at both ends ([`Params::handles`]).
     Handles,
     /// Pieces cut off by closed loops of sharp concave edges laid as parts
-    /// ([`Params::creases`], `part_labels::creases`).
+    /// ([`Params::creases`], `meshseg_part_labels::creases`).
     CreaseParts,
     /// Feature points and marching targets of meshes above 100,000 faces computed on a
     /// simplified proxy of 40,000 ([`Params::proxy`], [`crate::proxy`]).

@@ -1,9 +1,9 @@
 //! Geodesic fields and paths for the segmentation pipeline: fast marching
-//! ([`geodesic::FmmSolver`], Kimmel & Sethian, as the paper uses) and steepest-descent paths
-//! ([`geodesic::trace_path`]).
+//! ([`meshseg_geodesic::FmmSolver`], Kimmel & Sethian, as the paper uses) and steepest-descent paths
+//! ([`meshseg_geodesic::trace_path`]).
 
-use geodesic::{FmmOptions, FmmSolver, Source};
-use mesh_core::{DVec3, Topology, TriMesh, VertexId};
+use meshseg_geodesic::{FmmOptions, FmmSolver, Source};
+use meshseg_mesh_core::{DVec3, Topology, TriMesh, VertexId};
 
 /// The geodesic distance from `source` to every vertex (`INFINITY` off its component).
 pub(crate) fn field(solver: &FmmSolver<'_>, source: VertexId) -> Vec<f64> {
@@ -20,7 +20,7 @@ pub(crate) fn path_from(
     if !dist.get(to.to_usize())?.is_finite() {
         return None;
     }
-    let path = geodesic::trace_path(mesh, topo, dist, to).ok()?;
+    let path = meshseg_geodesic::trace_path(mesh, topo, dist, to).ok()?;
     let mut p = path.positions();
     p.reverse();
     Some(p)
@@ -34,7 +34,7 @@ pub(crate) fn path_between(
     from: VertexId,
     to: VertexId,
 ) -> Option<Vec<DVec3>> {
-    let d = geodesic::fmm_with(
+    let d = meshseg_geodesic::fmm_with(
         mesh,
         topo,
         &[Source::Vertex(from)],

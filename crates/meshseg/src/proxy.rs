@@ -42,7 +42,7 @@
 //! 56,000 faces, most between 5,000 and 40,000), so no benchmark mesh uses the proxy and the
 //! proxy sits within the sizes the parameters were chosen on.
 
-use mesh_core::{Submesh, Topology, TriMesh, VertexId, VertexOrder};
+use meshseg_mesh_core::{Submesh, Topology, TriMesh, VertexId, VertexOrder};
 use rayon::prelude::*;
 
 use crate::input::{SegmentError, topology};
@@ -139,7 +139,7 @@ pub fn global_stages(
         proxy_faces = pm.num_faces(),
         "global stages on a proxy"
     );
-    let found = mds_features::feature_points(pm, &ptopo, &params.features)?;
+    let found = meshseg_mds_features::feature_points(pm, &ptopo, &params.features)?;
     let pfeatures: Vec<Feature> = found
         .points
         .iter()
@@ -150,7 +150,7 @@ pub fn global_stages(
         })
         .collect();
     drop(found);
-    let solver = geodesic::FmmSolver::new(pm, &ptopo);
+    let solver = meshseg_geodesic::FmmSolver::new(pm, &ptopo);
     let targets: Vec<_> = (0..pfeatures.len())
         .into_par_iter()
         .map(|i| {
@@ -184,13 +184,13 @@ mod tests {
 
     /// A UV sphere of `n` rings and `2n` segments.
     fn sphere(n: usize) -> TriMesh {
-        let mut pos = vec![mesh_core::DVec3::Z, -mesh_core::DVec3::Z];
+        let mut pos = vec![meshseg_mesh_core::DVec3::Z, -meshseg_mesh_core::DVec3::Z];
         let seg = 2 * n;
         for i in 1..n {
             let th = std::f64::consts::PI * i as f64 / n as f64;
             for j in 0..seg {
                 let ph = std::f64::consts::TAU * j as f64 / seg as f64;
-                pos.push(mesh_core::DVec3::new(
+                pos.push(meshseg_mesh_core::DVec3::new(
                     th.sin() * ph.cos(),
                     th.sin() * ph.sin(),
                     th.cos(),

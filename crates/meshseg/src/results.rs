@@ -1,11 +1,11 @@
 //! What a segmentation keeps of each stage ([`Segmentation`], [`FeatureResult`],
 //! [`HandleResult`]), how a result is slimmed once its part is cut, and how results are handed
-//! to the label rules of `part-labels` ([`part_labels::Proposal`], [`part_labels::Candidate`]).
+//! to the label rules of `part-labels` ([`meshseg_part_labels::Proposal`], [`meshseg_part_labels::Candidate`]).
 
-use mesh_core::{DVec3, VertexId};
-use part_labels::{Candidate, Cut, PartTree, Proposal};
-pub use plane_march::TargetChoice;
-use ring_parts::{Extraction, Outcome};
+use meshseg_mesh_core::{DVec3, VertexId};
+use meshseg_part_labels::{Candidate, Cut, PartTree, Proposal};
+pub use meshseg_plane_march::TargetChoice;
+use meshseg_ring_parts::{Extraction, Outcome};
 
 /// A feature point given to [`crate::segment_with_features`].
 #[derive(Copy, Clone, Debug, PartialEq)]
@@ -40,7 +40,7 @@ pub struct FeatureResult {
     /// The other feature point the marching path leads to, if there was one.
     pub target: Option<usize>,
     /// The vertex the marching path leads to: the target feature point's, or the vertex
-    /// farthest from a feature point alone on its component ([`plane_march::TargetOptions::lone_target`]).
+    /// farthest from a feature point alone on its component ([`meshseg_plane_march::TargetOptions::lone_target`]).
     pub target_vertex: Option<VertexId>,
     /// Eq. (1) straightness `D` of the path to each other feature point of the component
     /// (`(feature index, D)`), in feature order.
@@ -54,26 +54,26 @@ pub struct FeatureResult {
     pub dropped: Option<Dropped>,
     /// The label of the part in the final labelling (`None` if it has none).
     pub label: Option<u32>,
-    /// The outer parts ([`plane_march::outer_parts`]), innermost first.
+    /// The outer parts ([`meshseg_plane_march::outer_parts`]), innermost first.
     pub outer: Vec<OuterPart>,
     /// The necks of the march past its last cut that no rule cut
-    /// ([`plane_march::neck_cuts`]), nearest first: candidates of the part tree above the
+    /// ([`meshseg_plane_march::neck_cuts`]), nearest first: candidates of the part tree above the
     /// automatic level.
     pub necks: Vec<NeckPart>,
 }
 
-/// A neck candidate along a feature point's march ([`plane_march::neck_cuts`]).
+/// A neck candidate along a feature point's march ([`meshseg_plane_march::neck_cuts`]).
 #[derive(Clone, Debug, PartialEq)]
 pub struct NeckPart {
     /// The section index of the neck on the first march.
     pub boundary: usize,
     /// Everything on the feature point's side of the neck (faces and area; mask emptied).
-    pub part: plane_march::Part,
-    /// How much the section narrows ([`plane_march::NeckCut::ratio`]).
+    pub part: meshseg_plane_march::Part,
+    /// How much the section narrows ([`meshseg_plane_march::NeckCut::ratio`]).
     pub ratio: f64,
 }
 
-/// A part cut at a later boundary along the same march ([`plane_march::outer_parts`]); it
+/// A part cut at a later boundary along the same march ([`meshseg_plane_march::outer_parts`]); it
 /// holds the first part, which keeps its own label.
 #[derive(Clone, Debug, PartialEq)]
 pub struct OuterPart {
@@ -81,11 +81,11 @@ pub struct OuterPart {
     pub boundary: usize,
     /// Everything on the feature point's side of the second boundary (its faces and area;
     /// its mask is emptied once it is cut, as for [`FeatureResult::extraction`]'s part).
-    pub part: plane_march::Part,
+    pub part: meshseg_plane_march::Part,
     /// The area of the boundary's cross-section.
     pub section_area: f64,
     /// The isoperimetric quotient of the boundary's cross-section
-    /// ([`plane_march::CrossSection::compactness`]).
+    /// ([`meshseg_plane_march::CrossSection::compactness`]).
     pub section_compactness: f64,
     /// Why it is not in the labelling, if it is not.
     pub dropped: Option<Dropped>,
@@ -101,9 +101,9 @@ pub enum Dropped {
     NoTarget,
     /// The march or cut gave no part (see the extraction's outcome).
     NoPart(Outcome),
-    /// A label rule dropped the part it cut ([`part_labels::Reason`]: too large, cut along a
+    /// A label rule dropped the part it cut ([`meshseg_part_labels::Reason`]: too large, cut along a
     /// flat section, or merged into a smaller one).
-    Rule(part_labels::Reason),
+    Rule(meshseg_part_labels::Reason),
 }
 
 impl Dropped {
@@ -117,7 +117,7 @@ impl Dropped {
     }
 
     /// The label rule's reason, if a rule dropped the part.
-    pub fn reason(self) -> Option<part_labels::Reason> {
+    pub fn reason(self) -> Option<meshseg_part_labels::Reason> {
         match self {
             Dropped::Rule(r) => Some(r),
             _ => None,
@@ -147,7 +147,7 @@ pub struct Segmentation {
     /// The pieces closed loops of concave creases cut off ([`crate::Params::creases`]),
     /// by component, then largest first.
     pub creases: Vec<CreaseResult>,
-    /// The part tree ([`part_labels::tree`]) on the given mesh's faces: every candidate part
+    /// The part tree ([`meshseg_part_labels::tree`]) on the given mesh's faces: every candidate part
     /// as a node, [`Self::labels`] its automatic level, every other part count cut from it
     /// ([`Self::labels_with_parts`]). Its nodes' `origin`s index [`Self::results`] (proposals),
     /// [`Self::handles`] (extra parts) and [`Self::creases`].
@@ -176,24 +176,24 @@ impl Segmentation {
     }
 }
 
-/// A piece cut off by closed loops of concave creases ([`part_labels::creases`]), laid as a
+/// A piece cut off by closed loops of concave creases ([`meshseg_part_labels::creases`]), laid as a
 /// part without a feature point.
 #[derive(Clone, Debug, PartialEq)]
 pub struct CreaseResult {
     /// Its faces and area.
-    pub part: part_labels::CreasePart,
+    pub part: meshseg_part_labels::CreasePart,
     /// Why it is not in the labelling, if it is not.
     pub dropped: Option<Dropped>,
     /// Its label, if it has one.
     pub label: Option<u32>,
 }
 
-/// A handle found from the topology ([`ring_parts::handles::find_handles`]), cut at both ends
+/// A handle found from the topology ([`meshseg_ring_parts::handles::find_handles`]), cut at both ends
 /// without a feature point.
 #[derive(Clone, Debug, PartialEq)]
 pub struct HandleResult {
     /// The loop around it and its extraction.
-    pub handle: ring_parts::handles::Handle,
+    pub handle: meshseg_ring_parts::handles::Handle,
     /// Why it is not in the labelling, if it is not.
     pub dropped: Option<Dropped>,
     /// Its label, if it has one.
@@ -222,7 +222,7 @@ pub(crate) fn drop_contours(ex: &mut Extraction) {
 
 /// Frees what a part holds beyond its face list and area once it is cut: its per-face mask
 /// (a byte per face of the mesh, for every part) and the face list's spare capacity.
-pub(crate) fn compact_part(part: &mut plane_march::Part) {
+pub(crate) fn compact_part(part: &mut meshseg_plane_march::Part) {
     part.mask = Vec::new();
     part.faces.shrink_to_fit();
 }
@@ -252,7 +252,7 @@ pub(crate) fn proposal(res: &FeatureResult) -> Proposal<'_> {
 /// part), if it cut one.
 pub(crate) fn own_candidate(ex: &Extraction) -> Option<Candidate<'_>> {
     let part = ex.part.as_ref()?;
-    let sections: Vec<&plane_march::CrossSection> = ex
+    let sections: Vec<&meshseg_plane_march::CrossSection> = ex
         .marches
         .iter()
         .filter_map(|m| m.march.boundary_sample()?.section.as_ref())

@@ -4,7 +4,7 @@
 //!
 //! 1. **Sheets.** [`input::topology`](crate::input::topology): the mesh's connectivity
 //!    (non-manifold edges accepted). A mesh with duplicate faces or non-manifold edges is
-//!    segmented as its manifold sheets ([`mesh_core::sheets::split_with_topology`]): the
+//!    segmented as its manifold sheets ([`meshseg_mesh_core::sheets::split_with_topology`]): the
 //!    duplicates dropped, the faces cut apart at every non-manifold edge into sheets that the
 //!    stages see as separate components (two mugs sharing an edge are two mugs). Steps 2-4
 //!    run on the split mesh; its vertices keep their ids, its faces their order. A mesh whose
@@ -12,27 +12,27 @@
 //!    [`MAX_STEPS_PER_PIECE`] marching steps across (a
 //!    mesh without area, needles), is refused here.
 //! 2. **Global stages** ([`global_stages`], module `global`): the feature points (§3.1,
-//!    [`mds_features::feature_points`]; on a proxy for a large mesh, [`crate::proxy`]). On
+//!    [`meshseg_mds_features::feature_points`]; on a proxy for a large mesh, [`crate::proxy`]). On
 //!    the full mesh this stage is mostly serial, so the marches' fast-marching solver is built
 //!    beside it.
 //! 3. **Parts.** With [`Params::handles`], the handles found from the topology (module
-//!    `handles`, [`ring_parts::handles::find_handles`]), each cut at both ends by the §3.6 loop
+//!    `handles`, [`meshseg_ring_parts::handles::find_handles`]), each cut at both ends by the §3.6 loop
 //!    without a feature point (first, so that the search's scratch is freed before the
 //!    marches' results are held); with [`Params::creases`], the pieces closed loops of concave
-//!    creases cut off ([`find_creases`], [`part_labels::crease_parts`]). Then per feature point, in parallel ([`march_feature`],
-//!    module `march`): a geodesic distance field from it ([`geodesic::FmmSolver`]) and paths
+//!    creases cut off ([`find_creases`], [`meshseg_part_labels::crease_parts`]). Then per feature point, in parallel ([`march_feature`],
+//!    module `march`): a geodesic distance field from it ([`meshseg_geodesic::FmmSolver`]) and paths
 //!    to the other feature points of its component; the target among them by §3.2
-//!    ([`plane_march::choose_target`]); the march, the boundary and the cut, repeated for
-//!    ring-like parts (§3.3–3.6, [`ring_parts::extract_part_in_field`]); and the outer parts
-//!    further along the same march ([`plane_march::outer_parts`]). **New kinds of parts are
+//!    ([`meshseg_plane_march::choose_target`]); the march, the boundary and the cut, repeated for
+//!    ring-like parts (§3.3–3.6, [`meshseg_ring_parts::extract_part_in_field`]); and the outer parts
+//!    further along the same march ([`meshseg_plane_march::outer_parts`]). **New kinds of parts are
 //!    found here.**
 //! 4. **Labels** ([`assign_labels`], module `labels`): the parts laid down as one label per
-//!    face by the label rules ([`part_labels::lay_parts`]; the crease parts beside the
+//!    face by the label rules ([`meshseg_part_labels::lay_parts`]; the crease parts beside the
 //!    handles), the segments split along their own axes ([`Params::axis`],
-//!    [`plane_march::axis_split`]), then fragments merged and boundaries refined onto creases
-//!    ([`part_labels::Laying::finish`]).
+//!    [`meshseg_plane_march::axis_split`]), then fragments merged and boundaries refined onto creases
+//!    ([`meshseg_part_labels::Laying::finish`]).
 //! 5. **On the given mesh's faces**: the labels come back to the given mesh (a duplicate
-//!    taking its twin's label), are tidied once (crumbs merge, [`mesh_core::labels::tidy`]),
+//!    taking its twin's label), are tidied once (crumbs merge, [`meshseg_mesh_core::labels::tidy`]),
 //!    and the part tree is built from them ([`Segmentation::tree`]). **Labels are made here
 //!    and nowhere else**; every other labelling is cut from the tree
 //!    ([`Segmentation::labels_with_parts`]).
@@ -43,10 +43,10 @@
 //! For a split mesh, [`Segmentation::labels`], the tree and the feature points' vertices are
 //! the given mesh's; the per-feature results ([`Segmentation::results`]: faces, edges and
 //! vertices of the marches and parts), like the handles' and the crease parts', are those of
-//! the split mesh (`mesh_core::sheets::split(mesh)`'s [`mesh_core::sheets::Sheets::mesh`]).
+//! the split mesh (`meshseg_mesh_core::sheets::split(mesh)`'s [`meshseg_mesh_core::sheets::Sheets::mesh`]).
 
-use mesh_core::sheets::Sheets;
-use mesh_core::{Topology, TriMesh, VertexId};
+use meshseg_mesh_core::sheets::Sheets;
+use meshseg_mesh_core::{Topology, TriMesh, VertexId};
 use rayon::prelude::*;
 
 pub use crate::global::global_stages;
@@ -146,7 +146,7 @@ fn pipeline(
     params: &Params,
 ) -> Result<Segmentation, SegmentError> {
     // 1. Sheets.
-    let sheets = mesh_core::sheets::split_with_topology(mesh, topo);
+    let sheets = meshseg_mesh_core::sheets::split_with_topology(mesh, topo);
     let split_topo = match &sheets {
         Some(s) => Some(topology(&s.mesh)?),
         None => None,
@@ -165,19 +165,19 @@ fn pipeline(
                 targets: None,
                 proxy_faces: None,
             },
-            geodesic::FmmSolver::new(work, work_topo),
+            meshseg_geodesic::FmmSolver::new(work, work_topo),
         ),
-        Some(g) => (g.clone(), geodesic::FmmSolver::new(work, work_topo)),
+        Some(g) => (g.clone(), meshseg_geodesic::FmmSolver::new(work, work_topo)),
         // Not beside a proxy's (a large mesh), where the two at once would raise the peak
         // memory by a quarter.
         None if crate::proxy::applicable(work, params).is_some() => {
             let global = global_stages(work, work_topo, params)?;
-            (global, geodesic::FmmSolver::new(work, work_topo))
+            (global, meshseg_geodesic::FmmSolver::new(work, work_topo))
         }
         None => {
             let (global, solver) = rayon::join(
                 || global_stages(work, work_topo, params),
-                || geodesic::FmmSolver::new(work, work_topo),
+                || meshseg_geodesic::FmmSolver::new(work, work_topo),
             );
             (global?, solver)
         }
@@ -221,7 +221,7 @@ fn pipeline(
         handles,
         creases,
         proxy_faces: global.proxy_faces,
-        tree: part_labels::PartTree::default(),
+        tree: meshseg_part_labels::PartTree::default(),
     };
     crate::labels::tidy_labels(mesh, topo, &mut seg, params);
     seg.tree = crate::labels::build_tree(

@@ -1,13 +1,13 @@
 //! The marching target of one feature point (§3.2), on the mesh it is segmented on or on a
 //! proxy ([`crate::proxy`]).
 
-use mesh_core::{DVec3, Topology, TriMesh, VertexId};
-use plane_march::TargetChoice;
+use meshseg_mesh_core::{DVec3, Topology, TriMesh, VertexId};
+use meshseg_plane_march::TargetChoice;
 
 use crate::params::Params;
 use crate::results::Feature;
 
-/// [`plane_march::choose_target`] for feature point `i` of `features` on `mesh`, from its
+/// [`meshseg_plane_march::choose_target`] for feature point `i` of `features` on `mesh`, from its
 /// distance field `dist`, with paths traced down `dist`.
 pub(crate) fn choose_target(
     mesh: &TriMesh,
@@ -20,5 +20,5 @@ pub(crate) fn choose_target(
     let vertices: Vec<VertexId> = features.iter().map(|f| f.vertex).collect();
     let path_to = |v| crate::paths::path_from(mesh, topo, dist, v);
     let step = params.ring.march.step(mesh.total_area());
-    plane_march::choose_target(dist, &vertices, i, path_to, step, &params.targets)
+    meshseg_plane_march::choose_target(dist, &vertices, i, path_to, step, &params.targets)
 }

@@ -170,7 +170,7 @@ fn outer_part_is_cut_at_the_next_boundary() {
     assert_eq!(finger.len(), 1, "{finger:?}");
     assert_eq!(arm.len(), 1, "{arm:?}");
     // The whole arm, not the arm and a sliver of it: every section of the arm's cylinder has
-    // the same area, and none of them is a neck (`plane_march::Neck::flat`).
+    // the same area, and none of them is a neck (`meshseg_plane_march::Neck::flat`).
     for z in [1.1, 1.3, 1.7, 1.9] {
         assert_eq!(label_at(&s, z), arm, "z = {z}");
     }

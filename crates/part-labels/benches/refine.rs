@@ -1,4 +1,4 @@
-//! The boundary refinement ([`part_labels::refine_labels`]) on benchmark meshes, started from
+//! The boundary refinement ([`meshseg_part_labels::refine_labels`]) on benchmark meshes, started from
 //! a human segmentation (its first `.seg`): PSB 390 (a four-legged animal, 18,474 faces, the
 //! benchmark's median size) and PSB 305 (a bust, 55,644 faces, with the widest bands). The
 //! baseline is the same call with bands of width 0 (`boundary faces only`): the smoothed
@@ -11,8 +11,8 @@
 use std::path::PathBuf;
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use mesh_core::{Topology, read_mesh, read_seg};
-use part_labels::{Refine, refine_labels};
+use meshseg_mesh_core::{Topology, read_mesh, read_seg};
+use meshseg_part_labels::{Refine, refine_labels};
 
 fn psb_dir() -> Option<PathBuf> {
     let dir = std::env::var_os("PSB_DIR")

@@ -15,7 +15,7 @@
 //! lays the crease parts beside the handles, on the faces the feature points' parts left in
 //! a body, under the same size and overlap rules.
 
-use mesh_core::{EdgeId, FaceId, Topology, TriMesh, VertexId};
+use meshseg_mesh_core::{EdgeId, FaceId, Topology, TriMesh, VertexId};
 
 /// Options of [`crease_parts`].
 #[derive(Copy, Clone, Debug, PartialEq)]
@@ -75,7 +75,7 @@ pub fn crease_parts(mesh: &TriMesh, topo: &Topology, options: &CreaseOptions) ->
                 return false;
             }
             let (nf_, ng) = (normals[f as usize], normals[g as usize]);
-            if nf_ == mesh_core::DVec3::ZERO || ng == mesh_core::DVec3::ZERO {
+            if nf_ == meshseg_mesh_core::DVec3::ZERO || ng == meshseg_mesh_core::DVec3::ZERO {
                 return false;
             }
             let (cf, cg) = (mesh.face_centroid(FaceId(f)), mesh.face_centroid(FaceId(g)));

@@ -43,7 +43,7 @@
 
 use std::collections::BTreeMap;
 
-use mesh_core::{FaceId, Topology, TriMesh};
+use meshseg_mesh_core::{FaceId, Topology, TriMesh};
 
 use crate::laid::{Laid, Origin, Reason};
 use crate::refine::{Refine, refine_labels};
@@ -587,7 +587,7 @@ impl Laying {
     /// Splits segments: `split(labels, num_labels)` relabels faces and returns the new label
     /// count (labels it adds are `num_labels..`). Each new label is recorded as split off the
     /// laid label most of its faces had ([`Origin::Axis`]). The facade splits segments along
-    /// their own axis here (`plane_march::axis_split`).
+    /// their own axis here (`meshseg_plane_march::axis_split`).
     pub fn split(&mut self, split: impl FnOnce(&mut Vec<u32>, u32) -> u32) {
         let before = self.labels.clone();
         let first = self.next;

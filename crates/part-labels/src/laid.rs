@@ -9,7 +9,7 @@
 pub enum Origin {
     /// The body of connected component `component`.
     Body {
-        /// The component (in [`mesh_core::Topology::face_components`]'s numbering).
+        /// The component (in [`meshseg_mesh_core::Topology::face_components`]'s numbering).
         component: u32,
     },
     /// Proposal `index`'s own part (`outer: None`) or its outer part `outer`.

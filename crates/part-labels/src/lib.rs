@@ -14,8 +14,8 @@
 //! were found.
 //!
 //! ```
-//! use mesh_core::{FaceId, Topology, TriMesh};
-//! use part_labels::{Candidate, LabelOptions, Proposal, assign_labels};
+//! use meshseg_mesh_core::{FaceId, Topology, TriMesh};
+//! use meshseg_part_labels::{Candidate, LabelOptions, Proposal, assign_labels};
 //!
 //! // Two triangles sharing an edge; a part made of the first one.
 //! let mesh = TriMesh::from_arrays(
@@ -30,7 +30,7 @@
 //! // Half the mesh is not more than half of it: the part is kept, the rest is the body.
 //! assert_eq!(labelling.labels, [1, 0]);
 //! assert_eq!(labelling.verdicts[0].own.label, Some(1));
-//! # Ok::<(), mesh_core::MeshError>(())
+//! # Ok::<(), meshseg_mesh_core::MeshError>(())
 //! ```
 
 pub mod creases;

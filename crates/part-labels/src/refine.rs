@@ -34,7 +34,7 @@
 //! only stops a refinement that would move more area than the whole lower label holds.
 
 use crate::maxflow::Network;
-use mesh_core::{FaceId, Topology, TriMesh};
+use meshseg_mesh_core::{FaceId, Topology, TriMesh};
 use rayon::prelude::*;
 use std::cmp::Ordering;
 use std::collections::{BTreeSet, BinaryHeap};
@@ -221,8 +221,8 @@ fn refine_pair(
     topo: &Topology,
     labels: &mut [u32],
     (l, m): (u32, u32),
-    normals: &[mesh_core::DVec3],
-    centroids: &[mesh_core::DVec3],
+    normals: &[meshseg_mesh_core::DVec3],
+    centroids: &[meshseg_mesh_core::DVec3],
     areas: &[f64],
     options: &Refine,
     scratch: &mut Scratch,
@@ -236,7 +236,9 @@ fn refine_pair(
     let in_pair = |f: u32| f != u32::MAX && (labels[f as usize] == l || labels[f as usize] == m);
     let edge_len = |e: usize| {
         let [a, b] = topo.edges()[e];
-        (mesh.position(mesh_core::VertexId(a)) - mesh.position(mesh_core::VertexId(b))).length()
+        (mesh.position(meshseg_mesh_core::VertexId(a))
+            - mesh.position(meshseg_mesh_core::VertexId(b)))
+        .length()
     };
     // The boundary: its faces (distance 0) and length.
     let mut length = 0.0;
@@ -397,9 +399,13 @@ fn refine_pair(
 }
 
 /// The face normals after Taubin smoothing at `smoothing` times the square root of the
-/// mesh's area (see [`Refine::smoothing`], [`mesh_core::smooth`]).
-fn smoothed_normals(mesh: &TriMesh, topo: &Topology, smoothing: f64) -> Vec<mesh_core::DVec3> {
-    match mesh_core::smooth::smoothed(mesh, topo, smoothing) {
+/// mesh's area (see [`Refine::smoothing`], [`meshseg_mesh_core::smooth`]).
+fn smoothed_normals(
+    mesh: &TriMesh,
+    topo: &Topology,
+    smoothing: f64,
+) -> Vec<meshseg_mesh_core::DVec3> {
+    match meshseg_mesh_core::smooth::smoothed(mesh, topo, smoothing) {
         Some(smooth) => (0..smooth.num_faces())
             .into_par_iter()
             .with_min_len(4096)

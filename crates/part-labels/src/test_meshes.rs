@@ -1,6 +1,6 @@
 //! Small generated meshes for the unit tests.
 
-use mesh_core::{DVec3, TriMesh};
+use meshseg_mesh_core::{DVec3, TriMesh};
 use std::f64::consts::TAU;
 
 /// A closed surface of revolution of the profile `(r, z)` (first and last point on the

@@ -41,8 +41,8 @@
 //!
 //! Deterministic: no hashing, no parallelism, ties broken by index.
 
-use mesh_core::geometry::{second_moments, symmetric_eigen};
-use mesh_core::{DVec3, FaceId, Submesh, Topology, TopologyOptions, TriMesh, VertexOrder};
+use meshseg_mesh_core::geometry::{second_moments, symmetric_eigen};
+use meshseg_mesh_core::{DVec3, FaceId, Submesh, Topology, TopologyOptions, TriMesh, VertexOrder};
 
 use crate::boundary::{BoundaryOptions, boundary_of, ratios_lag};
 use crate::section::{CrossSection, Plane, SectionTracer};
@@ -354,8 +354,8 @@ fn pieces(mesh: &TriMesh, topo: &Topology, trace: &AxisTrace, step: f64) -> (Vec
 /// label, the others get new labels from `next` on. Returns the next free label.
 ///
 /// ```
-/// use mesh_core::{DVec3, TriMesh};
-/// use plane_march::axis::{AxisMarch, axis_split};
+/// use meshseg_mesh_core::{DVec3, TriMesh};
+/// use meshseg_plane_march::axis::{AxisMarch, axis_split};
 ///
 /// // A thin cylinder standing on a wide one: a shaft with one shoulder.
 /// let mut pos = Vec::new();
@@ -388,10 +388,10 @@ fn pieces(mesh: &TriMesh, topo: &Topology, trace: &AxisTrace, step: f64) -> (Vec
 /// let next = axis_split(&mesh, &mut labels, &[0], 1, &AxisMarch::DEFAULT);
 /// assert_eq!(next, 2);
 /// // The wide base and the thin shaft are told apart.
-/// let c = mesh.face_centroid(mesh_core::FaceId::new(0));
+/// let c = mesh.face_centroid(meshseg_mesh_core::FaceId::new(0));
 /// assert!(c.z < 1.0);
 /// assert_ne!(labels[0], labels[mesh.num_faces() - 1]);
-/// # Ok::<(), mesh_core::MeshError>(())
+/// # Ok::<(), meshseg_mesh_core::MeshError>(())
 /// ```
 pub fn axis_split(
     mesh: &TriMesh,

@@ -6,7 +6,7 @@
 //! than half of its area lies on the feature's side (the negative side of the plane, since
 //! normals point along the marching direction, away from the feature point).
 
-use mesh_core::{DVec3, FaceId, Topology, TriMesh, VertexId};
+use meshseg_mesh_core::{DVec3, FaceId, Topology, TriMesh, VertexId};
 
 use crate::section::{CrossSection, Plane};
 

@@ -8,8 +8,8 @@
 //! (§3.6).
 //!
 //! ```
-//! use mesh_core::{DVec3, FaceId, Topology, TriMesh};
-//! use plane_march::{Plane, SectionTracer};
+//! use meshseg_mesh_core::{DVec3, FaceId, Topology, TriMesh};
+//! use meshseg_plane_march::{Plane, SectionTracer};
 //!
 //! // A unit square pyramid: the plane z = 0.5 meets it in a square of side 1.
 //! let mesh = TriMesh::from_arrays(
@@ -21,7 +21,7 @@
 //! let section = SectionTracer::new(&mesh, &topo).trace(&plane, FaceId(0)).unwrap();
 //! assert!(section.closed);
 //! assert!((section.area - 1.0).abs() < 1e-12);
-//! # Ok::<(), mesh_core::MeshError>(())
+//! # Ok::<(), meshseg_mesh_core::MeshError>(())
 //! ```
 //!
 //! ## Stages and the paper's equations
@@ -102,7 +102,10 @@ pub use section::{CrossSection, LevelLoop, Plane, SectionTracer, polygon_area, v
 /// [`straightness`] (ties to the lower index), after resampling each with `step` so that `D`
 /// averages over evenly spaced points. `None` when there are no candidates with two or more
 /// points.
-pub fn select_path<P: AsRef<[mesh_core::DVec3]>>(candidates: &[P], step: f64) -> Option<usize> {
+pub fn select_path<P: AsRef<[meshseg_mesh_core::DVec3]>>(
+    candidates: &[P],
+    step: f64,
+) -> Option<usize> {
     candidates
         .iter()
         .enumerate()
@@ -115,7 +118,7 @@ pub fn select_path<P: AsRef<[mesh_core::DVec3]>>(candidates: &[P], step: f64) ->
 #[cfg(test)]
 mod tests {
     use super::*;
-    use mesh_core::DVec3;
+    use meshseg_mesh_core::DVec3;
 
     #[test]
     fn select_the_straightest() {

@@ -11,7 +11,7 @@
 //! and the search stops at the first cut that holds the march's target (the march has crossed
 //! the body) or after [`OuterOptions::max_parts`] parts.
 
-use mesh_core::{Topology, TriMesh, VertexId};
+use meshseg_mesh_core::{Topology, TriMesh, VertexId};
 
 use crate::boundary::{BoundaryOptions, Neck, growth_boundary, median3, neck_boundary};
 use crate::cut::{Cut, Part, cut_part};

@@ -8,7 +8,7 @@
 //! farthest from it ([`farthest_vertex`]). [`choose_target`] is the whole choice, given the
 //! feature point's distance field and a way to trace paths down it.
 
-use mesh_core::{DVec3, VertexId};
+use meshseg_mesh_core::{DVec3, VertexId};
 
 /// Options of the marching-target choice (§3.2).
 #[derive(Copy, Clone, Debug, PartialEq)]

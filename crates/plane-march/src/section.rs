@@ -20,7 +20,7 @@
 //! - **Area (Shoelace formula).** The points are projected onto the plane (an orthonormal basis
 //!   of the plane, which keeps lengths) and the absolute value of the Shoelace sum is halved.
 
-use mesh_core::{DVec3, EdgeId, FaceId, Topology, TriMesh};
+use meshseg_mesh_core::{DVec3, EdgeId, FaceId, Topology, TriMesh};
 
 /// A plane through `origin` with unit `normal`; the marching direction is `+normal`.
 #[derive(Copy, Clone, Debug, PartialEq)]

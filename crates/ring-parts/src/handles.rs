@@ -46,8 +46,8 @@
 //! vertex lies on the loop around the ring).
 //!
 //! ```
-//! use mesh_core::{Topology, TriMesh};
-//! use ring_parts::handles::{HandleOptions, component_genus};
+//! use meshseg_mesh_core::{Topology, TriMesh};
+//! use meshseg_ring_parts::handles::{HandleOptions, component_genus};
 //!
 //! // A tetrahedron is a sphere: no handle.
 //! let mesh = TriMesh::from_arrays(
@@ -57,13 +57,13 @@
 //! let topo = Topology::new(&mesh)?;
 //! assert_eq!(component_genus(&mesh, &topo), vec![0]);
 //! assert_eq!(HandleOptions::DEFAULT.seeds, 24);
-//! # Ok::<(), mesh_core::MeshError>(())
+//! # Ok::<(), meshseg_mesh_core::MeshError>(())
 //! ```
 
 use std::cmp::Ordering;
 use std::collections::{BinaryHeap, VecDeque};
 
-use mesh_core::{DVec3, Topology, TriMesh, VertexId};
+use meshseg_mesh_core::{DVec3, Topology, TriMesh, VertexId};
 
 use crate::{Extraction, Outcome, RingOptions, extract_part};
 
@@ -765,8 +765,9 @@ mod tests {
     #[test]
     fn the_mug_fixture_handle_is_found_without_a_feature_point() {
         let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/../../fixtures/");
-        let m = mesh_core::io::read_mesh(format!("{dir}mug.off")).unwrap();
-        let truth = mesh_core::read_seg(format!("{dir}mug.seg"), Some(m.num_faces())).unwrap();
+        let m = meshseg_mesh_core::io::read_mesh(format!("{dir}mug.off")).unwrap();
+        let truth =
+            meshseg_mesh_core::read_seg(format!("{dir}mug.seg"), Some(m.num_faces())).unwrap();
         let t = Topology::new(&m).unwrap();
         assert_eq!(component_genus(&m, &t), vec![1]);
         let found = handles(&m);

@@ -19,9 +19,9 @@
 //! search always run.
 //!
 //! ```
-//! use mesh_core::{DVec3, Topology, TriMesh, VertexId};
-//! use plane_march::MarchOptions;
-//! use ring_parts::{Outcome, RingOptions, extract_part};
+//! use meshseg_mesh_core::{DVec3, Topology, TriMesh, VertexId};
+//! use meshseg_plane_march::MarchOptions;
+//! use meshseg_ring_parts::{Outcome, RingOptions, extract_part};
 //!
 //! // A marching path of one point is too short to march on.
 //! let mesh = TriMesh::from_arrays(
@@ -34,8 +34,8 @@
 //! let ex = extract_part(&mesh, &topo, VertexId(0), VertexId(1), &path, &mut find,
 //!     &RingOptions::PAPER);
 //! assert!(ex.part.is_none());
-//! assert_eq!(ex.outcome, Outcome::Skipped(plane_march::Skip::PathTooShort));
-//! # Ok::<(), mesh_core::MeshError>(())
+//! assert_eq!(ex.outcome, Outcome::Skipped(meshseg_plane_march::Skip::PathTooShort));
+//! # Ok::<(), meshseg_mesh_core::MeshError>(())
 //! ```
 //!
 //! ## Choices where the paper is silent
@@ -48,7 +48,7 @@
 //!   ([`Outcome::NotSeparated`]).
 //! - The part is the faces reachable from the feature point without crossing any of the
 //!   contours, plus the crossed faces with most of their area on its side
-//!   ([`plane_march::cut_part`]).
+//!   ([`meshseg_plane_march::cut_part`]).
 //!
 //! ## Beyond the paper
 //! - [`RingOptions::tilt`]: a part cut by one march may have its cut tilted about a point of
@@ -58,8 +58,8 @@
 //! ## Dependencies
 //! `mesh-core` and `plane-march` (marching and cutting); nothing else.
 
-use mesh_core::{DVec3, Topology, TopologyOptions, TriMesh, VertexId};
-use plane_march::{Cut, March, MarchOptions, Marcher, Part, Skip, cut_part};
+use meshseg_mesh_core::{DVec3, Topology, TopologyOptions, TriMesh, VertexId};
+use meshseg_plane_march::{Cut, March, MarchOptions, Marcher, Part, Skip, cut_part};
 
 pub mod handles;
 mod tilt;
@@ -199,7 +199,7 @@ where
 }
 
 /// As [`extract_part`], with the geodesic distance field from `feature` on the whole mesh
-/// (for [`plane_march::MarchOptions::level_set_normals`]); it is used for every march.
+/// (for [`meshseg_plane_march::MarchOptions::level_set_normals`]); it is used for every march.
 #[allow(clippy::too_many_arguments)]
 pub fn extract_part_in_field<F>(
     mesh: &TriMesh,
@@ -220,7 +220,7 @@ where
     let mut current: Vec<DVec3> = path.to_vec();
     let mut separated = false;
     for round in 0..options.max_cuts.max(1) {
-        let resampled = plane_march::resample(&current, marcher.step());
+        let resampled = meshseg_plane_march::resample(&current, marcher.step());
         let march = marcher.march_points_in_field(&resampled, round == 0, field);
         let boundary = march.boundary;
         let skipped = march.skipped;
@@ -330,7 +330,7 @@ where
 
 /// Whether `from` and `to` are joined by a chain of faces not in `removed`, each sharing a
 /// vertex with the next (a breadth-first search over `topo`). A path on the mesh without the
-/// removed faces needs such a chain. Not `plane_march::cut::flood`: that follows shared edges
+/// removed faces needs such a chain. Not `meshseg_plane_march::cut::flood`: that follows shared edges
 /// only, and fast marching also passes a vertex where two remaining fans meet.
 fn connected_without(
     mesh: &TriMesh,

@@ -30,7 +30,7 @@ fn handle_torus(rings: usize, seg: usize) -> TriMesh {
 /// Shortest edge path from `from` to `to` (Dijkstra distances from `from`, then a walk back
 /// from `to` along tight edges), as positions from `from`.
 fn edge_path(mesh: &TriMesh, topo: &Topology, from: VertexId, to: VertexId) -> Option<Vec<DVec3>> {
-    let d = geodesic::dijkstra(mesh, topo, &[from]);
+    let d = meshseg_geodesic::dijkstra(mesh, topo, &[from]);
     if !d[to.to_usize()].is_finite() {
         return None;
     }

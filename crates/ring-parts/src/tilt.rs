@@ -27,9 +27,9 @@
 //! frame's signs do not matter: the eight directions are symmetric under turning it by 180
 //! degrees.
 
-use mesh_core::geometry::{second_moments, symmetric_eigen};
-use mesh_core::{DVec3, FaceId, Topology, TriMesh, VertexId};
-use plane_march::{CrossSection, Cut, Part, Plane, SectionTracer, cut_part};
+use meshseg_mesh_core::geometry::{second_moments, symmetric_eigen};
+use meshseg_mesh_core::{DVec3, FaceId, Topology, TriMesh, VertexId};
+use meshseg_plane_march::{CrossSection, Cut, Part, Plane, SectionTracer, cut_part};
 
 /// Options of [`tilt_cut`] (see the module docs).
 #[derive(Copy, Clone, Debug, PartialEq)]
@@ -253,7 +253,7 @@ pub fn tilt_cut(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use mesh_core::{read_mesh, read_seg};
+    use meshseg_mesh_core::{read_mesh, read_seg};
     use std::path::PathBuf;
 
     /// The fixture stick figure cut straight across its left leg below the crotch (its IoU

@@ -13,7 +13,7 @@
 //! ```
 //!
 //! # Who may use it
-//! The crate depends on `mesh-core` (its shapes are `mesh_core::TriMesh`es). A crate's
+//! The crate depends on `mesh-core` (its shapes are `meshseg_mesh_core::TriMesh`es). A crate's
 //! integration tests (`tests/*.rs`) and benches link the same `mesh-core` library as this
 //! crate does, so every crate may dev-depend on it, `mesh-core` included. Unit tests inside
 //! `mesh-core/src` may not: there `mesh-core` is compiled a second time as the test harness,

@@ -1,6 +1,6 @@
 //! Generated test shapes, each deterministic (no randomness but a fixed-seed SplitMix64).
 
-use mesh_core::{DVec3, TriMesh, VertexId};
+use meshseg_mesh_core::{DVec3, TriMesh, VertexId};
 use std::f64::consts::TAU;
 
 /// SplitMix64 (Steele, Lea and Flood): a small, fast, seedable generator, so that the test

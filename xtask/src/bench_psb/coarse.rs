@@ -13,7 +13,7 @@
 //! to it); [`carry_back`] is exact for the nearest face, so that floor is only the coarse
 //! mesh's own.
 
-use mesh_core::{DVec3, FaceId, TriMesh};
+use meshseg_mesh_core::{DVec3, FaceId, TriMesh};
 
 /// The coarse face nearest to each face's centroid of `fine` (ties: the lower id).
 ///
@@ -42,7 +42,7 @@ pub fn nearest_faces(fine: &TriMesh, coarse: &TriMesh) -> Vec<usize> {
                 if (p - c).length() - r > upper {
                     continue;
                 }
-                let d = mesh_core::geometry::point_triangle_distance(
+                let d = meshseg_mesh_core::geometry::point_triangle_distance(
                     p,
                     coarse.triangle(FaceId::new(j)),
                 );

@@ -6,8 +6,8 @@
 use std::fmt::Write as _;
 
 use anyhow::Result;
-use benchmark_eval::PsbDataset;
 use indicatif::ProgressBar;
+use meshseg_benchmark_eval::PsbDataset;
 
 use super::output;
 use super::parts::{self, Protocol};

@@ -25,7 +25,7 @@
 //! - `--models IDS`: only these models (`1,2,5-9`).
 //! - `--salience T,...` (with `--preset`): each model is segmented once and scored at the
 //!   automatic level and at the labelling cut from its part tree at each salience threshold T
-//!   (`part_labels::Cut::Salience`: every part of salience at least T whose parent is in),
+//!   (`meshseg_part_labels::Cut::Salience`: every part of salience at least T whose parent is in),
 //!   each as a run of its own. A table of the sweep (mean segments, RI error overall, against
 //!   the automatic labelling and in both halves, the categories that lose and gain most) is
 //!   printed and written to `salience.md`, every category's RI error of every run to
@@ -66,7 +66,7 @@
 //!   holds the published 2009 Rand Index anchors printed beside results. The HTML report
 //!   (`crate::report`) can be filled from a `BenchResults`: the method's labels are kept
 //!   per model in [`runner::ModelResult::labels`], mesh and human paths come from
-//!   [`benchmark_eval::PsbDataset`].
+//!   [`meshseg_benchmark_eval::PsbDataset`].
 
 pub mod coarse;
 pub mod method;
@@ -77,8 +77,8 @@ pub mod runner;
 use std::path::PathBuf;
 
 use anyhow::{Context, Result, bail};
-use benchmark_eval::PsbDataset;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use meshseg_benchmark_eval::PsbDataset;
 
 use output::RunInfo;
 

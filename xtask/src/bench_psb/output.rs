@@ -5,7 +5,7 @@ use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result};
-use benchmark_eval::{Metric, Scores};
+use meshseg_benchmark_eval::{Metric, Scores};
 use serde_json::{Map, Value};
 
 use super::runner::{BenchResults, PartCounts};
@@ -399,7 +399,7 @@ pub fn write_outputs(r: &BenchResults, info: &RunInfo, out: &Path) -> Result<Vec
     let mut written = Vec::new();
     for (name, text) in files {
         let path = out.join(name);
-        mesh_core::io::write_atomic(&path, |w| w.write_all(text.as_bytes()))?;
+        meshseg_mesh_core::io::write_atomic(&path, |w| w.write_all(text.as_bytes()))?;
         written.push(path);
     }
     Ok(written)

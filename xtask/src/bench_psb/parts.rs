@@ -10,7 +10,7 @@
 //!
 //! **Counting.** A human segmentation's segment count is the number of distinct labels in its
 //! `.seg` file: the benchmark scores references as given (labels compacted, never split into
-//! connected components; [`benchmark_eval::EvalMesh::prepare`]), so that is the count the
+//! connected components; [`meshseg_benchmark_eval::EvalMesh::prepare`]), so that is the count the
 //! scoring sees. Only the evaluated segmentation is normalised.
 //!
 //! **Mode.** Every human segmentation is one vote (a model with more references weighs more in
@@ -26,7 +26,7 @@
 use std::collections::BTreeMap;
 
 use anyhow::{Context, Result};
-use benchmark_eval::{PsbDataset, category, compact_labels};
+use meshseg_benchmark_eval::{PsbDataset, category, compact_labels};
 use rayon::prelude::*;
 
 /// One of Chen et al.'s four protocols for a method told the number of segments.
@@ -91,7 +91,7 @@ pub fn reference_counts(data: &PsbDataset, models: &[u32]) -> Result<BTreeMap<u3
                 .with_context(|| format!("model {id}"))?
                 .into_iter()
                 .map(|p| -> Result<usize> {
-                    let labels = mesh_core::read_seg(&p, Some(faces))
+                    let labels = meshseg_mesh_core::read_seg(&p, Some(faces))
                         .with_context(|| format!("model {id}"))?;
                     Ok(compact_labels(&labels).1)
                 })

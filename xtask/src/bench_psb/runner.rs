@@ -4,12 +4,12 @@ use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 use anyhow::{Context, Result, bail};
-use benchmark_eval::{
+use indicatif::ProgressBar;
+use meshseg_benchmark_eval::{
     CategoryScores, EvalMesh, PsbDataset, Scores, aggregate, category, evaluate_model,
     human_baseline,
 };
-use indicatif::ProgressBar;
-use mesh_core::TriMesh;
+use meshseg_mesh_core::TriMesh;
 use rayon::prelude::*;
 
 use super::parts::Protocol;
@@ -19,7 +19,7 @@ use super::parts::Protocol;
 pub struct ModelResult {
     /// The model id.
     pub id: u32,
-    /// Its category ([`benchmark_eval::CATEGORIES`]), `"Other"` outside the benchmark's ids.
+    /// Its category ([`meshseg_benchmark_eval::CATEGORIES`]), `"Other"` outside the benchmark's ids.
     pub category: &'static str,
     /// Number of faces of the mesh.
     pub faces: usize,
@@ -83,7 +83,7 @@ pub struct BenchResults {
     pub data: PathBuf,
     /// Per model, ascending id.
     pub models: Vec<ModelResult>,
-    /// Per category, in category order (see [`benchmark_eval::aggregate`]).
+    /// Per category, in category order (see [`meshseg_benchmark_eval::aggregate`]).
     pub categories: Vec<CategoryScores>,
     /// The mean over all models.
     pub overall: Scores,
@@ -294,7 +294,7 @@ where
 
 /// The number of distinct labels.
 fn distinct(labels: &[u32]) -> usize {
-    benchmark_eval::compact_labels(labels).1
+    meshseg_benchmark_eval::compact_labels(labels).1
 }
 
 /// As [`run_segmenter_with_id`] for a method told the part count of each reference
@@ -357,7 +357,7 @@ where
                 .zip(asked)
                 .map(|((_, l), &n)| em.evaluate(&segs[of(n)], &em.prepare(l)?))
                 .collect::<Result<Vec<_>, _>>()?;
-            let mean = benchmark_eval::Scores::mean(&per_reference)
+            let mean = meshseg_benchmark_eval::Scores::mean(&per_reference)
                 .context("a model without references")?;
             Ok((segs, auto_scored, per_reference, mean))
         });
@@ -455,12 +455,12 @@ pub fn run_seg_dir(
     }
     run_segmenter_with_id(data, &with, method, progress, |id, mesh| {
         let path = dir.join(format!("{id}.seg"));
-        Ok(mesh_core::read_seg(&path, Some(mesh.num_faces()))?)
+        Ok(meshseg_mesh_core::read_seg(&path, Some(mesh.num_faces()))?)
     })
 }
 
 /// The Human baseline: every human segmentation of each model against every other one
-/// ([`benchmark_eval::human_baseline`]).
+/// ([`meshseg_benchmark_eval::human_baseline`]).
 pub fn run_human_baseline(
     data: &PsbDataset,
     models: &[u32],

@@ -2,8 +2,8 @@
 
 use std::path::Path;
 
-use benchmark_eval::PsbDataset;
 use indicatif::ProgressBar;
+use meshseg_benchmark_eval::PsbDataset;
 use serde_json::Value;
 
 use super::output::{self, RunInfo};
@@ -233,7 +233,7 @@ fn model_lists() {
 
 #[test]
 fn halves_split_every_category_by_id() {
-    let s = |ri: f64| benchmark_eval::Scores {
+    let s = |ri: f64| meshseg_benchmark_eval::Scores {
         cd: None,
         hd: 0.0,
         rm: 0.0,
@@ -483,7 +483,7 @@ fn each_reference_is_scored_at_its_count() {
 
 /// The starfish fixture's ground truth (a body and five arms).
 fn starfish_truth() -> Vec<u32> {
-    mesh_core::read_seg(test_meshes::fixture("starfish.seg"), None).unwrap()
+    meshseg_mesh_core::read_seg(test_meshes::fixture("starfish.seg"), None).unwrap()
 }
 
 /// A benchmark folder in `dir` holding the starfish fixture as model 21 (a Cup) with
@@ -509,7 +509,7 @@ fn bench_psb_with_parts_scores_labellings_cut_to_the_count() {
     use super::parts::Protocol;
     let d = tempfile::tempdir().unwrap();
     let truth = starfish_truth();
-    assert_eq!(benchmark_eval::compact_labels(&truth).1, 6);
+    assert_eq!(meshseg_benchmark_eval::compact_labels(&truth).1, 6);
     let coarse: Vec<u32> = truth.iter().map(|&l| l.min(2)).collect();
     let data = starfish_as_cup(d.path(), &[&truth, &coarse]);
     let pb = ProgressBar::hidden();

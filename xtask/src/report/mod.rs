@@ -23,9 +23,9 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::{Duration, Instant};
 
 use anyhow::{Context, Result};
-use benchmark_eval::PsbDataset;
-use mesh_core::io::write_atomic;
-use mesh_core::{read_mesh, read_seg};
+use meshseg_benchmark_eval::PsbDataset;
+use meshseg_mesh_core::io::write_atomic;
+use meshseg_mesh_core::{read_mesh, read_seg};
 use rayon::prelude::*;
 
 use crate::bench_psb::output::{PUBLISHED_RI, RunInfo};
@@ -159,8 +159,8 @@ pub fn write_report(dir: &Path, report: &Report) -> Result<ReportStats> {
         .map(|(a, b)| usize::from(a.is_some()) + usize::from(b.is_some()))
         .sum();
     // One copy of the 3D viewer beside report.html for all the models' view pages.
-    write_atomic(&dir.join(mesh_render::VIEWER_SCRIPT_NAME), |w| {
-        w.write_all(mesh_render::VIEWER_SCRIPT.as_bytes())
+    write_atomic(&dir.join(meshseg_mesh_render::VIEWER_SCRIPT_NAME), |w| {
+        w.write_all(meshseg_mesh_render::VIEWER_SCRIPT.as_bytes())
     })?;
     let html = page(report, &thumbs);
     let path = dir.join("report.html");

@@ -114,7 +114,8 @@ fn report_has_tables_chart_and_resolving_images_sorted_worst_first() {
     for s in &srcs {
         assert!(!s.contains(':') && !s.starts_with('/'), "relative: {s}");
         let img =
-            mesh_render::RgbImage::from_png(&std::fs::read(dir.path().join(s)).unwrap()).unwrap();
+            meshseg_mesh_render::RgbImage::from_png(&std::fs::read(dir.path().join(s)).unwrap())
+                .unwrap();
         assert_eq!((img.width(), img.height()), THUMB);
     }
     // Every in-page link has its target.
@@ -173,7 +174,7 @@ fn bench_results_fill_the_report_and_baselines_are_cached() {
         } else {
             vec![0; truth.len()]
         };
-        mesh_core::write_seg(d.join(format!("{id}_1.seg")), &alt).unwrap();
+        meshseg_mesh_core::write_seg(d.join(format!("{id}_1.seg")), &alt).unwrap();
     }
     let data = PsbDataset::open(psb.path()).unwrap();
     let pb = indicatif::ProgressBar::hidden();
@@ -201,7 +202,7 @@ fn bench_results_fill_the_report_and_baselines_are_cached() {
     assert_eq!(stats.images, 6);
     let html = std::fs::read_to_string(&stats.html).unwrap();
     let human = run_human_baseline(&data, &[1, 2, 21], &pb).unwrap();
-    let row = |c: &benchmark_eval::CategoryScores, h: f64| {
+    let row = |c: &meshseg_benchmark_eval::CategoryScores, h: f64| {
         format!(
             "<td>{}</td><td>{:.3}</td><td>{h:.3}</td>",
             c.models, c.mean.ri
@@ -327,7 +328,7 @@ fn report_loads_in_headless_chromium() {
         ],
         &url,
     );
-    let img = mesh_render::RgbImage::from_png(&std::fs::read(&shot).unwrap()).unwrap();
+    let img = meshseg_mesh_render::RgbImage::from_png(&std::fs::read(&shot).unwrap()).unwrap();
     assert_eq!((img.width(), img.height()), (1200, 1600));
     let colours: std::collections::BTreeSet<&[u8]> = img.as_raw().chunks_exact(3).collect();
     assert!(

@@ -3,9 +3,9 @@
 use std::path::Path;
 
 use anyhow::Result;
-use mesh_core::io::write_atomic;
-use mesh_core::{TriMesh, read_seg};
-use mesh_render::{Overlay, RenderOptions, View, render};
+use meshseg_mesh_core::io::write_atomic;
+use meshseg_mesh_core::{TriMesh, read_seg};
+use meshseg_mesh_render::{Overlay, RenderOptions, View, render};
 
 use super::{ModelEntry, THUMB};
 
@@ -30,13 +30,13 @@ pub(super) fn view_name(id: u32) -> String {
 /// Writes a model's 3D view: the result and the human segmentation side by side, the shared
 /// viewer script from beside `report.html`.
 pub(super) fn view_page(mesh: &TriMesh, m: &ModelEntry, path: &Path) -> Result<()> {
-    use mesh_render::{ViewerPage, ViewerPane, ViewerScript, viewer_html};
+    use meshseg_mesh_render::{ViewerPage, ViewerPane, ViewerScript, viewer_html};
     let human = match &m.human {
         Some(seg) => Some(read_seg(seg, Some(mesh.num_faces()))?),
         None => None,
     };
     let mut page = ViewerPage::new(format!("model {} ({})", m.id, m.category), mesh).with_script(
-        ViewerScript::Beside(format!("../{}", mesh_render::VIEWER_SCRIPT_NAME)),
+        ViewerScript::Beside(format!("../{}", meshseg_mesh_render::VIEWER_SCRIPT_NAME)),
     );
     if let Some(r) = &m.result {
         page = page.with_pane(ViewerPane::new("result", Some(r)));

@@ -2,7 +2,7 @@ use super::*;
 
 fn fixture(name: &str) -> TriMesh {
     let path = bench_psb::workspace_root().join(format!("fixtures/{name}.off"));
-    mesh_core::io::read_mesh(&path).unwrap()
+    meshseg_mesh_core::io::read_mesh(&path).unwrap()
 }
 
 /// The labels of the perturbed mesh, on the original mesh's faces.
@@ -17,7 +17,7 @@ fn perturbed_labels(
 }
 
 fn eval_mesh_ri(mesh: &TriMesh, a: &[u32], b: &[u32]) -> f64 {
-    let topo = mesh_core::Topology::new(mesh).unwrap();
+    let topo = meshseg_mesh_core::Topology::new(mesh).unwrap();
     let em = EvalMesh::new(mesh, &topo).unwrap();
     labels_ri(&em, a, b).unwrap()
 }
@@ -252,7 +252,7 @@ fn the_perturbed_meshes_are_written_as_measured() {
     std::fs::create_dir_all(dir.path().join("off")).unwrap();
     std::fs::create_dir_all(dir.path().join("seg/1")).unwrap();
     let stick = fixture("stick");
-    mesh_core::io::write_mesh(dir.path().join("off/1.off"), &stick).unwrap();
+    meshseg_mesh_core::io::write_mesh(dir.path().join("off/1.off"), &stick).unwrap();
     let zeros: String = (0..stick.num_faces()).map(|_| "0\n").collect();
     std::fs::write(dir.path().join("seg/1/1_0.seg"), zeros).unwrap();
     let data = PsbDataset::open(dir.path()).unwrap();
@@ -261,7 +261,8 @@ fn the_perturbed_meshes_are_written_as_measured() {
     let model = data.load_model(1).unwrap();
     measure_model(&model, &Params::DEFAULT, 5, Some(&out)).unwrap();
     for p in Perturbation::ALL {
-        let written = mesh_core::io::read_mesh(out.join(format!("1-{}.off", p.key()))).unwrap();
+        let written =
+            meshseg_mesh_core::io::read_mesh(out.join(format!("1-{}.off", p.key()))).unwrap();
         let made = perturbed_mesh(&stick, 1, p, 5).unwrap();
         assert_eq!(written.faces(), made.faces(), "{}", p.key());
         let far = written

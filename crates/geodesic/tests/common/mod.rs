@@ -2,7 +2,7 @@
 //! distances on them are here.
 #![allow(dead_code)]
 
-use mesh_core::{DVec3, Topology, TriMesh};
+use meshseg_mesh_core::{DVec3, Topology, TriMesh};
 
 #[allow(unused_imports)] // Each test file uses a different subset.
 pub use test_meshes::{Rng, flat_irregular, icosphere, jittered_sphere};

@@ -2,7 +2,7 @@
 //! directions into arms.
 #![allow(dead_code)] // Each test file uses a different subset.
 
-use mesh_core::DVec3;
+use meshseg_mesh_core::DVec3;
 
 #[allow(unused_imports)]
 pub use test_meshes::{concat, star_directions, starfish};

@@ -3,7 +3,7 @@
 
 use std::collections::BinaryHeap;
 
-use mesh_core::{FaceId, Topology};
+use meshseg_mesh_core::{FaceId, Topology};
 
 use super::{DroppedPart, Laid, NodeKind, Origin, PartNode, PartTree, Ready};
 

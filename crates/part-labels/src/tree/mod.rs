@@ -59,7 +59,7 @@
 
 use std::cmp::Ordering;
 
-use mesh_core::FaceId;
+use meshseg_mesh_core::FaceId;
 
 pub use crate::laid::{Laid, Origin, Reason};
 

@@ -1,6 +1,6 @@
 //! The part tree's tests.
 
-use mesh_core::Topology;
+use meshseg_mesh_core::Topology;
 
 use super::build::salience;
 use super::*;
@@ -175,11 +175,11 @@ fn refined_labels_find_their_laid_label_by_majority() {
 }
 
 /// A strip of `n` unit squares along x (two triangles each, faces `2i` and `2i + 1`).
-fn strip(n: usize) -> mesh_core::TriMesh {
+fn strip(n: usize) -> meshseg_mesh_core::TriMesh {
     let mut pos = Vec::new();
     for i in 0..=n {
-        pos.push(mesh_core::DVec3::new(i as f64, 0.0, 0.0));
-        pos.push(mesh_core::DVec3::new(i as f64, 1.0, 0.0));
+        pos.push(meshseg_mesh_core::DVec3::new(i as f64, 0.0, 0.0));
+        pos.push(meshseg_mesh_core::DVec3::new(i as f64, 1.0, 0.0));
     }
     let mut faces = Vec::new();
     for i in 0..n as u32 {
@@ -187,7 +187,7 @@ fn strip(n: usize) -> mesh_core::TriMesh {
         faces.push([a, b, c]);
         faces.push([a, c, d]);
     }
-    mesh_core::TriMesh::new(pos, faces).expect("a valid strip")
+    meshseg_mesh_core::TriMesh::new(pos, faces).expect("a valid strip")
 }
 
 #[test]

@@ -1,8 +1,8 @@
 //! Where a path point lies on the mesh: its nearest vertex (a greedy walk from the previous
 //! sample's vertex) and its nearest face ([`locate`]).
 
-use mesh_core::geometry::point_triangle_distance;
-use mesh_core::{DVec3, FaceId, Topology, TriMesh, VertexId};
+use meshseg_mesh_core::geometry::point_triangle_distance;
+use meshseg_mesh_core::{DVec3, FaceId, Topology, TriMesh, VertexId};
 
 /// The face nearest to `p` and the vertex nearest to `p`.
 ///

@@ -2,8 +2,8 @@
 //! the circle normals of `tip.rs` at blunt tips), the first-area rule, the ratios and
 //! the boundary.
 
-use mesh_core::geometry::{point_triangle_distance, six_signed_volume};
-use mesh_core::{DVec3, FaceId, Topology, TriMesh, VertexId};
+use meshseg_mesh_core::geometry::{point_triangle_distance, six_signed_volume};
+use meshseg_mesh_core::{DVec3, FaceId, Topology, TriMesh, VertexId};
 
 use super::{March, MarchOptions, Sample, Skip, locate};
 use crate::boundary::{boundary_of, ratios_lag};
@@ -418,7 +418,7 @@ mod tests {
     #[test]
     fn a_point_near_only_degenerate_faces_is_located_and_marched() {
         let (m, q) = with_degenerate_fan();
-        let t = Topology::with_options(&m, mesh_core::TopologyOptions::LENIENT).unwrap();
+        let t = Topology::with_options(&m, meshseg_mesh_core::TopologyOptions::LENIENT).unwrap();
         let p = DVec3::new(3.0, 0.0, 1.0);
         let (_, v) = locate(&m, &t, p, Some(q));
         assert_eq!(v, q);

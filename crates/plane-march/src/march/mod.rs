@@ -10,7 +10,7 @@
 //! - `tip.rs`: the plane normals from the geodesic circles at blunt tips ([`CircleNormals`]).
 //! - `locate.rs`: the face and vertex a path point lies on ([`locate`]).
 //!
-//! The point-to-triangle distance they use is [`mesh_core::geometry::point_triangle_distance`],
+//! The point-to-triangle distance they use is [`meshseg_mesh_core::geometry::point_triangle_distance`],
 //! re-exported here.
 
 mod locate;
@@ -21,6 +21,6 @@ mod tip;
 
 pub use locate::locate;
 pub use marcher::Marcher;
-pub use mesh_core::geometry::point_triangle_distance;
+pub use meshseg_mesh_core::geometry::point_triangle_distance;
 pub use options::{CircleNormals, MarchOptions, marching_step};
 pub use result::{March, Sample, Skip};

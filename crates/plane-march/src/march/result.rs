@@ -1,7 +1,7 @@
 //! What a march returns: its samples (planes and sections), the ratios `R_k`, the boundary
 //! or why there is none.
 
-use mesh_core::{DVec3, FaceId};
+use meshseg_mesh_core::{DVec3, FaceId};
 
 use crate::section::{CrossSection, Plane};
 

@@ -1,9 +1,9 @@
 //! Circle normals at blunt tips ([`CircleNormals`]): the normal of the geodesic circle
 //! through a path point, from the level set of the feature point's distance field.
 
-use mesh_core::geometry::interpolate_on_triangle;
-use mesh_core::geometry::point_triangle_distance;
-use mesh_core::{DVec3, FaceId, VertexId};
+use meshseg_mesh_core::geometry::interpolate_on_triangle;
+use meshseg_mesh_core::geometry::point_triangle_distance;
+use meshseg_mesh_core::{DVec3, FaceId, VertexId};
 
 use super::Marcher;
 use crate::section::LevelLoop;
@@ -70,7 +70,7 @@ impl Marcher<'_> {
 
 #[cfg(test)]
 mod tests {
-    use mesh_core::{Topology, TriMesh};
+    use meshseg_mesh_core::{Topology, TriMesh};
 
     use super::*;
     use crate::boundary::BoundaryOptions;
