@@ -8,8 +8,8 @@
 use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use mesh_core::io::{parse_off, weld_exact, weld_near, write_off};
-use mesh_core::{DVec3, TriMesh};
+use meshseg_mesh_core::io::{parse_off, weld_exact, weld_near, write_off};
+use meshseg_mesh_core::{DVec3, TriMesh};
 
 fn soup() -> TriMesh {
     let m = test_meshes::shapes::icosphere(6);
