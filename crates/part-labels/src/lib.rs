@@ -40,8 +40,6 @@ mod maxflow;
 pub mod refine;
 pub mod tree;
 
-#[cfg(test)]
-mod test_meshes;
 
 pub use creases::{CreaseOptions, CreasePart, crease_parts};
 pub use labels::{

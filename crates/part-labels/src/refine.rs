@@ -418,7 +418,7 @@ fn smoothed_normals(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::test_meshes::revolve;
+    use test_meshes::shapes::revolve;
 
     #[test]
     fn a_cut_near_a_crease_moves_onto_it() {
