@@ -32,8 +32,10 @@ pub enum SegmentError {
     /// The mesh's size does not fit in a `f64`: its area or its bounding box diagonal is not
     /// a finite number (coordinates beyond about `1e154`).
     #[error(
-        "the mesh's extent overflows: area {area:e}, bounding box diagonal {diagonal:e} \
-         (coordinates too large to measure)"
+        "the mesh's extent overflows: area {}, bounding box diagonal {} (coordinates too \
+         large to measure)",
+        number(.area),
+        number(.diagonal)
     )]
     ExtentOverflow {
         /// The total area.
@@ -45,9 +47,13 @@ pub enum SegmentError {
     /// area is zero, or tiny for the extent of one of its pieces (needle-like or degenerate
     /// faces), so that its marches would sample millions of planes.
     #[error(
-        "degenerate geometry: the piece of face {face} is {diagonal:e} across (bounding box \
-         diagonal), {steps:.0} marching steps of {step:e} (from the mesh's area {area:e}), \
-         above the bound of {MAX_STEPS_PER_PIECE}"
+        "degenerate geometry: the piece of face {face} is {} across (bounding box diagonal), \
+         {} marching steps of {} (from the mesh's area {}), above the bound of {}",
+        number(.diagonal),
+        count(.steps),
+        number(.step),
+        number(.area),
+        count(&MAX_STEPS_PER_PIECE)
     )]
     Degenerate {
         /// The lowest face of the piece.
@@ -61,6 +67,21 @@ pub enum SegmentError {
         /// The mesh's total area.
         area: f64,
     },
+}
+
+/// A measure as people write it: `3.0`, `0.0`, `1e-7`, `7e34`, `inf` (the shortest form that
+/// reads back to the same `f64`).
+fn number(x: &f64) -> String {
+    format!("{x:?}")
+}
+
+/// A count of steps: `10000`, or `infinitely many` (a mesh without area).
+fn count(x: &f64) -> String {
+    if x.is_infinite() {
+        "infinitely many".to_owned()
+    } else {
+        format!("{x:.0}")
+    }
 }
 
 /// The most marching steps ([`plane_march::marching_step`], from the mesh's total area) that

@@ -43,6 +43,14 @@ fn a_mesh_without_area_is_refused() {
             matches!(e, SegmentError::Degenerate { steps, .. } if steps.is_infinite()),
             "{e}"
         );
+        // Numbers as people write them, not `inf marching steps of 0e0`.
+        let msg = e.to_string();
+        assert!(
+            msg.contains("infinitely many marching steps of 0.0"),
+            "{msg}"
+        );
+        assert!(msg.contains("the mesh's area 0.0"), "{msg}");
+        assert!(msg.contains("the bound of 10000"), "{msg}");
     }
 }
 
