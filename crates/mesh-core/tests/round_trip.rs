@@ -188,6 +188,20 @@ fn format_override_reads_a_misnamed_file() {
     assert_eq!(r, m);
 }
 
+#[test]
+fn a_missing_file_without_extension_is_not_found_not_an_unknown_format() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("nonexistent");
+    let e = read_mesh(&path).unwrap_err();
+    match e.kind() {
+        MeshError::Io { error, .. } => {
+            assert_eq!(error.kind(), std::io::ErrorKind::NotFound, "{e}");
+        }
+        _ => panic!("expected the OS error, got {e}"),
+    }
+    assert!(e.to_string().contains("nonexistent"), "{e}");
+}
+
 fn files_in(dir: &Path) -> Vec<String> {
     let mut v: Vec<String> = std::fs::read_dir(dir)
         .unwrap()

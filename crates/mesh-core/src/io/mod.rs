@@ -328,7 +328,15 @@ pub fn read_mesh_with(
     let path = path.as_ref();
     let format = match options.format {
         Some(f) => f,
-        None => Format::from_path(path).map_err(|e| e.in_file(path))?,
+        // A path that cannot be opened says so (`No such file or directory`), rather than
+        // that its (missing) extension names no format.
+        None => Format::from_path(path).map_err(|e| match std::fs::metadata(path) {
+            Err(error) => MeshError::Io {
+                path: path.to_path_buf(),
+                error,
+            },
+            Ok(_) => e.in_file(path),
+        })?,
     };
     let bytes = read_bytes(path)?;
     let base = match path.parent() {
