@@ -210,31 +210,68 @@ pub fn evaluate(
 }
 
 /// A mesh with the topology `segment` builds for it, kept for repeated calls (Python's
-/// `meshseg.Mesh`).
+/// `meshseg.Mesh`), and the feature points of its last segmentation.
+///
+/// What a second segmentation of the same mesh reuses: the topology (and the check that the
+/// mesh is one manifold sheet set, [`mesh_core::sheets::split_with_topology`]), and, when
+/// the feature options are the same as the last call's, its feature points (the feature
+/// stage, §3.1: [`meshseg::segment_with_global`]). The labels are [`segment`]'s bit for bit:
+/// the pipeline run from given feature points is the one run after computing them. Not
+/// reused (each call computes them): the feature points of a mesh segmented as its sheets
+/// (non-manifold edges, duplicate faces) or simplified to a proxy (a large mesh, where the
+/// proxy also chose the marching targets), and the fast-marching solver of the marches.
 pub struct Prepared {
     /// The mesh.
     pub mesh: TriMesh,
     /// Its topology ([`meshseg::segment::topology`]).
     pub topo: Topology,
+    /// Whether the pipeline splits it into sheets.
+    sheets: bool,
+    /// The feature points of the last segmentation whose global stages may be reused, with
+    /// the feature options that found them.
+    features:
+        std::sync::Mutex<Option<(mds_features::FeatureOptions, Vec<meshseg::segment::Feature>)>>,
 }
 
 /// Builds the topology of `mesh` once.
 pub fn prepare(mesh: TriMesh) -> Result<Prepared, String> {
     let topo = meshseg::segment::topology(&mesh).map_err(|e| e.to_string())?;
-    Ok(Prepared { mesh, topo })
+    let sheets = mesh_core::sheets::split_with_topology(&mesh, &topo).is_some();
+    Ok(Prepared {
+        mesh,
+        topo,
+        sheets,
+        features: std::sync::Mutex::new(None),
+    })
 }
 
 /// The whole segmentation of a prepared mesh (labels, feature points, parts, tree), on
-/// `threads` threads when given; the labels are [`segment`]'s.
+/// `threads` threads when given; the labels are [`segment`]'s. Reuses the feature points of
+/// the mesh's last segmentation where [`Prepared`] says.
 pub fn segmentation(
     mesh: &Prepared,
     params: &Params,
     threads: Option<usize>,
 ) -> Result<meshseg::Segmentation, String> {
-    on_threads(threads, || {
-        meshseg::segment_with_topology(&mesh.mesh, &mesh.topo, params)
+    let reusable = !mesh.sheets && meshseg::proxy::applicable(&mesh.mesh, params).is_none();
+    let kept = || {
+        let kept = mesh.features.lock().unwrap_or_else(|e| e.into_inner());
+        kept.as_ref()
+            .filter(|(options, _)| *options == params.features)
+            .map(|(_, features)| features.clone())
+    };
+    let given = if reusable { kept() } else { None };
+    let seg = on_threads(threads, || match &given {
+        Some(features) => meshseg::segment_with_features(&mesh.mesh, &mesh.topo, features, params),
+        None => meshseg::segment_with_topology(&mesh.mesh, &mesh.topo, params),
     })?
-    .map_err(|e| e.to_string())
+    .map_err(|e| e.to_string())?;
+    if reusable && given.is_none() {
+        // Without a proxy or sheets the global stages are the feature points alone.
+        *mesh.features.lock().unwrap_or_else(|e| e.into_inner()) =
+            Some((params.features, seg.features.clone()));
+    }
+    Ok(seg)
 }
 
 /// The cut contours of a segmentation (the boundary sections of every march and handle that
@@ -288,34 +325,120 @@ pub fn batch_jobs(
     Ok(jobs)
 }
 
+/// What kind of error a failed mesh of a batch met, for the exception Python's record holds
+/// (the exceptions `read_mesh` and `segment_file` raise for the same mesh).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Failure {
+    /// The file does not exist (`FileNotFoundError`).
+    NotFound,
+    /// The file may not be read (`PermissionError`).
+    Permission,
+    /// The path is a folder (`IsADirectoryError`).
+    IsADirectory,
+    /// Another error reading or writing a file, a file that is not a valid mesh (`OSError`).
+    File,
+    /// The mesh was read but cannot be segmented (`ValueError`).
+    Segment,
+}
+
+impl Failure {
+    /// The kind of a file error.
+    fn of_mesh_error(e: &MeshError) -> Self {
+        match e.kind() {
+            MeshError::Io { error, .. } => match error.kind() {
+                std::io::ErrorKind::NotFound => Failure::NotFound,
+                std::io::ErrorKind::PermissionDenied => Failure::Permission,
+                std::io::ErrorKind::IsADirectory => Failure::IsADirectory,
+                _ => Failure::File,
+            },
+            _ => Failure::File,
+        }
+    }
+}
+
+/// One mesh of a batch: its outcome, and for a failed one the kind of its error.
+pub struct Record {
+    /// As `meshseg batch` reports it.
+    pub outcome: Outcome,
+    /// `Some` exactly when the outcome is an error.
+    pub failure: Option<Failure>,
+}
+
 /// `meshseg batch INPUTS --out-dir OUT_DIR [--ply] [--glb] [--skip-existing] [-j THREADS]`:
-/// the same files, bit for bit, and one outcome per mesh in input order; `progress` is
-/// called as each mesh finishes (from the worker threads).
+/// the same files, bit for bit, and one record per mesh in input order; `progress` is called
+/// as each mesh finishes (from the worker threads) with its outcome and failure kind. An
+/// output folder this call created is removed again when no mesh wrote into it (every mesh
+/// failed), so that a failed batch leaves nothing behind.
 pub fn batch(
     inputs: &[std::path::PathBuf],
     out_dir: &Path,
     params: &Params,
     extras: &[&str],
     options: &meshseg::batch::BatchOptions,
-    progress: impl Fn(&meshseg::batch::Progress<'_>) + Sync,
-) -> Result<Vec<meshseg::batch::Outcome>, BatchRefused> {
-    use meshseg::batch::{self, Done};
+    progress: impl Fn(&meshseg::batch::Progress<'_>, Option<Failure>) + Sync,
+) -> Result<Vec<Record>, BatchRefused> {
+    use meshseg::batch::{self, Done, FileError};
+    use std::collections::HashMap;
+    use std::sync::Mutex;
     let jobs = batch_jobs(inputs, out_dir, extras)?;
+    let created = !out_dir.exists();
     batch::create_out_dir(out_dir).map_err(refused)?;
+    // The failure kind of each failed mesh, by path (the paths of a batch differ: their stems
+    // do).
+    let failures: Mutex<HashMap<std::path::PathBuf, Failure>> = Mutex::new(HashMap::new());
+    let fail = |job: &batch::Job, kind: Failure, msg: String| {
+        failures
+            .lock()
+            .unwrap_or_else(|e| e.into_inner())
+            .insert(job.mesh.clone(), kind);
+        msg
+    };
     let work = |job: &batch::Job| -> Result<Done, String> {
-        let s = batch::read_and_segment(job, params, false).map_err(|e| batch::message(&e))?;
+        let s = batch::read_and_segment(job, params, false).map_err(|e| {
+            let kind = match &e {
+                FileError::Read(m) => Failure::of_mesh_error(m),
+                _ => Failure::Segment,
+            };
+            fail(job, kind, batch::message(&e))
+        })?;
         let labels = &s.segmentation.labels;
+        let written = |e: MeshError| {
+            let kind = Failure::of_mesh_error(&e);
+            fail(job, kind, batch::message(&e))
+        };
         for ext in extras {
             mesh_core::io::write_mesh_with_labels(job.output(ext), &s.mesh, Some(labels))
-                .map_err(|e| batch::message(&e))?;
+                .map_err(written)?;
         }
         // The labels last, as the command line: a `.seg` present means all the files are.
-        mesh_core::write_seg(&job.seg, labels).map_err(|e| batch::message(&e))?;
+        mesh_core::write_seg(&job.seg, labels).map_err(written)?;
         Ok(Done::Segmented {
             faces: s.mesh.num_faces(),
             labels: s.segmentation.num_labels,
             seconds: s.seconds,
         })
     };
-    batch::run(jobs, options, work, progress).map_err(refused)
+    let failure_of = |o: &Outcome| {
+        o.result.as_ref().err().map(|_| {
+            failures
+                .lock()
+                .unwrap_or_else(|e| e.into_inner())
+                .get(&o.mesh)
+                .copied()
+                .unwrap_or(Failure::File)
+        })
+    };
+    let outcomes =
+        batch::run(jobs, options, work, |p| progress(p, failure_of(p.outcome))).map_err(refused)?;
+    if created && std::fs::read_dir(out_dir).is_ok_and(|mut d| d.next().is_none()) {
+        // Best effort: a folder that cannot be removed stays, empty; the records say why.
+        let _ = std::fs::remove_dir(out_dir);
+    }
+    Ok(outcomes
+        .into_iter()
+        .map(|outcome| Record {
+            failure: failure_of(&outcome),
+            outcome,
+        })
+        .collect())
 }

@@ -205,11 +205,18 @@ fn labels_from(obj: &Bound<'_, PyAny>, what: &str, num_faces: usize) -> PyResult
         .iter()
         .enumerate()
         .map(|(f, &l)| {
-            u32::try_from(l).map_err(|_| {
-                value_error(format!(
-                    "{what}: face {f} has label {l}; labels are 0 to 4294967295"
-                ))
-            })
+            // The range of the outputs' type (`int32`), so that every label read back is
+            // the one written.
+            i32::try_from(l)
+                .ok()
+                .and_then(|l| u32::try_from(l).ok())
+                .ok_or_else(|| {
+                    value_error(format!(
+                        "{what}: face {f} has label {l}; labels are 0 to {} (int32, as every \
+                         label array meshseg returns)",
+                        i32::MAX
+                    ))
+                })
         })
         .collect()
 }
@@ -243,11 +250,15 @@ fn params_of(preset: &str, without: Vec<String>) -> PyResult<engine::Params> {
     engine::params(preset, &without).map_err(value_error)
 }
 
-/// Checks a thread count.
-fn threads_of(threads: Option<usize>) -> PyResult<Option<usize>> {
+/// Checks a thread count (taken as a signed integer, so that `-1` is a `ValueError` with this
+/// message rather than an `OverflowError`).
+fn threads_of(threads: Option<i64>) -> PyResult<Option<usize>> {
     match threads {
-        Some(0) => Err(value_error("threads must be at least 1")),
-        t => Ok(t),
+        None => Ok(None),
+        Some(t) if t >= 1 => usize::try_from(t)
+            .map(Some)
+            .map_err(|_| value_error(format!("threads={t} is too many"))),
+        Some(t) => Err(value_error(format!("threads must be at least 1; got {t}"))),
     }
 }
 
@@ -269,7 +280,7 @@ fn segment<'py>(
     faces: &Bound<'py, PyAny>,
     preset: &str,
     without: Vec<String>,
-    threads: Option<usize>,
+    threads: Option<i64>,
     parts: Option<usize>,
 ) -> PyResult<Bound<'py, PyArray1<i32>>> {
     let params = params_of(preset, without)?;
@@ -303,7 +314,7 @@ fn _segment_timed<'py>(
     faces: &Bound<'py, PyAny>,
     preset: &str,
     without: Vec<String>,
-    threads: Option<usize>,
+    threads: Option<i64>,
 ) -> PyResult<(Bound<'py, PyArray1<i32>>, f64)> {
     let params = params_of(preset, without)?;
     let threads = threads_of(threads)?;
@@ -324,7 +335,7 @@ fn segment_file<'py>(
     path: PathBuf,
     preset: &str,
     without: Vec<String>,
-    threads: Option<usize>,
+    threads: Option<i64>,
     parts: Option<usize>,
 ) -> PyResult<Bound<'py, PyArray1<i32>>> {
     let params = params_of(preset, without)?;
@@ -490,6 +501,28 @@ fn read_seg(
     Ok(labels_out(py, labels))
 }
 
+/// The colours of labels `0..n` as the previews, PLY and GLB files draw them: sRGB bytes
+/// `(n, 3)` uint8, or with `linear` the linear-light values in `0..=1` `(n, 3)` float64 of
+/// the GLB materials (what Blender's and glTF's material colours take).
+#[pyfunction]
+#[pyo3(signature = (n, linear=false))]
+fn label_colors<'py>(py: Python<'py>, n: i64, linear: bool) -> PyResult<Bound<'py, PyAny>> {
+    let n = u32::try_from(n)
+        .ok()
+        .filter(|&n| i32::try_from(n).is_ok())
+        .ok_or_else(|| value_error(format!("n must be 0 to {}; got {n}", i32::MAX)))?;
+    let rows = n as usize;
+    Ok(if linear {
+        let flat: Vec<f64> = (0..n)
+            .flat_map(|l| mesh_core::palette::label_color_linear(l).map(f64::from))
+            .collect();
+        PyArray1::from_vec(py, flat).reshape([rows, 3])?.into_any()
+    } else {
+        let flat: Vec<u8> = (0..n).flat_map(mesh_core::palette::label_color).collect();
+        PyArray1::from_vec(py, flat).reshape([rows, 3])?.into_any()
+    })
+}
+
 /// Checks a preset and its `without` list (`ValueError` with the CLI's message).
 #[pyfunction]
 fn check_params(preset: &str, without: Vec<String>) -> PyResult<()> {
@@ -548,8 +581,31 @@ fn batch_jobs(
         .collect())
 }
 
+/// The exception a failed mesh of `batch` holds in its record: the one `read_mesh` or
+/// `segment_file` raises for that mesh.
+fn failure_exception<'py>(
+    py: Python<'py>,
+    failure: engine::Failure,
+    msg: &str,
+) -> Bound<'py, pyo3::exceptions::PyBaseException> {
+    use engine::Failure as F;
+    let msg = msg.to_owned();
+    let e = match failure {
+        F::NotFound => PyFileNotFoundError::new_err(msg),
+        F::Permission => PyPermissionError::new_err(msg),
+        F::IsADirectory => PyIsADirectoryError::new_err(msg),
+        F::File => PyOSError::new_err(msg),
+        F::Segment => PyValueError::new_err(msg),
+    };
+    e.value(py).clone()
+}
+
 /// One record of `batch` (see `meshseg.batch`).
-fn record<'py>(py: Python<'py>, o: &engine::Outcome) -> PyResult<Bound<'py, PyDict>> {
+fn record<'py>(
+    py: Python<'py>,
+    o: &engine::Outcome,
+    failure: Option<engine::Failure>,
+) -> PyResult<Bound<'py, PyDict>> {
     use engine::Done;
     let r = PyDict::new(py);
     r.set_item("path", o.mesh.display().to_string())?;
@@ -587,6 +643,14 @@ fn record<'py>(py: Python<'py>, o: &engine::Outcome) -> PyResult<Bound<'py, PyDi
     r.set_item("segments", segments)?;
     r.set_item("seconds", seconds)?;
     r.set_item("error", error)?;
+    let exception = match (&o.result, failure) {
+        (Err(msg), Some(f)) => failure_exception(py, f, msg).into_any().unbind(),
+        (Err(msg), None) => failure_exception(py, engine::Failure::File, msg)
+            .into_any()
+            .unbind(),
+        _ => py.None(),
+    };
+    r.set_item("exception", exception)?;
     Ok(r)
 }
 
@@ -603,7 +667,7 @@ fn batch<'py>(
     without: Vec<String>,
     outputs: Vec<String>,
     skip_existing: bool,
-    threads: Option<usize>,
+    threads: Option<i64>,
     progress: Option<Py<PyAny>>,
 ) -> PyResult<Bound<'py, PyList>> {
     let params = params_of(preset, without)?;
@@ -614,28 +678,29 @@ fn batch<'py>(
         .with_threads(threads);
     // The first exception the callback raised, raised again at the end.
     let failed: std::sync::Mutex<Option<PyErr>> = std::sync::Mutex::new(None);
-    let report = |p: &engine::Progress<'_>| {
+    let report = |p: &engine::Progress<'_>, failure: Option<engine::Failure>| {
         let Some(cb) = &progress else { return };
         Python::attach(|py| {
             let mut failed = failed.lock().unwrap_or_else(|e| e.into_inner());
             if failed.is_some() {
                 return;
             }
-            let res = record(py, p.outcome).and_then(|r| cb.call1(py, (r, p.finished, p.total)));
+            let res =
+                record(py, p.outcome, failure).and_then(|r| cb.call1(py, (r, p.finished, p.total)));
             if let Err(e) = res {
                 *failed = Some(e);
             }
         });
     };
-    let outcomes = py
+    let records = py
         .detach(|| engine::batch(&inputs, &out_dir, &params, &extras, &options, report))
         .map_err(batch_error)?;
     if let Some(e) = failed.into_inner().unwrap_or_else(|e| e.into_inner()) {
         return Err(e);
     }
     let list = PyList::empty(py);
-    for o in &outcomes {
-        list.append(record(py, o)?)?;
+    for r in &records {
+        list.append(record(py, &r.outcome, r.failure)?)?;
     }
     Ok(list)
 }
@@ -677,7 +742,10 @@ impl PyMesh {
 #[pyclass(frozen, name = "_Segmentation", module = "meshseg._meshseg")]
 struct PySegmentation {
     seg: meshseg::Segmentation,
-    cuts: Vec<Vec<[f64; 3]>>,
+    params: meshseg::Params,
+    /// The cut contours, computed when first asked for (the explain report's work, which
+    /// most callers never need).
+    cuts: std::sync::OnceLock<Vec<Vec<[f64; 3]>>>,
 }
 
 #[pymethods]
@@ -738,8 +806,12 @@ impl PySegmentation {
     }
 
     fn cuts<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyList>> {
+        let cuts = py.detach(|| {
+            self.cuts
+                .get_or_init(|| engine::cuts(&self.seg, &self.params))
+        });
         let list = PyList::empty(py);
-        for c in &self.cuts {
+        for c in cuts {
             let flat: Vec<f64> = c.iter().flatten().copied().collect();
             list.append(PyArray1::from_vec(py, flat).reshape([c.len(), 3])?)?;
         }
@@ -842,20 +914,47 @@ fn segmentation(
     mesh: &Bound<'_, PyMesh>,
     preset: &str,
     without: Vec<String>,
-    threads: Option<usize>,
+    threads: Option<i64>,
 ) -> PyResult<PySegmentation> {
     let params = params_of(preset, without)?;
     let threads = threads_of(threads)?;
     let mesh = mesh.get();
-    let (seg, cuts) = py
+    let seg = py
+        .detach(|| engine::segmentation(&mesh.inner, &params, threads))
+        .map_err(value_error)?;
+    Ok(PySegmentation {
+        seg,
+        params,
+        cuts: std::sync::OnceLock::new(),
+    })
+}
+
+/// The labels of a prepared mesh (as [`segment`], with its topology and feature points
+/// reused: `engine::Prepared`), without the rest of the segmentation.
+#[pyfunction]
+#[pyo3(signature = (mesh, preset, without, threads, parts=None))]
+fn segment_prepared<'py>(
+    py: Python<'py>,
+    mesh: &Bound<'py, PyMesh>,
+    preset: &str,
+    without: Vec<String>,
+    threads: Option<i64>,
+    parts: Option<usize>,
+) -> PyResult<Bound<'py, PyArray1<i32>>> {
+    let params = params_of(preset, without)?;
+    let threads = threads_of(threads)?;
+    let parts = parts_of(parts)?;
+    let mesh = mesh.get();
+    let (labels, warning) = py
         .detach(|| {
-            engine::segmentation(&mesh.inner, &params, threads).map(|seg| {
-                let cuts = engine::cuts(&seg, &params);
-                (seg, cuts)
+            engine::segmentation(&mesh.inner, &params, threads).map(|seg| match parts {
+                None => (seg.labels, None),
+                Some(n) => (seg.labels_with_parts(n), engine::parts_warning(&seg, n)),
             })
         })
         .map_err(value_error)?;
-    Ok(PySegmentation { seg, cuts })
+    warn(py, warning)?;
+    Ok(labels_out(py, labels))
 }
 
 #[pymodule]
@@ -863,6 +962,7 @@ fn _meshseg(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<PyMesh>()?;
     m.add_class::<PySegmentation>()?;
     m.add_function(wrap_pyfunction!(segmentation, m)?)?;
+    m.add_function(wrap_pyfunction!(segment_prepared, m)?)?;
     m.add_function(wrap_pyfunction!(read_mesh, m)?)?;
     m.add_function(wrap_pyfunction!(segment, m)?)?;
     m.add_function(wrap_pyfunction!(segment_file, m)?)?;
@@ -875,6 +975,7 @@ fn _meshseg(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(read_seg, m)?)?;
     m.add_function(wrap_pyfunction!(extensions, m)?)?;
     m.add_function(wrap_pyfunction!(check_params, m)?)?;
+    m.add_function(wrap_pyfunction!(label_colors, m)?)?;
     m.add_function(wrap_pyfunction!(mesh_extensions, m)?)?;
     m.add_function(wrap_pyfunction!(batch_jobs, m)?)?;
     m.add_function(wrap_pyfunction!(batch, m)?)?;

@@ -6,8 +6,11 @@ to the ``.seg`` file of ``meshseg segment`` (and ``meshseg batch``) on the same 
 
 Meshes are ``(vertices, faces)`` pairs: an ``(n, 3)`` array of coordinates (any real dtype)
 and an ``(m, 3)`` array of vertex indices (any integer dtype), C or Fortran order. Every
-function that takes them also takes one object with ``.vertices`` and ``.faces`` (a
-``trimesh.Trimesh``, say) in their place.
+function that takes them also takes one mesh object in their place: one with ``.vertices``
+and ``.faces`` (a ``trimesh.Trimesh``, a ``meshseg.Mesh``) or ``.vertices`` and
+``.triangles`` (an Open3D ``TriangleMesh``). A ``trimesh.Scene`` is taken as its geometry
+concatenated (its transforms applied), with a ``UserWarning`` saying so; pass one of its
+meshes (``scene.geometry[name]``) to segment it alone.
 
 Errors: a bad array (shape, dtype, a face index out of range, a NaN or infinite
 coordinate, no faces) or a bad parameter raises ``ValueError`` with the command line's
@@ -27,6 +30,7 @@ The computing functions release the GIL, so threads segment meshes in parallel.
 from __future__ import annotations
 
 import os
+import warnings
 from dataclasses import dataclass
 from typing import Any, Dict, Iterable, List, NamedTuple, Optional, Sequence, Tuple, Union
 
@@ -58,6 +62,7 @@ __all__ = [
     "evaluate",
     "features",
     "geodesic_distance",
+    "label_colors",
     "read_mesh",
     "read_seg",
     "segment",
@@ -71,10 +76,15 @@ __all__ = [
 class Mesh:
     """A mesh with the connectivity ``segment`` builds for it, kept for repeated calls.
 
-    ``Mesh(vertices, faces)`` with arrays as everywhere in this module, or ``Mesh(m)`` with an
-    object that has ``.vertices`` and ``.faces`` (a ``trimesh.Trimesh``). The arrays are
-    checked and the topology built once; ``segmentation(mesh, ...)`` and ``segment(mesh,
-    ...)`` then reuse it (call them with other presets on the same ``Mesh``). ``.vertices``
+    ``Mesh(vertices, faces)`` with arrays as everywhere in this module, or ``Mesh(m)`` with a
+    mesh object (trimesh, Open3D). The arrays are checked and the topology built once;
+    ``segmentation(mesh, ...)`` and ``segment(mesh, ...)`` then reuse it, and reuse the
+    feature points of the mesh's last segmentation while the feature options stay the same
+    (another ``without``, ``parts``, the same call again): on the repository's fixtures a
+    call on a kept ``Mesh`` takes about 0.6 of the time of one on the arrays
+    (``benches/mesh_reuse.py``), with the same labels. A mesh segmented as its sheets
+    (non-manifold edges, duplicate faces) or on a proxy (over 100,000 faces) has its feature
+    points found again on each call. ``.vertices``
     (``float64 (n, 3)``) and ``.faces`` (``int64 (m, 3)``) give the arrays back, so a ``Mesh``
     is accepted wherever a mesh object is.
 
@@ -278,18 +288,49 @@ def segmentation(
     ``segment()``'s. Raises ``ValueError`` for a bad array or parameter.
     """
     mesh = vertices if isinstance(vertices, Mesh) and faces is None else Mesh(vertices, faces)
-    inner = _meshseg.segmentation(mesh._inner, preset, _without(without), threads)
+    inner = _meshseg.segmentation(mesh._inner, preset, _without(without), _threads(threads))
     return Segmentation(inner)
 
 
+def _is_scene(obj: Any) -> bool:
+    """Whether ``obj`` is a ``trimesh.Scene`` (without importing trimesh)."""
+    return type(obj).__name__ == "Scene" and type(obj).__module__.startswith("trimesh")
+
+
 def _mesh_args(vertices: Any, faces: Any, fn: str) -> Tuple[Any, Any]:
-    """``(vertices, faces)``, taking them from a mesh object when ``faces`` is None."""
+    """``(vertices, faces)``, taking them from a mesh object when ``faces`` is None: one with
+    ``.vertices`` and ``.faces`` (trimesh, ``Mesh``), with ``.vertices`` and ``.triangles``
+    (Open3D), or a ``trimesh.Scene`` (its geometry concatenated, with a warning)."""
     if faces is None:
-        if hasattr(vertices, "vertices") and hasattr(vertices, "faces"):
-            return vertices.vertices, vertices.faces
+        obj = vertices
+        if _is_scene(obj):
+            names = sorted(obj.geometry)
+            to_geometry = getattr(obj, "to_geometry", None)
+            mesh = to_geometry() if to_geometry is not None else obj.dump(concatenate=True)
+            if not (hasattr(mesh, "vertices") and hasattr(mesh, "faces")):
+                raise TypeError(
+                    f"{fn}() got a trimesh.Scene without triangle meshes ({len(names)} "
+                    "geometries); pass a trimesh.Trimesh"
+                )
+            warnings.warn(
+                f"{fn}(): a trimesh.Scene of {len(names)} geometries ({', '.join(names[:5])}"
+                f"{', ...' if len(names) > 5 else ''}): segmenting their concatenation, "
+                "transforms applied (the labels follow its faces: scene.to_geometry()); pass "
+                "scene.geometry[name] to segment one mesh alone, or load the file with "
+                "trimesh.load(path, force='mesh')",
+                UserWarning,
+                stacklevel=3,
+            )
+            return mesh.vertices, mesh.faces
+        if hasattr(obj, "vertices") and hasattr(obj, "faces"):
+            return obj.vertices, obj.faces
+        if hasattr(obj, "vertices") and hasattr(obj, "triangles"):
+            # Open3D: Vector3dVector / Vector3iVector, which numpy reads without a copy.
+            return np.asarray(obj.vertices), np.asarray(obj.triangles)
         raise TypeError(
-            f"{fn}() needs faces, or a mesh object with .vertices and .faces as its first "
-            "argument"
+            f"{fn}() needs faces, or as its first argument a mesh object: one with .vertices "
+            "and .faces (trimesh.Trimesh, meshseg.Mesh), with .vertices and .triangles "
+            f"(open3d.geometry.TriangleMesh), or a trimesh.Scene; got {type(obj).__name__}"
         )
     return vertices, faces
 
@@ -300,6 +341,23 @@ def _without(without: Union[str, Iterable[str]]) -> List[str]:
     return [str(w) for w in without]
 
 
+def _threads(threads: Optional[int]) -> Optional[int]:
+    if threads is None:
+        return None
+    if isinstance(threads, bool) or not isinstance(threads, (int, np.integer)):
+        raise ValueError(f"threads must be a whole number of at least 1, not {threads!r}")
+    if threads < 1:
+        raise ValueError(f"threads must be at least 1; got {int(threads)}")
+    return int(threads)
+
+
+def _paths(paths: Any) -> List[str]:
+    """One path (``str`` or ``os.PathLike``) or an iterable of them, as strings."""
+    if isinstance(paths, (str, bytes, os.PathLike)):
+        return [os.fsdecode(paths)]
+    return [os.fsdecode(p) for p in paths]
+
+
 def _parts(parts: Optional[int]) -> Optional[int]:
     if parts is None:
         return None
@@ -308,6 +366,14 @@ def _parts(parts: Optional[int]) -> Optional[int]:
     if parts < 1:
         raise ValueError("parts must be at least 1 (the body alone)")
     return int(parts)
+
+
+def label_colors(n: int, *, linear: bool = False) -> np.ndarray:
+    """The colours of labels ``0..n-1`` as every preview and coloured file of meshseg draws
+    them (``write_segments``, ``meshseg render``; label 0 light grey): ``(n, 3)`` ``uint8``
+    sRGB, or with ``linear=True`` ``(n, 3)`` ``float64`` linear-light values in ``0..1``, as
+    the ``.glb`` materials and Blender's material colours take them."""
+    return _meshseg.label_colors(int(n), bool(linear))
 
 
 def read_mesh(path: PathLike) -> Tuple[np.ndarray, np.ndarray]:
@@ -337,8 +403,8 @@ def segment(
     object with ``.vertices`` and ``.faces`` (a ``trimesh.Trimesh``) and ``faces`` is left
     out. ``preset`` is ``"default"`` (recommended) or ``"paper"``; ``without`` names
     extensions of the default preset to switch off (``EXTENSIONS``), as ``--without``.
-    ``threads`` runs the computation on that many threads (default: one per core); the
-    labels do not depend on it.
+    ``threads`` runs the computation on that many threads (at least 1; default: one per
+    core); the labels do not depend on it.
 
     ``parts`` asks for that many segments (the body and ``parts - 1`` parts), cut from the
     part tree as ``meshseg segment --parts``: exactly that many where the tree holds them,
@@ -348,13 +414,14 @@ def segment(
     Returns one ``int32`` label per face, identical to ``meshseg segment``'s ``.seg`` (with
     ``parts``, to ``meshseg segment --parts``). The GIL is released while it computes.
 
-    Raises ``ValueError`` for a bad array or parameter (``parts`` below 1).
+    Raises ``ValueError`` for a bad array or parameter (``parts`` or ``threads`` below 1).
     """
     if isinstance(vertices, Mesh) and faces is None:
-        seg = segmentation(vertices, preset=preset, without=without, threads=threads)
-        return seg.labels if parts is None else seg.labels_with_parts(parts)
+        return _meshseg.segment_prepared(
+            vertices._inner, preset, _without(without), _threads(threads), _parts(parts)
+        )
     v, f = _mesh_args(vertices, faces, "segment")
-    return _meshseg.segment(v, f, preset, _without(without), threads, _parts(parts))
+    return _meshseg.segment(v, f, preset, _without(without), _threads(threads), _parts(parts))
 
 
 def segment_file(
@@ -371,7 +438,7 @@ def segment_file(
     segmented (``"segmenting PATH: the mesh has no faces"``) or for a bad parameter.
     """
     return _meshseg.segment_file(
-        os.fspath(path), preset, _without(without), threads, _parts(parts)
+        os.fspath(path), preset, _without(without), _threads(threads), _parts(parts)
     )
 
 
@@ -474,12 +541,13 @@ def read_seg(path: PathLike, num_faces: Optional[int] = None) -> np.ndarray:
 
 
 #: One mesh of ``batch``: ``{"path", "seg", "skipped", "faces", "segments", "seconds",
-#: "error"}``.
+#: "error", "exception"}`` (see ``batch``; ``faces``, ``segments`` and ``seconds`` are None
+#: for a skipped or failed mesh).
 BatchRecord = Dict[str, Any]
 
 
 def batch(
-    paths: Iterable[PathLike],
+    paths: Union[PathLike, Iterable[PathLike]],
     out_dir: PathLike,
     *,
     preset: str = "default",
@@ -492,35 +560,48 @@ def batch(
     """Segment mesh files into ``out_dir`` as ``meshseg batch`` does: the same files, bit for
     bit, written by the same library loop.
 
-    - ``paths``: mesh files, or folders whose mesh files (``MESH_EXTENSIONS``, not in
-      subfolders) are taken in name order. Two meshes with one stem are refused.
+    - ``paths``: one path (``str`` or ``os.PathLike``) or a list of them: mesh files, or
+      folders whose mesh files (``MESH_EXTENSIONS``, not in subfolders) are taken in name
+      order. Two meshes with one stem are refused.
     - ``preset``, ``without``: as ``segment``.
     - ``outputs``: ``"seg"`` and any of ``"ply"`` (coloured mesh) and ``"glb"`` (one node per
       segment), written beside it as ``--ply`` and ``--glb`` do; the ``.seg`` last, so that a
       ``.seg`` present means all the mesh's files are.
     - ``skip_existing``: leave out meshes whose ``<stem>.seg`` is in ``out_dir`` (to resume).
-    - ``threads``: worker threads (default: one per core); the labels do not depend on it.
+    - ``threads``: worker threads, at least 1 (default: one per core); the labels do not
+      depend on it.
     - ``progress``: called as ``progress(record, finished, total)`` after each mesh (from the
       worker threads, in the order they finish); an exception it raises is raised again
       when the batch is over.
 
-    Returns one record per mesh, in input order: ``{"path", "seg", "skipped", "faces",
-    "segments", "seconds", "error"}``; ``error`` is None or the message ``meshseg batch``
-    prints for that mesh (the others go on), ``seconds`` the time to read and segment it.
+    Returns one record per mesh, in input order (``BatchRecord``):
 
-    Raises ``ValueError`` before anything is written for a bad parameter, clashing stems, an
-    empty folder or an output that would overwrite an input mesh; ``OSError`` for a folder
-    that cannot be listed or created.
+    - ``path``, ``seg``: the mesh and its labels file (``str``);
+    - ``skipped``: ``True`` where ``skip_existing`` left it out;
+    - ``faces``, ``segments`` (``int``), ``seconds`` (``float``, the time to read and segment
+      it): for a segmented mesh; **None for a skipped or failed one** (a progress callback
+      that formats them checks ``record["error"]`` or ``record["skipped"]`` first);
+    - ``error``: None, or the message ``meshseg batch`` prints for that mesh (the others go
+      on); ``exception``: None, or the exception ``read_mesh``/``segment_file`` would raise
+      for it: ``FileNotFoundError`` for a missing file, another ``OSError`` for a file that
+      cannot be read or is not a valid mesh, ``ValueError`` for a mesh that cannot be
+      segmented.
+
+    The output folder is created when missing, and removed again if no mesh wrote into it.
+
+    Raises ``ValueError`` before anything is written for a bad parameter (``threads`` below
+    1, say), clashing stems, an empty folder or an output that would overwrite an input
+    mesh; ``OSError`` for a folder that cannot be listed or created.
     """
     return list(
         _meshseg.batch(
-            [os.fspath(p) for p in paths],
+            _paths(paths),
             os.fspath(out_dir),
             preset,
             _without(without),
             list(outputs),
             bool(skip_existing),
-            threads,
+            _threads(threads),
             progress,
         )
     )

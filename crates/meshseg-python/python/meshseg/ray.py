@@ -69,8 +69,18 @@ def _basename(path: str) -> str:
     return posixpath.basename(path.rstrip("/")) if _is_uri(path) else os.path.basename(path)
 
 
-def _record(path: str, seg: str, *, skipped: bool = False, error: Optional[str] = None) -> Record:
-    """The record of a mesh not segmented (skipped, or failed with ``error``)."""
+def _record(
+    path: str,
+    seg: str,
+    *,
+    skipped: bool = False,
+    error: Optional[str] = None,
+    exception: Optional[BaseException] = None,
+) -> Record:
+    """The record of a mesh not segmented (skipped, or failed with ``error`` and the exception
+    that says why)."""
+    if error is not None and exception is None:
+        exception = OSError(error)
     return {
         "path": path,
         "seg": seg,
@@ -79,6 +89,7 @@ def _record(path: str, seg: str, *, skipped: bool = False, error: Optional[str] 
         "segments": None,
         "seconds": None,
         "error": error,
+        "exception": exception,
     }
 
 
@@ -117,13 +128,14 @@ def _segment_one(
                 with fs.open_input_stream(p) as src, open(local, "wb") as dst:
                     shutil.copyfileobj(src, dst)
             except Exception as e:
-                return _record(path, seg, error=f"{path}: {e}")
+                return _record(path, seg, error=f"{path}: {e}", exception=e)
         local_out = os.path.join(tmp, "out") if _is_uri(out_dir) else out_dir
         record = meshseg.batch(
             [local], local_out, preset=preset, without=without, outputs=outputs, threads=threads
         )[0]
         if record["error"] is not None:
             record["error"] = record["error"].replace(local, path)
+            record["exception"] = type(record["exception"])(record["error"])
         elif _is_uri(out_dir):
             stem = _basename(seg)[: -len(".seg")]
             for ext in [o for o in outputs if o != "seg"] + ["seg"]:  # the .seg last
@@ -198,9 +210,10 @@ def segment_dataset(
 ) -> List[Record]:
     """Segment meshes as Ray tasks, writing ``<stem>.seg`` per mesh into ``out_dir``.
 
-    - ``paths``: mesh files (local paths or ``pyarrow.fs`` URIs), or local folders, whose
-      mesh files (``MESH_EXTENSIONS``, not in subfolders) are taken in name order. Two
-      meshes with the same stem are refused (they would write the same file).
+    - ``paths``: one path or a list of them: mesh files (local paths or ``pyarrow.fs``
+      URIs), or local folders, whose mesh files (``MESH_EXTENSIONS``, not in subfolders)
+      are taken in name order. Two meshes with the same stem are refused (they would write
+      the same file).
     - ``preset``, ``without``: as ``meshseg.segment``.
     - ``skip_existing``: leave out meshes whose ``<stem>.seg`` is already in ``out_dir``
       (to resume an interrupted run); they get a record with ``skipped=True``.
@@ -212,8 +225,10 @@ def segment_dataset(
     - ``progress``: show the progress bar on the driver.
 
     Returns one record per mesh, in input order: ``{"path", "seg", "skipped", "faces",
-    "segments", "seconds", "error"}``; ``error`` is None or the message ``meshseg batch``
-    prints for that mesh, ``seconds`` the time to read and segment it.
+    "segments", "seconds", "error", "exception"}`` as ``meshseg.batch``'s (``faces``,
+    ``segments`` and ``seconds`` are None for a skipped or failed mesh); ``error`` is None or
+    the message ``meshseg batch`` prints for that mesh, ``exception`` the exception (a Ray
+    task that died: Ray's).
 
     Raises ``ValueError`` before any task starts for a bad parameter or clashing stems.
     """
@@ -227,6 +242,8 @@ def segment_dataset(
         raise ValueError("num_cpus must be positive")
     threads = max(1, int(num_cpus))
     # Folders expanded, output names given and checked by the library (nothing written).
+    if isinstance(paths, (str, os.PathLike)):
+        paths = [paths]  # one path, not its characters
     jobs = _meshseg.batch_jobs([os.fspath(p) for p in paths], out_dir, outputs)
     files = [f for f, _ in jobs]
     if not _is_uri(out_dir):
@@ -262,7 +279,9 @@ def segment_dataset(
                         record = ray.get(ref)
                     except Exception as e:  # the worker died (a crash, out of memory)
                         f, seg = jobs[i]
-                        record = _record(f, seg, error=f"{f}: the Ray task failed: {e}")
+                        record = _record(
+                            f, seg, error=f"{f}: the Ray task failed: {e}", exception=e
+                        )
                     records[i] = record
                     bar.update(record)
                 submit()
