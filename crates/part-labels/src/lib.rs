@@ -40,7 +40,6 @@ mod maxflow;
 pub mod refine;
 pub mod tree;
 
-
 pub use creases::{CreaseOptions, CreasePart, crease_parts};
 pub use labels::{
     Candidate, LabelOptions, Labelling, Laying, Proposal, ProposalVerdict, Verdict, assign_labels,
