@@ -72,6 +72,16 @@ pub enum EvalError {
         path: PathBuf,
     },
 
+    /// A COSEG folder has no sub-folder holding a `NAME.obj` with its `NAME.seg`.
+    #[error(
+        "{path}: not a COSEG folder (looked for SET/NAME.obj with SET/NAME.seg beside it)",
+        path = path.display()
+    )]
+    NotACoseg {
+        /// The folder given.
+        path: PathBuf,
+    },
+
     /// A model has no folder of human segmentations.
     #[error("model {model}: reference folder {path} does not exist", path = path.display())]
     MissingReferences {

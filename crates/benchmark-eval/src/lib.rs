@@ -56,7 +56,8 @@
 //! over its models, overall the mean over all models ([`aggregate`]). The Human baseline
 //! ([`human_baseline`]) scores every human segmentation against every other one of the same
 //! model; the None baseline is one segment for the whole mesh. [`PsbDataset`] reads the
-//! benchmark's folder layout.
+//! benchmark's folder layout, [`CosegDataset`] a COSEG folder (one reference per shape, each
+//! label split into its connected parts).
 //!
 //! ## Determinism
 //! Every sum runs in a fixed order (face order, then row-major over the contingency table,
@@ -70,6 +71,7 @@
 
 mod aggregate;
 mod contingency;
+mod coseg;
 mod cut;
 mod error;
 mod evaluate;
@@ -83,6 +85,7 @@ pub use aggregate::{
 pub use contingency::{
     Cell, Consistency, Contingency, Hamming, consistency_errors, hamming_distance, rand_index,
 };
+pub use coseg::{CosegDataset, CosegShape};
 pub use cut::{average_radius, cut_discrepancy, cut_vertices};
 pub use error::EvalError;
 pub use evaluate::{EvalMesh, Metric, Scores, Segmentation, evaluate};

@@ -234,7 +234,7 @@ pub fn seg_files(dir: &Path) -> Result<Vec<PathBuf>, EvalError> {
 }
 
 /// Splits a name into text and number runs so that `1_10` sorts after `1_9`.
-fn natural_key(name: &str) -> Vec<(String, u64)> {
+pub(crate) fn natural_key(name: &str) -> Vec<(String, u64)> {
     let mut key = Vec::new();
     let mut text = String::new();
     let mut chars = name.chars().peekable();

@@ -16,6 +16,14 @@
 //!   (`meshseg::Extension`; `--without refine` measures what the boundary refinement brings).
 //! - `--data DIR`: the benchmark folder (`off/<id>.off`, `seg/<id>/<id>_<k>.seg`); default
 //!   `../shared/psb` beside the workspace when it exists.
+//! - `--data DIR` naming a COSEG folder (`SET/NAME.obj` with `SET/NAME.seg`, e.g.
+//!   `../shared/coseg`; detected by its layout): the method (`--preset`, `--without`) or
+//!   `--baseline none` is scored on COSEG alone, per set and overall ([`coseg`]); the
+//!   benchmark-only options are refused.
+//! - `--coseg DIR` (with `--preset`, not with `--parts` or `--salience`): the same method is
+//!   also scored on that COSEG folder, and its table is printed below the benchmark's, with
+//!   one line holding the benchmark's overall and halves beside COSEG's overall and sets (its
+//!   files go to `coseg.json`, `coseg.txt` and `coseg_per_shape.csv` in `--out`).
 //! - `--baseline human`: every human segmentation against every other one of its model;
 //!   `--baseline none`: one segment per mesh.
 //! - `--segs SEGDIR`: an existing folder of `<id>.seg` files (e.g. another program's output),
@@ -69,6 +77,7 @@
 //!   [`benchmark_eval::PsbDataset`].
 
 pub mod coarse;
+pub mod coseg;
 pub mod method;
 pub mod output;
 pub mod parts;
@@ -77,7 +86,7 @@ pub mod runner;
 use std::path::PathBuf;
 
 use anyhow::{Context, Result, bail};
-use benchmark_eval::PsbDataset;
+use benchmark_eval::{CosegDataset, PsbDataset};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 
 use output::RunInfo;
@@ -105,6 +114,10 @@ pub struct Args {
     /// The benchmark folder (default: ../shared/psb beside the workspace, when it exists).
     #[arg(long, value_name = "DIR")]
     pub data: Option<PathBuf>,
+    /// Also score the method on this COSEG folder (`SET/NAME.obj` with `SET/NAME.seg`),
+    /// printed below the benchmark's table.
+    #[arg(long, value_name = "DIR", conflicts_with_all = ["segs", "baseline", "parts", "salience"])]
+    pub coseg: Option<PathBuf>,
     /// Evaluate an existing folder of `<id>.seg` files.
     #[arg(long, value_name = "SEGDIR", conflicts_with = "baseline")]
     pub segs: Option<PathBuf>,
@@ -262,6 +275,67 @@ pub fn progress_bar(quiet: bool) -> ProgressBar {
     pb
 }
 
+/// A COSEG segmenter: one label per face of the mesh.
+type CosegSegmenter = Box<dyn Fn(&mesh_core::TriMesh) -> Result<Vec<u32>> + Sync>;
+
+/// The COSEG segmenter of the method mode (`--preset`, `--without`) or of `--baseline none`.
+fn coseg_segmenter(args: &Args) -> Result<(String, CosegSegmenter)> {
+    if args.baseline == Some(Baseline::None) {
+        return Ok((
+            "none".into(),
+            Box::new(|m: &mesh_core::TriMesh| Ok(vec![0; m.num_faces()])),
+        ));
+    }
+    let preset = args.preset.unwrap_or(method::Preset::Default);
+    let params = preset.params_without(&args.without)?;
+    let name = method::method_name(preset, &args.without, None, None);
+    Ok((
+        name,
+        Box::new(move |m: &mesh_core::TriMesh| {
+            Ok(meshseg::segment(m, &params)
+                .map_err(|e| anyhow::anyhow!("{e}"))?
+                .labels)
+        }),
+    ))
+}
+
+/// Scores the method (or `--baseline none`) on a COSEG folder.
+fn run_coseg(args: &Args, dir: &std::path::Path, quiet: bool) -> Result<coseg::CosegResults> {
+    let data = CosegDataset::open(dir)?;
+    let (name, segmenter) = coseg_segmenter(args)?;
+    let name = args.name.clone().unwrap_or(name);
+    coseg::run(&data, &name, &progress_bar(quiet), segmenter)
+}
+
+/// `cargo xtask bench-psb --data COSEG`: the COSEG table alone.
+fn run_coseg_alone(args: &Args, dir: &std::path::Path) -> Result<()> {
+    let refused = [
+        ("--segs", args.segs.is_some()),
+        ("--baseline human", args.baseline == Some(Baseline::Human)),
+        ("--coarse", args.coarse.is_some()),
+        ("--parts", args.parts.is_some()),
+        ("--salience", !args.salience.is_empty()),
+        ("--models", args.models.is_some()),
+        ("--coseg", args.coseg.is_some()),
+    ];
+    if let Some((flag, _)) = refused.iter().find(|(_, on)| *on) {
+        bail!(
+            "{}: a COSEG folder; {flag} is for the benchmark's folders only",
+            dir.display()
+        );
+    }
+    let results = run_coseg(args, dir, args.quiet)?;
+    print!("{}", coseg::table(&results));
+    let out = args
+        .out
+        .clone()
+        .unwrap_or_else(|| workspace_root().join("target/bench-psb"));
+    for p in coseg::write_outputs(&results, &RunInfo::detect(&workspace_root()), &out)? {
+        eprintln!("wrote {}", p.display());
+    }
+    Ok(())
+}
+
 /// `cargo xtask bench-psb`.
 pub fn run(args: Args) -> Result<()> {
     let data_dir = match &args.data {
@@ -269,6 +343,13 @@ pub fn run(args: Args) -> Result<()> {
         None => default_data_dir()
             .context("no --data DIR given and ../shared/psb does not exist beside the workspace")?,
     };
+    if CosegDataset::detect(&data_dir) {
+        return run_coseg_alone(&args, &data_dir);
+    }
+    // Open the COSEG folder before the long benchmark run, so that a wrong path fails first.
+    if let Some(dir) = &args.coseg {
+        CosegDataset::open(dir)?;
+    }
     let data = PsbDataset::open(&data_dir)?;
     let models = select_models(&data, &data_dir, args.models.as_deref())?;
     let pb = progress_bar(args.quiet);
@@ -362,7 +443,21 @@ pub fn run(args: Args) -> Result<()> {
     if let Some(t) = &sweep {
         print!("\n{t}");
     }
-    let written = output::write_outputs(&results, &info, &out)?;
+    let coseg = match &args.coseg {
+        Some(dir) => Some(run_coseg(&args, dir, args.quiet)?),
+        None => None,
+    };
+    if let Some(c) = &coseg {
+        print!(
+            "\n{}\n{}",
+            coseg::table(c),
+            coseg::side_by_side(&results, c)
+        );
+    }
+    let mut written = output::write_outputs(&results, &info, &out)?;
+    if let Some(c) = &coseg {
+        written.extend(coseg::write_outputs(c, &info, &out)?);
+    }
     for p in written {
         eprintln!("wrote {}", p.display());
     }

@@ -107,7 +107,7 @@ fn metric_map(s: &Scores) -> Map<String, Value> {
 
 /// Recursively orders object keys (whatever serde_json's map type), so the output has sorted
 /// keys.
-fn sorted(v: Value) -> Value {
+pub(crate) fn sorted(v: Value) -> Value {
     match v {
         Value::Object(m) => {
             let b: BTreeMap<String, Value> = m.into_iter().map(|(k, v)| (k, sorted(v))).collect();

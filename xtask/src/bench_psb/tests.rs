@@ -290,6 +290,7 @@ fn bench_psb_runs_on_the_distributed_archive_layout() {
     super::run(super::Args {
         data: Some(d.path().to_path_buf()),
         segs: None,
+        coseg: None,
         baseline: Some(super::Baseline::None),
         preset: None,
         without: Vec::new(),
@@ -540,6 +541,7 @@ fn bench_psb_with_parts_scores_labellings_cut_to_the_count() {
     super::run(super::Args {
         data: Some(d.path().to_path_buf()),
         segs: None,
+        coseg: None,
         baseline: None,
         preset: None,
         without: Vec::new(),
@@ -629,4 +631,124 @@ fn bench_psb_with_salience_scores_each_threshold_as_a_run() {
         csv.contains(&format!("1,overall,{}\n", none.overall.ri)),
         "{csv}"
     );
+}
+
+/// The octahedron of [`OFF`] as OBJ (1-based corners).
+const OBJ: &str = "v 1 0 0\nv 0 1 0\nv -1 0 0\nv 0 -1 0\nv 0 0 2\nv 0 0 -1\n\
+f 1 2 5\nf 2 3 5\nf 3 4 5\nf 4 1 5\nf 2 1 6\nf 3 2 6\nf 4 3 6\nf 1 4 6\n";
+/// A semantic labelling: faces 0 and 6 share label 1 but no edge (two parts once split); the
+/// other six faces, label 0, are one edge-connected part.
+const SEMANTIC: [u32; 8] = [1, 0, 0, 0, 0, 0, 1, 0];
+
+/// A COSEG folder: `chairs/1`, `chairs/2` labelled [`SEMANTIC`], `vases/1` [`TOP_BOTTOM`].
+fn coseg_dataset(dir: &Path) -> benchmark_eval::CosegDataset {
+    for (set, name, labels) in [
+        ("chairs", "1", &SEMANTIC),
+        ("chairs", "2", &SEMANTIC),
+        ("vases", "1", &TOP_BOTTOM),
+    ] {
+        std::fs::create_dir_all(dir.join(set)).unwrap();
+        std::fs::write(dir.join(format!("{set}/{name}.obj")), OBJ).unwrap();
+        std::fs::write(dir.join(format!("{set}/{name}.seg")), seg(labels)).unwrap();
+    }
+    benchmark_eval::CosegDataset::open(dir).unwrap()
+}
+
+#[test]
+fn coseg_scores_split_references_per_set_and_over_all_shapes() {
+    use super::coseg;
+    let d = tempfile::tempdir().unwrap();
+    let data = coseg_dataset(d.path());
+    let pb = ProgressBar::hidden();
+    let none = coseg::run(&data, "none", &pb, |m| Ok(vec![0; m.num_faces()])).unwrap();
+    // Split, SEMANTIC is three parts of 6, 1 and 1 faces: 15 of the 28 pairs are together,
+    // 13 differ from one segment (denominator 8 · 3 = 24). Unsplit it would be 12 / 24.
+    assert_eq!(none.shapes[0].reference_segments, 3);
+    assert_eq!(none.shapes[0].scores.ri, 13.0 / 24.0);
+    assert_eq!(none.shapes[2].scores.ri, 16.0 / 24.0);
+    assert_eq!(
+        none.sets
+            .iter()
+            .map(|(n, k, s)| (n.as_str(), *k, s.ri))
+            .collect::<Vec<_>>(),
+        [("chairs", 2, 13.0 / 24.0), ("vases", 1, 16.0 / 24.0)]
+    );
+    // Overall: the mean over the shapes, not over the sets.
+    assert_eq!(none.overall.ri, (13.0 + 13.0 + 16.0) / 3.0 / 24.0);
+
+    // The method's labels are normalised: label 5 on faces 0 and 6 is two segments, so this
+    // labelling is the split reference itself.
+    let exact = coseg::run(&data, "exact", &pb, |m| {
+        Ok(if m.num_faces() == 8 {
+            vec![5, 0, 0, 0, 0, 0, 5, 0]
+        } else {
+            unreachable!()
+        })
+    })
+    .unwrap();
+    assert_eq!(exact.shapes[0].segments, 3);
+    assert_eq!(exact.shapes[0].scores.ri, 0.0);
+    assert_eq!(exact.shapes[1].scores.ri, 0.0);
+    assert!(exact.shapes[2].scores.ri > 0.0);
+
+    // The table's RI column and the side-by-side line.
+    let text = coseg::table(&none);
+    let header: Vec<&str> = text.lines().nth(1).unwrap().split_whitespace().collect();
+    let ri = header.iter().position(|&h| h == "RI").unwrap();
+    let overall = text.lines().find(|l| l.starts_with("overall")).unwrap();
+    assert_eq!(overall.split_whitespace().nth(ri), Some("0.5833"), "{text}");
+
+    // Errors name the shape's file; the run does not depend on the thread count.
+    let e = coseg::run(&data, "bad", &pb, |_| Ok(vec![0; 3])).unwrap_err();
+    assert!(format!("{e:#}").contains("1.obj"), "{e:#}");
+    let json = |t| {
+        let r = in_pool(t, || {
+            coseg::run(&data, "none", &pb, |m| Ok(vec![0; m.num_faces()]))
+        })
+        .unwrap();
+        let mut v = coseg::summary_json(&r, &info());
+        let o = v.as_object_mut().unwrap();
+        o.remove("seconds");
+        o.remove("threads");
+        serde_json::to_string(&v).unwrap()
+    };
+    assert_eq!(json(1), json(2));
+    let out = d.path().join("out");
+    let written = coseg::write_outputs(&none, &info(), &out).unwrap();
+    assert_eq!(written.len(), 3);
+    let csv = std::fs::read_to_string(out.join("coseg_per_shape.csv")).unwrap();
+    assert_eq!(csv.lines().count(), 4);
+    assert!(
+        csv.lines().nth(3).unwrap().starts_with("vases,1,8,1,2,"),
+        "{csv}"
+    );
+
+    // The whole command on a COSEG folder, and a benchmark-only option refused.
+    let args = |parts| super::Args {
+        data: Some(d.path().to_path_buf()),
+        segs: None,
+        coseg: None,
+        baseline: Some(super::Baseline::None),
+        preset: None,
+        without: Vec::new(),
+        coarse: None,
+        out: Some(d.path().join("cmd")),
+        models: None,
+        name: None,
+        quiet: true,
+        no_report: true,
+        parts,
+        salience: Vec::new(),
+        salience_of: Default::default(),
+        salience_skip: Vec::new(),
+    };
+    super::run(args(None)).unwrap();
+    let v: Value =
+        serde_json::from_str(&std::fs::read_to_string(d.path().join("cmd/coseg.json")).unwrap())
+            .unwrap();
+    assert_eq!(v["shapes"], 3);
+    assert_eq!(v["sets"]["chairs"]["shapes"], 2);
+    assert_eq!(v["overall"]["ri"].as_f64(), Some(none.overall.ri));
+    let e = super::run(args(Some(super::parts::Protocol::Model))).unwrap_err();
+    assert!(e.to_string().contains("--parts"), "{e}");
 }
