@@ -117,6 +117,17 @@ impl Params {
             Extension::Handles => self.handles = paper.handles,
             Extension::CreaseParts => labels.creases = paper.labels.creases,
             Extension::Proxy => self.proxy = paper.proxy,
+            Extension::Profile => march.profile = paper.ring.march.profile,
+        }
+        self
+    }
+
+    /// These parameters with an extension of [`Extension::OPTIONAL`] (off in both presets)
+    /// switched on with its recommended values; an extension of [`Extension::ALL`] is already
+    /// the default's, and these parameters are returned as they are.
+    pub fn with(mut self, extension: Extension) -> Self {
+        if extension == Extension::Profile {
+            self.ring.march.profile = Some(plane_march::ProfileOptions::DEFAULT);
         }
         self
     }
@@ -203,10 +214,18 @@ pub enum Extension {
     /// Feature points and marching targets of meshes above 100,000 faces computed on a
     /// simplified proxy of 40,000 ([`Params::proxy`], [`crate::proxy`]).
     Proxy,
+    /// Off in both presets ([`Extension::OPTIONAL`], [`Params::with`]): each march's boundary
+    /// at the most persistent neck or jump of its whole profile, sampled at several phases of
+    /// the step ([`plane_march::MarchOptions::profile`], [`plane_march::profile`]).
+    Profile,
 }
 
 impl Extension {
-    /// Every extension, in the order of the pipeline.
+    /// The extensions that neither preset switches on, measured and not taken
+    /// ([`Params::with`] switches one on).
+    pub const OPTIONAL: &'static [Extension] = &[Extension::Profile];
+
+    /// Every extension of the default, in the order of the pipeline.
     pub const ALL: &'static [Extension] = &[
         Extension::FeatureFilter,
         Extension::MaximaCandidates,
@@ -259,6 +278,7 @@ impl Extension {
             Extension::Handles => "handles",
             Extension::CreaseParts => "crease-parts",
             Extension::Proxy => "proxy",
+            Extension::Profile => "profile",
         }
     }
 
@@ -283,7 +303,7 @@ impl std::fmt::Display for Extension {
 
 /// A name that is no [`Extension`]'s.
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
-#[error("unknown extension `{name}` (known: {})", Extension::ALL.iter().map(|e| e.name()).collect::<Vec<_>>().join(", "))]
+#[error("unknown extension `{name}` (known: {})", Extension::ALL.iter().chain(Extension::OPTIONAL).map(|e| e.name()).collect::<Vec<_>>().join(", "))]
 pub struct UnknownExtension {
     /// The name given.
     pub name: String,
@@ -294,6 +314,7 @@ impl std::str::FromStr for Extension {
     fn from_str(s: &str) -> Result<Self, Self::Err> {
         Extension::ALL
             .iter()
+            .chain(Extension::OPTIONAL)
             .copied()
             .find(|e| e.name() == s)
             .ok_or_else(|| UnknownExtension { name: s.to_owned() })
@@ -458,6 +479,30 @@ mod tests {
             "{err}"
         );
         assert!(err.to_string().contains("refine"), "{err}");
+    }
+
+    #[test]
+    fn an_optional_extension_is_off_in_both_presets_and_switched_on_by_with() {
+        for &e in Extension::OPTIONAL {
+            assert!(!Extension::ALL.contains(&e), "{e}");
+            for base in [Params::PAPER, Params::DEFAULT] {
+                let on = base.clone().with(e);
+                assert_ne!(on, base, "{e}: with changes nothing");
+                assert_eq!(on.clone().without(e), base, "{e}");
+                assert_eq!(base.clone().without(e), base, "{e}");
+            }
+            assert_eq!(e.name().parse::<Extension>(), Ok(e));
+        }
+        assert!(
+            Params::DEFAULT
+                .with(Extension::Profile)
+                .ring
+                .march
+                .profile
+                .is_some()
+        );
+        // An extension of the default is on already.
+        assert_eq!(Params::DEFAULT.with(Extension::Refine), Params::DEFAULT);
     }
 
     #[test]

@@ -48,6 +48,9 @@
 //! - [`axis`]: beyond the paper, switchable: the same planes marched along a segment's own
 //!   principal axis and cut where its section steps, for bodies without a tip
 //!   ([`axis_split`]).
+//! - [`profile`]: beyond the paper, switchable and off in both presets: the width of a
+//!   march's sections at several phases of the step, its persistent necks and jumps, and the
+//!   boundary at the most persistent ([`MarchOptions::profile`]).
 //! - [`section::SectionTracer::trace_level`]: the same edge-to-edge walk on a level set of a
 //!   per-vertex field (a geodesic circle), used by [`CircleNormals`].
 //!
@@ -77,6 +80,7 @@ pub mod cut;
 pub mod march;
 pub mod outer;
 pub mod path;
+pub mod profile;
 pub mod section;
 
 #[cfg(test)]
@@ -96,6 +100,7 @@ pub use path::{
     NormalMode, TargetChoice, TargetOptions, choose_target, far_targets, farthest_vertex,
     marching_normals, normals_with, polyline_length, resample, straightness,
 };
+pub use profile::{Profile, ProfileOptions};
 pub use section::{CrossSection, LevelLoop, Plane, SectionTracer, polygon_area, vector_area};
 
 /// Chooses the straightest of candidate marching paths by eq. (1): the index of the smallest

@@ -82,9 +82,30 @@ pub fn run_preset(
 ) -> Result<BenchResults> {
     let params = preset.params_without(without)?;
     let name = method_name(preset, without, coarse, None);
-    runner::run_segmenter_with_id(data, models, &name, progress, |id, mesh| {
+    run_params(data, models, &params, &name, coarse, progress)
+}
+
+/// The name of the preset with the extensions of `with` switched on (`..., with profile`).
+pub fn with_name(name: String, with: &[meshseg::Extension]) -> String {
+    if with.is_empty() {
+        return name;
+    }
+    let names: Vec<&str> = with.iter().map(|e| e.name()).collect();
+    format!("{name} with {}", names.join(","))
+}
+
+/// As [`run_preset`] with the parameters given, the method named `name`.
+pub fn run_params(
+    data: &PsbDataset,
+    models: &[u32],
+    params: &meshseg::Params,
+    name: &str,
+    coarse: Option<usize>,
+    progress: &ProgressBar,
+) -> Result<BenchResults> {
+    runner::run_segmenter_with_id(data, models, name, progress, |id, mesh| {
         let run = |m: &meshseg::mesh::TriMesh| {
-            meshseg::segment(m, &params).map_err(|e| anyhow::anyhow!("model {id}: {e}"))
+            meshseg::segment(m, params).map_err(|e| anyhow::anyhow!("model {id}: {e}"))
         };
         match coarse {
             None => Ok(run(mesh)?.labels),
@@ -97,6 +118,14 @@ pub fn run_preset(
             }
         }
     })
+}
+
+/// Parses an extension of `--with` by name: one that neither preset switches on
+/// (`meshseg::Extension::OPTIONAL`).
+pub fn optional_parser() -> impl clap::builder::TypedValueParser<Value = meshseg::Extension> {
+    use clap::builder::TypedValueParser as _;
+    clap::builder::PossibleValuesParser::new(meshseg::Extension::OPTIONAL.iter().map(|e| e.name()))
+        .try_map(|s| s.parse::<meshseg::Extension>())
 }
 
 /// As [`run_preset`] for the method told the number of segments by `protocol`

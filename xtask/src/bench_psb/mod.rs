@@ -14,6 +14,8 @@
 //!   segmentation time per mesh against its face count ([`method`]).
 //! - `--without NAME,...`: the default preset with these extensions switched off
 //!   (`meshseg::Extension`; `--without refine` measures what the boundary refinement brings).
+//! - `--with NAME,...`: switch on extensions that neither preset uses
+//!   (`meshseg::Extension::OPTIONAL`; the method is named `... with NAME`).
 //! - `--data DIR`: the benchmark folder (`off/<id>.off`, `seg/<id>/<id>_<k>.seg`); default
 //!   `../shared/psb` beside the workspace when it exists.
 //! - `--data DIR` naming a COSEG folder (`SET/NAME.obj` with `SET/NAME.seg`, e.g.
@@ -138,6 +140,16 @@ pub struct Args {
         conflicts_with_all = ["segs", "baseline"]
     )]
     pub without: Vec<meshseg::Extension>,
+    /// Switch on these extensions that neither preset uses, comma-separated
+    /// (`meshseg::Extension::OPTIONAL`: `profile`); not with `--parts` or `--salience`.
+    #[arg(
+        long,
+        value_name = "NAME,...",
+        value_delimiter = ',',
+        value_parser = method::optional_parser(),
+        conflicts_with_all = ["segs", "baseline", "parts", "salience"]
+    )]
+    pub with: Vec<meshseg::Extension>,
     /// Segment each model's simplification to about this many faces (meshoptimizer's edge
     /// collapse, as the library's proxy) and carry the labels back to its faces by nearest
     /// face: how the method does on coarse meshes such as other benchmarks' (about 1,000
@@ -287,8 +299,14 @@ fn coseg_segmenter(args: &Args) -> Result<(String, CosegSegmenter)> {
         ));
     }
     let preset = args.preset.unwrap_or(method::Preset::Default);
-    let params = preset.params_without(&args.without)?;
-    let name = method::method_name(preset, &args.without, None, None);
+    let params = args
+        .with
+        .iter()
+        .fold(preset.params_without(&args.without)?, |p, &e| p.with(e));
+    let name = method::with_name(
+        method::method_name(preset, &args.without, None, None),
+        &args.with,
+    );
     Ok((
         name,
         Box::new(move |m: &mesh_core::TriMesh| {
@@ -407,7 +425,15 @@ pub fn run(args: Args) -> Result<()> {
                     runs.pop().context("the threshold's run")?
                 }
                 None => {
-                    method::run_preset(&data, &models, preset, &args.without, args.coarse, &pb)?
+                    let params = args
+                        .with
+                        .iter()
+                        .fold(preset.params_without(&args.without)?, |p, &e| p.with(e));
+                    let name = method::with_name(
+                        method::method_name(preset, &args.without, args.coarse, None),
+                        &args.with,
+                    );
+                    method::run_params(&data, &models, &params, &name, args.coarse, &pb)?
                 }
                 Some(p) => method::run_preset_with_parts(
                     &data,

@@ -12,8 +12,8 @@ use crate::section::{CrossSection, Plane, SectionTracer};
 
 /// Marches planes along paths of one mesh (keeps the scratch buffers between paths).
 pub struct Marcher<'a> {
-    pub(super) mesh: &'a TriMesh,
-    pub(super) topo: &'a Topology,
+    pub(crate) mesh: &'a TriMesh,
+    pub(crate) topo: &'a Topology,
     area: f64,
     options: MarchOptions,
     pub(super) tracer: SectionTracer<'a>,
@@ -218,7 +218,22 @@ impl<'a> Marcher<'a> {
         {
             bopt.first_k = bopt.first_k.max(tip_end + c.guard);
         }
-        let boundary = boundary_of(&areas, &rs, &bopt);
+        let mut boundary = boundary_of(&areas, &rs, &bopt);
+        if let Some(p) = self.options.profile {
+            let prof = self.profile(&samples, p.phases);
+            if let Some(f) = crate::profile::best(
+                &crate::profile::features(&prof.s, &prof.width, prof.step, &p),
+                p.threshold,
+            ) {
+                // The candidate's own plane replaces the nearest of the march's.
+                let (k, j) = (prof.of_point[f.index], prof.phase[f.index]);
+                let k = if 2 * j <= p.phases.max(1) { k } else { k + 1 };
+                if k < samples.len() {
+                    samples[k] = prof.samples[f.index].clone();
+                    boundary = Some(k);
+                }
+            }
+        }
         March {
             samples,
             ratios: rs,
@@ -280,7 +295,7 @@ impl<'a> Marcher<'a> {
     /// The section of `plane` through `face`, or through the crossed face nearest to `p_k`
     /// around vertex `v` when `face` is not crossed (the path point lies on a vertex or edge
     /// that the perturbation rule puts on one side) or not known (then around `v` only).
-    fn section_near(
+    pub(crate) fn section_near(
         &mut self,
         plane: &Plane,
         face: Option<FaceId>,

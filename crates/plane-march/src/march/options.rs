@@ -3,6 +3,7 @@
 
 use crate::boundary::BoundaryOptions;
 use crate::path::NormalMode;
+use crate::profile::ProfileOptions;
 
 #[cfg(doc)]
 use super::{Marcher, Skip};
@@ -64,6 +65,15 @@ pub struct MarchOptions {
     ///
     /// Default value: `Some(CircleNormals::DEFAULT)` (paper: `None`, normals from the path, eq. 2).
     pub circle_normals: Option<CircleNormals>,
+    /// The boundary read from the march's whole profile ([`crate::profile`]): the width of
+    /// the sections at several phases of the step, and its most persistent neck or jump above
+    /// [`ProfileOptions::threshold`], past the tip and before the widest section. Where there
+    /// is one, its section is the boundary (replacing the nearest of the march's samples),
+    /// whatever the other rules found; where there is none, theirs stands.
+    ///
+    /// Default value: `None` in both presets (measured and not taken: `docs/tuning-log.md`,
+    /// "The profile read as a whole").
+    pub profile: Option<ProfileOptions>,
 }
 
 impl MarchOptions {
@@ -78,6 +88,7 @@ impl MarchOptions {
         level_set_normals: false,
         level_set_samples: 0,
         circle_normals: None,
+        profile: None,
     };
     /// The recommended values: the paper's, with backward plane normals, the boundary
     /// options' [`BoundaryOptions::DEFAULT`], the first-area rule on the smallest of the
@@ -110,6 +121,11 @@ impl MarchOptions {
     /// Sets [`Self::circle_normals`].
     pub const fn with_circle_normals(mut self, c: Option<CircleNormals>) -> Self {
         self.circle_normals = c;
+        self
+    }
+    /// Sets [`Self::profile`].
+    pub const fn with_profile(mut self, p: Option<ProfileOptions>) -> Self {
+        self.profile = p;
         self
     }
     /// Sets [`Self::max_first_area`].
