@@ -44,7 +44,7 @@
 use meshseg_mesh_core::geometry::{second_moments, symmetric_eigen};
 use meshseg_mesh_core::{DVec3, FaceId, Submesh, Topology, TopologyOptions, TriMesh, VertexOrder};
 
-use crate::boundary::{BoundaryOptions, boundary_of, ratios_lag};
+use crate::boundary::{BoundaryOptions, boundary_of, ratios};
 use crate::section::{CrossSection, Plane, SectionTracer};
 
 /// Options of the axis march ([`axis_split`]).
@@ -220,7 +220,7 @@ pub fn axis_trace(mesh: &TriMesh, topo: &Topology, step: f64, options: &AxisMarc
         let mut s = 0;
         while s + 2 < seq.len() {
             let a = &seq[s..];
-            let Some(k) = boundary_of(a, &ratios_lag(a, bo.t, bo.lag), bo) else {
+            let Some(k) = boundary_of(a, &ratios(a, bo.t), bo) else {
                 break;
             };
             let k = s + k;

@@ -34,13 +34,6 @@ pub struct BoundaryOptions {
     ///
     /// Default value: `4` (paper: `1`).
     pub first_k: usize,
-    /// How many sections ahead the jump is measured: `R_k = (a_{k+lag} - a_k) / mean(..)`.
-    /// The paper compares neighbours (`lag = 1`); a larger lag also catches parts that widen
-    /// into the body over a few sections rather than at once (a jaw, a neck), at the price of
-    /// cutting up to `lag - 1` sections early where the body really starts suddenly.
-    ///
-    /// Default value: `1` (paper).
-    pub lag: usize,
     /// The growth rule ([`Growth`]) instead of the first `R_k > T_c`, if set.
     ///
     /// Default value: `Some(Growth::DEFAULT)` (paper: `None`, eq. 3).
@@ -50,11 +43,6 @@ pub struct BoundaryOptions {
     ///
     /// Default value: `Some(`[`Neck::FALLBACK`]`)`, window 12, as a fallback (paper: `None`).
     pub neck: Option<Neck>,
-    /// Detect the boundary on the running median of three sections ([`median3`]) instead of
-    /// the raw areas, so that one odd section neither makes nor hides a jump.
-    ///
-    /// Default value: `false` (paper).
-    pub median: bool,
 }
 
 /// A boundary rule that goes beyond eq. (3): the part ends where the area grows by a large
@@ -134,10 +122,8 @@ impl BoundaryOptions {
         t: 3,
         threshold: 1.0,
         first_k: 1,
-        lag: 1,
         growth: None,
         neck: None,
-        median: false,
     };
     /// The recommended values: the paper's, tested from the 5th section (`first_k = 4`), with
     /// the [`Growth`] rule and a [`Neck`] (window 12) where no other rule finds a boundary.
@@ -151,11 +137,6 @@ impl BoundaryOptions {
     /// Sets [`Self::threshold`].
     pub const fn with_threshold(mut self, threshold: f64) -> Self {
         self.threshold = threshold;
-        self
-    }
-    /// Sets [`Self::lag`].
-    pub const fn with_lag(mut self, lag: usize) -> Self {
-        self.lag = lag;
         self
     }
     /// Sets [`Self::growth`].
@@ -181,30 +162,23 @@ impl Default for BoundaryOptions {
     }
 }
 
-/// `R_k` of eq. (3) (as read above) for every section: `None` at the first and last sections,
-/// where any area involved is missing (NaN, no section traced) or where the mean area is not
-/// positive.
+/// `R_k` of eq. (3) (as read above) for every section:
+/// `R_k = (a_{k+1} - a_k) / mean(a_{max(0, k-t)} ..= a_k)`; `None` at the first and last
+/// sections, where any area involved is missing (NaN, no section traced) or where the mean area
+/// is not positive.
 pub fn ratios(areas: &[f64], t: usize) -> Vec<Option<f64>> {
-    ratios_lag(areas, t, 1)
-}
-
-/// [`ratios`] with the jump measured `lag` sections ahead (see [`BoundaryOptions::lag`]):
-/// `R_k = (a_{k+lag} - a_k) / mean(a_{max(0, k-t)} ..= a_k)`, `None` where `k + lag` is past
-/// the end.
-pub fn ratios_lag(areas: &[f64], t: usize, lag: usize) -> Vec<Option<f64>> {
     let n = areas.len();
-    let lag = lag.max(1);
     (0..n)
         .map(|k| {
-            if k == 0 || k + lag >= n {
+            if k == 0 || k + 1 >= n {
                 return None;
             }
             let window = &areas[k.saturating_sub(t)..=k];
-            if window.iter().any(|a| !a.is_finite()) || !areas[k + lag].is_finite() {
+            if window.iter().any(|a| !a.is_finite()) || !areas[k + 1].is_finite() {
                 return None;
             }
             let mean = window.iter().sum::<f64>() / window.len() as f64;
-            (mean > 0.0).then(|| (areas[k + lag] - areas[k]) / mean)
+            (mean > 0.0).then(|| (areas[k + 1] - areas[k]) / mean)
         })
         .collect()
 }
@@ -212,11 +186,11 @@ pub fn ratios_lag(areas: &[f64], t: usize, lag: usize) -> Vec<Option<f64>> {
 /// The boundary section: the first index `k >= first_k` with `R_k > T_c` (or, with
 /// [`BoundaryOptions::growth`], the [`Growth`] rule's cut), if any.
 pub fn detect_boundary(areas: &[f64], options: &BoundaryOptions) -> Option<usize> {
-    boundary_of(areas, &ratios_lag(areas, options.t, options.lag), options)
+    boundary_of(areas, &ratios(areas, options.t), options)
 }
 
-/// The boundary of a march from its areas and eq. (3) ratios (as given by [`ratios_lag`]
-/// with the options' `t` and `lag`): eq. (3)'s first `R_k > T_c`, or with
+/// The boundary of a march from its areas and eq. (3) ratios (as given by [`ratios`] with the
+/// options' `t`): eq. (3)'s first `R_k > T_c`, or with
 /// [`BoundaryOptions::growth`] the [`Growth`] rule's cut (the earlier of the two with
 /// [`Growth::or_ratio`]), or with [`BoundaryOptions::neck`] a [`Neck`] if it comes earlier.
 pub fn boundary_of(
@@ -227,16 +201,6 @@ pub fn boundary_of(
     let earliest = |a: Option<usize>, b: Option<usize>| match (a, b) {
         (Some(a), Some(b)) => Some(a.min(b)),
         (a, b) => a.or(b),
-    };
-    let raw = areas;
-    let filtered;
-    let filtered_ratios;
-    let (areas, ratios) = if options.median {
-        filtered = median3(areas);
-        filtered_ratios = ratios_lag(&filtered, options.t, options.lag);
-        (&filtered[..], &filtered_ratios[..])
-    } else {
-        (areas, ratios)
     };
     let main = match options.growth {
         Some(g) => {
@@ -250,37 +214,11 @@ pub fn boundary_of(
         }
         None => first_above(ratios, options),
     };
-    let k = match options.neck {
+    match options.neck {
         Some(n) if n.fallback => main.or_else(|| neck_boundary(areas, options.first_k, &n)),
         Some(n) => earliest(main, neck_boundary(areas, options.first_k, &n)),
         None => main,
-    }?;
-    // On the median, the cut must not be at the odd section itself: then take the previous
-    // one (the part's side).
-    if options.median && k > 0 && raw[k] != areas[k] && raw[k - 1].is_finite() {
-        return Some(k - 1);
     }
-    Some(k)
-}
-
-/// The running median of three sections ([`BoundaryOptions::median`]): a single section
-/// far off its neighbours (a plane grazing a flat face traces a tiny loop; a plane catching
-/// a stray loop traces a huge one) takes the middle value of the three. The ends, missing
-/// sections and sections next to a missing one keep their value.
-pub fn median3(areas: &[f64]) -> Vec<f64> {
-    let n = areas.len();
-    (0..n)
-        .map(|k| {
-            if k == 0 || k + 1 >= n {
-                return areas[k];
-            }
-            let (a, b, c) = (areas[k - 1], areas[k], areas[k + 1]);
-            if !(a.is_finite() && b.is_finite() && c.is_finite()) {
-                return b;
-            }
-            a.min(b).max(a.max(b).min(c))
-        })
-        .collect()
 }
 
 /// A neck: a local minimum of the area with a wider section before it (a head, a tail fin,
@@ -553,20 +491,6 @@ mod tests {
         assert_eq!(r[4], None);
         assert_eq!(detect_boundary(&a, &BoundaryOptions::PAPER), None);
         assert_eq!(detect_boundary(&[], &BoundaryOptions::PAPER), None);
-    }
-
-    #[test]
-    fn lag_catches_gradual_widening() {
-        // The area doubles over three sections: no single step exceeds T_c, three do.
-        let a = [1.0, 1.0, 1.0, 1.0, 1.5, 2.2, 3.0, 3.1, 3.1];
-        assert_eq!(detect_boundary(&a, &BoundaryOptions::PAPER), None);
-        let lag3 = BoundaryOptions::PAPER.with_lag(3);
-        // R_2 = (a_5 - a_2) / mean(a_0..=a_2) = 1.2.
-        assert_eq!(detect_boundary(&a, &lag3), Some(2));
-        let r = ratios_lag(&a, 3, 3);
-        assert!((r[2].unwrap() - 1.2).abs() < 1e-12);
-        assert_eq!(r[3], Some(2.0));
-        assert_eq!(r[6], None);
     }
 
     #[test]

@@ -89,7 +89,7 @@ mod test_meshes;
 pub use axis::{AxisMarch, AxisTrace, axis_split, axis_trace};
 pub use boundary::{
     BoundaryOptions, Discount, Growth, Neck, boundary_of, detect_boundary, growth_boundary,
-    neck_boundary, ratios, ratios_lag,
+    neck_boundary, ratios,
 };
 pub use cut::{Cut, Part, cut_part, flood};
 pub use march::{CircleNormals, March, MarchOptions, Marcher, Sample, Skip, locate, marching_step};

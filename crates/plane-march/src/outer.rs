@@ -13,7 +13,7 @@
 
 use meshseg_mesh_core::{Topology, TriMesh, VertexId};
 
-use crate::boundary::{BoundaryOptions, Neck, growth_boundary, median3, neck_boundary};
+use crate::boundary::{BoundaryOptions, Neck, growth_boundary, neck_boundary};
 use crate::cut::{Cut, Part, cut_part};
 use crate::march::March;
 
@@ -84,11 +84,7 @@ pub fn outer_parts(
     let Some(mut b) = march.boundary else {
         return out;
     };
-    let areas = if boundary.median {
-        median3(&march.areas())
-    } else {
-        march.areas()
-    };
+    let areas = march.areas();
     let mut prev_area = inner_area;
     while out.len() < options.max_parts {
         // The growth base (the `t + 1` sections before k) must lie past the last jump.

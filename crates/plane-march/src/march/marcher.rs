@@ -6,7 +6,7 @@ use meshseg_mesh_core::geometry::{point_triangle_distance, six_signed_volume};
 use meshseg_mesh_core::{DVec3, FaceId, Topology, TriMesh, VertexId};
 
 use super::{March, MarchOptions, Sample, Skip, locate};
-use crate::boundary::{boundary_of, ratios_lag};
+use crate::boundary::{boundary_of, ratios};
 use crate::path::{normals_with, resample};
 use crate::section::{CrossSection, Plane, SectionTracer};
 
@@ -186,7 +186,7 @@ impl<'a> Marcher<'a> {
             tip_end = samples.len();
         }
         let areas: Vec<f64> = samples.iter().map(Sample::area).collect();
-        let rs = ratios_lag(&areas, self.options.boundary.t, self.options.boundary.lag);
+        let rs = ratios(&areas, self.options.boundary.t);
         if samples.len() < 3 {
             return March {
                 samples,
