@@ -164,7 +164,7 @@ fn marked(mask: &[bool]) -> Vec<FaceId> {
 mod tests {
     use super::*;
     use crate::section::SectionTracer;
-    use crate::test_meshes::cylinder;
+    use test_meshes::shapes::closed_cylinder as cylinder;
 
     #[test]
     fn clipped_areas() {

@@ -83,9 +83,6 @@ pub mod path;
 pub mod profile;
 pub mod section;
 
-#[cfg(test)]
-mod test_meshes;
-
 pub use axis::{AxisMarch, AxisTrace, axis_split, axis_trace};
 pub use boundary::{
     BoundaryOptions, Discount, Growth, Neck, boundary_of, detect_boundary, growth_boundary,

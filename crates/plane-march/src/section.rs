@@ -401,8 +401,8 @@ impl<'a> SectionTracer<'a> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::test_meshes::{cone, cylinder, grid};
     use std::f64::consts::PI;
+    use test_meshes::shapes::{closed_cylinder as cylinder, cone, grid};
 
     #[test]
     fn compactness_of_a_thin_rectangle() {

@@ -89,7 +89,7 @@ pub fn locate(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::test_meshes::{cylinder, grid};
+    use test_meshes::shapes::{closed_cylinder as cylinder, grid};
 
     #[test]
     fn locate_leaves_a_local_minimum_of_the_walk() {

@@ -332,7 +332,7 @@ impl<'a> Marcher<'a> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::test_meshes::cylinder;
+    use test_meshes::shapes::closed_cylinder as cylinder;
 
     /// A "finger" on a "palm": a thin cylinder of radius 0.3 standing on a wide one of radius 2,
     /// joined as one closed surface by an annulus.
