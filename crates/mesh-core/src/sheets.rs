@@ -5,6 +5,13 @@
 //! orientation, [`crate::labels::duplicate_faces`]) is dropped; its twin (the first face with
 //! those vertices) stays.
 //!
+//! **Collapsed faces.** A face that repeats a vertex (`[a, a, c]`, what a collapsed edge leaves:
+//! no area, and a third face on the edge `(a, c)` of the two faces that met across the
+//! collapsed edge) is dropped when its edge `(a, c)` is an edge of a face that is kept and
+//! repeats no vertex; it takes the label of the lowest such face. Without it, every collapsed
+//! edge would make two non-manifold edges, the surface would be slit there, and each sliver
+//! would be a sheet of its own. A face `[a, a, a]`, or one whose edge no kept face has, stays.
+//!
 //! **Sheets.** The remaining faces are joined across every edge with exactly two of them; an
 //! edge with three faces or more (non-manifold) joins none. A sheet is a connected component of
 //! that relation, so every edge of a sheet has one or two faces. Sheets are numbered in the
@@ -17,10 +24,11 @@
 //! and a walk on the surface (a geodesic, a cross-section) stays on its sheet. Vertices shared
 //! only at a corner (not on a non-manifold edge) are left as they are, as in [`crate::Topology`].
 //!
-//! [`split`] returns `None` when there is nothing to do: no duplicate face and no non-manifold
-//! edge. Otherwise [`Sheets::mesh`] keeps the mesh's vertices with their ids (copies come after
-//! them) and its faces in their order (without the duplicates), and [`Sheets::to_original`] maps
-//! per-face labels back, a duplicate taking its twin's label. Deterministic (sorts, does not
+//! [`split`] returns `None` when there is nothing to do: no duplicate face, no collapsed face
+//! dropped and no non-manifold edge. Otherwise [`Sheets::mesh`] keeps the mesh's vertices with
+//! their ids (copies come after them) and its faces in their order (without the duplicates and
+//! the collapsed faces), and [`Sheets::to_original`] maps per-face labels back, a duplicate
+//! taking its twin's label, a collapsed face its neighbour's. Deterministic (sorts, does not
 //! hash).
 //!
 //! ```
@@ -59,6 +67,9 @@ pub struct Sheets {
     pub vertex_origin: Vec<u32>,
     /// The dropped duplicate faces of the given mesh, each with its twin, in face order.
     pub duplicates: Vec<(FaceId, FaceId)>,
+    /// The dropped collapsed faces of the given mesh (module docs), each with the face whose
+    /// label it takes, in face order.
+    pub collapsed: Vec<(FaceId, FaceId)>,
     /// Number of non-manifold edges (after dropping the duplicates).
     pub non_manifold_edges: usize,
     /// Number of sheets.
@@ -69,16 +80,20 @@ pub struct Sheets {
 
 impl Sheets {
     /// Labels of the given mesh's faces from labels of [`Self::mesh`]'s faces: each face its
-    /// own, each duplicate its twin's.
+    /// own, each collapsed face its neighbour's, each duplicate its twin's.
     ///
     /// # Panics
     /// When `labels` does not have one entry per face of [`Self::mesh`].
     pub fn to_original(&self, labels: &[u32]) -> Vec<u32> {
         assert_eq!(labels.len(), self.face_origin.len(), "one label per face");
-        let n = self.face_origin.len() + self.duplicates.len();
+        let n = self.face_origin.len() + self.duplicates.len() + self.collapsed.len();
         let mut out = vec![0; n];
         for (&f, &l) in self.face_origin.iter().zip(labels) {
             out[f as usize] = l;
+        }
+        // A collapsed face's neighbour is kept; a duplicate's twin may be a collapsed face.
+        for &(c, by) in &self.collapsed {
+            out[c.to_usize()] = out[by.to_usize()];
         }
         for &(dup, twin) in &self.duplicates {
             out[dup.to_usize()] = out[twin.to_usize()];
@@ -128,11 +143,67 @@ pub fn split(mesh: &TriMesh) -> Option<Sheets> {
     split_given(mesh, duplicate_faces(mesh))
 }
 
+/// Whether a face repeats a vertex.
+fn repeats_a_vertex(t: &[u32; 3]) -> bool {
+    t[0] == t[1] || t[1] == t[2] || t[0] == t[2]
+}
+
+/// The collapsed faces to drop (module docs), each with the lowest face that is not
+/// `dropped`, repeats no vertex and has its edge, in face order.
+fn collapsed_faces(faces: &[[u32; 3]], dropped: &[bool]) -> Vec<(FaceId, FaceId)> {
+    // (edge, face) of the candidates, sorted by edge.
+    let mut wanted: Vec<([u32; 2], u32)> = faces
+        .iter()
+        .enumerate()
+        .filter(|&(f, t)| !dropped[f] && repeats_a_vertex(t))
+        .filter_map(|(f, t)| {
+            let (lo, hi) = (t.iter().min()?, t.iter().max()?);
+            (lo != hi).then_some(([*lo, *hi], f as u32))
+        })
+        .collect();
+    if wanted.is_empty() {
+        return Vec::new();
+    }
+    wanted.sort_unstable();
+    // The lowest proper kept face on each wanted edge (faces are visited in ascending order).
+    let mut by: Vec<u32> = vec![u32::MAX; wanted.len()];
+    for (f, t) in faces.iter().enumerate() {
+        if dropped[f] || repeats_a_vertex(t) {
+            continue;
+        }
+        for k in 0..3 {
+            let (a, b) = (t[k], t[(k + 1) % 3]);
+            let e = [a.min(b), a.max(b)];
+            let lo = wanted.partition_point(|w| w.0 < e);
+            for i in lo..wanted.len() {
+                if wanted[i].0 != e {
+                    break;
+                }
+                if by[i] == u32::MAX {
+                    by[i] = f as u32;
+                }
+            }
+        }
+    }
+    let mut out: Vec<(FaceId, FaceId)> = wanted
+        .iter()
+        .zip(&by)
+        .filter(|&(_, &b)| b != u32::MAX)
+        .map(|(w, &b)| (FaceId(w.1), FaceId(b)))
+        .collect();
+    out.sort_unstable();
+    out
+}
+
 /// [`split`] with the mesh's [`duplicate_faces`] already found.
 fn split_given(mesh: &TriMesh, duplicates: Vec<(FaceId, FaceId)>) -> Option<Sheets> {
     let mut dropped = vec![false; mesh.num_faces()];
     for &(d, _) in &duplicates {
         dropped[d.to_usize()] = true;
+    }
+    let collapsed = collapsed_faces(mesh.faces(), &dropped);
+    for &(c, _) in &collapsed {
+        dropped[c.to_usize()] = true;
     }
     let face_origin: Vec<u32> = (0..mesh.num_faces() as u32)
         .filter(|&f| !dropped[f as usize])
@@ -165,7 +236,7 @@ fn split_given(mesh: &TriMesh, duplicates: Vec<(FaceId, FaceId)>) -> Option<Shee
         }
         i = j;
     }
-    if duplicates.is_empty() && non_manifold.is_empty() {
+    if duplicates.is_empty() && collapsed.is_empty() && non_manifold.is_empty() {
         return None;
     }
     // Sheets numbered by their lowest face (roots are the lowest face of their set).
@@ -260,6 +331,7 @@ fn split_given(mesh: &TriMesh, duplicates: Vec<(FaceId, FaceId)>) -> Option<Shee
     let mesh = TriMesh::new(positions, faces).expect("the positions are the mesh's own");
     tracing::debug!(
         duplicates = duplicates.len(),
+        collapsed = collapsed.len(),
         non_manifold = non_manifold.len(),
         sheets = num_sheets,
         "split into sheets"
@@ -269,6 +341,7 @@ fn split_given(mesh: &TriMesh, duplicates: Vec<(FaceId, FaceId)>) -> Option<Shee
         face_origin,
         vertex_origin,
         duplicates,
+        collapsed,
         non_manifold_edges: non_manifold.len(),
         num_sheets: num_sheets as usize,
         sheet,
@@ -277,10 +350,10 @@ fn split_given(mesh: &TriMesh, duplicates: Vec<(FaceId, FaceId)>) -> Option<Shee
 
 /// [`split`] for a mesh whose [`Topology`] is at hand (built on `mesh` with non-manifold
 /// edges allowed): the same result, found without [`split`]'s edge sort when the topology has
-/// no non-manifold edge and the mesh no duplicate face. (An edge of [`split`] is an edge of
-/// the topology, and its faces, counted once each, are at most the topology's half-edges
-/// along it: with no edge of three half-edges there is no non-manifold edge, and only a
-/// duplicate could call for a split.)
+/// no non-manifold edge and the mesh no duplicate face and no face repeating a vertex. (An
+/// edge of [`split`] is an edge of the topology, and its faces, counted once each, are at most
+/// the topology's half-edges along it: with no edge of three half-edges there is no
+/// non-manifold edge, and only a duplicate or a collapsed face could call for a split.)
 ///
 /// # Panics
 /// When `topo` is not of a mesh with `mesh`'s face count.
@@ -291,7 +364,10 @@ pub fn split_with_topology(mesh: &TriMesh, topo: &Topology) -> Option<Sheets> {
         "the mesh's own topology"
     );
     let duplicates = duplicate_faces(mesh);
-    if topo.non_manifold_edges().is_empty() && duplicates.is_empty() {
+    if topo.non_manifold_edges().is_empty()
+        && duplicates.is_empty()
+        && !mesh.faces().iter().any(repeats_a_vertex)
+    {
         return None;
     }
     split_given(mesh, duplicates)
@@ -390,6 +466,82 @@ mod tests {
         assert_eq!(s.num_sheets, 1);
         assert_eq!(s.mesh.num_vertices(), d.num_vertices());
         assert_eq!(s.to_original(&[1, 2, 3, 4]), [1, 1, 2, 3, 4, 3]);
+    }
+
+    /// A flat grid of 3 x 8 vertices (two triangles a cell), with `rename` applied to every
+    /// face's vertices.
+    fn grid(rename: impl Fn(u32) -> u32) -> TriMesh {
+        let mut p = Vec::new();
+        for r in 0..3 {
+            for c in 0..8 {
+                p.push([c as f64, r as f64, 0.0]);
+            }
+        }
+        let mut f = Vec::new();
+        for r in 0..2 {
+            for c in 0..7 {
+                let id = |r: u32, c: u32| rename(r * 8 + c);
+                let (a, b, cc, d) = (id(r, c), id(r, c + 1), id(r + 1, c + 1), id(r + 1, c));
+                f.push([a, b, cc]);
+                f.push([a, cc, d]);
+            }
+        }
+        TriMesh::from_arrays(&p, &f).unwrap()
+    }
+
+    #[test]
+    fn a_collapsed_edge_leaves_one_sheet_without_its_slivers() {
+        // The inner edge (10, 11) collapsed: 11 renamed 10.
+        let m = grid(|v| if v == 11 { 10 } else { v });
+        let slivers: Vec<usize> = (0..m.num_faces())
+            .filter(|&f| repeats_a_vertex(&m.faces()[f]))
+            .collect();
+        assert_eq!(slivers.len(), 2);
+        let s = split(&m).expect("two collapsed faces to drop");
+        assert_eq!((s.num_sheets, s.non_manifold_edges), (1, 0));
+        assert!(s.duplicates.is_empty());
+        assert_eq!(
+            s.collapsed
+                .iter()
+                .map(|c| c.0.to_usize())
+                .collect::<Vec<_>>(),
+            slivers
+        );
+        assert_eq!(s.mesh.num_faces(), m.num_faces() - 2);
+        assert_eq!(s.mesh.num_vertices(), m.num_vertices());
+        // Each sliver takes the label of the lowest other face on its edge.
+        for &(c, by) in &s.collapsed {
+            let t = m.faces()[c.to_usize()];
+            let u = m.faces()[by.to_usize()];
+            assert!(!repeats_a_vertex(&u));
+            assert_eq!(t.iter().filter(|v| u.contains(v)).count(), 3);
+            let lower = (0..by.to_usize()).any(|g| {
+                let w = m.faces()[g];
+                !repeats_a_vertex(&w) && t.iter().all(|v| w.contains(v))
+            });
+            assert!(!lower, "{by:?} is not the lowest face on {c:?}'s edge");
+        }
+        let labels: Vec<u32> = (0..s.mesh.num_faces() as u32).collect();
+        let back = s.to_original(&labels);
+        for &(c, by) in &s.collapsed {
+            assert_eq!(back[c.to_usize()], back[by.to_usize()]);
+        }
+        // The split mesh is manifold: nothing left to split.
+        assert!(split(&s.mesh).is_none());
+        let topo = Topology::with_options(&m, crate::TopologyOptions::LENIENT).unwrap();
+        assert_eq!(split_with_topology(&m, &topo), Some(s));
+    }
+
+    #[test]
+    fn a_face_on_one_vertex_or_alone_stays() {
+        let p = [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]];
+        // A point face and a face on one edge with no proper face beside it: nothing to drop.
+        let m = TriMesh::from_arrays(&p, &[[0, 1, 2], [2, 2, 2]]).unwrap();
+        assert!(split(&m).is_none());
+        let m = TriMesh::from_arrays(&p, &[[0, 1, 1]]).unwrap();
+        assert!(split(&m).is_none());
+        let topo = Topology::with_options(&m, crate::TopologyOptions::LENIENT).unwrap();
+        assert!(split_with_topology(&m, &topo).is_none());
     }
 
     /// A flat grid of 3 x 8 vertices (two triangles a cell) with its inner edge (13, 14)
