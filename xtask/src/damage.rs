@@ -3,7 +3,8 @@
 //!
 //! ```text
 //! cargo xtask damage [--data DIR] [--fraction 0.02] [--seed S] [--fixtures DIR] [-j N]
-//!                    [--out FILE.md] [--quiet]
+//!                    [--out FILE.md] [--quiet] [--models 1,2,...] [--no-fixtures]
+//!                    [--keep-meshes DIR] [--reps N]
 //! ```
 //!
 //! The damage ([`collapse_edges`]) collapses a `--fraction` of the mesh's edges (default 2 %):
@@ -23,7 +24,17 @@
 //! [`meshseg::segment`] with the default and the paper presets inside
 //! [`std::panic::catch_unwind`]; the outcome per model and preset is [`Outcome`]: a valid
 //! labelling (one label per face, each below the label count), a typed error, an invalid
-//! labelling, or a panic (with its message and place). A progress line per mesh goes to
+//! labelling, or a panic (with its message and place).
+//!
+//! **Time.** The default preset's segmentation of the clean mesh and of the damaged one are
+//! timed `--reps` times each, interleaved (clean, damaged, clean, ...), each run on a rayon
+//! pool of one thread (so that the segmentation's own parallel loops stay on it) and measured
+//! by that thread's CPU time (`CLOCK_THREAD_CPUTIME_ID`), which the other meshes segmented at
+//! the same time move much less than wall time; the table gives each mesh's medians and their
+//! ratio (damaged over clean), and a summary line the median and the largest ratio.
+//! `--keep-meshes DIR` writes each damaged mesh as OFF, to time or profile it elsewhere.
+//!
+//! A progress line per mesh goes to
 //! stderr (as each finishes: `[k/n] name: default ok, paper error`), the
 //! table (and a summary) to stdout and, with `--out`, to a Markdown file. The exit status is
 //! non-zero when any mesh panicked or got an invalid labelling.
@@ -71,6 +82,19 @@ pub struct Args {
     /// No progress lines.
     #[arg(long)]
     pub quiet: bool,
+    /// Only these benchmark models (comma-separated ids; default: all of them).
+    #[arg(long, value_name = "IDS", value_delimiter = ',')]
+    pub models: Option<Vec<u32>>,
+    /// Leave out the fixtures (the benchmark models only).
+    #[arg(long)]
+    pub no_fixtures: bool,
+    /// Write each damaged mesh into this folder as OFF (`psb-12.off`, `fixtures-mug.off`), to
+    /// time or profile it outside this command.
+    #[arg(long, value_name = "DIR")]
+    pub keep_meshes: Option<PathBuf>,
+    /// Timed runs of each clean and damaged mesh (interleaved; the median is kept).
+    #[arg(long, default_value_t = 1)]
+    pub reps: usize,
 }
 
 /// The outcome of one segmentation of a damaged mesh.
@@ -231,7 +255,7 @@ pub fn segment_outcome(mesh: &TriMesh, params: &Params) -> Outcome {
     }
 }
 
-/// One mesh's row: name, faces, edges collapsed, outcome per preset (default, paper).
+/// One mesh's row: name, faces, edges collapsed, outcome per preset (default, paper), times.
 #[derive(Clone, Debug)]
 pub struct Row {
     /// The fixture's file name or the benchmark model's id.
@@ -244,10 +268,74 @@ pub struct Row {
     pub outcomes: Option<[Outcome; 2]>,
     /// The reader's error.
     pub read_error: Option<String>,
+    /// The CPU seconds of the default preset's segmentation of the clean and of the damaged
+    /// mesh (medians of the timed runs), when both gave a labelling.
+    pub times: Option<[f64; 2]>,
 }
 
-/// Reads `path`, damages it and segments it with both presets.
-pub fn run_one(name: &str, path: &Path, fraction: f64, seed: u64) -> Row {
+impl Row {
+    /// The damaged mesh's time over the clean one's.
+    pub fn ratio(&self) -> Option<f64> {
+        self.times.map(|[c, d]| d / c.max(1e-9))
+    }
+}
+
+/// This thread's CPU time, in seconds.
+fn thread_cpu_seconds() -> f64 {
+    let mut ts = libc::timespec {
+        tv_sec: 0,
+        tv_nsec: 0,
+    };
+    // SAFETY: `ts` is a valid, writable timespec; the clock id is a constant.
+    unsafe { libc::clock_gettime(libc::CLOCK_THREAD_CPUTIME_ID, &mut ts) };
+    ts.tv_sec as f64 + ts.tv_nsec as f64 * 1e-9
+}
+
+/// `f` run on a pool of one thread (so that all of its work, its parallel loops included, is
+/// on that thread), with the CPU seconds it took there.
+fn timed_on_one_thread<T: Send>(f: impl FnOnce() -> T + Send) -> (T, f64) {
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(1)
+        .build()
+        .expect("a pool of one thread");
+    pool.install(|| {
+        let t0 = thread_cpu_seconds();
+        let out = f();
+        (out, thread_cpu_seconds() - t0)
+    })
+}
+
+fn median(v: &mut [f64]) -> f64 {
+    v.sort_by(f64::total_cmp);
+    let n = v.len();
+    if n % 2 == 1 {
+        v[n / 2]
+    } else {
+        0.5 * (v[n / 2 - 1] + v[n / 2])
+    }
+}
+
+/// A file name for `name` (`psb/12` is `psb-12.off`).
+pub fn kept_file_name(name: &str) -> String {
+    let stem: String = name
+        .chars()
+        .map(|c| if c == '/' || c == '.' { '-' } else { c })
+        .collect();
+    format!("{stem}.off")
+}
+
+/// Reads `path`, damages it and segments it with both presets; the default preset's
+/// segmentations of the clean and of the damaged mesh are timed `reps` times each,
+/// interleaved (clean, damaged, clean, ...), each on one thread ([`Row::times`]). With
+/// `keep`, the damaged mesh is written there ([`kept_file_name`]).
+pub fn run_one(
+    name: &str,
+    path: &Path,
+    fraction: f64,
+    seed: u64,
+    reps: usize,
+    keep: Option<&Path>,
+) -> Row {
     let mesh = match mesh_core::io::read_mesh_with(path, &mesh_core::io::ReadOptions::DEFAULT) {
         Ok((m, _)) => m,
         Err(e) => {
@@ -257,17 +345,40 @@ pub fn run_one(name: &str, path: &Path, fraction: f64, seed: u64) -> Row {
                 collapsed: 0,
                 outcomes: None,
                 read_error: Some(e.to_string()),
+                times: None,
             };
         }
     };
     let (damaged, collapsed) = collapse_edges(&mesh, fraction, mesh_seed(seed, name));
-    let outcomes = [Params::DEFAULT, Params::PAPER].map(|p| segment_outcome(&damaged, &p));
+    if let Some(dir) = keep {
+        let out = dir.join(kept_file_name(name));
+        if let Err(e) = mesh_core::io::write_mesh(&out, &damaged) {
+            eprintln!("warning: not kept: {e}");
+        }
+    }
+    let mut clean_s = Vec::new();
+    let mut damaged_s = Vec::new();
+    let mut default = None;
+    let mut clean_ok = true;
+    for _ in 0..reps.max(1) {
+        let (clean, t) = timed_on_one_thread(|| segment_outcome(&mesh, &Params::DEFAULT));
+        clean_ok &= matches!(clean, Outcome::Ok(_));
+        clean_s.push(t);
+        let (o, t) = timed_on_one_thread(|| segment_outcome(&damaged, &Params::DEFAULT));
+        damaged_s.push(t);
+        default = Some(o);
+    }
+    let default = default.expect("at least one run");
+    let paper = segment_outcome(&damaged, &Params::PAPER);
+    let times = (clean_ok && matches!(default, Outcome::Ok(_)))
+        .then(|| [median(&mut clean_s), median(&mut damaged_s)]);
     Row {
         name: name.into(),
         faces: mesh.num_faces(),
         collapsed,
-        outcomes: Some(outcomes),
+        outcomes: Some([default, paper]),
         read_error: None,
+        times,
     }
 }
 
@@ -294,7 +405,10 @@ pub fn table(rows: &[Row]) -> String {
     let mut s = String::new();
     let mut counts = [[0usize; 4]; 2];
     let keys = ["ok", "error", "invalid", "panic"];
-    s.push_str("| mesh | faces | edges collapsed | default | paper |\n|---|---:|---:|---|---|\n");
+    s.push_str(
+        "| mesh | faces | edges collapsed | default | paper | clean s | damaged s | ratio |\n\
+         |---|---:|---:|---|---|---:|---:|---:|\n",
+    );
     for r in rows {
         match (&r.outcomes, &r.read_error) {
             (Some(o), _) => {
@@ -302,9 +416,15 @@ pub fn table(rows: &[Row]) -> String {
                     let i = keys.iter().position(|k| *k == out.key()).unwrap_or(0);
                     counts[p][i] += 1;
                 }
+                let (c, d, q) = match (r.times, r.ratio()) {
+                    (Some([c, d]), Some(q)) => {
+                        (format!("{c:.3}"), format!("{d:.3}"), format!("{q:.2}"))
+                    }
+                    _ => ("-".into(), "-".into(), "-".into()),
+                };
                 let _ = writeln!(
                     s,
-                    "| {} | {} | {} | {} | {} |",
+                    "| {} | {} | {} | {} | {} | {c} | {d} | {q} |",
                     r.name,
                     r.faces,
                     r.collapsed,
@@ -315,7 +435,7 @@ pub fn table(rows: &[Row]) -> String {
             (None, e) => {
                 let _ = writeln!(
                     s,
-                    "| {} | - | - | not read: {} | not read |",
+                    "| {} | - | - | not read: {} | not read | - | - | - |",
                     r.name,
                     e.as_deref().unwrap_or("?").replace('|', "\\|")
                 );
@@ -338,6 +458,38 @@ pub fn table(rows: &[Row]) -> String {
         counts[1][2],
         counts[1][3],
     );
+    s.push_str(&ratio_summary(rows));
+    s
+}
+
+/// The median and the largest of the rows' time ratios, for the benchmark models and for the
+/// fixtures apart.
+pub fn ratio_summary(rows: &[Row]) -> String {
+    let mut s = String::new();
+    for (what, prefix) in [("benchmark", "psb/"), ("fixtures", "fixtures/")] {
+        let mut r: Vec<(f64, &str)> = rows
+            .iter()
+            .filter(|r| r.name.starts_with(prefix))
+            .filter_map(|r| Some((r.ratio()?, r.name.as_str())))
+            .collect();
+        if r.is_empty() {
+            continue;
+        }
+        let mut q: Vec<f64> = r.iter().map(|x| x.0).collect();
+        let med = median(&mut q);
+        r.sort_by(|a, b| b.0.total_cmp(&a.0));
+        let over = |t: f64| r.iter().filter(|x| x.0 > t).count();
+        let _ = writeln!(
+            s,
+            "{what}: damaged over clean time (default preset, CPU seconds on one thread), \
+             median {med:.2} over {} meshes, largest {:.2} ({}), {} over 1.5, {} over 3.",
+            r.len(),
+            r[0].0,
+            r[0].1,
+            over(1.5),
+            over(3.0),
+        );
+    }
     s
 }
 
@@ -352,7 +504,12 @@ pub fn run(args: Args) -> Result<()> {
         .clone()
         .unwrap_or_else(|| root.join("fixtures"));
     let mut inputs: Vec<(String, PathBuf)> = Vec::new();
-    for dir in [fixtures.clone(), fixtures.join("wild")] {
+    let fixture_dirs = if args.no_fixtures {
+        vec![]
+    } else {
+        vec![fixtures.clone(), fixtures.join("wild")]
+    };
+    for dir in fixture_dirs {
         for p in mesh_files(&dir) {
             let rel = p
                 .strip_prefix(&fixtures)
@@ -362,7 +519,7 @@ pub fn run(args: Args) -> Result<()> {
             inputs.push((format!("fixtures/{rel}"), p));
         }
     }
-    if inputs.is_empty() {
+    if inputs.is_empty() && !args.no_fixtures {
         bail!("no mesh files in {}", fixtures.display());
     }
     let data = args.data.clone().or_else(bench_psb::default_data_dir);
@@ -371,6 +528,9 @@ pub fn run(args: Args) -> Result<()> {
             let ds = benchmark_eval::PsbDataset::open(d)
                 .with_context(|| format!("opening the benchmark folder {}", d.display()))?;
             for &id in ds.models() {
+                if args.models.as_ref().is_some_and(|m| !m.contains(&id)) {
+                    continue;
+                }
                 inputs.push((format!("psb/{id}"), ds.mesh_path(id)));
             }
         }
@@ -382,6 +542,9 @@ pub fn run(args: Args) -> Result<()> {
         args.fraction,
         args.seed
     );
+    if let Some(dir) = &args.keep_meshes {
+        std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
+    }
     install_panic_hook();
     let total = inputs.len();
     let done = std::sync::atomic::AtomicUsize::new(0);
@@ -389,12 +552,25 @@ pub fn run(args: Args) -> Result<()> {
         inputs
             .par_iter()
             .map(|(name, path)| {
-                let row = run_one(name, path, args.fraction, args.seed);
+                let row = run_one(
+                    name,
+                    path,
+                    args.fraction,
+                    args.seed,
+                    args.reps,
+                    args.keep_meshes.as_deref(),
+                );
                 let k = done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
                 if !args.quiet {
                     let state = row.outcomes.as_ref().map_or("not read".to_string(), |o| {
                         format!("default {}, paper {}", o[0].key(), o[1].key())
                     });
+                    let state = match (row.times, row.ratio()) {
+                        (Some([c, d]), Some(q)) => {
+                            format!("{state}; clean {c:.2} s, damaged {d:.2} s ({q:.2}x)")
+                        }
+                        _ => state,
+                    };
                     eprintln!("[{k}/{total}] {name}: {state}");
                 }
                 row
@@ -411,12 +587,25 @@ pub fn run(args: Args) -> Result<()> {
     };
     let info = RunInfo::detect(&root);
     let mut text = format!(
-        "`cargo xtask damage --fraction {} --seed {}{}` at {}, {}:\n\n",
+        "`cargo xtask damage --fraction {} --seed {} --reps {}{}{}{}` at {}, {}:\n\n",
         args.fraction,
         args.seed,
+        args.reps.max(1),
         data.as_ref()
             .map(|d| format!(" --data {}", d.display()))
             .unwrap_or_default(),
+        args.models
+            .as_ref()
+            .map(|m| {
+                let ids: Vec<String> = m.iter().map(u32::to_string).collect();
+                format!(" --models {}", ids.join(","))
+            })
+            .unwrap_or_default(),
+        if args.no_fixtures {
+            " --no-fixtures"
+        } else {
+            ""
+        },
         info.git_revision,
         crate::ablate::utc_date(std::time::SystemTime::now()),
     );
@@ -488,7 +677,14 @@ mod tests {
     fn damaged_fixtures_segment_without_panic() {
         // (No `install_panic_hook` here: it would silence the other tests' panics.)
         for name in ["mug.off", "chair.off", "plier.off", "wild/part-286.ply"] {
-            let row = run_one(name, &fixture(name), DEFAULT_FRACTION, DEFAULT_SEED);
+            let row = run_one(
+                name,
+                &fixture(name),
+                DEFAULT_FRACTION,
+                DEFAULT_SEED,
+                1,
+                None,
+            );
             let outcomes = row
                 .outcomes
                 .unwrap_or_else(|| panic!("{name} not read: {:?}", row.read_error));
