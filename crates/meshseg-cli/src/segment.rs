@@ -124,6 +124,7 @@ pub fn run(args: Args) -> Result<()> {
         &meshseg::mesh::ReadOptions::DEFAULT.with_strict(args.strict),
     )?
     .0;
+    let read_seconds = t0.elapsed().as_secs_f64();
     let reference = match &args.reference {
         Some(p) => Some(read_seg(p, Some(mesh.num_faces()))?),
         None => None,
@@ -262,6 +263,7 @@ pub fn run(args: Args) -> Result<()> {
             "labels_count": num_labels,
             "faces_per_label": sizes,
             "seconds": t0.elapsed().as_secs_f64(),
+            "timings": timings_json(read_seconds, &seg.times),
         });
         println!("{}", serde_json::to_string_pretty(&v)?);
     } else {
@@ -279,6 +281,19 @@ pub fn run(args: Args) -> Result<()> {
         }
     }
     Ok(())
+}
+
+/// The `"timings"` object of `--json`: wall seconds of the read and of each stage
+/// ([`meshseg::StageTimes`]), marked as not deterministic.
+pub fn timings_json(read_seconds: f64, times: &meshseg::StageTimes) -> serde_json::Value {
+    let mut m = serde_json::Map::new();
+    m.insert("deterministic".into(), false.into());
+    m.insert("unit".into(), "wall seconds".into());
+    m.insert("read".into(), read_seconds.into());
+    for (name, s) in times.stages() {
+        m.insert(name.into(), s.into());
+    }
+    serde_json::Value::Object(m)
 }
 
 /// The `--explain` report of a segmentation made by `method` (with its `params`).

@@ -18,7 +18,8 @@
 //!     "outcome": "separated", "label": 1,
 //!     "outer": [{"boundary": 30, "label": 2, "dropped": null}]
 //!   }],
-//!   "labels_count": 4
+//!   "labels_count": 4,
+//!   "timings": {"topology": 0.002, "sheets": 0.0, "features": 0.05, ..., "total": 0.2}
 //! }
 //! ```
 //!
@@ -54,6 +55,9 @@
 //!   `area`; `edges`: the crease edges that cut them off, as vertex id pairs; `label`,
 //!   `dropped` as above), by component, largest first.
 //! - `labels_count`: the number of labels in the output (body included).
+//! - `timings`: the wall seconds of each stage of the run that wrote the report (the fields
+//!   of [`crate::timing::StageTimes`]). **The one field that is not deterministic**: it
+//!   changes from run to run; leave it out when comparing reports.
 //!
 //! ## The part tree (`--tree FILE.json`)
 //!
@@ -132,6 +136,10 @@ pub struct Explain {
     pub creases: Vec<ExplainCrease>,
     /// Number of labels in the output, the body included.
     pub labels_count: u32,
+    /// The wall seconds of each stage of the run that made the report
+    /// ([`crate::timing::StageTimes`]): **not deterministic**, unlike every other field.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub timings: Option<crate::timing::StageTimes>,
 }
 
 /// A handle found from the topology, cut at both ends without a feature point.
@@ -370,6 +378,7 @@ impl Explain {
             handles,
             creases,
             labels_count: seg.num_labels,
+            timings: Some(seg.times),
         }
     }
 }

@@ -15,6 +15,7 @@
 //! - [`batch`]: many meshes into one folder (the loop of `meshseg batch` and Python's
 //!   `meshseg.batch`).
 //! - [`explain`]: the JSON report of why each cut is where it is.
+//! - [`timing`]: the wall time of each stage of a segmentation.
 //! - [`render`] ([`mesh_render`]): PNG previews of segmented meshes.
 //!
 //! ```
@@ -52,6 +53,7 @@ pub mod proxy;
 mod results;
 pub mod segment;
 mod targets;
+pub mod timing;
 
 pub use mesh_render as render;
 pub use params::{Extension, Params, Preset, PresetError, UnknownExtension};
@@ -61,3 +63,4 @@ pub use segment::{
     Segmentation, TargetChoice, assign_labels, global_stages, march_feature, march_feature_with,
     segment, segment_with_features, segment_with_global, segment_with_topology,
 };
+pub use timing::StageTimes;

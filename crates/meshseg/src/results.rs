@@ -149,6 +149,9 @@ pub struct Segmentation {
     /// ([`Self::labels_with_parts`]). Its nodes' `origin`s index [`Self::results`] (proposals),
     /// [`Self::handles`] (extra parts) and [`Self::creases`].
     pub tree: PartTree,
+    /// The wall seconds of each stage of this run ([`crate::timing`]): they vary from run to
+    /// run, nothing depends on them, and they compare equal whatever they are.
+    pub times: crate::timing::StageTimes,
 }
 
 impl Segmentation {

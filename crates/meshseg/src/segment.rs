@@ -35,6 +35,9 @@
 //!    and nowhere else**; every other labelling is cut from the tree
 //!    ([`Segmentation::labels_with_parts`]).
 //!
+//! Each step's wall time is kept in [`Segmentation::times`] ([`crate::timing`]); no step
+//! reads it, and it is no part of the result's identity.
+//!
 //! Feature points are processed independently; the result does not depend on the thread
 //! count. The parameters are [`Params`], one options struct per stage.
 //!
@@ -42,6 +45,8 @@
 //! the given mesh's; the per-feature results ([`Segmentation::results`]: faces, edges and
 //! vertices of the marches and parts), like the handles' and the crease parts', are those of
 //! the split mesh (`mesh_core::sheets::split(mesh)`'s [`mesh_core::sheets::Sheets::mesh`]).
+
+use std::time::Instant;
 
 use mesh_core::sheets::Sheets;
 use mesh_core::{Topology, TriMesh, VertexId};
@@ -57,6 +62,8 @@ pub use crate::results::{
     CreaseResult, Dropped, Feature, FeatureResult, GlobalStages, HandleResult, OuterPart,
     Segmentation, TargetChoice,
 };
+pub use crate::timing::StageTimes;
+use crate::timing::timed;
 
 /// Segments a mesh: feature points by `mds-features`, then the marches, the labels and the
 /// part tree (module docs).
@@ -82,8 +89,11 @@ pub use crate::results::{
 /// for a mesh too large to measure or too thin to march ([`MAX_STEPS_PER_PIECE`]),
 /// [`SegmentError::Features`] when the feature stage fails.
 pub fn segment(mesh: &TriMesh, params: &Params) -> Result<Segmentation, SegmentError> {
-    let topo = topology(mesh)?;
-    pipeline(mesh, &topo, None, params)
+    let (topo, seconds) = timed(|| topology(mesh));
+    let mut seg = pipeline(mesh, &topo?, None, params)?;
+    seg.times.topology = seconds;
+    seg.times.total += seconds;
+    Ok(seg)
 }
 
 /// [`segment`] on a mesh whose topology ([`topology`]) is already built, so that a caller
@@ -143,7 +153,11 @@ fn pipeline(
     given: Option<&GlobalStages>,
     params: &Params,
 ) -> Result<Segmentation, SegmentError> {
+    let start = Instant::now();
+    // The wall seconds of each stage (`crate::timing`): never read by the stages.
+    let mut times = StageTimes::default();
     // 1. Sheets.
+    let t = Instant::now();
     let sheets = mesh_core::sheets::split_with_topology(mesh, topo);
     let split_topo = match &sheets {
         Some(s) => Some(topology(&s.mesh)?),
@@ -154,7 +168,14 @@ fn pipeline(
         _ => (mesh, topo),
     };
     crate::input::check_extent(work, work_topo, params)?;
+    times.sheets = t.elapsed().as_secs_f64();
     // 2. Global stages.
+    let t = Instant::now();
+    let solver_of = |times: &mut f64| {
+        let (s, seconds) = timed(|| geodesic::FmmSolver::new(work, work_topo));
+        *times = seconds;
+        s
+    };
     let (global, solver) = match given {
         // Targets chosen on a proxy of the given mesh are chosen again on the sheets.
         Some(g) if sheets.is_some() => (
@@ -163,38 +184,51 @@ fn pipeline(
                 targets: None,
                 proxy_faces: None,
             },
-            geodesic::FmmSolver::new(work, work_topo),
+            solver_of(&mut times.solver),
         ),
-        Some(g) => (g.clone(), geodesic::FmmSolver::new(work, work_topo)),
+        Some(g) => (g.clone(), solver_of(&mut times.solver)),
         // Not beside a proxy's (a large mesh), where the two at once would raise the peak
         // memory by a quarter.
         None if crate::proxy::applicable(work, params).is_some() => {
-            let global = global_stages(work, work_topo, params)?;
-            (global, geodesic::FmmSolver::new(work, work_topo))
+            let (global, seconds) = timed(|| global_stages(work, work_topo, params));
+            times.features = seconds;
+            (global?, solver_of(&mut times.solver))
         }
         None => {
-            let (global, solver) = rayon::join(
-                || global_stages(work, work_topo, params),
-                || geodesic::FmmSolver::new(work, work_topo),
+            let mut solver_seconds = 0.0;
+            let ((global, seconds), solver) = rayon::join(
+                || timed(|| global_stages(work, work_topo, params)),
+                || solver_of(&mut solver_seconds),
             );
+            (times.features, times.solver) = (seconds, solver_seconds);
             (global?, solver)
         }
     };
+    times.global = t.elapsed().as_secs_f64();
     // 3. Parts: the handles, then the marches.
-    let mut handles = find_handles(work, work_topo, &solver, params);
-    let mut results: Vec<FeatureResult> = (0..global.features.len())
+    let (mut handles, seconds) = timed(|| find_handles(work, work_topo, &solver, params));
+    times.handles = seconds;
+    let t = Instant::now();
+    let (mut results, summed): (Vec<FeatureResult>, Vec<f64>) = (0..global.features.len())
         .into_par_iter()
-        .map(|i| march_feature_with(work, work_topo, &solver, &global, i, params))
-        .collect();
+        .map(|i| timed(|| march_feature_with(work, work_topo, &solver, &global, i, params)))
+        .unzip();
+    times.marches = t.elapsed().as_secs_f64();
+    times.marches_summed = summed.iter().sum();
     drop(solver);
     // 4. Labels.
-    let Assigned {
-        labels,
-        num_labels,
-        creases,
-        mut laid,
-    } = assign_labels(work, work_topo, &mut results, &mut handles, params);
+    let (
+        Assigned {
+            labels,
+            num_labels,
+            creases,
+            mut laid,
+        },
+        seconds,
+    ) = timed(|| assign_labels(work, work_topo, &mut results, &mut handles, params));
+    times.labels = seconds;
     // 5. On the given mesh's faces: tidied once, the tree built.
+    let t = Instant::now();
     let (labels, features) = match &sheets {
         Some(s) => {
             laid.labels = s.to_original(&laid.labels);
@@ -213,8 +247,11 @@ fn pipeline(
         creases,
         proxy_faces: global.proxy_faces,
         tree: part_labels::PartTree::default(),
+        times: StageTimes::default(),
     };
     crate::labels::tidy_labels(mesh, topo, &mut seg, params);
+    times.tidy = t.elapsed().as_secs_f64();
+    let t = Instant::now();
     seg.tree = crate::labels::build_tree(
         mesh,
         topo,
@@ -223,6 +260,9 @@ fn pipeline(
         sheets.as_ref().map(|s| s.face_origin.as_slice()),
         params.labels.min_own_fraction,
     );
+    times.tree = t.elapsed().as_secs_f64();
+    times.total = start.elapsed().as_secs_f64();
+    seg.times = times;
     Ok(seg)
 }
 
