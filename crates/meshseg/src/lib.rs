@@ -59,7 +59,8 @@
 //! [`params`] (every stage's options, the presets and the extensions beyond the paper),
 //! [`proxy`] (the global stages on a simplified proxy of large meshes), [`batch`] (many meshes
 //! into one folder: the loop of `meshseg batch` and Python's `meshseg.batch`) and [`explain`]
-//! (the JSON report of why each cut is where it is).
+//! (the JSON report of why each cut is where it is), [`timing`] (the wall time of each stage of
+//! a segmentation).
 
 #[doc(inline)]
 pub use meshseg_geodesic as geodesic;
@@ -90,6 +91,7 @@ pub mod proxy;
 mod results;
 pub mod segment;
 mod targets;
+pub mod timing;
 
 #[cfg(feature = "render")]
 #[doc(inline)]
@@ -101,3 +103,4 @@ pub use segment::{
     Segmentation, TargetChoice, assign_labels, global_stages, march_feature, march_feature_with,
     segment, segment_with_features, segment_with_global, segment_with_topology,
 };
+pub use timing::StageTimes;
