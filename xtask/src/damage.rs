@@ -21,7 +21,7 @@
 //! [`meshseg_mesh_core::io::ReadOptions`]; a file the readers refuse is listed as such), and every
 //! `off/<id>.off` of the benchmark folder (`--data`, default `../shared/psb` beside the
 //! workspace; skipped with a note when there is none). Each damaged mesh is segmented by
-//! [`meshseg::segment`] with the default and the paper presets inside
+//! [`meshseg::segment()`] with the default and the paper presets inside
 //! [`std::panic::catch_unwind`]; the outcome per model and preset is [`Outcome`]: a valid
 //! labelling (one label per face, each below the label count), a typed error, an invalid
 //! labelling, or a panic (with its message and place).

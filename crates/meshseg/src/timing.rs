@@ -18,8 +18,8 @@
 //! | `features` | the global stages: feature points (on a proxy for a large mesh) ([`crate::global_stages`]) |
 //! | `solver` | the fast-marching solver's set-up ([`meshseg_geodesic::FmmSolver::new`]) |
 //! | `global` | the global stages and the solver's set-up together (they run side by side, so this can be less than their sum) |
-//! | `handles` | the handles found from the topology and cut ([`crate::find_handles`]) |
-//! | `creases` | the pieces closed loops of concave creases cut off ([`crate::find_creases`]) |
+//! | `handles` | the handles found from the topology and cut ([`crate::segment::find_handles`]) |
+//! | `creases` | the pieces closed loops of concave creases cut off ([`crate::segment::find_creases`]) |
 //! | `marches` | per feature point, in parallel: the distance field, the paths and the target, the marches and cuts of the §3.6 loop, the outer parts ([`crate::march_feature`]) |
 //! | `marches_summed` | the same per-feature work summed over the feature points (what it would take on one thread) |
 //! | `labels` | the label rules, the crease parts, the axis marches and the boundary refinement ([`crate::assign_labels`]) |

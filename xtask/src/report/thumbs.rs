@@ -22,7 +22,7 @@ pub(super) fn thumbnail(mesh: &TriMesh, labels: &[u32], path: &Path) -> Result<(
     Ok(())
 }
 
-/// File name of a model's 3D view page in [`FILES_DIR`].
+/// File name of a model's 3D view page in [`FILES_DIR`](super::FILES_DIR).
 pub(super) fn view_name(id: u32) -> String {
     format!("{id}-view.html")
 }
