@@ -69,11 +69,9 @@ pub const MAX_UNFOLD: usize = 16;
 
 /// A corner is obtuse (and split) when the cosine of its angle is below `-RIGHT_ANGLE_COS`:
 /// a right angle stays a right angle whatever the mesh's orientation. Two axis-aligned edges
-/// meet at a cosine of exactly 0, which a rotation turns into about ±1e-17; with a threshold
-/// of 0 about half of those corners were split after a rotation, which changed the distances
-/// by up to 0.2 % (PSB 69 under a random rotation, `cargo xtask robust`), and by 0.08 on a
-/// cylinder of height 3 (`tests/invariance.rs`). The labels of the benchmark meshes and the
-/// fixtures did not change with it (default and paper presets).
+/// meet at a cosine of exactly 0, which a rotation turns into about ±1e-17; a threshold of 0
+/// would split about half of those corners after a rotation and move the distances
+/// (`tests/invariance.rs` checks that a rotated cylinder's distances agree).
 pub const RIGHT_ANGLE_COS: f64 = 1e-12;
 
 /// Options of [`fmm_with`] and [`FmmSolver::solve`].

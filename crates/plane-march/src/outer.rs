@@ -155,8 +155,7 @@ fn holds(topo: &Topology, target: VertexId, part: &Part) -> bool {
 pub struct NeckCandidates {
     /// Up to this many neck candidates along one march.
     ///
-    /// Default value: `0`, none, as in [`NeckCandidates::PAPER`]: with 3 the benchmark's RI
-    /// error when told the number of segments is worse on both halves (docs/tuning-log.md);
+    /// Default value: `0`, none, as in [`NeckCandidates::PAPER`] (why: `docs/tuning-log.md`);
     /// [`NeckCandidates::THREE`] has them.
     pub max_cuts: usize,
     /// A section is a neck candidate when the widest section on each side of it (between the
