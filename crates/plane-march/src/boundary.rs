@@ -55,10 +55,13 @@ pub struct BoundaryOptions {
 /// g_k = max over 1 <= j <= window of  min(a_{k+j}, a_{k+j+1}) / b_k / c_{k,j}
 /// ```
 ///
-/// where `c_{k,j}` is the growth the part would show by itself (its [`Discount`]): for a cone
-/// with its apex at section 0 (`a_i` proportional to `i^2`), `c_{k,j} = (k + j)^2 / mean(i^2
-/// for i in k-t ..= k)`; for the default [`Discount::Taper`], the radius `sqrt(a)` going on
-/// at the slope it has shown within the base window.
+/// where `c_{k,j}` is the growth the part would show by itself, a taper: the radius
+/// `r = sqrt(a)` grows linearly at the slope it has shown in the base window, from its
+/// narrowest section to `k` (0 where it did not grow). The prediction for section `k + j` is
+/// `(mean r + slope * (k + j - centre))^2`, `centre` the middle of the base window. It is exact
+/// for cones and truncated cones (tapered limbs), gives no discount to a cylinder or a part that
+/// narrows (a head before its neck), and only looks at the last `t + 1` sections, so oblique
+/// sections at a rounded tip do not matter past them.
 ///
 /// - **Several sections, not one.** Eq. (3) compares neighbours, so a part that widens
 ///   into the body over a few sections (an arm of a pair of glasses into the frame, a wing
@@ -80,29 +83,6 @@ pub struct Growth {
     pub factor: f64,
     /// Also cut where eq. (3) finds a boundary first (the earlier of the two).
     pub or_ratio: bool,
-    /// The growth the part shows by itself, discounted before comparing with `factor`.
-    pub discount: Discount,
-}
-
-/// How [`Growth`] discounts the growth a part shows by itself (`c_{k,j}` there).
-#[derive(Copy, Clone, Debug, PartialEq, Eq)]
-pub enum Discount {
-    /// A cone with its apex at section 0: `a_i` proportional to `i^2`.
-    Cone,
-    /// The growth the areas have shown so far: the exponent `p = ln(a_k / a_{k/2}) /
-    /// ln(k / (k/2))`, clamped to `0..=2`, replaces the cone's 2, so that a blunt part whose
-    /// sections stopped growing (a head) is not discounted as a cone. It is fooled where
-    /// the first sections are too large (the oblique planes over a rounded tip): then the
-    /// exponent is 0 and a tapered arm's own widening passes for a boundary.
-    Adaptive,
-    /// A taper: the radius `r = sqrt(a)` grows linearly at the slope it has shown in the base
-    /// window, from its narrowest section to `k` (0 where it did not grow). The prediction for
-    /// section `k + j` is `(mean r + slope * (k + j - centre))^2`, `centre` the middle of the
-    /// base window. It is exact for cones and truncated cones (tapered limbs), gives no
-    /// discount to a cylinder or a part that narrows (a head before its neck), and only looks
-    /// at the last `t + 1` sections, so oblique sections at a rounded tip do not matter past
-    /// them.
-    Taper,
 }
 
 impl Growth {
@@ -112,7 +92,6 @@ impl Growth {
         window: 6,
         factor: 1.6,
         or_ratio: true,
-        discount: Discount::Taper,
     };
 }
 
@@ -313,37 +292,19 @@ pub fn neck_boundary(areas: &[f64], first_k: usize, neck: &Neck) -> Option<usize
     None
 }
 
-/// The growth a part shows by itself in [`growth_boundary`] (its [`Discount`]), fitted at one
-/// section.
-enum OwnGrowth {
-    /// Areas proportional to `i^exponent` (a cone for 2); `cone_base` is the mean of `i^exponent`
-    /// over the base window.
-    Power { exponent: f64, cone_base: f64 },
-    /// The radius `sqrt(a)` growing linearly from `r_mean` at the window's `centre`.
-    Taper {
-        r_mean: f64,
-        slope: f64,
-        centre: f64,
-    },
+/// The growth a part shows by itself in [`growth_boundary`] (the taper of [`Growth`]), fitted
+/// at one section: the radius `sqrt(a)` growing linearly from `r_mean` at the window's `centre`.
+struct OwnGrowth {
+    r_mean: f64,
+    slope: f64,
+    centre: f64,
 }
 
 impl OwnGrowth {
     /// The growth at section `i` relative to the base window's mean area `base`.
     fn at(&self, i: usize, base: f64) -> f64 {
-        match *self {
-            OwnGrowth::Power {
-                exponent,
-                cone_base,
-            } => (i as f64).powf(exponent) / cone_base,
-            OwnGrowth::Taper {
-                r_mean,
-                slope,
-                centre,
-            } => {
-                let r = r_mean + slope * (i as f64 - centre);
-                r * r / base
-            }
-        }
+        let r = self.r_mean + self.slope * (i as f64 - self.centre);
+        r * r / base
     }
 }
 
@@ -360,42 +321,20 @@ pub fn growth_boundary(areas: &[f64], t: usize, first_k: usize, g: &Growth) -> O
         }
         let base = w.iter().sum::<f64>() / w.len() as f64;
         // The growth the part shows by itself, relative to `base`, at section `k + j`.
-        let own = match g.discount {
-            Discount::Taper => {
-                // Mean radius, slope from the narrowest section of the base window, and the
-                // window's centre.
-                let r = |i: usize| areas[i].sqrt();
-                let r_mean = (lo..=k).map(r).sum::<f64>() / (k + 1 - lo) as f64;
-                let narrowest = (lo..=k).fold(k, |m, i| if r(i) < r(m) { i } else { m });
-                let slope = if narrowest < k {
-                    ((r(k) - r(narrowest)) / (k - narrowest) as f64).max(0.0)
-                } else {
-                    0.0
-                };
-                OwnGrowth::Taper {
-                    r_mean,
-                    slope,
-                    centre: (lo + k) as f64 / 2.0,
-                }
-            }
-            Discount::Cone | Discount::Adaptive => {
-                // The exponent: 2 for a cone; with `Adaptive` the growth so far (0 for a
-                // cylinder), from the section half way to the tip.
-                let h = (k / 2).max(1);
-                let exponent = if g.discount == Discount::Adaptive && h < k && ok(areas[h]) {
-                    ((areas[k] / areas[h]).ln() / (k as f64 / h as f64).ln()).clamp(0.0, 2.0)
-                } else {
-                    2.0
-                };
-                // A cone (or the growth seen so far) with its apex at section 0, for the
-                // same base.
-                let cone_base =
-                    (lo..=k).map(|i| (i as f64).powf(exponent)).sum::<f64>() / (k + 1 - lo) as f64;
-                OwnGrowth::Power {
-                    exponent,
-                    cone_base,
-                }
-            }
+        // Mean radius, slope from the narrowest section of the base window, and the window's
+        // centre.
+        let r = |i: usize| areas[i].sqrt();
+        let r_mean = (lo..=k).map(r).sum::<f64>() / (k + 1 - lo) as f64;
+        let narrowest = (lo..=k).fold(k, |m, i| if r(i) < r(m) { i } else { m });
+        let slope = if narrowest < k {
+            ((r(k) - r(narrowest)) / (k - narrowest) as f64).max(0.0)
+        } else {
+            0.0
+        };
+        let own = OwnGrowth {
+            r_mean,
+            slope,
+            centre: (lo + k) as f64 / 2.0,
         };
         for j in 1..=window {
             if k + j + 1 >= n {
@@ -504,7 +443,6 @@ mod tests {
             window: 4,
             factor: 2.5,
             or_ratio: false,
-            discount: Discount::Cone,
         };
         let g = BoundaryOptions::PAPER.with_growth(Some(g4));
         let k = detect_boundary(&a, &g).expect("a boundary");
@@ -613,31 +551,16 @@ mod tests {
     }
 
     #[test]
-    fn adaptive_discount_finds_a_doubling_after_a_blunt_tip() {
+    fn the_taper_finds_a_doubling_after_a_blunt_tip_and_never_fires_on_a_cone() {
         // A blunt tip whose sections stop growing at 100 from section 10, then a doubling at
-        // section 16: the cone discount at k = 15 is still ~1.8 and hides it, the growth
-        // seen so far (none) does not.
+        // section 16: the taper sees the radius stop growing.
         let mut a: Vec<f64> = (0..10).map(|k| (k * k) as f64 + 1.0).collect();
         a.extend([100.0; 6]);
         a.extend([210.0; 6]);
-        let cone = Growth {
-            discount: Discount::Cone,
-            ..Growth::DEFAULT
-        };
-        let adaptive = Growth {
-            discount: Discount::Adaptive,
-            ..Growth::DEFAULT
-        };
-        assert_eq!(growth_boundary(&a, 3, 4, &cone), None);
-        assert_eq!(growth_boundary(&a, 3, 4, &adaptive), Some(15));
-        // The taper sees the radius stop growing too.
         assert_eq!(growth_boundary(&a, 3, 4, &Growth::DEFAULT), Some(15));
-        // A true cone still never triggers: its own exponent is 2.
+        // A true cone never triggers, nor does a cylinder.
         let c: Vec<f64> = (0..60).map(|k| (k * k) as f64 + 1e-9).collect();
-        assert_eq!(growth_boundary(&c, 3, 4, &adaptive), None);
         assert_eq!(growth_boundary(&c, 3, 4, &Growth::DEFAULT), None);
-        // Nor does a cylinder.
-        assert_eq!(growth_boundary(&[3.0; 40], 3, 4, &adaptive), None);
         assert_eq!(growth_boundary(&[3.0; 40], 3, 4, &Growth::DEFAULT), None);
     }
 
@@ -648,14 +571,6 @@ mod tests {
         let mut a = vec![0.03, 0.16, 0.11, 0.09];
         a.extend((4..25).map(|i| (0.26 + 0.015 * (i - 4) as f64).powi(2)));
         a.extend([0.85, 1.3, 1.9, 1.6, 1.6, 1.6]);
-        // The adaptive exponent comes from the oblique sections (none), so the arm's own
-        // widening passes for a boundary near the tip.
-        let adaptive = Growth {
-            discount: Discount::Adaptive,
-            ..Growth::DEFAULT
-        };
-        let early = growth_boundary(&a, 3, 4, &adaptive).expect("a boundary");
-        assert!(early < 15, "{early}");
         // The taper follows the arm and cuts before the body's first section.
         assert_eq!(growth_boundary(&a, 3, 4, &Growth::DEFAULT), Some(24));
         // Truncated cones of any slope never trigger.

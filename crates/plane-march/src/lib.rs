@@ -85,8 +85,8 @@ pub mod section;
 
 pub use axis::{AxisMarch, AxisTrace, axis_split, axis_trace};
 pub use boundary::{
-    BoundaryOptions, Discount, Growth, Neck, boundary_of, detect_boundary, growth_boundary,
-    neck_boundary, ratios,
+    BoundaryOptions, Growth, Neck, boundary_of, detect_boundary, growth_boundary, neck_boundary,
+    ratios,
 };
 pub use cut::{Cut, Part, cut_part, flood};
 pub use march::{CircleNormals, March, MarchOptions, Marcher, Sample, Skip, locate, marching_step};
