@@ -199,7 +199,8 @@ where
 }
 
 /// As [`extract_part`], with the geodesic distance field from `feature` on the whole mesh
-/// (for [`meshseg_plane_march::MarchOptions::level_set_normals`]); it is used for every march.
+/// (for the circle normals at the tip, [`meshseg_plane_march::MarchOptions::circle_normals`]); it
+/// is used for every march.
 #[allow(clippy::too_many_arguments)]
 pub fn extract_part_in_field<F>(
     mesh: &TriMesh,

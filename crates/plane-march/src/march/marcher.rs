@@ -17,8 +17,6 @@ pub struct Marcher<'a> {
     area: f64,
     options: MarchOptions,
     pub(super) tracer: SectionTracer<'a>,
-    band_stamp: Vec<u32>,
-    band_gen: u32,
     /// `1` when the faces are oriented outwards (positive signed volume), `-1` otherwise.
     pub(super) orientation: f64,
 }
@@ -32,8 +30,6 @@ impl<'a> Marcher<'a> {
             area: mesh.total_area(),
             options,
             tracer: SectionTracer::new(mesh, topo),
-            band_stamp: vec![0; mesh.num_faces()],
-            band_gen: 0,
             // Only circle normals need it (an O(F) sum).
             orientation: if options.circle_normals.is_some() && six_signed_volume(mesh) < 0.0 {
                 -1.0
@@ -67,8 +63,9 @@ impl<'a> Marcher<'a> {
     }
 
     /// As [`Self::march_points`], with the geodesic distance field from the feature point
-    /// (one value per vertex), which [`MarchOptions::level_set_normals`] needs; without a
-    /// field the normals come from the path points only.
+    /// (one value per vertex), which the circle normals at the tip need
+    /// ([`MarchOptions::circle_normals`]); without a field the normals come from the path
+    /// points only.
     pub fn march_points_in_field(
         &mut self,
         points: &[DVec3],
@@ -94,37 +91,13 @@ impl<'a> Marcher<'a> {
         field: Option<&[f64]>,
         use_circles: bool,
     ) -> March {
-        let mut normals = normals_with(points, self.options.normal_t, self.options.normal_mode);
+        let normals = normals_with(points, self.options.normal_t, self.options.normal_mode);
         let mut located = Vec::with_capacity(points.len());
         let mut hint = None;
         for &point in points {
             let (face, v) = locate(self.mesh, self.topo, point, hint);
             hint = Some(v);
             located.push((face, v));
-        }
-        if self.options.level_set_normals
-            && let Some(field) = field.filter(|f| f.len() == self.mesh.num_vertices())
-        {
-            let h = self.step();
-            let centres: Vec<Option<DVec3>> = located
-                .iter()
-                .map(|&(face, v)| self.band_centroid(field, field[v.to_usize()], h, face))
-                .collect();
-            let n = points.len();
-            let upto = if self.options.level_set_samples == 0 {
-                n
-            } else {
-                self.options.level_set_samples.min(n)
-            };
-            for (k, nk) in normals.iter_mut().enumerate().take(upto) {
-                let (a, b) = (k.saturating_sub(1), (k + 1).min(n - 1));
-                if let (Some(ca), Some(cb)) = (centres[a], centres[b])
-                    && let Some(d) = (cb - ca).try_normalize()
-                    && d.dot(*nk) > 0.0
-                {
-                    *nk = d;
-                }
-            }
         }
         let circle = self
             .options
@@ -240,56 +213,6 @@ impl<'a> Marcher<'a> {
             boundary,
             skipped: boundary.is_none().then_some(Skip::NoBoundary),
         }
-    }
-
-    /// The area-weighted centroid of the geodesic band `[d - h, d + h]` of `field`, taking
-    /// only the band's faces edge-connected to `face` (the loop around the part the path is
-    /// on, not other parts at the same distance).
-    fn band_centroid(
-        &mut self,
-        field: &[f64],
-        d: f64,
-        h: f64,
-        face: Option<FaceId>,
-    ) -> Option<DVec3> {
-        let face = face?;
-        if !d.is_finite() {
-            return None;
-        }
-        let faces = self.mesh.faces();
-        let in_band = |f: u32| {
-            let t = faces[f as usize];
-            let ds = t.map(|v| field[v as usize]);
-            let lo = ds.iter().copied().fold(f64::INFINITY, f64::min);
-            let hi = ds.iter().copied().fold(f64::NEG_INFINITY, f64::max);
-            lo <= d + h && hi >= d - h && hi.is_finite()
-        };
-        if !in_band(face.0) {
-            return None;
-        }
-        self.band_gen = self.band_gen.wrapping_add(1);
-        if self.band_gen == 0 {
-            self.band_stamp.fill(0);
-            self.band_gen = 1;
-        }
-        let g = self.band_gen;
-        let mut stack = vec![face.0];
-        self.band_stamp[face.to_usize()] = g;
-        let mut acc = DVec3::ZERO;
-        let mut area = 0.0;
-        let topo = self.topo;
-        while let Some(f) = stack.pop() {
-            let a = self.mesh.face_area(FaceId(f));
-            acc += self.mesh.face_centroid(FaceId(f)) * a;
-            area += a;
-            for n in topo.adjacent_faces(FaceId(f)).map(|n| n.0) {
-                if self.band_stamp[n as usize] != g && in_band(n) {
-                    self.band_stamp[n as usize] = g;
-                    stack.push(n);
-                }
-            }
-        }
-        (area > 0.0).then(|| acc / area)
     }
 
     /// The section of `plane` through `face`, or through the crossed face nearest to `p_k`

@@ -40,24 +40,6 @@ pub struct MarchOptions {
     ///
     /// Default value: `8` (paper: `1`).
     pub first_area_samples: usize,
-    /// Take `n_k` from the axis of the part instead of the path: the direction between the
-    /// centroids of the geodesic bands (from the feature point, width one step either side)
-    /// at the samples before and after `p_k`, each band restricted to its loop through
-    /// `p_k`'s face. On a limb the bands are rings around it, so their centroids follow its
-    /// axis even where the path itself runs across a flat or round tip (where path-based
-    /// normals lie in the surface and the plane cuts the limb lengthwise). Needs the
-    /// feature's distance field ([`Marcher::march_points_in_field`]); kept only where it
-    /// points along the path.
-    ///
-    /// Default value: `false` (paper: normals from the path, eq. 2).
-    pub level_set_normals: bool,
-    /// With [`Self::level_set_normals`], use them only for the first this many samples (the
-    /// tip, where path normals fail); `0` for the whole path. Past the tip the bands of a
-    /// part meeting the body lean onto the body and smear the jump, so path normals are
-    /// better there.
-    ///
-    /// Default value: `0`.
-    pub level_set_samples: usize,
     /// Plane normals from the geodesic circles around the feature point at the tip, where the
     /// path's own direction is wrong (see [`CircleNormals`] for what, why and where its effect
     /// is measured). Needs the feature's distance field
@@ -85,8 +67,6 @@ impl MarchOptions {
         boundary: BoundaryOptions::PAPER,
         max_first_area: 0.03,
         first_area_samples: 1,
-        level_set_normals: false,
-        level_set_samples: 0,
         circle_normals: None,
         profile: None,
     };
