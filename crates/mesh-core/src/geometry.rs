@@ -7,6 +7,13 @@ use glam::DVec3;
 
 use crate::{FaceId, TriMesh};
 
+/// The isoperimetric quotient (`4 pi area / perimeter^2`, 1 for a disc) below which a closed
+/// cross-section is flat: a plane that crossed a slab (a table top at its corner, a cup's wall)
+/// rather than the root of a part. The one value behind the flat-section rules of the label
+/// step (`part-labels`' `LabelOptions::min_compactness`) and of the axis march
+/// (`plane-march`'s `AxisMarch::min_compactness`) in their default options.
+pub const FLAT_SECTION_QUOTIENT: f64 = 0.2;
+
 /// Distance from `p` to the triangle `[a, b, c]` (closest point by Voronoi regions, after
 /// Ericson, "Real-Time Collision Detection", 5.1.5). On a degenerate triangle (a repeated
 /// corner) the result can be NaN: the regions' divisions become `0 / 0`.

@@ -81,7 +81,8 @@ pub struct LabelOptions {
     pub large_part_section: f64,
     /// A part cut along a section with an isoperimetric quotient below this is dropped.
     ///
-    /// Default value: `0.2` (in [`LabelOptions::PAPER`]: `0`, no such rule).
+    /// Default value: `0.2`, [`meshseg_mesh_core::geometry::FLAT_SECTION_QUOTIENT`] (in
+    /// [`LabelOptions::PAPER`]: `0`, no such rule).
     pub min_compactness: f64,
     /// The boundary refinement, if any.
     ///
@@ -111,7 +112,7 @@ impl LabelOptions {
         merge_fragments: true,
         large_part_fraction: 0.7,
         large_part_section: 0.02,
-        min_compactness: 0.2,
+        min_compactness: meshseg_mesh_core::geometry::FLAT_SECTION_QUOTIENT,
         refine: Some(Refine::DEFAULT),
     };
 }

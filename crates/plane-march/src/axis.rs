@@ -63,7 +63,8 @@ pub struct AxisMarch {
     pub step_factor: f64,
     /// A cut whose section's isoperimetric quotient is below this is not made.
     ///
-    /// Default value: `0.2` (the pipeline's flat-section rule).
+    /// Default value: `0.2`, [`meshseg_mesh_core::geometry::FLAT_SECTION_QUOTIENT`] (the
+    /// pipeline's flat-section rule).
     pub min_compactness: f64,
 }
 
@@ -72,7 +73,7 @@ impl AxisMarch {
     pub const DEFAULT: Self = Self {
         boundary: BoundaryOptions::PAPER.with_first_k(4),
         step_factor: 0.25,
-        min_compactness: 0.2,
+        min_compactness: meshseg_mesh_core::geometry::FLAT_SECTION_QUOTIENT,
     };
 }
 
