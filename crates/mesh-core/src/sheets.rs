@@ -166,7 +166,7 @@ fn collapsed_faces(faces: &[[u32; 3]], dropped: &[bool]) -> Vec<(FaceId, FaceId)
     }
     wanted.sort_unstable();
     // The lowest proper kept face on each wanted edge (faces are visited in ascending order).
-    let mut by: Vec<u32> = vec![u32::MAX; wanted.len()];
+    let mut by: Vec<Option<FaceId>> = vec![None; wanted.len()];
     for (f, t) in faces.iter().enumerate() {
         if dropped[f] || repeats_a_vertex(t) {
             continue;
@@ -179,17 +179,14 @@ fn collapsed_faces(faces: &[[u32; 3]], dropped: &[bool]) -> Vec<(FaceId, FaceId)
                 if wanted[i].0 != e {
                     break;
                 }
-                if by[i] == u32::MAX {
-                    by[i] = f as u32;
-                }
+                by[i].get_or_insert(FaceId(f as u32));
             }
         }
     }
     let mut out: Vec<(FaceId, FaceId)> = wanted
         .iter()
         .zip(&by)
-        .filter(|&(_, &b)| b != u32::MAX)
-        .map(|(w, &b)| (FaceId(w.1), FaceId(b)))
+        .filter_map(|(w, b)| b.map(|b| (FaceId(w.1), b)))
         .collect();
     out.sort_unstable();
     out
@@ -548,26 +545,11 @@ mod tests {
     /// glued onto the inner edge (9, 10): four faces of one connected sheet meet on the edge
     /// (9, 10), as where a simplifier pinches a surface. Vertices 13 and 14 are left unused.
     fn pinched_grid() -> TriMesh {
-        let id = |r: u32, c: u32| match r * 8 + c {
+        grid(|v| match v {
             13 => 9,
             14 => 10,
             v => v,
-        };
-        let mut p = Vec::new();
-        for r in 0..3 {
-            for c in 0..8 {
-                p.push([c as f64, r as f64, 0.0]);
-            }
-        }
-        let mut f = Vec::new();
-        for r in 0..2 {
-            for c in 0..7 {
-                let (a, b, cc, d) = (id(r, c), id(r, c + 1), id(r + 1, c + 1), id(r + 1, c));
-                f.push([a, b, cc]);
-                f.push([a, cc, d]);
-            }
-        }
-        TriMesh::from_arrays(&p, &f).unwrap()
+        })
     }
 
     #[test]
