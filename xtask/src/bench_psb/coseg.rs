@@ -283,11 +283,5 @@ pub fn write_outputs(r: &CosegResults, info: &RunInfo, out: &Path) -> Result<Vec
         ("coseg.txt", table(r)),
         ("coseg_per_shape.csv", per_shape_csv(r)),
     ];
-    let mut written = Vec::new();
-    for (name, text) in files {
-        let path = out.join(name);
-        meshseg_mesh_core::io::write_atomic(&path, |w| w.write_all(text.as_bytes()))?;
-        written.push(path);
-    }
-    Ok(written)
+    super::output::write_files(out, files)
 }

@@ -396,6 +396,11 @@ pub fn write_outputs(r: &BenchResults, info: &RunInfo, out: &Path) -> Result<Vec
         ("per_model.csv", per_model_csv(r)),
         ("categories.csv", categories_csv(r)),
     ];
+    write_files(out, files)
+}
+
+/// Writes each `(name, text)` into `out` atomically; returns the paths written, in order.
+pub fn write_files<const N: usize>(out: &Path, files: [(&str, String); N]) -> Result<Vec<PathBuf>> {
     let mut written = Vec::new();
     for (name, text) in files {
         let path = out.join(name);
